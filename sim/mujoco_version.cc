@@ -1,0 +1,16 @@
+#include "sim/mujoco_version.h"
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+namespace graspsim::sim {
+
+std::string mujocoVersionMismatch() {
+  if (mj_version() == mjVERSION_HEADER) return {};
+  return "MuJoCo header version " + std::to_string(mjVERSION_HEADER) +
+         " does not match library version " + std::to_string(mj_version()) +
+         "; rebuild graspsim against the installed libmujoco-dev";
+}
+
+}  // namespace graspsim::sim

@@ -1,0 +1,192 @@
+// Scenario: the validated, immutable description of a grasping experiment, parsed from YAML,
+// and SceneInstance: one concrete draw of it for a given seed.
+//
+//   Scenario s = loadScenario("scenarios/pick_cylinder.yaml");   // throws ScenarioError
+//   SceneInstance inst = sample(s, seed);                         // throws SampleError
+//
+// Lengths are metres, angles in the YAML are degrees (keys end in _deg), masses kg, forces N,
+// times seconds. The world frame has z up; the table top is the plane z = table.height.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace graspsim::sim {
+
+// Where a value came from in its file (1-based line and column), for diagnostics.
+struct SourceLoc {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;  // "file:line:column"
+};
+
+// A scalar that is either fixed or drawn once per episode.
+//   YAML: 0.03 | {uniform: [lo, hi]} | {normal: [mean, sigma]}
+struct Distribution {
+  enum class Kind { kFixed, kUniform, kNormal };
+  Kind kind = Kind::kFixed;
+  double a = 0.0;  // fixed value | lo | mean
+  double b = 0.0;  // (unused)    | hi | sigma
+  SourceLoc loc;
+
+  static Distribution fixed(double v) { return {Kind::kFixed, v, 0.0, {}}; }
+  double sample(std::mt19937_64& rng) const;
+  // Bounds of the support used by validation; a normal's is mean +- 3 sigma.
+  double lo() const;
+  double hi() const;
+};
+
+struct CameraNoise {
+  double depth_sigma = 0.0;  // std. dev. of additive Gaussian depth noise, m (0: off)
+  double dropout = 0.0;      // fraction of pixels whose depth is lost (set to 0), [0, 1)
+};
+
+enum class ShapeKind { kCylinder, kBox };
+
+struct ObjectSpec {
+  std::string name;
+  ShapeKind shape = ShapeKind::kCylinder;
+  Distribution radius;                 // cylinder, m
+  Distribution height;                 // cylinder and box (z extent), m
+  std::array<Distribution, 2> size_xy; // box x and y extent, m
+  Distribution mass;                   // kg
+  Distribution friction;               // sliding friction coefficient
+  std::array<Distribution, 2> xy;      // position of the base centre on the table top, world m
+  Distribution yaw_deg;                // rotation about world z
+  std::array<float, 4> rgba{0.8f, 0.2f, 0.2f, 1.0f};
+  SourceLoc loc;
+};
+
+struct CameraSpec {
+  std::string name;
+  int width = 640, height = 480;
+  double fovy_deg = 58.0;                    // vertical field of view
+  std::array<Distribution, 3> position;      // world, m
+  // Exactly one of look_at / quaternion is set. quaternion (w, x, y, z) is the orientation of
+  // the optical frame (x right, y down, z forward) in the world.
+  std::optional<std::array<Distribution, 3>> look_at;
+  std::optional<Eigen::Quaterniond> quaternion;
+  double near = 0.05, far = 5.0;             // clipping planes, m
+  bool shadows = false;                      // off by default for perception cameras
+  CameraNoise noise;
+  SourceLoc loc;
+};
+
+struct RobotSpec {
+  std::string model;                   // absolute path to the MJCF, resolved and checked at load
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world, m
+  double base_yaw_deg = 0.0;
+  std::array<double, 6> home{};        // joint positions, rad
+  SourceLoc loc;
+};
+
+struct GripperSpec {
+  double grip_force = 40.0;   // closing force per finger, N (model limit about 100 N)
+  double open_force = 20.0;   // opening force, N
+  SourceLoc loc;
+};
+
+struct TableSpec {
+  std::array<double, 2> size{0.8, 1.2};        // x and y extent, m
+  std::array<double, 2> center_xy{0.45, 0.0};  // world, m
+  double height = 0.0;                          // z of the table top, m
+  Distribution friction = Distribution::fixed(1.0);
+  SourceLoc loc;
+};
+
+struct PickTaskSpec {
+  std::string target;          // name of an object
+  double approach = 0.10;      // pre-grasp stand-off along the approach direction, m
+  double lift = 0.15;          // lift height, m
+  double hold = 2.0;           // hold time after lifting, s
+  SourceLoc loc;
+};
+
+struct SuccessSpec {
+  double min_lift = 0.10;      // the target must end at least this far above its start, m
+  double max_slip = 0.005;     // largest allowed target motion relative to the TCP, m
+};
+
+struct BudgetSpec {
+  double sim_time_s = 30.0;    // simulated time for the whole episode
+  double wall_time_s = 120.0;  // wall-clock time for the whole episode
+};
+
+struct Scenario {
+  std::string file;            // the path it was loaded from
+  std::string name;
+  uint64_t seed = 0;           // default seed when the CLI gives none
+  RobotSpec robot;
+  GripperSpec gripper;
+  TableSpec table;
+  std::vector<ObjectSpec> objects;
+  std::vector<CameraSpec> cameras;
+  PickTaskSpec task;
+  SuccessSpec success;
+  BudgetSpec budgets;
+};
+
+// All validation errors of one file, each "file:line:column: error: message".
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> errors);
+  const std::vector<std::string>& errors() const { return errors_; }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+// Parses and validates; collects every error of the file and throws them together.
+Scenario loadScenario(const std::string& path);
+Scenario parseScenario(const std::string& yaml_text, const std::string& file_name);
+
+// ---- one concrete draw -------------------------------------------------------------------
+
+struct ObjectInstance {
+  std::string name;
+  ShapeKind shape = ShapeKind::kCylinder;
+  double radius = 0.0;                                     // cylinder, m
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();          // box full extents x, y, z, m
+  double height = 0.0;                                     // z extent, m
+  double mass = 0.0, friction = 1.0;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // body frame at the geometric centre
+  std::array<float, 4> rgba{};
+};
+
+struct CameraInstance {
+  std::string name;
+  int width = 640, height = 480;
+  double fovy_deg = 58.0;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  // optical frame (z forward, y down)
+  double near = 0.05, far = 5.0;
+  bool shadows = false;
+  CameraNoise noise;
+};
+
+struct SceneInstance {
+  const Scenario* scenario = nullptr;  // what it was drawn from (outlives the instance)
+  uint64_t seed = 0;
+  double table_friction = 1.0;
+  std::vector<ObjectInstance> objects;
+  std::vector<CameraInstance> cameras;
+  int targetIndex() const;  // index of task.target in objects
+};
+
+class SampleError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Deterministic: the same scenario and seed give the same instance. Objects are placed by
+// bounded rejection sampling so that their footprints do not overlap and lie on the table;
+// throws SampleError naming the object when that fails.
+SceneInstance sample(const Scenario& scenario, uint64_t seed);
+
+}  // namespace graspsim::sim
