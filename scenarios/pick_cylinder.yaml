@@ -6,7 +6,7 @@ seed: 1
 
 robot:
   model: ../models/ur5e_gripper.xml   # relative to this file
-  base: {position: [0, 0, 0], yaw_deg: 0}
+  base: {position: [0, 0, 0], yaw_deg: 180}   # the UR base frame faces -x; turn it to the table
   home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]   # rad, shoulder_pan .. wrist_3
 
 gripper:

@@ -1,6 +1,12 @@
+# graspsim_sim: scenario -> MuJoCo model, world state, 1 kHz controller, OSMesa RGB-D camera.
+# Depends on nothing else of ours.
 add_library(graspsim_sim
+  camera.cc
+  controller.cc
   mujoco_version.cc
   scenario.cc
+  scene.cc
+  trajectory.cc
 )
 target_include_directories(graspsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_sim PRIVATE ${GRASPSIM_WARNINGS})

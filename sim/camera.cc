@@ -1,0 +1,151 @@
+#include "sim/camera.h"
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace graspsim::sim {
+
+PinholeIntrinsics PinholeIntrinsics::fromFovy(int width, int height, double fovy_deg) {
+  PinholeIntrinsics k;
+  k.width = width;
+  k.height = height;
+  // MuJoCo sets the vertical frustum from fovy and the horizontal one from the aspect ratio, so
+  // pixels are square.
+  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  k.fx = k.fy;
+  k.cx = 0.5 * width - 0.5;
+  k.cy = 0.5 * height - 0.5;
+  return k;
+}
+
+Eigen::Matrix3d PinholeIntrinsics::K() const {
+  Eigen::Matrix3d K;
+  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  return K;
+}
+
+struct Renderer::Gl {
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> window;  // OSMesa's own colour buffer (we draw into MuJoCo's FBO)
+  int window_w = 0, window_h = 0;
+  mjvScene scene;
+  mjvOption option;
+  mjrContext context_mjr;
+  std::vector<float> depth_raw;  // bottom-up, OpenGL [0, 1]
+  std::vector<uint8_t> rgb_raw;  // bottom-up
+
+  void makeCurrent() {
+    if (!OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, window_w, window_h)) {
+      throw std::runtime_error("OSMesaMakeCurrent failed");
+    }
+  }
+};
+
+Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)), gl_(new Gl) {
+  const mjModel* m = scene_->model();
+  gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (gl_->context == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
+  gl_->window_w = m->vis.global.offwidth;
+  gl_->window_h = m->vis.global.offheight;
+  gl_->window.resize(static_cast<size_t>(gl_->window_w) * gl_->window_h * 4);
+  gl_->makeCurrent();
+  mjv_defaultScene(&gl_->scene);
+  mjv_defaultOption(&gl_->option);
+  mjr_defaultContext(&gl_->context_mjr);
+  mjv_makeScene(m, &gl_->scene, 2000);
+  mjr_makeContext(m, &gl_->context_mjr, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->context_mjr);
+  if (gl_->context_mjr.currentBuffer != mjFB_OFFSCREEN) {
+    throw std::runtime_error("MuJoCo offscreen framebuffer unavailable under OSMesa");
+  }
+  // A perception camera sees geometry only.
+  gl_->scene.flags[mjRND_SKYBOX] = 0;
+  gl_->scene.flags[mjRND_REFLECTION] = 0;
+}
+
+Renderer::~Renderer() {
+  if (gl_ && gl_->context != nullptr) {
+    gl_->makeCurrent();
+    mjr_freeContext(&gl_->context_mjr);
+    mjv_freeScene(&gl_->scene);
+    OSMesaDestroyContext(gl_->context);
+  }
+}
+
+RgbdFrame Renderer::capture(const World& world, int camera, std::mt19937_64* noise_rng) {
+  RgbdFrame frame;
+  capture(world, camera, frame, noise_rng);
+  return frame;
+}
+
+void Renderer::capture(const World& world, int camera, RgbdFrame& frame, std::mt19937_64* noise_rng) {
+  const SceneInstance& inst = scene_->instance();
+  if (camera < 0 || camera >= static_cast<int>(inst.cameras.size())) {
+    throw std::out_of_range("Renderer::capture: no camera " + std::to_string(camera));
+  }
+  const CameraInstance& cam = inst.cameras[camera];
+  const int W = cam.width, H = cam.height;
+  const mjModel* m = scene_->model();
+  gl_->makeCurrent();
+
+  mjvCamera view;
+  mjv_defaultCamera(&view);
+  view.type = mjCAMERA_FIXED;
+  view.fixedcamid = scene_->ids().camera[camera];
+  // mjv_updateScene only reads the data; MuJoCo's signature is not const-correct.
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &gl_->option, nullptr, &view, mjCAT_ALL,
+                  &gl_->scene);
+  gl_->scene.flags[mjRND_SHADOW] = cam.shadows ? 1 : 0;
+  // This camera's clipping planes, not the model-wide ones; the frustum scales with near.
+  for (int e = 0; e < 2; ++e) {
+    mjvGLCamera& c = gl_->scene.camera[e];
+    const float scale = static_cast<float>(cam.near) / c.frustum_near;
+    c.frustum_bottom *= scale;
+    c.frustum_top *= scale;
+    c.frustum_center *= scale;
+    c.frustum_near = static_cast<float>(cam.near);
+    c.frustum_far = static_cast<float>(cam.far);
+  }
+  const mjrRect viewport{0, 0, W, H};
+  mjr_render(viewport, &gl_->scene, &gl_->context_mjr);
+  const size_t n = static_cast<size_t>(W) * H;
+  gl_->rgb_raw.resize(3 * n);
+  gl_->depth_raw.resize(n);
+  mjr_readPixels(gl_->rgb_raw.data(), gl_->depth_raw.data(), viewport, &gl_->context_mjr);
+
+  frame.intrinsics = PinholeIntrinsics::fromFovy(W, H, cam.fovy_deg);
+  frame.X_WC = cam.X_WC;
+  frame.sim_time = world.data()->time;
+  frame.rgb.resize(3 * n);
+  frame.depth.resize(n);
+  // OpenGL rows are bottom-up; the window-space depth d in [0, 1] maps to the distance along
+  // the optical axis as z = n f / (f - d (f - n)). d = 1 is the far plane: no return.
+  const double zn = cam.near, zf = cam.far;
+  for (int row = 0; row < H; ++row) {
+    const size_t src = static_cast<size_t>(H - 1 - row) * W, dst = static_cast<size_t>(row) * W;
+    std::memcpy(&frame.rgb[3 * dst], &gl_->rgb_raw[3 * src], 3 * static_cast<size_t>(W));
+    for (int u = 0; u < W; ++u) {
+      const double d = gl_->depth_raw[src + u];
+      frame.depth[dst + u] = d >= 1.0 ? 0.0f : static_cast<float>(zn * zf / (zf - d * (zf - zn)));
+    }
+  }
+  if (noise_rng != nullptr && (cam.noise.depth_sigma > 0 || cam.noise.dropout > 0)) {
+    applyDepthNoise(cam.noise, frame.depth, *noise_rng);
+  }
+}
+
+void applyDepthNoise(const CameraNoise& noise, std::vector<float>& depth, std::mt19937_64& rng) {
+  std::normal_distribution<double> gauss(0.0, noise.depth_sigma);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (float& z : depth) {
+    if (z <= 0.0f) continue;
+    if (noise.depth_sigma > 0) z = static_cast<float>(std::max(0.0, z + gauss(rng)));
+    if (noise.dropout > 0 && unit(rng) < noise.dropout) z = 0.0f;
+  }
+}
+
+}  // namespace graspsim::sim

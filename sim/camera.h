@@ -1,0 +1,60 @@
+// Offscreen RGB-D rendering with OSMesa (software OpenGL: no X, no GPU) and MuJoCo's renderer.
+//
+//   Renderer renderer(scene);                        // one per thread; owns the GL context
+//   RgbdFrame f = renderer.capture(world, 0, &rng);   // scene camera 0, noise from rng
+//
+// Depth is metric (metres along the optical axis, 0 = no return), linearised from the OpenGL
+// depth buffer with the camera's own near/far planes; rows are in image order (row 0 on top).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace graspsim::sim {
+
+struct PinholeIntrinsics {
+  int width = 0, height = 0;
+  // Pixel-index convention: pixel (u, v)'s centre is at u = fx x/z + cx, v = fy y/z + cy for an
+  // optical-frame point (x right, y down, z forward).
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  static PinholeIntrinsics fromFovy(int width, int height, double fovy_deg);
+  Eigen::Matrix3d K() const;
+};
+
+struct RgbdFrame {
+  PinholeIntrinsics intrinsics;
+  std::vector<uint8_t> rgb;    // height x width x 3, row-major, row 0 on top
+  std::vector<float> depth;    // height x width, metres along the optical axis, 0 = no return
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  // optical frame in the world
+  double sim_time = 0.0;       // s
+};
+
+class Renderer {
+ public:
+  explicit Renderer(std::shared_ptr<const Scene> scene);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders scene camera `camera` (index into the instance's cameras) of the world's current
+  // state. Applies the camera's noise model when noise_rng is given and the noise is non-zero.
+  RgbdFrame capture(const World& world, int camera, std::mt19937_64* noise_rng = nullptr);
+  // Same, into an existing frame whose buffers are reused.
+  void capture(const World& world, int camera, RgbdFrame& frame, std::mt19937_64* noise_rng);
+
+ private:
+  struct Gl;
+  std::shared_ptr<const Scene> scene_;
+  std::unique_ptr<Gl> gl_;
+};
+
+// Applies depth noise in place: additive Gaussian (sigma, m) on valid pixels, then a dropout
+// fraction of pixels set to 0.
+void applyDepthNoise(const CameraNoise& noise, std::vector<float>& depth, std::mt19937_64& rng);
+
+}  // namespace graspsim::sim

@@ -1,0 +1,65 @@
+#include "sim/controller.h"
+
+#include <algorithm>
+
+namespace graspsim::sim {
+
+PdGains PdGains::ur5eDefault() {
+  PdGains g;
+  // Stiff on the big joints, softer on the wrist; damping near critical for the joints'
+  // effective inertia (link inertia + 0.1 kg*m^2 armature) and stable at a 1 ms step.
+  g.kp << 4000, 4000, 3000, 800, 800, 500;
+  g.kd << 160, 160, 110, 20, 20, 12;
+  return g;
+}
+
+Controller::Controller(const Scene& scene, PdGains gains)
+    : scene_(scene), gains_(std::move(gains)), torque_limit_(scene.armTorqueLimits()) {}
+
+void Controller::setTrajectory(JointTrajectory traj, double start_time) {
+  traj_ = std::move(traj);
+  start_time_ = start_time;
+}
+
+void Controller::hold(const ArmVector& q) {
+  traj_ = JointTrajectory({{0.0, q, ArmVector::Zero()}});
+  start_time_ = 0.0;
+}
+
+void Controller::setGripper(GripperMode mode, double force) {
+  gripper_mode_ = mode;
+  gripper_force_ = force;
+}
+
+ArmVector Controller::desiredQ(double time) const { return traj_.sample(time - start_time_).q; }
+
+void Controller::update(const mjData* d, mjtNum* ctrl) const {
+  const SceneIds& ids = scene_.ids();
+  if (!traj_.empty()) {
+    const JointSample ref = traj_.sample(d->time - start_time_);
+    for (int i = 0; i < kArmDof; ++i) {
+      const double q = d->qpos[ids.arm_qpos[i]], qd = d->qvel[ids.arm_dof[i]];
+      last_tau_[i] = gains_.kp[i] * (ref.q[i] - q) + gains_.kd[i] * (ref.qd[i] - qd) +
+                     d->qfrc_bias[ids.arm_dof[i]];
+      ctrl[ids.arm_actuator[i]] = std::clamp(last_tau_[i], -torque_limit_[i], torque_limit_[i]);
+    }
+  } else {
+    // No reference yet: gravity compensation only.
+    for (int i = 0; i < kArmDof; ++i) {
+      last_tau_[i] = d->qfrc_bias[ids.arm_dof[i]];
+      ctrl[ids.arm_actuator[i]] = std::clamp(last_tau_[i], -torque_limit_[i], torque_limit_[i]);
+    }
+  }
+  // Positive tendon force opens (widens), negative closes.
+  ctrl[ids.gripper_actuator] = gripper_mode_ == GripperMode::kClose ? -gripper_force_ : gripper_force_;
+}
+
+void controlStep(World& world, const Controller& controller) {
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  mj_step1(m, d);
+  controller.update(d, d->ctrl);
+  mj_step2(m, d);
+}
+
+}  // namespace graspsim::sim

@@ -1,0 +1,53 @@
+// The 1 kHz controller: joint PD + gravity/Coriolis compensation on the arm's torque actuators,
+// tracking a JointTrajectory, and force control of the gripper.
+//
+//   tau = Kp (q_d - q) + Kd (qd_d - qd) + qfrc_bias, clamped to the actuators' torque limits.
+//
+// One control update per physics step: mj_step1 (positions, velocities, qfrc_bias), then
+// update() writes ctrl, then mj_step2. Nothing is allocated per step.
+#pragma once
+
+#include "sim/scene.h"
+#include "sim/trajectory.h"
+
+namespace graspsim::sim {
+
+struct PdGains {
+  ArmVector kp, kd;  // N*m/rad, N*m*s/rad
+  static PdGains ur5eDefault();
+};
+
+enum class GripperMode { kOpen, kClose };
+
+class Controller {
+ public:
+  explicit Controller(const Scene& scene, PdGains gains = PdGains::ur5eDefault());
+
+  // Follows traj from the given world time on; before any trajectory, holds the current pose.
+  void setTrajectory(JointTrajectory traj, double start_time);
+  void hold(const ArmVector& q);  // regulate to q at rest
+  bool trajectoryDone(double time) const { return time >= start_time_ + traj_.duration(); }
+  void setGripper(GripperMode mode, double force);  // force per finger, N
+
+  // Writes the arm torques and the gripper force into d->ctrl. Call between mj_step1 and
+  // mj_step2 (or after mj_forward), when qfrc_bias is current.
+  void update(const mjData* d, mjtNum* ctrl) const;
+  // Arm torque commanded before clamping in the last update, N*m (for limit checks in tests).
+  const ArmVector& lastUnclampedTorque() const { return last_tau_; }
+  ArmVector desiredQ(double time) const;
+
+ private:
+  const Scene& scene_;
+  PdGains gains_;
+  ArmVector torque_limit_;
+  JointTrajectory traj_;
+  double start_time_ = 0.0;
+  GripperMode gripper_mode_ = GripperMode::kOpen;
+  double gripper_force_ = 20.0;
+  mutable ArmVector last_tau_ = ArmVector::Zero();
+};
+
+// One 1 kHz step: mj_step1, controller, mj_step2.
+void controlStep(World& world, const Controller& controller);
+
+}  // namespace graspsim::sim

@@ -1,0 +1,103 @@
+// Scene: the compiled MuJoCo model of one SceneInstance (robot + gripper + table + objects +
+// cameras), immutable once built and shareable between threads. World: the mutable episode
+// state (mjData) over a Scene.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace graspsim::sim {
+
+constexpr int kArmDof = 6;
+using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Model indices resolved once at compile time, so that hot loops never look names up.
+struct SceneIds {
+  std::array<int, kArmDof> arm_qpos{}, arm_dof{}, arm_actuator{};
+  int finger_left_qpos = -1, finger_right_qpos = -1;
+  int finger_left_dof = -1, finger_right_dof = -1;
+  int gripper_actuator = -1;
+  int tcp_site = -1, flange_site = -1;
+  int base_body = -1, gripper_body = -1;
+  int pad_left_geom = -1, pad_right_geom = -1;
+  int finger_left_body = -1, finger_right_body = -1;
+  int table_geom = -1;
+  std::vector<int> object_body, object_geom, object_qpos, object_dof;  // per scene object
+  std::vector<int> camera;                                              // per scene camera
+  int first_robot_body = -1, last_robot_body = -1;  // robot bodies are a contiguous id range
+};
+
+class Scene {
+ public:
+  // Composes the MJCF from the instance and compiles it. Throws SceneError with MuJoCo's
+  // message (and the file names involved) on failure.
+  static std::shared_ptr<const Scene> compile(const SceneInstance& instance);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  const mjModel* model() const { return model_; }
+  const SceneInstance& instance() const { return instance_; }
+  const SceneIds& ids() const { return ids_; }
+  const std::string& xml() const { return xml_; }  // the generated top-level MJCF
+
+  bool isRobotBody(int body) const {
+    return body >= ids_.first_robot_body && body <= ids_.last_robot_body;
+  }
+  // Joint limits and torque limits of the arm, from the model.
+  ArmVector armLowerLimits() const;
+  ArmVector armUpperLimits() const;
+  ArmVector armTorqueLimits() const;
+  double maxGripperWidth() const;  // m
+
+ private:
+  Scene() = default;
+  mjModel* model_ = nullptr;
+  SceneInstance instance_;
+  SceneIds ids_;
+  std::string xml_;
+};
+
+// Episode state. Starts with the arm at the scenario's home configuration, the gripper open and
+// every object at rest at its sampled pose.
+class World {
+ public:
+  explicit World(std::shared_ptr<const Scene> scene);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const Scene& scene() const { return *scene_; }
+  const mjModel* model() const { return scene_->model(); }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+
+  ArmVector armQ() const;
+  ArmVector armQd() const;
+  void setArmQ(const ArmVector& q);          // also zeroes the arm velocities; call forward()
+  double gripperWidth() const;              // opening between the pads, m
+  Eigen::Isometry3d tcpPose() const;        // X_W_TCP (valid after forward or step)
+  Eigen::Isometry3d objectPose(int object) const;
+  void forward();                           // mj_forward
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  mjData* data_ = nullptr;
+};
+
+Eigen::Isometry3d sitePose(const mjModel* m, const mjData* d, int site);
+
+}  // namespace graspsim::sim

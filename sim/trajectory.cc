@@ -1,0 +1,115 @@
+#include "sim/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace graspsim::sim {
+namespace {
+
+// Min-jerk time scaling s(tau), tau in [0, 1], and its first two derivatives.
+struct Scaling {
+  double s, ds, dds;
+};
+Scaling minJerk(double tau) {
+  const double t2 = tau * tau, t3 = t2 * tau;
+  return {t3 * (10 - 15 * tau + 6 * t2), 30 * t2 * (1 - 2 * tau + t2), 60 * tau * (1 - 3 * tau + 2 * t2)};
+}
+// Peak of ds/dtau and |dds/dtau^2| of the min-jerk profile.
+constexpr double kPeakVelocity = 1.875;
+constexpr double kPeakAcceleration = 5.7735026918962576;
+
+double minJerkDuration(double path_length_rad, double speed_scale) {
+  const double v = kMaxJointVelocity * speed_scale, a = kMaxJointAcceleration * speed_scale;
+  const double T = std::max(kPeakVelocity * path_length_rad / v,
+                            std::sqrt(kPeakAcceleration * path_length_rad / a));
+  return std::max(T, 0.05);
+}
+
+}  // namespace
+
+JointTrajectory::JointTrajectory(std::vector<TrajectoryPoint> points) : points_(std::move(points)) {
+  for (size_t i = 1; i < points_.size(); ++i) {
+    if (!(points_[i].t > points_[i - 1].t)) {
+      throw std::invalid_argument("JointTrajectory: knot times must increase strictly");
+    }
+  }
+}
+
+JointSample JointTrajectory::sample(double t) const {
+  if (points_.empty()) throw std::logic_error("JointTrajectory::sample on an empty trajectory");
+  if (t <= points_.front().t) return {points_.front().q, ArmVector::Zero(), ArmVector::Zero()};
+  if (t >= points_.back().t) return {points_.back().q, ArmVector::Zero(), ArmVector::Zero()};
+  const auto it = std::upper_bound(points_.begin(), points_.end(), t,
+                                   [](double v, const TrajectoryPoint& p) { return v < p.t; });
+  const TrajectoryPoint& a = *(it - 1);
+  const TrajectoryPoint& b = *it;
+  const double h = b.t - a.t, s = (t - a.t) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  // Cubic Hermite basis and its derivatives.
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
+  const double e00 = 12 * s - 6, e10 = 6 * s - 4, e01 = -12 * s + 6, e11 = 6 * s - 2;
+  JointSample out;
+  out.q = h00 * a.q + h10 * h * a.qd + h01 * b.q + h11 * h * b.qd;
+  out.qd = (d00 * a.q + d10 * h * a.qd + d01 * b.q + d11 * h * b.qd) / h;
+  out.qdd = (e00 * a.q + e10 * h * a.qd + e01 * b.q + e11 * h * b.qd) / (h * h);
+  return out;
+}
+
+void JointTrajectory::append(const JointTrajectory& next) {
+  if (next.empty()) return;
+  const double offset = duration();
+  const bool first = points_.empty();
+  for (size_t i = 0; i < next.points_.size(); ++i) {
+    if (!first && i == 0) continue;  // the joining knot is already here
+    TrajectoryPoint p = next.points_[i];
+    p.t += first ? 0.0 : offset;
+    points_.push_back(p);
+  }
+}
+
+JointTrajectory minJerkMove(const ArmVector& q0, const ArmVector& q1, double speed_scale,
+                            double knot_dt) {
+  return minJerkPath({q0, q1}, speed_scale, knot_dt);
+}
+
+JointTrajectory minJerkPath(const std::vector<ArmVector>& waypoints, double speed_scale,
+                            double knot_dt) {
+  if (waypoints.empty()) throw std::invalid_argument("minJerkPath: no waypoints");
+  // Cumulative path parameter: the largest single-joint change, so that every joint's speed is
+  // bounded by the scaling's speed along it.
+  std::vector<double> arc(waypoints.size(), 0.0);
+  for (size_t i = 1; i < waypoints.size(); ++i) {
+    arc[i] = arc[i - 1] + (waypoints[i] - waypoints[i - 1]).cwiseAbs().maxCoeff();
+  }
+  const double L = arc.back();
+  if (L < 1e-12) return JointTrajectory({{0.0, waypoints.front(), ArmVector::Zero()}});
+  const double T = minJerkDuration(L, speed_scale);
+  const int n = std::max(2, static_cast<int>(std::ceil(T / knot_dt)) + 1);
+  std::vector<TrajectoryPoint> pts;
+  pts.reserve(n);
+  size_t seg = 1;
+  for (int k = 0; k < n; ++k) {
+    const double tau = static_cast<double>(k) / (n - 1);
+    const Scaling sc = minJerk(tau);
+    const double s = sc.s * L, sdot = sc.ds * L / T;
+    while (seg + 1 < arc.size() && arc[seg] < s) ++seg;
+    // Skip zero-length segments so the slope is defined.
+    size_t a = seg - 1;
+    while (a > 0 && arc[seg] - arc[a] < 1e-12) --a;
+    const double len = std::max(arc[seg] - arc[a], 1e-12);
+    const ArmVector slope = (waypoints[seg] - waypoints[a]) / len;
+    const double u = std::clamp((s - arc[a]) / len, 0.0, 1.0);
+    TrajectoryPoint p;
+    p.t = tau * T;
+    p.q = waypoints[a] + u * (waypoints[seg] - waypoints[a]);
+    p.qd = slope * sdot;
+    pts.push_back(p);
+  }
+  pts.back().q = waypoints.back();
+  pts.back().qd.setZero();
+  return JointTrajectory(std::move(pts));
+}
+
+}  // namespace graspsim::sim

@@ -1,0 +1,52 @@
+// Time-stamped joint trajectories for the arm, evaluated with cubic Hermite interpolation
+// (continuous position and velocity), and min-jerk point-to-point moves within limits.
+#pragma once
+
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace graspsim::sim {
+
+constexpr double kMaxJointVelocity = 3.14;      // rad/s, UR5e
+constexpr double kMaxJointAcceleration = 8.0;   // rad/s^2, a conservative robot parameter
+
+struct TrajectoryPoint {
+  double t = 0.0;                   // s, from the trajectory's start
+  ArmVector q = ArmVector::Zero();  // rad
+  ArmVector qd = ArmVector::Zero(); // rad/s
+};
+
+struct JointSample {
+  ArmVector q, qd, qdd;
+};
+
+class JointTrajectory {
+ public:
+  JointTrajectory() = default;
+  explicit JointTrajectory(std::vector<TrajectoryPoint> points);  // times strictly increasing
+
+  bool empty() const { return points_.empty(); }
+  double duration() const { return points_.empty() ? 0.0 : points_.back().t; }
+  const std::vector<TrajectoryPoint>& points() const { return points_; }
+  // Clamped to the ends: before 0 the first point, after the end the last one (at rest).
+  JointSample sample(double t) const;
+  // Appends another trajectory that starts where this one ends.
+  void append(const JointTrajectory& next);
+
+ private:
+  std::vector<TrajectoryPoint> points_;
+};
+
+// Straight line in joint space with a min-jerk (quintic) time scaling: starts and ends at rest,
+// duration the shortest that keeps every joint within the velocity and acceleration limits
+// (scaled by speed_scale in (0, 1]), knots every knot_dt seconds.
+JointTrajectory minJerkMove(const ArmVector& q0, const ArmVector& q1, double speed_scale = 0.5,
+                            double knot_dt = 0.01);
+
+// Through a dense list of joint waypoints (e.g. IK along a Cartesian line), piecewise linear in
+// the path parameter, with one min-jerk time scaling over the whole path.
+JointTrajectory minJerkPath(const std::vector<ArmVector>& waypoints, double speed_scale = 0.5,
+                            double knot_dt = 0.01);
+
+}  // namespace graspsim::sim

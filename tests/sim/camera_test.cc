@@ -1,0 +1,112 @@
+#include "sim/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_scenes.h"
+
+namespace graspsim::sim {
+namespace {
+
+class CameraTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // A box and a cylinder on the table, the arm in view.
+    ObjectInstance box;
+    box.name = "box";
+    box.shape = ShapeKind::kBox;
+    box.size = Eigen::Vector3d(0.2, 0.3, 0.15);
+    box.height = 0.15;
+    box.mass = 1.0;
+    box.X_WO.translation() << 0.55, -0.2, 0.075;
+    box.rgba = {0.2f, 0.6f, 0.3f, 1.0f};
+    scene_ = Scene::compile(testing::instanceOf(
+        scenario_, {box, testing::cylinder("can", 0.45, 0.15, 0.035, 0.12)}));
+  }
+  Scenario scenario_ = testing::basicScenario();
+  std::shared_ptr<const Scene> scene_;
+};
+
+TEST_F(CameraTest, IntrinsicsFollowTheVerticalFieldOfView) {
+  const PinholeIntrinsics k = PinholeIntrinsics::fromFovy(640, 480, 90.0);
+  EXPECT_NEAR(k.fy, 240.0, 1e-9);
+  EXPECT_NEAR(k.fx, 240.0, 1e-9);
+  EXPECT_NEAR(k.cx, 319.5, 1e-12);
+  EXPECT_NEAR(k.cy, 239.5, 1e-12);
+}
+
+TEST_F(CameraTest, DepthMatchesRayCastsAlongPixelRays) {
+  World world(scene_);
+  Renderer renderer(scene_);
+  const RgbdFrame f = renderer.capture(world, 0);
+  ASSERT_EQ(f.depth.size(), 640u * 480u);
+  const PinholeIntrinsics& k = f.intrinsics;
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> col(0, k.width - 1), row(0, k.height - 1);
+  int checked = 0, tried = 0, edge_pixels = 0;
+  double max_err = 0;
+  while (checked < 200 && tried < 10000) {
+    ++tried;
+    const int u = col(rng), v = row(rng);
+    // Ray through the pixel centre, in the optical frame with z = 1, then in the world.
+    const Eigen::Vector3d ray_C((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+    const Eigen::Vector3d ray_W = f.X_WC.linear() * ray_C;
+    const Eigen::Vector3d eye = f.X_WC.translation();
+    int geom = -1;
+    const double z_ray = mj_ray(world.model(), world.data(), eye.data(), ray_W.data(), nullptr, 1,
+                                -1, &geom);  // distance in units of ray_W: depth along z
+    if (z_ray < 0 || z_ray > 1.5) continue;
+    const float z = f.depth[static_cast<size_t>(v) * k.width + u];
+    ASSERT_GT(z, 0.0f) << "pixel (" << u << ", " << v << ") has no depth but the ray hits "
+                       << mj_id2name(world.model(), mjOBJ_GEOM, geom);
+    // Pixels on an edge may see another surface than the centre ray: skip those few.
+    const double err = std::abs(z - z_ray);
+    if (err > 0.01) {
+      ++edge_pixels;
+      continue;
+    }
+    max_err = std::max(max_err, err);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 200);
+  EXPECT_LE(edge_pixels, 10) << "too many pixels disagree with their ray: not just edges";
+  EXPECT_LE(max_err, 1e-3);
+}
+
+TEST_F(CameraTest, RgbShowsTheRedCylinderWhereItIs) {
+  World world(scene_);
+  Renderer renderer(scene_);
+  const RgbdFrame f = renderer.capture(world, 0);
+  // Project the cylinder's centre into the image: the pixel there is red (image rows top-down).
+  const Eigen::Vector3d p_C = f.X_WC.inverse() * Eigen::Vector3d(0.45, 0.15, 0.06);
+  const int u = static_cast<int>(std::lround(f.intrinsics.fx * p_C.x() / p_C.z() + f.intrinsics.cx));
+  const int v = static_cast<int>(std::lround(f.intrinsics.fy * p_C.y() / p_C.z() + f.intrinsics.cy));
+  const uint8_t* px = &f.rgb[3 * (static_cast<size_t>(v) * f.intrinsics.width + u)];
+  EXPECT_GT(px[0], 2 * px[1]) << "rgb " << +px[0] << " " << +px[1] << " " << +px[2];
+  EXPECT_GT(px[0], 2 * px[2]);
+  EXPECT_NEAR(f.depth[static_cast<size_t>(v) * f.intrinsics.width + u], p_C.z() - 0.035, 0.01);
+}
+
+TEST_F(CameraTest, NoiseIsSeededAndDropsTheRequestedFraction) {
+  std::vector<float> a(100000, 1.0f), b = a;
+  const CameraNoise noise{0.002, 0.1};
+  std::mt19937_64 r1(5), r2(5);
+  applyDepthNoise(noise, a, r1);
+  applyDepthNoise(noise, b, r2);
+  EXPECT_EQ(a, b);
+  int dropped = 0;
+  double sum = 0, sq = 0;
+  for (float z : a) {
+    if (z == 0.0f) { ++dropped; continue; }
+    sum += z - 1.0;
+    sq += (z - 1.0) * (z - 1.0);
+  }
+  const int kept = static_cast<int>(a.size()) - dropped;
+  EXPECT_NEAR(dropped / 100000.0, 0.1, 0.01);
+  EXPECT_NEAR(std::sqrt(sq / kept), 0.002, 1e-4);
+  EXPECT_NEAR(sum / kept, 0.0, 1e-4);
+}
+
+}  // namespace
+}  // namespace graspsim::sim

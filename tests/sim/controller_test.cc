@@ -1,0 +1,138 @@
+#include "sim/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_scenes.h"
+
+namespace graspsim::sim {
+namespace {
+
+bool robotTouchesAnything(const World& world) {
+  const mjData* d = world.data();
+  const mjModel* m = world.model();
+  for (int c = 0; c < d->ncon; ++c) {
+    if (world.scene().isRobotBody(m->geom_bodyid[d->contact[c].geom1]) ||
+        world.scene().isRobotBody(m->geom_bodyid[d->contact[c].geom2])) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Random arm configurations, clear of the table and of itself, with the TCP above the table.
+std::vector<ArmVector> freeConfigurations(World& world, int count, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::vector<ArmVector> out;
+  while (static_cast<int>(out.size()) < count) {
+    ArmVector q;
+    for (int i = 0; i < kArmDof; ++i) q[i] = angle(rng);
+    world.setArmQ(q);
+    world.forward();
+    if (!robotTouchesAnything(world) && world.tcpPose().translation().z() > 0.15) out.push_back(q);
+  }
+  return out;
+}
+
+bool pathIsFree(World& world, const ArmVector& q0, const ArmVector& q1) {
+  for (int k = 0; k <= 50; ++k) {
+    world.setArmQ(q0 + (q1 - q0) * (k / 50.0));
+    world.forward();
+    if (robotTouchesAnything(world) || world.tcpPose().translation().z() < 0.1) return false;
+  }
+  return true;
+}
+
+class ControllerTest : public ::testing::Test {
+ protected:
+  Scenario scenario_ = testing::basicScenario();
+  std::shared_ptr<const Scene> scene_ = Scene::compile(testing::instanceOf(scenario_, {}));
+};
+
+TEST_F(ControllerTest, GravityCompensationHoldsTheArmStill) {
+  World probe(scene_);
+  for (const ArmVector& q : freeConfigurations(probe, 5, 11)) {
+    World world(scene_);
+    world.setArmQ(q);
+    world.forward();
+    const Eigen::Vector3d p0 = world.tcpPose().translation();
+    Controller controller(*scene_);
+    controller.hold(q);
+    double max_drift = 0;
+    for (int k = 0; k < 5000; ++k) {
+      controlStep(world, controller);
+      max_drift = std::max(max_drift, (world.tcpPose().translation() - p0).norm());
+    }
+    EXPECT_LE(max_drift, 1e-3) << "q = " << q.transpose();
+  }
+}
+
+TEST_F(ControllerTest, GravityTermAloneMatchesStaticTorques) {
+  // With the arm at rest, qfrc_bias is the gravity torque: holding without PD must not sag
+  // more than a few millimetres in 0.2 s (it integrates only numerical error).
+  World world(scene_);
+  world.forward();
+  const Eigen::Vector3d p0 = world.tcpPose().translation();
+  Controller controller(*scene_, PdGains{ArmVector::Zero(), ArmVector::Zero()});
+  controller.hold(world.armQ());
+  for (int k = 0; k < 200; ++k) controlStep(world, controller);
+  EXPECT_LE((world.tcpPose().translation() - p0).norm(), 2e-3);
+}
+
+TEST_F(ControllerTest, TracksAOneRadianMoveOfEachJoint) {
+  const ArmVector torque_limit = scene_->armTorqueLimits();
+  for (int joint = 0; joint < kArmDof; ++joint) {
+    World world(scene_);
+    const ArmVector q0 = world.armQ();
+    // Move the way that stays clear of the table and the arm itself.
+    ArmVector q1 = q0;
+    for (const double direction : {1.0, -1.0}) {
+      q1 = q0;
+      q1[joint] += direction;
+      if (pathIsFree(world, q0, q1)) break;
+    }
+    ASSERT_TRUE(pathIsFree(world, q0, q1)) << "joint " << joint;
+    world.setArmQ(q0);
+    world.forward();
+    Controller controller(*scene_);
+    const JointTrajectory traj = minJerkMove(q0, q1, 0.5);
+    controller.setTrajectory(traj, world.data()->time);
+    const int steps = static_cast<int>(std::ceil((traj.duration() + 0.5) / 0.001));
+    double sq_err = 0;
+    double max_torque_ratio = 0;
+    for (int k = 0; k < steps; ++k) {
+      controlStep(world, controller);
+      const double e = controller.desiredQ(world.data()->time)[joint] - world.armQ()[joint];
+      sq_err += e * e;
+      const ArmVector tau = controller.lastUnclampedTorque();
+      max_torque_ratio = std::max(max_torque_ratio, (tau.cwiseAbs().cwiseQuotient(torque_limit)).maxCoeff());
+    }
+    const double rms = std::sqrt(sq_err / steps);
+    EXPECT_LE(rms, 0.01) << "joint " << joint;
+    EXPECT_LE(max_torque_ratio, 1.0) << "joint " << joint << " needed more than its torque limit";
+    EXPECT_NEAR(world.armQ()[joint], q1[joint], 2e-3) << "joint " << joint;
+  }
+}
+
+TEST(TrajectoryTest, MinJerkMoveStaysWithinLimitsAndEndsAtRest) {
+  ArmVector q0 = ArmVector::Zero(), q1;
+  q1 << 1.0, -2.0, 0.5, 3.0, 0.0, -1.0;
+  const JointTrajectory traj = minJerkMove(q0, q1, 1.0);
+  double vmax = 0, amax = 0;
+  for (double t = 0; t <= traj.duration(); t += 0.0005) {
+    const JointSample s = traj.sample(t);
+    vmax = std::max(vmax, s.qd.cwiseAbs().maxCoeff());
+    amax = std::max(amax, s.qdd.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(vmax, kMaxJointVelocity * 1.001);
+  EXPECT_LE(amax, kMaxJointAcceleration * 1.05);  // Hermite knots every 10 ms: small overshoot
+  EXPECT_TRUE(traj.sample(0).q.isApprox(q0));
+  EXPECT_TRUE(traj.sample(traj.duration()).q.isApprox(q1));
+  EXPECT_EQ(traj.sample(traj.duration() + 1).qd, ArmVector::Zero());
+}
+
+}  // namespace
+}  // namespace graspsim::sim

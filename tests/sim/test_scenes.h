@@ -1,0 +1,82 @@
+// Scenarios built in code for sim tests, independent of the YAML parser.
+#pragma once
+
+#include <string>
+
+#include "sim/scenario.h"
+
+namespace graspsim::sim::testing {
+
+inline std::string modelPath() { return std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml"; }
+
+// Robot at the origin on a table whose top is z = 0, one camera looking at the workspace.
+inline Scenario basicScenario() {
+  Scenario s;
+  s.file = "<test>";
+  s.name = "test";
+  s.robot.model = modelPath();
+  s.robot.home = {0, -1.5708, 1.5708, -1.5708, -1.5708, 0};
+  s.robot.base_yaw_deg = 180;  // the UR base frame faces -x
+  s.table.size = {1.1, 1.2};
+  s.table.center_xy = {0.35, 0.0};
+  s.table.height = 0.0;
+  CameraSpec cam;
+  cam.name = "front";
+  cam.position = {Distribution::fixed(1.1), Distribution::fixed(0.0), Distribution::fixed(0.65)};
+  cam.look_at = std::array<Distribution, 3>{Distribution::fixed(0.45), Distribution::fixed(0.0),
+                                            Distribution::fixed(0.0)};
+  cam.near = 0.1;
+  cam.far = 3.0;
+  s.cameras.push_back(cam);
+  return s;
+}
+
+inline ObjectInstance cylinder(const std::string& name, double x, double y, double r, double h,
+                               double mass = 0.3, double friction = 1.0) {
+  ObjectInstance o;
+  o.name = name;
+  o.shape = ShapeKind::kCylinder;
+  o.radius = r;
+  o.height = h;
+  o.mass = mass;
+  o.friction = friction;
+  o.X_WO.translation() << x, y, h / 2;
+  o.rgba = {0.8f, 0.2f, 0.2f, 1.0f};
+  return o;
+}
+
+// Optical frame looking from eye to target with the image upright (world z up in the image).
+inline Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = eye;
+  return X;
+}
+
+// An instance of basicScenario() with the given objects and its camera, without sampling.
+inline SceneInstance instanceOf(const Scenario& s, std::vector<ObjectInstance> objects) {
+  SceneInstance inst;
+  inst.scenario = &s;
+  inst.objects = std::move(objects);
+  for (const CameraSpec& c : s.cameras) {
+    CameraInstance ci;
+    ci.name = c.name;
+    ci.width = c.width;
+    ci.height = c.height;
+    ci.fovy_deg = c.fovy_deg;
+    ci.near = c.near;
+    ci.far = c.far;
+    const Eigen::Vector3d eye(c.position[0].a, c.position[1].a, c.position[2].a);
+    const Eigen::Vector3d target((*c.look_at)[0].a, (*c.look_at)[1].a, (*c.look_at)[2].a);
+    ci.X_WC = lookAt(eye, target);
+    inst.cameras.push_back(ci);
+  }
+  return inst;
+}
+
+}  // namespace graspsim::sim::testing
