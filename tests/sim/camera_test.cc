@@ -85,7 +85,11 @@ TEST_F(CameraTest, RgbShowsTheRedCylinderWhereItIs) {
   const uint8_t* px = &f.rgb[3 * (static_cast<size_t>(v) * f.intrinsics.width + u)];
   EXPECT_GT(px[0], 2 * px[1]) << "rgb " << +px[0] << " " << +px[1] << " " << +px[2];
   EXPECT_GT(px[0], 2 * px[2]);
-  EXPECT_NEAR(f.depth[static_cast<size_t>(v) * f.intrinsics.width + u], p_C.z() - 0.035, 0.01);
+  // The ray to the axis enters the (vertical) cylinder r / cos(elevation) before the axis.
+  const Eigen::Vector3d ray_W = Eigen::Vector3d(0.45, 0.15, 0.06) - f.X_WC.translation();
+  const double cos_elevation = ray_W.head<2>().norm() / ray_W.norm();
+  const double expected_z = p_C.z() * (1.0 - 0.035 / cos_elevation / p_C.norm());
+  EXPECT_NEAR(f.depth[static_cast<size_t>(v) * f.intrinsics.width + u], expected_z, 2e-3);
 }
 
 TEST_F(CameraTest, NoiseIsSeededAndDropsTheRequestedFraction) {
