@@ -1,0 +1,46 @@
+#include "sim/contacts.h"
+
+namespace graspsim::sim {
+namespace {
+
+std::string geomName(const mjModel* m, int geom) {
+  const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+  return name != nullptr ? name : "geom " + std::to_string(geom);
+}
+
+}  // namespace
+
+PadContacts padContacts(const World& world, int object) {
+  const mjData* d = world.data();
+  const SceneIds& ids = world.scene().ids();
+  const int target = ids.object_geom[object];
+  PadContacts out;
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+    if (g1 != target && g2 != target) continue;
+    const int other = g1 == target ? g2 : g1;
+    out.left |= other == ids.pad_left_geom;
+    out.right |= other == ids.pad_right_geom;
+  }
+  return out;
+}
+
+std::string unexpectedRobotContact(const World& world, int grasp_object) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const Scene& scene = world.scene();
+  const SceneIds& ids = scene.ids();
+  const int target_geom = grasp_object >= 0 ? ids.object_geom[grasp_object] : -2;
+  auto isFinger = [&](int body) { return body == ids.finger_left_body || body == ids.finger_right_body; };
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+    const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
+    const bool r1 = scene.isRobotBody(b1), r2 = scene.isRobotBody(b2);
+    if (!r1 && !r2) continue;
+    if ((g2 == target_geom && isFinger(b1)) || (g1 == target_geom && isFinger(b2))) continue;
+    return "'" + geomName(m, g1) + "' vs '" + geomName(m, g2) + "'";
+  }
+  return {};
+}
+
+}  // namespace graspsim::sim

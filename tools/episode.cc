@@ -1,0 +1,374 @@
+#include "tools/episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "planner/dls_ik.h"
+#include "sim/contacts.h"
+#include "sim/controller.h"
+
+namespace graspsim::runner {
+
+using sim::ArmVector;
+using Clock = std::chrono::steady_clock;
+
+const char* outcomeName(EpisodeOutcome outcome) {
+  switch (outcome) {
+    case EpisodeOutcome::kSuccess: return "success";
+    case EpisodeOutcome::kMissed: return "missed";
+    case EpisodeOutcome::kSlipped: return "slipped";
+    case EpisodeOutcome::kDropped: return "dropped";
+    case EpisodeOutcome::kCollision: return "collision";
+    case EpisodeOutcome::kIkFailed: return "ik_failed";
+    case EpisodeOutcome::kDiverged: return "diverged";
+    case EpisodeOutcome::kTimeout: return "timeout";
+  }
+  return "unknown";
+}
+
+GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
+                          double table_height) {
+  const Eigen::Vector3d centre = object.X_WO.translation();
+  Eigen::Vector3d approach = centre - p_W_base;
+  approach.z() = 0;
+  approach.normalize();
+  // TCP frame: z along the approach, y (finger closing) horizontal, x = y x z points down.
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitZ().cross(approach).normalized();
+  GraspPose g;
+  g.X_W_TCP.linear().col(0) = y.cross(approach);
+  g.X_W_TCP.linear().col(1) = y;
+  g.X_W_TCP.linear().col(2) = approach;
+  const double top = centre.z() + object.height / 2;
+  constexpr double kBelowTop = 0.05;      // grasp depth below the top
+  constexpr double kPadHalfHeight = 0.0175, kTableClearance = 0.01;
+  const double z = std::max(top - std::min(kBelowTop, object.height / 2),
+                            table_height + kPadHalfHeight + kTableClearance);
+  g.X_W_TCP.translation() = Eigen::Vector3d(centre.x(), centre.y(), z);
+  g.width = 0.085;
+  return g;
+}
+
+namespace {
+
+Eigen::Isometry3d translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& d) {
+  Eigen::Isometry3d out = X;
+  out.translation() += d;
+  return out;
+}
+
+// Joint waypoints for a straight TCP line, IK every `step` metres seeded by the previous
+// solution. Fails on an IK failure or a joint jump (an IK branch flip).
+bool straightLine(planner::DlsIk& ik, const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                  const ArmVector& seed, std::mt19937_64& rng, std::vector<ArmVector>& out,
+                  std::string& why) {
+  constexpr double kStep = 0.01, kMaxJump = 0.25;
+  const Eigen::Vector3d delta = to.translation() - from.translation();
+  const int n = std::max(1, static_cast<int>(std::ceil(delta.norm() / kStep)));
+  planner::IkOptions opt;
+  opt.restarts = 0;  // stay on the seed's branch
+  out.assign(1, seed);
+  for (int k = 1; k <= n; ++k) {
+    const Eigen::Isometry3d X = translated(from, delta * (static_cast<double>(k) / n));
+    const planner::IkResult r = ik.solve(X, out.back(), rng, opt);
+    if (!r.ok) {
+      why = r.message;
+      return false;
+    }
+    if ((r.q - out.back()).cwiseAbs().maxCoeff() > kMaxJump) {
+      why = "IK branch flip at " + std::to_string(k) + " of " + std::to_string(n) + " steps";
+      return false;
+    }
+    out.push_back(r.q);
+  }
+  return true;
+}
+
+struct PickPlan {
+  ArmVector above;  // above the pre-grasp pose
+  std::vector<ArmVector> descend, approach, lift;
+};
+
+// Plans the oracle pick for one grasp orientation; returns nullopt with `why` on failure.
+std::optional<PickPlan> planPick(planner::DlsIk& ik, const GraspPose& grasp, const ArmVector& home,
+                                 const sim::Scenario& sc, std::mt19937_64& rng, std::string& why) {
+  const Eigen::Vector3d approach_dir = grasp.X_W_TCP.linear().col(2);
+  const Eigen::Isometry3d pregrasp = translated(grasp.X_W_TCP, -sc.task.approach * approach_dir);
+  const Eigen::Isometry3d above = translated(pregrasp, Eigen::Vector3d(0, 0, 0.15));
+  const Eigen::Isometry3d lifted = translated(grasp.X_W_TCP, Eigen::Vector3d(0, 0, sc.task.lift));
+  const planner::IkResult r = ik.solve(above, home, rng);
+  if (!r.ok) {
+    why = "above pre-grasp: " + r.message;
+    return std::nullopt;
+  }
+  PickPlan plan;
+  plan.above = r.q;
+  if (!straightLine(ik, above, pregrasp, plan.above, rng, plan.descend, why)) {
+    why = "descent to pre-grasp: " + why;
+    return std::nullopt;
+  }
+  if (!straightLine(ik, pregrasp, grasp.X_W_TCP, plan.descend.back(), rng, plan.approach, why)) {
+    why = "approach: " + why;
+    return std::nullopt;
+  }
+  if (!straightLine(ik, grasp.X_W_TCP, lifted, plan.approach.back(), rng, plan.lift, why)) {
+    why = "lift: " + why;
+    return std::nullopt;
+  }
+  return plan;
+}
+
+// Steps the world at 1 kHz with every physical check, records failures into the result.
+class Executor {
+ public:
+  Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
+           EpisodeResult& result, Clock::time_point wall_start)
+      : world_(world), controller_(controller), sc_(sc), target_(target), result_(result),
+        wall_start_(wall_start) {}
+
+  // Follows traj to its end plus `settle` seconds.
+  bool follow(const sim::JointTrajectory& traj, const std::string& stage, double settle = 0.2) {
+    begin(stage);
+    controller_.setTrajectory(traj, now());
+    const double end = now() + traj.duration() + settle;
+    while (now() < end) {
+      if (!step()) return false;
+    }
+    return finish(true, "");
+  }
+
+  // Closes the gripper with the scenario's force until the fingers stop, then checks contact.
+  bool close(const std::string& stage) {
+    begin(stage);
+    controller_.setGripper(sim::GripperMode::kClose, sc_.gripper.grip_force);
+    constexpr double kMaxClose = 1.5, kStillFor = 0.1, kStillSpeed = 1e-3;  // s, s, m/s
+    double still = 0, prev = world_.gripperWidth();
+    const double start = now();
+    while (now() - start < kMaxClose && still < kStillFor) {
+      if (!step()) return false;
+      const double w = world_.gripperWidth();
+      still = std::abs(w - prev) / 0.001 < kStillSpeed ? still + 0.001 : 0.0;
+      prev = w;
+    }
+    result_.metrics["grip_width_m"] = world_.gripperWidth();
+    const sim::PadContacts pads = sim::padContacts(world_, target_);
+    if (!pads.both() || world_.gripperWidth() < 0.002) {
+      result_.outcome = EpisodeOutcome::kMissed;
+      return finish(false, std::string("after closing, ") +
+                               (pads.left ? "" : "the left pad ") +
+                               (!pads.left && !pads.right ? "and " : "") +
+                               (pads.right ? "" : "the right pad ") + "do not touch '" +
+                               sc_.objects[target_].name + "' (width " +
+                               std::to_string(world_.gripperWidth() * 1000) + " mm)");
+    }
+    // From here on the target may touch the table and is tracked relative to the TCP.
+    X_TCP_O_ = world_.tcpPose().inverse() * world_.objectPose(target_);
+    return finish(true, "");
+  }
+
+  bool hold(double seconds, const std::string& stage) {
+    begin(stage);
+    const double end = now() + seconds;
+    const Eigen::Vector3d p_TCP_O = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
+    double hold_slip = 0;
+    while (now() < end) {
+      if (!step()) return false;
+      const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
+      hold_slip = std::max(hold_slip, (p - p_TCP_O).norm());
+    }
+    result_.metrics["hold_slip_m"] = hold_slip;
+    return finish(true, "");
+  }
+
+  double now() const { return world_.data()->time; }
+  double maxSlip() const { return max_slip_; }
+  double controlMs() const { return control_ms_; }
+
+ private:
+  void begin(const std::string& stage) {
+    result_.stages.push_back({stage, true, now(), now(), ""});
+    stage_clock_ = Clock::now();
+  }
+  bool finish(bool ok, const std::string& comment) {
+    StageReport& s = result_.stages.back();
+    s.ok = ok;
+    s.end_s = now();
+    s.comment = comment;
+    control_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - stage_clock_).count();
+    if (!ok) result_.message = s.name + ": " + comment;
+    return ok;
+  }
+
+  // One control step and the checks that apply at every step.
+  bool step() {
+    sim::controlStep(world_, controller_);
+    const mjData* d = world_.data();
+    if (diverged(d)) {
+      result_.outcome = EpisodeOutcome::kDiverged;
+      return finish(false, "simulation diverged at t = " + std::to_string(now()) + " s");
+    }
+    const std::string contact = sim::unexpectedRobotContact(world_, target_);
+    if (!contact.empty()) {
+      result_.outcome = EpisodeOutcome::kCollision;
+      return finish(false, "unplanned contact " + contact + " at t = " + std::to_string(now()) + " s");
+    }
+    if (X_TCP_O_) {
+      const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
+      max_slip_ = std::max(max_slip_, (p - X_TCP_O_->translation()).norm());
+    }
+    if (now() > sc_.budgets.sim_time_s) {
+      result_.outcome = EpisodeOutcome::kTimeout;
+      return finish(false, "simulated time budget of " + std::to_string(sc_.budgets.sim_time_s) + " s exceeded");
+    }
+    // The wall clock is read every 100 steps: cheap, and precise enough for a budget.
+    if (++steps_ % 100 == 0 &&
+        std::chrono::duration<double>(Clock::now() - wall_start_).count() > sc_.budgets.wall_time_s) {
+      result_.outcome = EpisodeOutcome::kTimeout;
+      return finish(false, "wall-clock budget of " + std::to_string(sc_.budgets.wall_time_s) + " s exceeded");
+    }
+    return true;
+  }
+
+  bool diverged(const mjData* d) const {
+    const mjModel* m = world_.model();
+    for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL}) {
+      if (d->warning[w].number > 0) return true;
+    }
+    for (int i = 0; i < m->nq; ++i) {
+      if (!std::isfinite(d->qpos[i])) return true;
+    }
+    for (int i = 0; i < m->nv; ++i) {
+      if (!std::isfinite(d->qvel[i])) return true;
+    }
+    return false;
+  }
+
+  sim::World& world_;
+  sim::Controller& controller_;
+  const sim::Scenario& sc_;
+  int target_;
+  EpisodeResult& result_;
+  Clock::time_point wall_start_, stage_clock_;
+  std::optional<Eigen::Isometry3d> X_TCP_O_;
+  double max_slip_ = 0.0, control_ms_ = 0.0;
+  long steps_ = 0;
+};
+
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
+  const Clock::time_point wall_start = Clock::now();
+  EpisodeResult result;
+  result.scenario = sc.file;
+  result.seed = seed;
+
+  Clock::time_point t = Clock::now();
+  const sim::SceneInstance instance = sim::sample(sc, seed);
+  const auto scene = sim::Scene::compile(instance);
+  sim::World world(scene);
+  result.timings_ms["build"] = msSince(t);
+
+  if (options.capture && !instance.cameras.empty()) {
+    t = Clock::now();
+    sim::Renderer renderer(scene);
+    std::mt19937_64 noise_rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    result.frame = renderer.capture(world, 0, &noise_rng);
+    result.has_frame = true;
+    result.timings_ms["render"] = msSince(t);
+  }
+
+  const int target = instance.targetIndex();
+  const sim::ObjectInstance& object = instance.objects[target];
+  const Eigen::Vector3d initial_object = world.objectPose(target).translation();
+  sim::Controller controller(*scene);
+  Executor exec(world, controller, sc, target, result, wall_start);
+
+  // Plan: the oracle grasp in both finger orientations; keep the one nearer to home.
+  t = Clock::now();
+  planner::DlsIk ik(scene);
+  std::mt19937_64 ik_rng(seed);
+  const ArmVector home = world.armQ();
+  GraspPose grasp = oracleSideGrasp(object, sc.robot.base_position, sc.table.height);
+  std::optional<PickPlan> plan;
+  std::string why;
+  for (int flip = 0; flip < 2; ++flip) {
+    GraspPose g = grasp;
+    if (flip == 1) g.X_W_TCP.linear() = g.X_W_TCP.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+    std::string why_this;
+    std::optional<PickPlan> p = planPick(ik, g, home, sc, ik_rng, why_this);
+    if (!p) {
+      if (why.empty()) why = why_this;
+      continue;
+    }
+    if (!plan || (p->above - home).cwiseAbs().sum() < (plan->above - home).cwiseAbs().sum()) plan = p;
+  }
+  result.timings_ms["plan"] = msSince(t);
+  result.stages.push_back({"plan", plan.has_value(), 0.0, 0.0, plan ? "" : why});
+
+  auto done = [&](bool ok) {
+    if (ok) {
+      const double lift = world.objectPose(target).translation().z() - initial_object.z();
+      const double slip = exec.maxSlip();
+      const sim::PadContacts pads = sim::padContacts(world, target);
+      result.metrics["lift_height_m"] = lift;
+      result.metrics["max_slip_m"] = slip;
+      if (!pads.both()) {
+        result.outcome = EpisodeOutcome::kDropped;
+        result.message = "hold: '" + object.name + "' is no longer between both pads";
+      } else if (slip > sc.success.max_slip || lift < sc.success.min_lift) {
+        result.outcome = EpisodeOutcome::kSlipped;
+        result.message = "hold: '" + object.name + "' moved " + std::to_string(slip * 1000) +
+                         " mm in the gripper (limit " + std::to_string(sc.success.max_slip * 1000) +
+                         " mm), lifted " + std::to_string(lift * 1000) + " mm";
+      }
+    }
+    result.sim_time_s = world.data()->time;
+    result.timings_ms["control"] = exec.controlMs();
+    const mjModel* m = world.model();
+    result.final_qpos.assign(world.data()->qpos, world.data()->qpos + m->nq);
+    result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    result.timings_ms["total"] = result.wall_time_s * 1000;
+    return result;
+  };
+
+  if (!plan) {
+    result.outcome = EpisodeOutcome::kIkFailed;
+    result.message = "plan: " + why;
+    return done(false);
+  }
+  const bool ok = exec.follow(sim::minJerkMove(home, plan->above), "move_to_above_pregrasp") &&
+                  exec.follow(sim::minJerkPath(plan->descend, 0.3), "descend_to_pregrasp") &&
+                  exec.follow(sim::minJerkPath(plan->approach, 0.15), "approach") &&
+                  exec.close("close") &&
+                  exec.follow(sim::minJerkPath(plan->lift, 0.15), "lift") &&
+                  exec.hold(sc.task.hold, "hold");
+  return done(ok);
+}
+
+nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
+  nlohmann::json j;
+  j["scenario"] = r.scenario;
+  j["seed"] = r.seed;
+  j["outcome"] = outcomeName(r.outcome);
+  j["success"] = r.success();
+  j["message"] = r.message;
+  j["sim_time_s"] = r.sim_time_s;
+  j["metrics"] = r.metrics;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageReport& s : r.stages) {
+    stages.push_back({{"name", s.name}, {"ok", s.ok}, {"start_s", s.start_s}, {"end_s", s.end_s},
+                      {"comment", s.comment}});
+  }
+  j["stages"] = stages;
+  if (with_timings) {
+    j["wall_time_s"] = r.wall_time_s;
+    j["timings_ms"] = r.timings_ms;
+  }
+  return j;
+}
+
+}  // namespace graspsim::runner

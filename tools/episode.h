@@ -1,0 +1,78 @@
+// The episode runner: one scenario + seed -> sample, compile, capture, plan the pick, execute
+// it at 1 kHz with a physical check after each stage, and judge the outcome.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/camera.h"
+#include "sim/scenario.h"
+
+namespace graspsim::runner {
+
+// Expected outcomes are values (the comment is the human-readable meaning).
+enum class EpisodeOutcome {
+  kSuccess,    // the target was lifted and held within the slip limit
+  kMissed,     // after closing, the pads do not both touch the target
+  kSlipped,    // the target moved in the gripper beyond the limit during lift or hold
+  kDropped,    // the target left the gripper during lift or hold
+  kCollision,  // the robot touched something it must not (table, another object, itself)
+  kIkFailed,   // no inverse-kinematics solution for a required pose
+  kDiverged,   // the simulation produced NaN/Inf or MuJoCo reported an instability
+  kTimeout,    // the simulated or wall-clock time budget ran out
+};
+const char* outcomeName(EpisodeOutcome outcome);
+
+struct StageReport {
+  std::string name;
+  bool ok = true;
+  double start_s = 0.0, end_s = 0.0;  // simulated time
+  std::string comment;
+};
+
+// A grasp as the executor needs it: the TCP pose at the grasp (z = approach direction,
+// y = finger closing direction) and the opening to pre-shape.
+struct GraspPose {
+  Eigen::Isometry3d X_W_TCP = Eigen::Isometry3d::Identity();
+  double width = 0.085;  // m
+};
+
+// Side grasp of an upright cylinder from its true pose ("oracle"): approach horizontally from
+// the robot's base toward the axis, TCP 5 cm below the top (kept inside the body and the
+// fingertips above the table).
+GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
+                          double table_height);
+
+struct EpisodeOptions {
+  bool capture = true;  // render the scenario's first camera at the start
+};
+
+struct EpisodeResult {
+  std::string scenario;  // path
+  uint64_t seed = 0;
+  EpisodeOutcome outcome = EpisodeOutcome::kSuccess;
+  std::string message;   // what went wrong, naming the stage; empty on success
+  double sim_time_s = 0.0, wall_time_s = 0.0;
+  std::map<std::string, double> timings_ms;  // per activity
+  std::map<std::string, double> metrics;     // lift height, slip, ...
+  std::vector<StageReport> stages;
+  std::vector<double> final_qpos;
+  bool has_frame = false;
+  sim::RgbdFrame frame;  // the start-of-episode capture, when has_frame
+
+  bool success() const { return outcome == EpisodeOutcome::kSuccess; }
+};
+
+// Runs one oracle pick episode. Bad scenario data was rejected at load; a scene that cannot be
+// sampled or compiled throws (sim::SampleError, sim::SceneError).
+EpisodeResult runOraclePick(const sim::Scenario& scenario, uint64_t seed,
+                            const EpisodeOptions& options = {});
+
+// result.json content; with_timings = false drops the wall-clock figures (for comparisons).
+nlohmann::json toJson(const EpisodeResult& result, bool with_timings = true);
+
+}  // namespace graspsim::runner
