@@ -189,4 +189,9 @@ class SampleError : public std::runtime_error {
 // throws SampleError naming the object when that fails.
 SceneInstance sample(const Scenario& scenario, uint64_t seed);
 
+// Orientation of a camera's optical frame (x right, y down, z forward) at `eye` looking at
+// `target` (which must differ from eye), with world up (+z) as image up; looking straight
+// down or up, world +x is image up.
+Eigen::Matrix3d lookAtRotation(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+
 }  // namespace graspsim::sim
