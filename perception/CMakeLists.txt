@@ -1,5 +1,13 @@
-# graspsim_perception: point clouds, filters, RANSAC, grasp candidates. Eigen and OpenCV only,
-# no MuJoCo: it must run on a real sensor's cloud.
-add_library(graspsim_perception INTERFACE)
-target_include_directories(graspsim_perception INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(graspsim_perception INTERFACE Eigen3::Eigen)
+# graspsim_perception: point clouds, filters, RANSAC, grasp candidates. Eigen, OpenCV and
+# nanoflann only, no MuJoCo: it must run on a real sensor's cloud.
+find_package(nanoflann REQUIRED)
+
+add_library(graspsim_perception
+  cloud.cc
+  ply_io.cc
+)
+target_include_directories(graspsim_perception PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(graspsim_perception PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(graspsim_perception
+  PUBLIC Eigen3::Eigen
+  PRIVATE nanoflann::nanoflann)

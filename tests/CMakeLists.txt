@@ -12,3 +12,5 @@ function(graspsim_add_test name)
 endfunction()
 
 graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim)
+graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception)
