@@ -4,6 +4,8 @@ find_package(nanoflann REQUIRED)
 
 add_library(graspsim_perception
   cloud.cc
+  lzf.cc
+  pcd_io.cc
   ply_io.cc
 )
 target_include_directories(graspsim_perception PUBLIC ${PROJECT_SOURCE_DIR})
