@@ -4,6 +4,8 @@ find_package(nanoflann REQUIRED)
 
 add_library(graspsim_perception
   cloud.cc
+  filters.cc
+  normals.cc
   lzf.cc
   pcd_io.cc
   ply_io.cc

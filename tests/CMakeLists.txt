@@ -15,3 +15,4 @@ graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_s
 graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
