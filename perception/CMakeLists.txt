@@ -4,10 +4,13 @@ find_package(nanoflann REQUIRED)
 
 add_library(graspsim_perception
   cloud.cc
+  clustering.cc
+  cylinder.cc
   filters.cc
   normals.cc
   lzf.cc
   pcd_io.cc
+  plane.cc
   ply_io.cc
 )
 target_include_directories(graspsim_perception PUBLIC ${PROJECT_SOURCE_DIR})

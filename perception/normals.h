@@ -12,7 +12,7 @@ struct NormalOptions {
   // window around the point, minus pixels farther than max_neighbour_distance in 3D (so that
   // depth edges do not blend the foreground into the background).
   int half_window = 4;
-  int pixel_step = 1;
+  int pixel_step = 2;
   float max_neighbour_distance = 0.015f;  // m
   // Unorganized clouds: the k nearest selected points (nanoflann k-d tree).
   int k = 30;
