@@ -133,28 +133,45 @@ float angularCoverage(const PointCloud& cloud, const std::vector<int>& inliers, 
   return float(covered) / kSectors;
 }
 
-Cylinder describe(const PointCloud& cloud, std::vector<int> inliers, Model m, size_t selected,
-                  const CylinderOptions& options) {
-  const Eigen::Vector3f toward = options.axis_direction ? *options.axis_direction : options.viewpoint - m.point;
-  if (m.axis.dot(toward) < 0) m.axis = -m.axis;
+// Extent along the axis of the selected points near the fitted surface. Point distance alone
+// decides here: near the rim and the table the normals blend neighbouring surfaces, so the
+// normal-tested inliers stop short of the true ends.
+std::pair<float, float> axialExtent(const PointCloud& cloud, const std::vector<int>& indices, const Model& m,
+                                    float tolerance) {
   float lo = INFINITY, hi = -INFINITY;
+  for (int i : indices) {
+    const Eigen::Vector3f w = cloud.points[size_t(i)] - m.point;
+    const float along = w.dot(m.axis);
+    if (std::abs((w - along * m.axis).norm() - m.radius) > tolerance) continue;
+    lo = std::min(lo, along);
+    hi = std::max(hi, along);
+  }
+  return {lo, hi};
+}
+
+float rmsDistance(const PointCloud& cloud, const std::vector<int>& inliers, const Model& m) {
   double sq_sum = 0;
   for (int i : inliers) {
     const Eigen::Vector3f w = cloud.points[size_t(i)] - m.point;
-    const float along = w.dot(m.axis);
-    lo = std::min(lo, along);
-    hi = std::max(hi, along);
-    const double e = (w - along * m.axis).norm() - m.radius;
+    const double e = (w - w.dot(m.axis) * m.axis).norm() - m.radius;
     sq_sum += e * e;
   }
+  return float(std::sqrt(sq_sum / double(inliers.size())));
+}
+
+Cylinder describe(const PointCloud& cloud, const std::vector<int>& selected, std::vector<int> inliers, Model m,
+                  const CylinderOptions& options) {
+  const Eigen::Vector3f toward = options.axis_direction ? *options.axis_direction : options.viewpoint - m.point;
+  if (m.axis.dot(toward) < 0) m.axis = -m.axis;
   Cylinder c;
   c.axis = m.axis;
   c.radius = m.radius;
+  c.rms = rmsDistance(cloud, inliers, m);
+  const auto [lo, hi] = axialExtent(cloud, selected, m, std::max(3 * c.rms, 0.002f));
   c.center = m.point + 0.5f * (lo + hi) * m.axis;
   c.height = hi - lo;
-  c.rms = float(std::sqrt(sq_sum / double(inliers.size())));
   c.coverage = angularCoverage(cloud, inliers, m);
-  const float support = float(inliers.size()) / float(selected);
+  const float support = float(inliers.size()) / float(selected.size());
   const float coverage_factor = std::min(1.0f, c.coverage / options.full_coverage);
   const float quality = std::clamp(1 - c.rms / options.distance_threshold, 0.0f, 1.0f);
   c.confidence = std::clamp(support * coverage_factor * quality, 0.0f, 1.0f);
@@ -207,7 +224,7 @@ std::optional<Cylinder> fitCylinder(const PointCloud& cloud, const std::vector<E
     inliers = collectInliers(cloud, normals, with_normal, best, test);
   }
   if (int(inliers.size()) < options.min_inliers || !withinLimits(best, options, min_axis_cos)) return std::nullopt;
-  return describe(cloud, std::move(inliers), best, indices.size(), options);
+  return describe(cloud, indices, std::move(inliers), best, options);
 }
 
 }  // namespace graspsim::perception

@@ -12,9 +12,9 @@ namespace graspsim::perception {
 
 struct Cylinder {
   Eigen::Vector3f axis = Eigen::Vector3f::UnitZ();  // unit; toward axis_direction, else the viewpoint
-  Eigen::Vector3f center = Eigen::Vector3f::Zero(); // on the axis, middle of the inliers' extent
+  Eigen::Vector3f center = Eigen::Vector3f::Zero(); // on the axis, middle of the extent
   float radius = 0;                                 // m
-  float height = 0;                                 // m, extent of the inliers along the axis
+  float height = 0;  // m, extent along the axis of the selected points near the surface
   std::vector<int> inliers;                         // cloud indices
   float rms = 0;         // m, RMS point-to-surface distance of the inliers
   float coverage = 0;    // fraction of 10-degree sectors around the axis holding inliers (<= ~0.5 from one view)

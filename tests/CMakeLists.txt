@@ -16,3 +16,4 @@ graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS gr
 graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc LIBS graspsim_perception)
