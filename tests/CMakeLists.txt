@@ -18,3 +18,8 @@ graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS grasps
 target_compile_definitions(sim_controller_test PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim)
 target_compile_definitions(sim_camera_test PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc LIBS graspsim_perception)
