@@ -10,6 +10,16 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_target, const Eigen::Matr
   return aa.axis() * aa.angle();
 }
 
+ArmVector DlsIk::nearestEquivalent(const ArmVector& q, const ArmVector& reference) const {
+  ArmVector out = q;
+  for (int i = 0; i < sim::kArmDof; ++i) {
+    const double turns = std::round((reference[i] - q[i]) / (2 * M_PI));
+    const double wrapped = q[i] + 2 * M_PI * turns;
+    if (wrapped >= lower_[i] && wrapped <= upper_[i]) out[i] = wrapped;
+  }
+  return out;
+}
+
 DlsIk::DlsIk(std::shared_ptr<const sim::Scene> scene)
     : scene_(std::move(scene)),
       data_(mj_makeData(scene_->model())),
@@ -69,7 +79,7 @@ IkResult DlsIk::solve(const Eigen::Isometry3d& X_W_target, const ArmVector& seed
     }
     if (descend(X_W_target, q, options, r.position_error, r.rotation_error, r.iterations)) {
       r.ok = true;
-      r.q = q;
+      r.q = nearestEquivalent(q, seed);
       return r;
     }
     if (r.position_error < best_pos) {

@@ -41,9 +41,12 @@ class DlsIk {
 
   // Pose of the TCP site in the world for q (the fingers and objects as in the reference).
   Eigen::Isometry3d tcpPose(const ArmVector& q);
-  // Solves for X_W_TCP starting at seed; restarts draw from rng within the joint limits.
+  // Solves for X_W_TCP starting at seed; restarts draw from rng within the joint limits. Each
+  // joint of the solution is the 2*pi-equivalent angle nearest to the seed's, within limits.
   IkResult solve(const Eigen::Isometry3d& X_W_target, const ArmVector& seed, std::mt19937_64& rng,
                  const IkOptions& options = {});
+  // q with each joint replaced by its 2*pi-equivalent nearest to reference, within limits.
+  ArmVector nearestEquivalent(const ArmVector& q, const ArmVector& reference) const;
 
  private:
   bool descend(const Eigen::Isometry3d& target, ArmVector& q, const IkOptions& options,

@@ -38,7 +38,13 @@ std::string unexpectedRobotContact(const World& world, int grasp_object) {
     const bool r1 = scene.isRobotBody(b1), r2 = scene.isRobotBody(b2);
     if (!r1 && !r2) continue;
     if ((g2 == target_geom && isFinger(b1)) || (g1 == target_geom && isFinger(b2))) continue;
-    return "'" + geomName(m, g1) + "' vs '" + geomName(m, g2) + "'";
+    // Built by appending: GCC 12 -O3 warns falsely (-Wrestrict) on a chain of '+'.
+    std::string pair = "'";
+    pair += geomName(m, g1);
+    pair += "' vs '";
+    pair += geomName(m, g2);
+    pair += "'";
+    return pair;
   }
   return {};
 }

@@ -1,5 +1,11 @@
+# graspsim_runner: the episode runner that ties sim, perception and planner together.
+add_library(graspsim_runner episode.cc)
+target_include_directories(graspsim_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(graspsim_runner PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(graspsim_runner
+  PUBLIC graspsim_sim graspsim_planner graspsim_perception nlohmann_json::nlohmann_json)
+
 add_executable(graspsim main.cc)
 target_compile_options(graspsim PRIVATE ${GRASPSIM_WARNINGS})
-target_compile_definitions(graspsim PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(graspsim PRIVATE graspsim_sim graspsim_perception graspsim_planner
-  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(graspsim PRIVATE graspsim_runner CLI11::CLI11 fmt::fmt
+  opencv_core opencv_imgproc opencv_imgcodecs)

@@ -28,11 +28,12 @@ const char* outcomeName(EpisodeOutcome outcome) {
 }
 
 GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
-                          double table_height) {
+                          double table_height, double yaw_offset) {
   const Eigen::Vector3d centre = object.X_WO.translation();
-  Eigen::Vector3d approach = centre - p_W_base;
-  approach.z() = 0;
-  approach.normalize();
+  Eigen::Vector3d radial = centre - p_W_base;
+  radial.z() = 0;
+  const Eigen::Vector3d approach =
+      Eigen::AngleAxisd(yaw_offset, Eigen::Vector3d::UnitZ()) * radial.normalized();
   // TCP frame: z along the approach, y (finger closing) horizontal, x = y x z points down.
   const Eigen::Vector3d y = Eigen::Vector3d::UnitZ().cross(approach).normalized();
   GraspPose g;
@@ -40,10 +41,11 @@ GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector
   g.X_W_TCP.linear().col(1) = y;
   g.X_W_TCP.linear().col(2) = approach;
   const double top = centre.z() + object.height / 2;
-  constexpr double kBelowTop = 0.05;      // grasp depth below the top
-  constexpr double kPadHalfHeight = 0.0175, kTableClearance = 0.01;
+  constexpr double kBelowTop = 0.05;  // grasp depth below the top
+  // With a horizontal approach the wrist links (radius 0.04 m) are level with the TCP.
+  constexpr double kWristClearance = 0.06;
   const double z = std::max(top - std::min(kBelowTop, object.height / 2),
-                            table_height + kPadHalfHeight + kTableClearance);
+                            table_height + kWristClearance);
   g.X_W_TCP.translation() = Eigen::Vector3d(centre.x(), centre.y(), z);
   g.width = 0.085;
   return g;
@@ -87,27 +89,68 @@ bool straightLine(planner::DlsIk& ik, const Eigen::Isometry3d& from, const Eigen
 struct PickPlan {
   ArmVector above;  // above the pre-grasp pose
   std::vector<ArmVector> descend, approach, lift;
+  double travel = 0.0;  // largest joint change from home to above, rad
 };
 
-// Plans the oracle pick for one grasp orientation; returns nullopt with `why` on failure.
-std::optional<PickPlan> planPick(planner::DlsIk& ik, const GraspPose& grasp, const ArmVector& home,
+// Checks arm configurations for contacts on a scratch world of the same scene (the oracle
+// plans without a planning scene; the planner's collision checking replaces this).
+class PathChecker {
+ public:
+  explicit PathChecker(std::shared_ptr<const sim::Scene> scene) : world_(std::move(scene)) {}
+  // Every configuration along the joint-space polyline, at most kResolution rad apart.
+  bool free(const std::vector<ArmVector>& path, int allowed_object, std::string& why) {
+    constexpr double kResolution = 0.02;
+    for (size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i) {
+      const ArmVector& a = path[i];
+      const ArmVector& b = path.size() == 1 ? a : path[i + 1];
+      const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kResolution)));
+      for (int k = 0; k <= n; ++k) {
+        world_.setArmQ(a + (b - a) * (static_cast<double>(k) / n));
+        world_.forward();
+        const std::string contact = sim::unexpectedRobotContact(world_, allowed_object);
+        if (!contact.empty()) {
+          why = "contact " + contact;
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  sim::World world_;
+};
+
+// Plans the oracle pick for one grasp orientation from one IK seed; nullopt with `why` on
+// failure.
+std::optional<PickPlan> planPick(planner::DlsIk& ik, PathChecker& checker, const GraspPose& grasp,
+                                 const ArmVector& home, const ArmVector& seed, int target,
                                  const sim::Scenario& sc, std::mt19937_64& rng, std::string& why) {
   const Eigen::Vector3d approach_dir = grasp.X_W_TCP.linear().col(2);
   const Eigen::Isometry3d pregrasp = translated(grasp.X_W_TCP, -sc.task.approach * approach_dir);
   const Eigen::Isometry3d above = translated(pregrasp, Eigen::Vector3d(0, 0, 0.15));
   const Eigen::Isometry3d lifted = translated(grasp.X_W_TCP, Eigen::Vector3d(0, 0, sc.task.lift));
-  const planner::IkResult r = ik.solve(above, home, rng);
+  planner::IkOptions opt;
+  opt.restarts = 0;
+  const planner::IkResult r = ik.solve(above, seed, rng, opt);
   if (!r.ok) {
     why = "above pre-grasp: " + r.message;
     return std::nullopt;
   }
   PickPlan plan;
-  plan.above = r.q;
-  if (!straightLine(ik, above, pregrasp, plan.above, rng, plan.descend, why)) {
+  plan.above = ik.nearestEquivalent(r.q, home);
+  plan.travel = (plan.above - home).cwiseAbs().maxCoeff();
+  if (!checker.free({home, plan.above}, -1, why)) {
+    why = "move to above pre-grasp: " + why;
+    return std::nullopt;
+  }
+  if (!straightLine(ik, above, pregrasp, plan.above, rng, plan.descend, why) ||
+      !checker.free(plan.descend, -1, why)) {
     why = "descent to pre-grasp: " + why;
     return std::nullopt;
   }
-  if (!straightLine(ik, pregrasp, grasp.X_W_TCP, plan.descend.back(), rng, plan.approach, why)) {
+  if (!straightLine(ik, pregrasp, grasp.X_W_TCP, plan.descend.back(), rng, plan.approach, why) ||
+      !checker.free(plan.approach, target, why)) {
     why = "approach: " + why;
     return std::nullopt;
   }
@@ -116,6 +159,40 @@ std::optional<PickPlan> planPick(planner::DlsIk& ik, const GraspPose& grasp, con
     return std::nullopt;
   }
   return plan;
+}
+
+// Tries both finger orientations from the home seed and a few random seeds; keeps the plan
+// with the least joint travel from home.
+std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& scene,
+                                       const GraspPose& grasp, const ArmVector& home, int target,
+                                       const sim::Scenario& sc, uint64_t seed, std::string& why) {
+  constexpr int kSeedsPerOrientation = 6;
+  planner::DlsIk ik(scene);
+  PathChecker checker(scene);
+  std::mt19937_64 rng(seed);
+  const ArmVector lower = scene->armLowerLimits(), upper = scene->armUpperLimits();
+  std::optional<PickPlan> best;
+  for (int flip = 0; flip < 2; ++flip) {
+    GraspPose g = grasp;
+    if (flip == 1) g.X_W_TCP.linear() = g.X_W_TCP.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+    for (int k = 0; k < kSeedsPerOrientation; ++k) {
+      ArmVector ik_seed = home;
+      if (k > 0) {
+        for (int i = 0; i < sim::kArmDof; ++i) {
+          ik_seed[i] = std::uniform_real_distribution<double>(std::max(lower[i], -M_PI),
+                                                              std::min(upper[i], M_PI))(rng);
+        }
+      }
+      std::string why_this;
+      std::optional<PickPlan> p = planPick(ik, checker, g, home, ik_seed, target, sc, rng, why_this);
+      if (!p) {
+        if (why.empty()) why = why_this;
+        continue;
+      }
+      if (!best || p->travel < best->travel) best = std::move(p);
+    }
+  }
+  return best;
 }
 
 // Steps the world at 1 kHz with every physical check, records failures into the result.
@@ -287,24 +364,20 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   sim::Controller controller(*scene);
   Executor exec(world, controller, sc, target, result, wall_start);
 
-  // Plan: the oracle grasp in both finger orientations; keep the one nearer to home.
+  // Plan from the true pose.
   t = Clock::now();
-  planner::DlsIk ik(scene);
-  std::mt19937_64 ik_rng(seed);
   const ArmVector home = world.armQ();
-  GraspPose grasp = oracleSideGrasp(object, sc.robot.base_position, sc.table.height);
-  std::optional<PickPlan> plan;
   std::string why;
-  for (int flip = 0; flip < 2; ++flip) {
-    GraspPose g = grasp;
-    if (flip == 1) g.X_W_TCP.linear() = g.X_W_TCP.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+  std::optional<PickPlan> plan;
+  // Straight from the base first; near the base the wrist does not fit behind a radial
+  // approach, so turn the approach around the object.
+  for (const double yaw_deg : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0}) {
+    const GraspPose grasp =
+        oracleSideGrasp(object, sc.robot.base_position, sc.table.height, yaw_deg * M_PI / 180);
     std::string why_this;
-    std::optional<PickPlan> p = planPick(ik, g, home, sc, ik_rng, why_this);
-    if (!p) {
-      if (why.empty()) why = why_this;
-      continue;
-    }
-    if (!plan || (p->above - home).cwiseAbs().sum() < (plan->above - home).cwiseAbs().sum()) plan = p;
+    plan = planOraclePick(scene, grasp, home, target, sc, seed, why_this);
+    if (plan) break;
+    if (why.empty()) why = why_this;
   }
   result.timings_ms["plan"] = msSince(t);
   result.stages.push_back({"plan", plan.has_value(), 0.0, 0.0, plan ? "" : why});

@@ -41,11 +41,11 @@ struct GraspPose {
   double width = 0.085;  // m
 };
 
-// Side grasp of an upright cylinder from its true pose ("oracle"): approach horizontally from
-// the robot's base toward the axis, TCP 5 cm below the top (kept inside the body and the
-// fingertips above the table).
+// Side grasp of an upright cylinder from its true pose ("oracle"): approach horizontally toward
+// the axis, from the robot's base turned by yaw_offset (rad) about the vertical, TCP 5 cm below the top (kept inside the body, and high
+// enough that the wrist, level with the TCP, clears the table).
 GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
-                          double table_height);
+                          double table_height, double yaw_offset = 0.0);
 
 struct EpisodeOptions {
   bool capture = true;  // render the scenario's first camera at the start

@@ -1,20 +1,137 @@
 // graspsim: command-line entry point.
+//
+//   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle]
+//
+// Exit codes: 0 success, 1 the episode failed, 2 bad input or usage.
 #include <CLI/CLI.hpp>
-#include <iostream>
+#include <fmt/format.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+
+#include "perception/cloud.h"
+#include "perception/ply_io.h"
 #include "sim/mujoco_version.h"
+#include "sim/scenario.h"
+#include "sim/scene.h"
+#include "tools/episode.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace graspsim;
+
+constexpr int kExitSuccess = 0, kExitEpisodeFailed = 1, kExitBadInput = 2;
+
+// Writes rgb.png, depth.png (16-bit, millimetres, 0 = no return) and cloud.ply (world frame).
+void writeFrame(const sim::RgbdFrame& f, const fs::path& dir) {
+  const int W = f.intrinsics.width, H = f.intrinsics.height;
+  cv::Mat rgb(H, W, CV_8UC3, const_cast<uint8_t*>(f.rgb.data())), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat depth_mm(H, W, CV_16UC1);
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const double z = f.depth[static_cast<size_t>(v) * W + u] * 1000.0;
+      depth_mm.at<uint16_t>(v, u) = static_cast<uint16_t>(std::clamp(std::lround(z), 0L, 65535L));
+    }
+  }
+  if (!cv::imwrite((dir / "rgb.png").string(), bgr) ||
+      !cv::imwrite((dir / "depth.png").string(), depth_mm)) {
+    throw std::runtime_error("cannot write images into " + dir.string());
+  }
+  const perception::Intrinsics K{W, H, f.intrinsics.fx, f.intrinsics.fy, f.intrinsics.cx, f.intrinsics.cy};
+  perception::writePly((dir / "cloud.ply").string(),
+                       perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC));
+}
+
+void writeJson(const nlohmann::json& j, const fs::path& file) {
+  std::ofstream out(file);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+struct RunArgs {
+  std::string scenario;
+  std::optional<uint64_t> seed;
+  std::string out = "out/run";
+  bool oracle = false;
+};
+
+int run(const RunArgs& args) {
+  sim::Scenario scenario;
+  try {
+    scenario = sim::loadScenario(args.scenario);
+  } catch (const sim::ScenarioError& e) {
+    for (const std::string& err : e.errors()) std::cerr << err << "\n";
+    return kExitBadInput;
+  }
+  if (!args.oracle) {
+    // Perception and the stage machine become the default grasp source in later work.
+    std::cerr << "graspsim run: error: only --oracle is available as a grasp source so far\n";
+    return kExitBadInput;
+  }
+  const uint64_t seed = args.seed.value_or(scenario.seed);
+  runner::EpisodeResult result;
+  try {
+    result = runner::runOraclePick(scenario, seed);
+  } catch (const sim::SampleError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const sim::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const fs::path dir(args.out);
+  fs::create_directories(dir);
+  writeJson(runner::toJson(result), dir / "result.json");
+  if (result.has_frame) writeFrame(result.frame, dir);
+  std::cout << fmt::format("{} seed {}: {}{}{} (sim {:.2f} s, wall {:.2f} s, lift {:.1f} mm, slip {:.2f} mm) -> {}\n",
+                           scenario.name, seed, runner::outcomeName(result.outcome),
+                           result.message.empty() ? "" : ": ", result.message, result.sim_time_s,
+                           result.wall_time_s, result.metrics.count("lift_height_m") ? result.metrics.at("lift_height_m") * 1000 : 0.0,
+                           result.metrics.count("max_slip_m") ? result.metrics.at("max_slip_m") * 1000 : 0.0,
+                           (dir / "result.json").string());
+  return result.success() ? kExitSuccess : kExitEpisodeFailed;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  if (const std::string mismatch = graspsim::sim::mujocoVersionMismatch(); !mismatch.empty()) {
+  if (const std::string mismatch = sim::mujocoVersionMismatch(); !mismatch.empty()) {
     std::cerr << "graspsim: error: " << mismatch << "\n";
-    return 2;
+    return kExitBadInput;
   }
-  CLI::App app{"graspsim: headless robot grasping scenarios in MuJoCo"};
+  CLI::App app{"graspsim: headless robot grasping scenarios in MuJoCo (no ROS, GPU or display)"};
   app.require_subcommand(1);
+
+  RunArgs run_args;
+  CLI::App* run_cmd = app.add_subcommand(
+      "run", "Run one grasping episode of a scenario and judge it physically.\n"
+             "Writes DIR/result.json, DIR/rgb.png, DIR/depth.png (16-bit mm) and DIR/cloud.ply.\n"
+             "Exit code: 0 success, 1 the episode failed, 2 bad input or usage.");
+  run_cmd->add_option("scenario", run_args.scenario, "Scenario YAML file (e.g. scenarios/pick_cylinder.yaml)")
+      ->required();
+  run_cmd->add_option("--seed", run_args.seed,
+                      "Seed of the episode's random draws (default: the scenario's 'seed')");
+  run_cmd->add_option("--out", run_args.out, "Output directory (created if missing)")
+      ->capture_default_str();
+  run_cmd->add_flag("--oracle", run_args.oracle,
+                    "Grasp from the true object pose instead of perception (the only source so far)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? kExitSuccess : kExitBadInput;
   }
-  return 0;
+  try {
+    if (run_cmd->parsed()) return run(run_args);
+  } catch (const std::exception& e) {
+    std::cerr << "graspsim: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitSuccess;
 }
