@@ -607,12 +607,14 @@ void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const 
   if (table && p.errorCount() == errors_before) checkOnTable(p, f, *table, o);
 }
 
-// Reports a second use of a name at `n`; `seen` holds the names so far.
-void checkUniqueName(Parser& p, const YAML::Node& n, const std::string& path,
+// Reports a second use of a name in the list `list` ("objects") at `n`; `seen` holds the
+// names so far, one per entry.
+void checkUniqueName(Parser& p, const YAML::Node& n, const std::string& list, size_t index,
                      const std::string& name, std::vector<std::string>& seen) {
   const auto first = std::find(seen.begin(), seen.end(), name);
   if (first != seen.end()) {
-    p.error(n.Mark(), keyName(path) + " '" + name + "' is already used by entry [" +
+    p.error(n.Mark(), "'" + list + "[" + std::to_string(index) + "].name' '" + name +
+                          "' is already used by " + list + "[" +
                           std::to_string(first - seen.begin()) + "]");
   }
   seen.push_back(name);
@@ -629,7 +631,9 @@ void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table,
     const std::string path = "objects[" + std::to_string(objects.size()) + "]";
     ObjectSpec& o = objects.emplace_back();
     parseObject(p, element, path, table, o);
-    if (!o.name.empty()) checkUniqueName(p, element["name"], path + ".name", o.name, names);
+    if (!o.name.empty()) {
+      checkUniqueName(p, element["name"], "objects", objects.size() - 1, o.name, names);
+    }
   }
 }
 
@@ -722,7 +726,9 @@ void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& camer
     const std::string path = "cameras[" + std::to_string(cameras.size()) + "]";
     CameraSpec& c = cameras.emplace_back();
     parseCamera(p, element, path, c);
-    if (!c.name.empty()) checkUniqueName(p, element["name"], path + ".name", c.name, names);
+    if (!c.name.empty()) {
+      checkUniqueName(p, element["name"], "cameras", cameras.size() - 1, c.name, names);
+    }
   }
 }
 
@@ -774,6 +780,18 @@ void parseBudgets(Parser& p, const YAML::Node& n, BudgetSpec& budgets) {
   assign(budgets.wall_time_s, f.number("wall_time_s", kPositive));
 }
 
+// The seed is a full uint64, beyond the int64 range of Parser::integer.
+std::optional<uint64_t> parseSeed(Parser& p, const YAML::Node& n) {
+  if (n.IsScalar() && n.Tag() != "!") {
+    const std::string& text = n.Scalar();
+    uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec == std::errc() && end == text.data() + text.size()) return v;
+  }
+  p.error(n.Mark(), "'seed' must be a non-negative integer, got " + describe(n));
+  return std::nullopt;
+}
+
 void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   Fields f(p, root, "");
   if (!f.isMap()) return;
@@ -781,7 +799,7 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
                "success", "budgets"});
   s.name = std::filesystem::path(p.file()).stem().string();
   assign(s.name, f.text("name"));
-  if (const auto seed = f.integer("seed", kNonNegative)) s.seed = static_cast<uint64_t>(*seed);
+  if (const auto n = f.get("seed")) assign(s.seed, parseSeed(p, *n));
   if (const auto n = f.get("robot", kRequired)) parseRobot(p, *n, s.robot);
   if (const auto n = f.get("gripper")) parseGripper(p, *n, s.gripper);
   bool table_ok = false;
@@ -856,8 +874,7 @@ double draw(const Distribution& d, std::mt19937_64& rng) {
   return d.a;  // unreachable in practice: 100 draws outside 3 sigma
 }
 
-// Draw order per object: radius (cylinder) or size x, y, z (box), height (cylinder), mass,
-// friction; then per placement try x, y; then yaw.
+// Draws an object's shape and material; the order is documented at sample() in the header.
 ObjectInstance drawObjectShape(const ObjectSpec& spec, std::mt19937_64& rng) {
   ObjectInstance o;
   o.name = spec.name;

@@ -224,6 +224,15 @@ TEST_F(ScenarioFileTest, DefaultsOfOptionalKeys) {
   EXPECT_TRUE(s.cameras.empty());
 }
 
+TEST_F(ScenarioFileTest, SeedIsAnyNonNegative64BitInteger) {
+  const std::string max_seed = std::string("seed: 18446744073709551615\n") + kValid;
+  EXPECT_EQ(parseScenario(max_seed, file()).seed, 0xffffffffffffffffull);
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string("seed: -1\n") + kValid), "1:7",
+                           {"'seed' must be a non-negative integer"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string("seed: 1.5\n") + kValid), "1:7",
+                           {"'seed' must be a non-negative integer"}));
+}
+
 TEST_F(ScenarioFileTest, ModelPathIsResolvedRelativeToTheScenarioFile) {
   const std::string path = write("sub/dir/s.yaml", edited("model.xml", "../../model.xml"));
   EXPECT_EQ(loadScenario(path).robot.model, (dir_ / "model.xml").string());
@@ -413,7 +422,7 @@ TEST_F(ScenarioFileTest, ShapeSpecificKeys) {
 TEST_F(ScenarioFileTest, DuplicateNamesAndKeys) {
   const std::string two = edited("task:", "  - {name: can, shape: cylinder, radius: 0.03, "
                                           "height: 0.1, mass: 0.3, position: [0.2, 0.2]}\ntask:");
-  EXPECT_TRUE(hasErrorWith(errorsOf(two), "15:12", {"'objects[1].name' 'can' is already used"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(two), "15:12", {"'objects[1].name' 'can' is already used by objects[0]"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("    mass: 0.3\n", "    mass: 0.3\n    mass: 0.4\n")),
                            "14:5", {"duplicate key 'objects[0].mass'"}));
 }
