@@ -101,9 +101,9 @@ constexpr Range kPositive{0.0, kInf, true, false};
 constexpr Range kNonNegative{0.0, kInf, false, false};
 constexpr Range kUnit{0.0, 1.0, false, false};
 constexpr Range kFraction{0.0, 1.0, false, true};
-constexpr Range kForce{0.0, 100.0, true, false};            // the gripper model's limit
+constexpr Range kForce{0.0, 100.0, true, false};  // the gripper model's limit
 constexpr Range kFieldOfView{0.0, 180.0, true, true};
-constexpr Range kPixels{0.0, 65536.0, true, false};          // keeps width/height in an int
+constexpr Range kPixels{0.0, 65536.0, true, false};  // keeps width/height in an int
 
 enum class Need { kOptional, kRequired };
 constexpr Need kRequired = Need::kRequired;
@@ -215,8 +215,8 @@ class Parser {
   // A sequence of exactly N elements, each parsed by parse_one(node, "path[i]").
   template <size_t N, class ParseOne>
   auto elements(const YAML::Node& n, const std::string& path, std::string_view what,
-                ParseOne parse_one) -> std::optional<std::array<
-      typename decltype(parse_one(n, path))::value_type, N>> {
+                ParseOne parse_one)
+      -> std::optional<std::array<typename decltype(parse_one(n, path))::value_type, N>> {
     if (!n.IsSequence() || n.size() != N) {
       const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
       error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(N) + " " +
@@ -283,8 +283,8 @@ class Fields {
       if (why != misplaced.end()) {
         p_.error(e.key_mark, keyName(path(e.key)) + " " + why->second);
       } else {
-        p_.error(e.key_mark, "unknown key " + keyName(path(e.key)) + "; expected one of: " +
-                                 join(keys, ", "));
+        p_.error(e.key_mark,
+                 "unknown key " + keyName(path(e.key)) + "; expected one of: " + join(keys, ", "));
       }
     }
     return ok;
@@ -318,14 +318,12 @@ class Fields {
     });
   }
   std::optional<std::string> text(std::string_view key, Need need = Need::kOptional) {
-    return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.text(n, path);
-    });
+    return parse(key, need,
+                 [&](const YAML::Node& n, const std::string& path) { return p_.text(n, path); });
   }
   std::optional<bool> boolean(std::string_view key) {
-    return parse(key, Need::kOptional, [&](const YAML::Node& n, const std::string& path) {
-      return p_.boolean(n, path);
-    });
+    return parse(key, Need::kOptional,
+                 [&](const YAML::Node& n, const std::string& path) { return p_.boolean(n, path); });
   }
   std::optional<Distribution> distribution(std::string_view key, const Range& r = kAnyValue,
                                            Need need = Need::kOptional) {
@@ -356,10 +354,9 @@ class Fields {
                                                            const Range& r = kAnyValue,
                                                            Need need = Need::kOptional) {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.elements<N>(n, path, "numbers or distributions",
-                            [&](const YAML::Node& e, const std::string& ep) {
-                              return p_.distribution(e, ep, r);
-                            });
+      return p_.elements<N>(
+          n, path, "numbers or distributions",
+          [&](const YAML::Node& e, const std::string& ep) { return p_.distribution(e, ep, r); });
     });
   }
 
@@ -440,8 +437,8 @@ std::optional<Distribution> Parser::distribution(const YAML::Node& n, const std:
   const std::string key = uniform ? "uniform" : "normal";
   const auto params = f.numbers<2>(key);
   if (!params) return std::nullopt;
-  Distribution d{uniform ? Distribution::Kind::kUniform : Distribution::Kind::kNormal,
-                 (*params)[0], (*params)[1], loc(n.Mark())};
+  Distribution d{uniform ? Distribution::Kind::kUniform : Distribution::Kind::kNormal, (*params)[0],
+                 (*params)[1], loc(n.Mark())};
   if (uniform && d.a > d.b) {
     error(n.Mark(), keyName(f.path(key)) + " must be [lo, hi] with lo <= hi, got [" +
                         fmtNumber(d.a) + ", " + fmtNumber(d.b) + "]");
@@ -520,27 +517,29 @@ std::optional<ShapeKind> parseShape(Parser& p, Fields& f) {
   if (!shape) return std::nullopt;
   if (*shape == "cylinder") return ShapeKind::kCylinder;
   if (*shape == "box") return ShapeKind::kBox;
-  p.error(f.get("shape")->Mark(), keyName(f.path("shape")) +
-                                      " must be one of: cylinder, box; got '" + *shape + "'");
+  p.error(f.get("shape")->Mark(),
+          keyName(f.path("shape")) + " must be one of: cylinder, box; got '" + *shape + "'");
   return std::nullopt;
 }
 
 std::vector<std::string_view> objectKeys(std::optional<ShapeKind> shape) {
   if (shape == ShapeKind::kCylinder) {
-    return {"name", "shape", "radius", "height", "mass", "friction", "position", "yaw_deg", "color"};
+    return {"name",     "shape",    "radius",  "height", "mass",
+            "friction", "position", "yaw_deg", "color"};
   }
   if (shape == ShapeKind::kBox) {
     return {"name", "shape", "size", "mass", "friction", "position", "yaw_deg", "color"};
   }
   // Shape unknown: accept the keys of every shape rather than guess which ones are wrong.
-  return {"name", "shape", "radius", "height", "size", "mass", "friction", "position", "yaw_deg",
-          "color"};
+  return {"name", "shape",    "radius",   "height",  "size",
+          "mass", "friction", "position", "yaw_deg", "color"};
 }
 
 Misplaced misplacedShapeKeys(std::optional<ShapeKind> shape) {
   if (shape == ShapeKind::kCylinder) {
-    return {{"size", "is only valid for shape box (this object is a cylinder: give radius and "
-                     "height)"}};
+    return {{"size",
+             "is only valid for shape box (this object is a cylinder: give radius and "
+             "height)"}};
   }
   if (shape == ShapeKind::kBox) {
     return {{"radius", "is only valid for shape cylinder (this object is a box: give size)"},
@@ -570,18 +569,19 @@ double maxFootprintRadius(const ObjectSpec& o) {
 // The footprint at every corner of the position support must lie on the table.
 void checkOnTable(Parser& p, const Fields& f, const TableSpec& table, const ObjectSpec& o) {
   const double r = maxFootprintRadius(o);
-  const double x0 = table.center_xy[0] - table.size[0] / 2, x1 = table.center_xy[0] + table.size[0] / 2;
-  const double y0 = table.center_xy[1] - table.size[1] / 2, y1 = table.center_xy[1] + table.size[1] / 2;
+  const double x0 = table.center_xy[0] - table.size[0] / 2;
+  const double x1 = table.center_xy[0] + table.size[0] / 2;
+  const double y0 = table.center_xy[1] - table.size[1] / 2;
+  const double y1 = table.center_xy[1] + table.size[1] / 2;
   const bool on = o.xy[0].lo() - r >= x0 && o.xy[0].hi() + r <= x1 && o.xy[1].lo() - r >= y0 &&
                   o.xy[1].hi() + r <= y1;
   if (on) return;
   p.error(f.get("position")->Mark(),
-          keyName(f.path("position")) + " puts object '" + o.name +
-              "' (footprint radius " + fmtNumber(r) + " m) off the table: x in [" +
-              fmtNumber(o.xy[0].lo()) + ", " + fmtNumber(o.xy[0].hi()) + "], y in [" +
-              fmtNumber(o.xy[1].lo()) + ", " + fmtNumber(o.xy[1].hi()) +
-              "], table x in [" + fmtNumber(x0) + ", " + fmtNumber(x1) + "], y in [" +
-              fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
+          keyName(f.path("position")) + " puts object '" + o.name + "' (footprint radius " +
+              fmtNumber(r) + " m) off the table: x in [" + fmtNumber(o.xy[0].lo()) + ", " +
+              fmtNumber(o.xy[0].hi()) + "], y in [" + fmtNumber(o.xy[1].lo()) + ", " +
+              fmtNumber(o.xy[1].hi()) + "], table x in [" + fmtNumber(x0) + ", " + fmtNumber(x1) +
+              "], y in [" + fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
 }
 
 void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const TableSpec* table,
@@ -650,7 +650,8 @@ void parseQuaternion(Parser& p, Fields& f, CameraSpec& c) {
   if (!q) return;
   const Eigen::Quaterniond quat((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
   if (quat.norm() < 1e-9) {
-    p.error(f.get("quaternion")->Mark(), keyName(f.path("quaternion")) + " must have a non-zero norm");
+    p.error(f.get("quaternion")->Mark(),
+            keyName(f.path("quaternion")) + " must have a non-zero norm");
     return;
   }
   c.quaternion = quat.normalized();
@@ -686,8 +687,8 @@ void parseCameraOrientation(Parser& p, Fields& f, CameraSpec& c, bool position_o
 void checkClippingPlanes(Parser& p, Fields& f, const CameraSpec& c) {
   if (c.near < c.far) return;
   const YAML::Mark at = (f.get("far") ? f.get("far") : f.get("near"))->Mark();
-  p.error(at, keyName(f.path("far")) + " must be greater than near, got near " +
-                         fmtNumber(c.near) + " and far " + fmtNumber(c.far));
+  p.error(at, keyName(f.path("far")) + " must be greater than near, got near " + fmtNumber(c.near) +
+                  " and far " + fmtNumber(c.far));
 }
 
 void parseCamera(Parser& p, const YAML::Node& n, const std::string& path, CameraSpec& c) {
@@ -741,8 +742,8 @@ void checkTargetExists(Parser& p, const YAML::Node& n, const std::string& target
   }
   // Without any parsed object name the objects' own errors already say what is wrong.
   if (names.empty()) return;
-  p.error(n.Mark(), "'task.target' names no object: '" + target +
-                        "'; objects are: " + join(names, ", "));
+  p.error(n.Mark(),
+          "'task.target' names no object: '" + target + "'; objects are: " + join(names, ", "));
 }
 
 void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects,
@@ -795,8 +796,8 @@ std::optional<uint64_t> parseSeed(Parser& p, const YAML::Node& n) {
 void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   Fields f(p, root, "");
   if (!f.isMap()) return;
-  f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "task",
-               "success", "budgets"});
+  f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "task", "success",
+               "budgets"});
   s.name = std::filesystem::path(p.file()).stem().string();
   assign(s.name, f.text("name"));
   if (const auto n = f.get("seed")) assign(s.seed, parseSeed(p, *n));

@@ -27,23 +27,23 @@ TEST(DistributionTest, UniformStaysInItsRange) {
 // A small valid scenario; the bad-scenario tests each change one line of it, so the line and
 // column numbers in their expectations refer to this text (line 1 is "robot:").
 constexpr const char* kValid =
-    "robot:\n"                     // 1
-    "  model: model.xml\n"         // 2
-    "  home: [0, 0, 0, 0, 0, 0]\n" // 3
-    "table:\n"                     // 4
-    "  size: [1.0, 1.0]\n"         // 5
-    "  center: [0.5, 0.0]\n"       // 6
-    "  height: 0.1\n"              // 7
-    "objects:\n"                   // 8
-    "  - name: can\n"              // 9
-    "    shape: cylinder\n"        // 10
-    "    radius: 0.03\n"           // 11
-    "    height: 0.1\n"            // 12
-    "    mass: 0.3\n"              // 13
-    "    position: [0.5, 0.0]\n"   // 14
-    "task:\n"                      // 15
-    "  type: pick\n"               // 16
-    "  target: can\n";             // 17
+    "robot:\n"                      // 1
+    "  model: model.xml\n"          // 2
+    "  home: [0, 0, 0, 0, 0, 0]\n"  // 3
+    "table:\n"                      // 4
+    "  size: [1.0, 1.0]\n"          // 5
+    "  center: [0.5, 0.0]\n"        // 6
+    "  height: 0.1\n"               // 7
+    "objects:\n"                    // 8
+    "  - name: can\n"               // 9
+    "    shape: cylinder\n"         // 10
+    "    radius: 0.03\n"            // 11
+    "    height: 0.1\n"             // 12
+    "    mass: 0.3\n"               // 13
+    "    position: [0.5, 0.0]\n"    // 14
+    "task:\n"                       // 15
+    "  type: pick\n"                // 16
+    "  target: can\n";              // 17
 
 // kValid with the first occurrence of `from` replaced by `to`.
 std::string edited(const std::string& from, const std::string& to) {
@@ -98,7 +98,8 @@ class ScenarioFileTest : public ::testing::Test {
     for (const std::string& e : errors) {
       if (e == expected) return ::testing::AssertionSuccess();
     }
-    return ::testing::AssertionFailure() << "expected\n  " << expected << "\ngot\n" << joined(errors);
+    return ::testing::AssertionFailure() << "expected\n  " << expected << "\ngot\n"
+                                         << joined(errors);
   }
 
   // Whether some error is at LINE:COLUMN and its message contains every one of `parts`.
@@ -113,7 +114,8 @@ class ScenarioFileTest : public ::testing::Test {
       if (all) return ::testing::AssertionSuccess();
     }
     return ::testing::AssertionFailure() << "no error at " << line_col << " with the expected "
-                                         << "parts; got\n" << joined(errors);
+                                         << "parts; got\n"
+                                         << joined(errors);
   }
 
   fs::path dir_;
@@ -143,8 +145,8 @@ void expectFixed(const Distribution& d, double v) {
 // model may not be in the tree): every field must have the value written in the file.
 TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   write("models/ur5e_gripper.xml", "<mujoco/>\n");
-  const std::string path = write("scenarios/pick_cylinder.yaml",
-                                 readFile("scenarios/pick_cylinder.yaml"));
+  const std::string path =
+      write("scenarios/pick_cylinder.yaml", readFile("scenarios/pick_cylinder.yaml"));
   const Scenario s = loadScenario(path);
   EXPECT_EQ(s.file, path);
   EXPECT_EQ(s.name, "pick_cylinder");
@@ -245,10 +247,10 @@ TEST_F(ScenarioFileTest, AbsoluteModelPathIsKept) {
 }
 
 TEST_F(ScenarioFileTest, BoxSizeFillsSizeXyAndHeight) {
-  const Scenario s = parseScenario(
-      edited("    shape: cylinder\n    radius: 0.03\n    height: 0.1\n",
-             "    shape: box\n    size: [0.04, {uniform: [0.05, 0.06]}, 0.12]\n"),
-      file());
+  const Scenario s =
+      parseScenario(edited("    shape: cylinder\n    radius: 0.03\n    height: 0.1\n",
+                           "    shape: box\n    size: [0.04, {uniform: [0.05, 0.06]}, 0.12]\n"),
+                    file());
   const ObjectSpec& box = s.objects[0];
   EXPECT_EQ(box.shape, ShapeKind::kBox);
   expectFixed(box.size_xy[0], 0.04);
@@ -308,9 +310,9 @@ TEST_F(ScenarioFileTest, StringWhereNumberExpected) {
 
 TEST_F(ScenarioFileTest, DistributionWherePlainNumberRequired) {
   const auto errors = errorsOf(std::string(kValid) + "gripper: {grip_force: {uniform: [1, 2]}}\n");
-  EXPECT_TRUE(hasErrorWith(errors, "18:23",
-                           {"'gripper.grip_force' must be a plain number",
-                            "distributions are not allowed"}));
+  EXPECT_TRUE(hasErrorWith(
+      errors, "18:23",
+      {"'gripper.grip_force' must be a plain number", "distributions are not allowed"}));
 }
 
 TEST_F(ScenarioFileTest, MissingModelFileNamesTheKey) {
@@ -346,8 +348,8 @@ TEST_F(ScenarioFileTest, ObjectOffTheTable) {
                            "14:15", {"'objects[0].position'", "off the table"}));
   // Inside at the centre, but its footprint overhangs at a corner of the position support.
   EXPECT_TRUE(hasErrorWith(
-      errorsOf(edited("position: [0.5, 0.0]", "position: [0.5, {uniform: [-0.2, 0.48]}]")),
-      "14:15", {"'objects[0].position'", "off the table"}));
+      errorsOf(edited("position: [0.5, 0.0]", "position: [0.5, {uniform: [-0.2, 0.48]}]")), "14:15",
+      {"'objects[0].position'", "off the table"}));
   // The largest radius of its support counts: 0.96 + 0.06 > 1, though 0.96 + 0.01 fits.
   std::string wide = edited("radius: 0.03", "radius: {uniform: [0.01, 0.06]}");
   wide.replace(wide.find("[0.5, 0.0]"), 10, "[0.96, 0.0]");
@@ -376,8 +378,8 @@ TEST_F(ScenarioFileTest, MissingRequiredKeyNamesKeyAtTheMap) {
 TEST_F(ScenarioFileTest, UnknownTaskTypeListsTheValidOnes) {
   const auto errors = errorsOf(edited("type: pick", "type: place"));
   ASSERT_EQ(errors.size(), 1u) << joined(errors);
-  EXPECT_TRUE(hasError(errors, "16:9",
-                       "unknown task type 'place' in 'task.type'; expected one of: pick"));
+  EXPECT_TRUE(
+      hasError(errors, "16:9", "unknown task type 'place' in 'task.type'; expected one of: pick"));
 }
 
 TEST_F(ScenarioFileTest, TargetNamingNoObject) {
@@ -404,35 +406,38 @@ TEST_F(ScenarioFileTest, AllErrorsOfAFileAreReportedInFileOrder) {
     EXPECT_EQ(e.errors()[0].rfind(file() + ":7:3: error: unknown key 'table.heigth'", 0), 0u);
     EXPECT_EQ(e.errors()[1], file() + ":13:11: error: 'objects[0].mass' must be > 0, got -0.3");
     EXPECT_EQ(e.errors()[2].rfind(file() + ":16:9: error: unknown task type 'place'", 0), 0u);
-    EXPECT_EQ(std::string(e.what()),
-              e.errors()[0] + "\n" + e.errors()[1] + "\n" + e.errors()[2]);
+    EXPECT_EQ(std::string(e.what()), e.errors()[0] + "\n" + e.errors()[1] + "\n" + e.errors()[2]);
   }
 }
 
 TEST_F(ScenarioFileTest, ShapeSpecificKeys) {
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("    shape: cylinder\n", "    shape: box\n")), "11:5",
                            {"'objects[0].radius' is only valid for shape cylinder"}));
-  EXPECT_TRUE(hasErrorWith(errorsOf(edited("    radius: 0.03\n", "    radius: 0.03\n    size: "
-                                                                   "[1, 1, 1]\n")),
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("    radius: 0.03\n",
+                                           "    radius: 0.03\n    size: "
+                                           "[1, 1, 1]\n")),
                            "12:5", {"'objects[0].size' is only valid for shape box"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("shape: cylinder", "shape: sphere")), "10:12",
                            {"'objects[0].shape' must be one of: cylinder, box"}));
 }
 
 TEST_F(ScenarioFileTest, DuplicateNamesAndKeys) {
-  const std::string two = edited("task:", "  - {name: can, shape: cylinder, radius: 0.03, "
-                                          "height: 0.1, mass: 0.3, position: [0.2, 0.2]}\ntask:");
-  EXPECT_TRUE(hasErrorWith(errorsOf(two), "15:12", {"'objects[1].name' 'can' is already used by objects[0]"}));
+  const std::string two = edited("task:",
+                                 "  - {name: can, shape: cylinder, radius: 0.03, "
+                                 "height: 0.1, mass: 0.3, position: [0.2, 0.2]}\ntask:");
+  EXPECT_TRUE(hasErrorWith(errorsOf(two), "15:12",
+                           {"'objects[1].name' 'can' is already used by objects[0]"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("    mass: 0.3\n", "    mass: 0.3\n    mass: 0.4\n")),
                            "14:5", {"duplicate key 'objects[0].mass'"}));
 }
 
 TEST_F(ScenarioFileTest, CameraErrors) {
-  const std::string base = std::string(kValid) + "cameras:\n  - name: c\n    resolution: [64, 48]\n"
-                                                 "    fovy_deg: 60\n    position: [1, 0, 1]\n";
+  const std::string base = std::string(kValid) +
+                           "cameras:\n  - name: c\n    resolution: [64, 48]\n"
+                           "    fovy_deg: 60\n    position: [1, 0, 1]\n";
   // Line 19 is "  - name: c"; the camera map starts at 19:5.
-  EXPECT_TRUE(hasErrorWith(errorsOf(base), "19:5", {"exactly one of look_at, quaternion",
-                                                    "neither"}));
+  EXPECT_TRUE(
+      hasErrorWith(errorsOf(base), "19:5", {"exactly one of look_at, quaternion", "neither"}));
   EXPECT_TRUE(hasErrorWith(
       errorsOf(base + "    look_at: [0, 0, 0]\n    quaternion: [1, 0, 0, 0]\n"), "19:5",
       {"'cameras[0]' must give exactly one of look_at, quaternion; got both"}));
@@ -449,8 +454,8 @@ TEST_F(ScenarioFileTest, CameraErrors) {
   EXPECT_TRUE(hasErrorWith(errorsOf(looking + "    shadows: maybe\n"), "24:14",
                            {"'cameras[0].shadows' must be true or false"}));
   looking.replace(looking.find("fovy_deg: 60"), 12, "fovy_deg: 180");
-  EXPECT_TRUE(hasError(errorsOf(looking), "21:15",
-                       "'cameras[0].fovy_deg' must be in (0, 180), got 180"));
+  EXPECT_TRUE(
+      hasError(errorsOf(looking), "21:15", "'cameras[0].fovy_deg' must be in (0, 180), got 180"));
 }
 
 TEST_F(ScenarioFileTest, UnreadableFileNamesTheFile) {
@@ -468,8 +473,9 @@ TEST_F(ScenarioFileTest, UnreadableFileNamesTheFile) {
 // Garbage in every position of the valid file: only ScenarioError may come out, never a crash
 // or another exception (yaml-cpp conversions must all be caught and reported).
 TEST_F(ScenarioFileTest, GarbageNeverEscapesAsAnotherException) {
-  const std::vector<std::string> junk = {"", "~", "[]", "{}", "[1, [2]]", "{a: 1}", "\"x\"",
-                                         "-1e999", ".nan", "0x10", "true", "*alias", "&a 3"};
+  const std::vector<std::string> junk = {"",       "~",      "[]",     "{}",   "[1, [2]]",
+                                         "{a: 1}", "\"x\"",  "-1e999", ".nan", "0x10",
+                                         "true",   "*alias", "&a 3"};
   std::istringstream lines(kValid);
   std::vector<std::string> all;
   for (std::string l; std::getline(lines, l);) all.push_back(l);
@@ -488,8 +494,8 @@ TEST_F(ScenarioFileTest, GarbageNeverEscapesAsAnotherException) {
       }
     }
   }
-  for (const char* doc : {"", "42", "[1, 2]", "robot: 5", "objects: {a: 1}", "? [a]\n: 1\n",
-                          "--- \n...\n", "\t"}) {
+  for (const char* doc :
+       {"", "42", "[1, 2]", "robot: 5", "objects: {a: 1}", "? [a]\n: 1\n", "--- \n...\n", "\t"}) {
     EXPECT_THROW(parseScenario(doc, file()), ScenarioError) << doc;
   }
 }
@@ -600,7 +606,8 @@ TEST_F(SampleTest, EveryDrawnValueIsWithinItsDistribution) {
       expectWithin(o.X_WO.translation().x(), spec.xy[0], spec.name + " x");
       expectWithin(o.X_WO.translation().y(), spec.xy[1], spec.name + " y");
       EXPECT_NEAR(yawDeg(o.X_WO), std::clamp(yawDeg(o.X_WO), spec.yaw_deg.lo(), spec.yaw_deg.hi()),
-                  1e-9) << spec.name << " yaw";
+                  1e-9)
+          << spec.name << " yaw";
     }
     const Eigen::Vector3d eye = inst.cameras[0].X_WC.translation();
     expectWithin(eye.x(), scenario_.cameras[0].position[0], "camera x");
@@ -619,9 +626,10 @@ TEST_F(SampleTest, ObjectsStandUprightOnTheTableWithoutOverlap) {
       const Eigen::Vector3d p = o.X_WO.translation();
       EXPECT_DOUBLE_EQ(p.z(), t.height + o.height / 2) << o.name;
       EXPECT_NEAR((o.X_WO.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(),
-                  0.0, 1e-12) << o.name;
-      const double r = o.shape == ShapeKind::kCylinder ? o.radius
-                                                       : 0.5 * std::hypot(o.size.x(), o.size.y());
+                  0.0, 1e-12)
+          << o.name;
+      const double r =
+          o.shape == ShapeKind::kCylinder ? o.radius : 0.5 * std::hypot(o.size.x(), o.size.y());
       EXPECT_LE(std::abs(p.x() - t.center_xy[0]) + r, t.size[0] / 2) << o.name << " seed " << seed;
       EXPECT_LE(std::abs(p.y() - t.center_xy[1]) + r, t.size[1] / 2) << o.name << " seed " << seed;
       for (const auto& [c, other_r] : footprints) {
@@ -660,11 +668,13 @@ TEST_F(SampleTest, TargetIndexNamesTheTaskTarget) {
 
 TEST_F(ScenarioFileTest, SampleErrorWhenObjectsCannotFit) {
   // Ten cans of 0.1 m diameter on a 0.3 m square table: at most a few fit.
-  std::string text = "robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}\n"
-                     "table: {size: [0.3, 0.3], center: [0, 0]}\n"
-                     "objects:\n";
+  std::string text =
+      "robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}\n"
+      "table: {size: [0.3, 0.3], center: [0, 0]}\n"
+      "objects:\n";
   for (int i = 0; i < 10; ++i) {
-    text += "  - {name: can" + std::to_string(i) + ", shape: cylinder, radius: 0.05, height: 0.1,"
+    text += "  - {name: can" + std::to_string(i) +
+            ", shape: cylinder, radius: 0.05, height: 0.1,"
             " mass: 0.2, position: [{uniform: [-0.09, 0.09]}, {uniform: [-0.09, 0.09]}]}\n";
   }
   text += "task: {type: pick, target: can0}\n";
@@ -691,8 +701,8 @@ TEST(LookAtTest, OpticalAxisPointsAtTheTargetAndImageIsUpright) {
   const Eigen::Matrix3d R = lookAtRotation(eye, target);
   expectRotation(R);
   EXPECT_NEAR((R.col(2) - (target - eye).normalized()).norm(), 0.0, 1e-12);
-  EXPECT_LT(R.col(1).z(), 0.0);                 // image y (down) has world-down component
-  EXPECT_NEAR(R.col(0).z(), 0.0, 1e-12);        // image x is horizontal: no roll
+  EXPECT_LT(R.col(1).z(), 0.0);           // image y (down) has world-down component
+  EXPECT_NEAR(R.col(0).z(), 0.0, 1e-12);  // image x is horizontal: no roll
   // Looking along -x from +x, image right is world +y.
   EXPECT_NEAR((R.col(0) - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
 }
@@ -716,8 +726,7 @@ TEST_F(SampleTest, CameraFramesFromLookAtAndQuaternion) {
   EXPECT_LT(front.X_WC.linear().col(1).z(), 0.0);
   EXPECT_EQ(front.width, 640);
   const CameraInstance& top = inst.cameras[1];
-  EXPECT_TRUE(top.X_WC.linear().isApprox(
-      Eigen::Quaterniond(0, 1, 0, 0).toRotationMatrix(), 1e-12));
+  EXPECT_TRUE(top.X_WC.linear().isApprox(Eigen::Quaterniond(0, 1, 0, 0).toRotationMatrix(), 1e-12));
   EXPECT_EQ(top.X_WC.translation(), Eigen::Vector3d(0.5, 0, 1.5));
 }
 
