@@ -7,9 +7,11 @@ add_library(graspsim_perception
   clustering.cc
   cylinder.cc
   filters.cc
+  grasp.cc
   normals.cc
   lzf.cc
   pcd_io.cc
+  pipeline.cc
   plane.cc
   ply_io.cc
 )

@@ -1,0 +1,54 @@
+// The perception pipeline: cloud -> table plane -> clusters above it -> one cylinder per
+// cluster -> scored grasp candidates, with per-step timings.
+#pragma once
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "perception/cloud.h"
+#include "perception/clustering.h"
+#include "perception/cylinder.h"
+#include "perception/grasp.h"
+#include "perception/normals.h"
+#include "perception/plane.h"
+
+namespace graspsim::perception {
+
+struct PipelineOptions {
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  // sensor origin in the cloud's frame
+  // Working volume (cloud frame); the default is PCL's reference pass-through z in [0, 1.5] m.
+  Eigen::AlignedBox3f crop{Eigen::Vector3f(-INFINITY, -INFINITY, 0.0f), Eigen::Vector3f(INFINITY, INFINITY, 1.5f)};
+  NormalOptions normals;
+  PlaneOptions plane;
+  float min_height_above_plane = 0.015f;  // m: lower points are left to the table
+  float max_height_above_plane = 0.5f;
+  ClusterOptions clusters;
+  CylinderOptions cylinder;    // axis_direction is set to the table normal for each fit
+  bool upright_only = true;    // constrain cylinder axes to the table normal (objects standing)
+  float min_confidence = 0.2f; // weaker cylinder fits are dropped (with a note)
+  // A standing object's bottom is on the table, but the points near the table were cut: extend
+  // the extent down to the plane when the lowest surface point is this close above it.
+  float snap_to_table = 0.03f;
+  GraspOptions grasps;
+};
+
+struct PipelineTimings {  // wall-clock milliseconds per step
+  double crop = 0, normals = 0, plane = 0, clusters = 0, cylinders = 0, grasps = 0, total = 0;
+};
+
+struct PerceptionResult {
+  std::optional<Plane> plane;
+  std::vector<std::vector<int>> clusters;  // cloud indices, largest first
+  std::vector<Cylinder> cylinders;
+  std::vector<int> cylinder_cluster;       // cluster index of each cylinder
+  GraspPlan grasps;                        // candidates of all cylinders, best first
+  std::vector<std::string> notes;          // why clusters yielded no cylinder
+  PipelineTimings timings;
+};
+
+// Same cloud, options and generator state -> same result (timings aside).
+PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& options, std::mt19937_64& rng);
+
+}  // namespace graspsim::perception
