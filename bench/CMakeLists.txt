@@ -1,1 +1,5 @@
 # Google Benchmark programs: built by default, never run by ctest. See bench/RESULTS.md.
+
+add_executable(perception_bench perception_bench.cc)
+target_compile_options(perception_bench PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(perception_bench PRIVATE graspsim_perception benchmark::benchmark)

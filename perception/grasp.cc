@@ -38,13 +38,19 @@ std::vector<Eigen::Vector3f> obstaclesNear(const PointCloud& cloud, const std::v
 }
 
 // Smallest distance from any obstacle to either finger box (0 if one is inside), capped at `cap`.
+// Obstacles farther from the TCP than the boxes' bounding radius + cap cannot lower the result
+// and are skipped before the change of frame.
 float fingerClearance(const GraspCandidate& grasp, const GripperSpec& gripper,
                       const std::vector<Eigen::Vector3f>& obstacles, float cap) {
   const std::array<FingerBox, 2> boxes = fingerBoxes(grasp, gripper);
-  const Eigen::Quaternionf to_tcp = grasp.orientation.conjugate();
+  const float bound = boxes[0].center.norm() + boxes[0].half_extent.norm() + cap;
+  const float sq_bound = bound * bound;
+  const Eigen::Matrix3f to_tcp = grasp.orientation.conjugate().toRotationMatrix();
   float best = cap;
   for (const Eigen::Vector3f& p : obstacles) {
-    const Eigen::Vector3f q = to_tcp * (p - grasp.position);
+    const Eigen::Vector3f offset = p - grasp.position;
+    if (offset.squaredNorm() > sq_bound) continue;
+    const Eigen::Vector3f q = to_tcp * offset;
     for (const FingerBox& box : boxes) {
       const Eigen::Vector3f outside = ((q - box.center).cwiseAbs() - box.half_extent).cwiseMax(0.0f);
       best = std::min(best, outside.norm());
@@ -80,7 +86,10 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   }
   const Eigen::Vector3f& axis = cylinder.axis;
   const Eigen::Vector3f top = cylinder.center + 0.5f * cylinder.height * axis;
-  const float reach = cylinder.radius + cylinder.height + gripper.finger_length + width;
+  // Every finger box lies within this distance of the centre (TCPs are on the axis, inside the
+  // extent), so farther points need no check.
+  const float reach = 0.5f * cylinder.height + width / 2 + gripper.finger_thickness + gripper.finger_length +
+                      gripper.finger_width + options.clearance_for_full_score;
   const std::vector<Eigen::Vector3f> obstacles = obstaclesNear(cloud, target, cylinder.center, reach);
   const auto [u, v] = radialBasis(axis);
   Eigen::Vector3f to_viewer = viewpoint - cylinder.center;

@@ -1,0 +1,67 @@
+// The perception pipeline on the real mug scene (PCL's test data), per step, and the depth to
+// cloud conversion at VGA. Run: build/bin/perception_bench --benchmark_repetitions=10
+//   --benchmark_report_aggregates_only=true   (from the project root, for ../shared/data/).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "perception/pcd_io.h"
+#include "perception/pipeline.h"
+
+namespace graspsim::perception {
+namespace {
+
+const char* kMugPcd = "../shared/data/table_scene_mug_stereo_textured.pcd";
+
+const PointCloud& mugCloud() {
+  static const PointCloud cloud = readPcd(kMugPcd);
+  return cloud;
+}
+
+// Whole pipeline; the per-step wall times (ms, mean over the iterations) are counters.
+void BM_PipelineMug(benchmark::State& state) {
+  if (!std::filesystem::exists(kMugPcd)) {
+    state.SkipWithError("shared data file absent: ../shared/data/table_scene_mug_stereo_textured.pcd");
+    return;
+  }
+  const PointCloud& cloud = mugCloud();
+  PipelineTimings sum;
+  size_t cylinders = 0;
+  for (auto _ : state) {
+    std::mt19937_64 rng(1);
+    const PerceptionResult result = runPipeline(cloud, PipelineOptions{}, rng);
+    benchmark::DoNotOptimize(result.grasps.candidates.data());
+    cylinders = result.cylinders.size();
+    sum.crop += result.timings.crop;
+    sum.normals += result.timings.normals;
+    sum.plane += result.timings.plane;
+    sum.clusters += result.timings.clusters;
+    sum.cylinders += result.timings.cylinders;
+    sum.grasps += result.timings.grasps;
+  }
+  const double n = double(state.iterations());
+  state.counters["crop_ms"] = sum.crop / n;
+  state.counters["normals_ms"] = sum.normals / n;
+  state.counters["plane_ms"] = sum.plane / n;
+  state.counters["clusters_ms"] = sum.clusters / n;
+  state.counters["cylinders_ms"] = sum.cylinders / n;
+  state.counters["grasps_ms"] = sum.grasps / n;
+  state.counters["n_cylinders"] = double(cylinders);
+}
+BENCHMARK(BM_PipelineMug)->Unit(benchmark::kMillisecond);
+
+void BM_CloudFromDepthVga(benchmark::State& state) {
+  const Intrinsics K{640, 480, 525.0, 525.0, 319.5, 239.5};
+  const std::vector<float> depth(size_t(K.width * K.height), 0.8f);
+  const std::vector<uint8_t> rgb(depth.size() * 3, 100);
+  for (auto _ : state) {
+    PointCloud cloud = cloudFromDepth(depth.data(), rgb.data(), K, Eigen::Isometry3d::Identity());
+    benchmark::DoNotOptimize(cloud.points.data());
+  }
+}
+BENCHMARK(BM_CloudFromDepthVga)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace graspsim::perception
+
+BENCHMARK_MAIN();
