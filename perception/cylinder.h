@@ -26,7 +26,7 @@ struct CylinderOptions {
   // PCL's inlier distance: w * (angle between point normal and surface normal, rad, in
   // [0, pi/2]) + (1 - w) * |distance to axis - radius| (m), compared to distance_threshold.
   float normal_distance_weight = 0.1f;
-  float distance_threshold = 0.01f;
+  float distance_threshold = 0.015f;
   float min_radius = 0.005f, max_radius = 0.1f;  // m
   // Optional axis constraint: within max_axis_angle_deg of +-axis_direction.
   std::optional<Eigen::Vector3f> axis_direction;
