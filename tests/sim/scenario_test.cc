@@ -155,7 +155,7 @@ TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   EXPECT_TRUE(fs::path(s.robot.model).is_absolute());
   EXPECT_TRUE(fs::exists(s.robot.model));
   EXPECT_EQ(s.robot.base_position, Eigen::Vector3d::Zero());
-  EXPECT_EQ(s.robot.base_yaw_deg, 0.0);
+  EXPECT_EQ(s.robot.base_yaw_deg, 180.0);
   const std::array<double, 6> home{0, -1.5708, 1.5708, -1.5708, -1.5708, 0};
   EXPECT_EQ(s.robot.home, home);
   EXPECT_EQ(s.gripper.grip_force, 40.0);
