@@ -2,7 +2,7 @@
 # Depends on nothing else of ours.
 add_library(graspsim_sim
   camera.cc
-  contacts.cc
+  checks.cc
   controller.cc
   mujoco_version.cc
   scenario.cc

@@ -42,7 +42,7 @@ std::string composeXml(const SceneInstance& inst) {
     << "  <include file=\"" << sc.robot.model << "\"/>\n"
     // 1 kHz; elliptic cones and noslip iterations keep held objects from creeping.
     << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"3\"/>\n"
-    << "  <size nconmax=\"500\" njmax=\"2000\"/>\n"
+    << "  <size nconmax=\"200\" njmax=\"1000\"/>\n"
     << "  <visual>\n"
     << "    <global offwidth=\"" << off_w << "\" offheight=\"" << off_h << "\"/>\n"
     // No multisampling: depth must be the pixel centre's, not some sample's.

@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# Our test main: fails a test on any MuJoCo warning it did not announce.
+add_library(graspsim_test_main STATIC test_main.cc)
+target_compile_options(graspsim_test_main PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(graspsim_test_main PUBLIC GTest::gtest mujoco::mujoco)
+target_include_directories(graspsim_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # graspsim_add_test(NAME src.cc... LIBS lib...): one GoogleTest binary, its tests discovered by
 # ctest. Tests run from the source root so that scenarios/ and models/ resolve.
 function(graspsim_add_test name)
@@ -7,7 +13,7 @@ function(graspsim_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${GRASPSIM_WARNINGS})
   target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspsim_test_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -23,3 +29,4 @@ graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIB
 graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception)
+graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "planner/dls_ik.h"
-#include "sim/contacts.h"
+#include "sim/checks.h"
 #include "sim/controller.h"
 
 namespace graspsim::runner {
@@ -279,10 +279,9 @@ class Executor {
   // One control step and the checks that apply at every step.
   bool step() {
     sim::controlStep(world_, controller_);
-    const mjData* d = world_.data();
-    if (diverged(d)) {
+    if (const std::string fault = sim::simulationFault(world_); !fault.empty()) {
       result_.outcome = EpisodeOutcome::kDiverged;
-      return finish(false, "simulation diverged at t = " + std::to_string(now()) + " s");
+      return finish(false, "simulation diverged: " + fault);
     }
     const std::string contact = sim::unexpectedRobotContact(world_, target_);
     if (!contact.empty()) {
@@ -304,20 +303,6 @@ class Executor {
       return finish(false, "wall-clock budget of " + std::to_string(sc_.budgets.wall_time_s) + " s exceeded");
     }
     return true;
-  }
-
-  bool diverged(const mjData* d) const {
-    const mjModel* m = world_.model();
-    for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL}) {
-      if (d->warning[w].number > 0) return true;
-    }
-    for (int i = 0; i < m->nq; ++i) {
-      if (!std::isfinite(d->qpos[i])) return true;
-    }
-    for (int i = 0; i < m->nv; ++i) {
-      if (!std::isfinite(d->qvel[i])) return true;
-    }
-    return false;
   }
 
   sim::World& world_;

@@ -1,4 +1,5 @@
-// Queries over the world's current contacts, for the physical checks after each stage.
+// Physical checks on the world's current state: contacts (after each stage and each step) and
+// simulation faults.
 #pragma once
 
 #include <string>
@@ -19,5 +20,10 @@ PadContacts padContacts(const World& world, int object);
 // there is none. Finger geoms (pads and fingers) touching `grasp_object` are allowed; pass -1
 // to allow no object contact at all.
 std::string unexpectedRobotContact(const World& world, int grasp_object);
+
+// Why the simulation can no longer be trusted ("qacc is not finite at t = 1.234 s" style), or
+// "" when it is sound: NaN/Inf in qpos/qvel, or MuJoCo's bad-qpos/qvel/qacc/ctrl warnings (after
+// a bad qacc MuJoCo silently resets the state, so the warning counter is the only trace).
+std::string simulationFault(const World& world);
 
 }  // namespace graspsim::sim

@@ -1,4 +1,8 @@
-#include "sim/contacts.h"
+#include "sim/checks.h"
+
+#include <array>
+#include <cmath>
+#include <utility>
 
 namespace graspsim::sim {
 namespace {
@@ -47,6 +51,35 @@ std::string unexpectedRobotContact(const World& world, int grasp_object) {
     return pair;
   }
   return {};
+}
+
+std::string simulationFault(const World& world) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  static constexpr std::array<std::pair<int, const char*>, 4> kWarnings = {{
+      {mjWARN_BADQPOS, "MuJoCo reported a bad qpos"},
+      {mjWARN_BADQVEL, "MuJoCo reported a bad qvel"},
+      {mjWARN_BADQACC, "MuJoCo reported a bad qacc (and reset the state)"},
+      {mjWARN_BADCTRL, "MuJoCo reported a bad ctrl"},
+  }};
+  std::string fault;
+  for (const auto& [warning, text] : kWarnings) {
+    if (d->warning[warning].number > 0) {
+      fault = text;
+      break;
+    }
+  }
+  for (int i = 0; i < m->nq && fault.empty(); ++i) {
+    if (!std::isfinite(d->qpos[i])) fault = "qpos is not finite";
+  }
+  for (int i = 0; i < m->nv && fault.empty(); ++i) {
+    if (!std::isfinite(d->qvel[i])) fault = "qvel is not finite";
+  }
+  if (fault.empty()) return fault;
+  fault += " at t = ";
+  fault += std::to_string(d->time);
+  fault += " s";
+  return fault;
 }
 
 }  // namespace graspsim::sim
