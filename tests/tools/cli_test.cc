@@ -1,0 +1,142 @@
+// The graspsim binary as a user runs it: exit codes, messages and the files it writes.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun runCli(const std::string& args) {
+  const std::string cmd = std::string(GRASPSIM_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("graspsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    bundled_ = readText("scenarios/pick_cylinder.yaml");
+    // In the temp dir the relative model path would not resolve: make it absolute.
+    replace(bundled_, "../models/ur5e_gripper.xml", fs::absolute("models/ur5e_gripper.xml").string());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static void replace(std::string& text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  // Writes the bundled scenario with one edit; returns its path and the edited line (1-based).
+  std::pair<std::string, int> edited(const std::string& from, const std::string& to) {
+    std::string text = bundled_;
+    replace(text, from, to);
+    const size_t at = text.find(to);
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    const fs::path p = dir_ / "bad.yaml";
+    std::ofstream(p) << text;
+    return {p.string(), line};
+  }
+  void expectBadInput(const std::string& from, const std::string& to, const std::string& key) {
+    const auto [path, line] = edited(from, to);
+    const CliRun r = runCli("run " + path + " --oracle --out " + (dir_ / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(path + ":" + std::to_string(line) + ":"), std::string::npos)
+        << "expected " << path << ":" << line << ": in\n" << r.output;
+    EXPECT_NE(r.output.find(key), std::string::npos) << "expected key " << key << " in\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "result.json")) << "no result for bad input";
+  }
+
+  fs::path dir_;
+  std::string bundled_;
+};
+
+TEST_F(CliTest, UnknownKeyNamesFileLineAndKey) {
+  expectBadInput("    radius: {uniform", "    radus: {uniform", "radus");
+}
+TEST_F(CliTest, WrongTypeNamesFileLineAndKey) {
+  expectBadInput("mass: {uniform: [0.2, 0.4]}", "mass: heavy", "objects[0].mass");
+}
+TEST_F(CliTest, MissingModelFileNamesFileLineAndKey) {
+  expectBadInput(fs::absolute("models/ur5e_gripper.xml").string(), "/nonexistent/robot.xml", "robot.model");
+}
+TEST_F(CliTest, NegativeRadiusNamesFileLineAndKey) {
+  expectBadInput("radius: {uniform: [0.025, 0.040]}", "radius: -0.03", "objects[0].radius");
+}
+TEST_F(CliTest, ObjectOffTheTableNamesFileLineAndKey) {
+  expectBadInput("position: [{uniform: [0.40, 0.60]}", "position: [{uniform: [2.40, 2.60]}",
+                 "objects[0].position");
+}
+
+TEST_F(CliTest, RunWritesResultImagesAndCloud) {
+  const fs::path out = dir_ / "out";
+  const CliRun r = runCli("run scenarios/pick_cylinder.yaml --oracle --seed 4 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("success"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readText(out / "result.json"));
+  EXPECT_EQ(j["outcome"], "success");
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["seed"], 4);
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_GT(j["timings_ms"]["render"].get<double>(), 0.0);
+  const cv::Mat rgb = cv::imread((out / "rgb.png").string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat depth = cv::imread((out / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(rgb.empty());
+  ASSERT_FALSE(depth.empty());
+  EXPECT_EQ(rgb.type(), CV_8UC3);
+  EXPECT_EQ(depth.type(), CV_16UC1);
+  EXPECT_EQ(depth.cols, 640);
+  EXPECT_EQ(depth.rows, 480);
+  // The image centre sees the table about 1 m away: millimetres, not metres.
+  const uint16_t centre_mm = depth.at<uint16_t>(240, 320);
+  EXPECT_GT(centre_mm, 500);
+  EXPECT_LT(centre_mm, 1500);
+  EXPECT_EQ(readText(out / "cloud.ply").rfind("ply\n", 0), 0u);
+}
+
+TEST_F(CliTest, HelpAndUsageErrors) {
+  EXPECT_EQ(runCli("--help").exit_code, 0);
+  const CliRun help = runCli("run --help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--seed", "--out", "--oracle"}) {
+    EXPECT_NE(help.output.find(option), std::string::npos) << option;
+  }
+  EXPECT_EQ(runCli("").exit_code, 2);
+  EXPECT_EQ(runCli("run").exit_code, 2);
+  EXPECT_EQ(runCli("run scenarios/pick_cylinder.yaml --oracle --no-such-option").exit_code, 2);
+  const CliRun missing = runCli("run /nonexistent/scenario.yaml --oracle");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("/nonexistent/scenario.yaml"), std::string::npos) << missing.output;
+}
+
+}  // namespace
