@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "perception/cloud.h"
 #include "test_scenes.h"
 
 namespace graspsim::sim {
@@ -72,6 +73,39 @@ TEST_F(CameraTest, DepthMatchesRayCastsAlongPixelRays) {
   EXPECT_EQ(checked, 200);
   EXPECT_LE(edge_pixels, 10) << "too many pixels disagree with their ray: not just edges";
   EXPECT_LE(max_err, 1e-3);
+}
+
+TEST_F(CameraTest, CloudOfTheBoxFacesLiesOnThem) {
+  World world(scene_);
+  Renderer renderer(scene_);
+  const RgbdFrame f = renderer.capture(world, 0);
+  const PinholeIntrinsics& k = f.intrinsics;
+  const perception::PointCloud cloud = perception::cloudFromDepth(
+      f.depth.data(), f.rgb.data(), {k.width, k.height, k.fx, k.fy, k.cx, k.cy}, f.X_WC);
+  // The box (0.2 x 0.3 x 0.15 at (0.55, -0.2)): its top z = 0.15 and the face toward the camera
+  // x = 0.65. Sample points inside each face (5 mm from the edges), look up the cloud point at
+  // their pixel and require it on the face's plane.
+  const Eigen::Isometry3d X_CW = f.X_WC.inverse();
+  auto pointAt = [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector3d p_C = X_CW * p_W;
+    const int u = static_cast<int>(std::lround(k.fx * p_C.x() / p_C.z() + k.cx));
+    const int v = static_cast<int>(std::lround(k.fy * p_C.y() / p_C.z() + k.cy));
+    return cloud.points[static_cast<size_t>(v) * k.width + u].cast<double>();
+  };
+  double max_top = 0, max_front = 0;
+  for (double a = 0.0; a <= 1.0; a += 0.1) {
+    for (double b = 0.0; b <= 1.0; b += 0.1) {
+      const Eigen::Vector3d on_top(0.455 + 0.19 * a, -0.345 + 0.29 * b, 0.15);
+      const Eigen::Vector3d on_front(0.65, -0.345 + 0.29 * a, 0.005 + 0.14 * b);
+      const Eigen::Vector3d pt = pointAt(on_top), pf = pointAt(on_front);
+      ASSERT_TRUE(perception::isFinite(pt.cast<float>()));
+      ASSERT_TRUE(perception::isFinite(pf.cast<float>()));
+      max_top = std::max(max_top, std::abs(pt.z() - 0.15));
+      max_front = std::max(max_front, std::abs(pf.x() - 0.65));
+    }
+  }
+  EXPECT_LE(max_top, 1e-3);
+  EXPECT_LE(max_front, 1e-3);
 }
 
 TEST_F(CameraTest, RgbShowsTheRedCylinderWhereItIs) {
