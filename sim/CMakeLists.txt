@@ -4,7 +4,7 @@ add_library(graspsim_sim
   camera.cc
   checks.cc
   controller.cc
-  mujoco_version.cc
+  mujoco_setup.cc
   scenario.cc
   scene.cc
   trajectory.cc

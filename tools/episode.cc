@@ -7,6 +7,7 @@
 #include "planner/dls_ik.h"
 #include "sim/checks.h"
 #include "sim/controller.h"
+#include "sim/mujoco_setup.h"
 
 namespace graspsim::runner {
 
@@ -278,7 +279,12 @@ class Executor {
 
   // One control step and the checks that apply at every step.
   bool step() {
-    sim::controlStep(world_, controller_);
+    try {
+      sim::controlStep(world_, controller_);
+    } catch (const sim::MujocoError& e) {
+      result_.outcome = EpisodeOutcome::kDiverged;
+      return finish(false, e.what());
+    }
     if (const std::string fault = sim::simulationFault(world_); !fault.empty()) {
       result_.outcome = EpisodeOutcome::kDiverged;
       return finish(false, "simulation diverged: " + fault);

@@ -15,7 +15,7 @@
 
 #include "perception/cloud.h"
 #include "perception/ply_io.h"
-#include "sim/mujoco_version.h"
+#include "sim/mujoco_setup.h"
 #include "sim/scenario.h"
 #include "sim/scene.h"
 #include "tools/episode.h"
@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
     std::cerr << "graspsim: error: " << mismatch << "\n";
     return kExitBadInput;
   }
+  sim::throwOnMujocoErrors();
   CLI::App app{"graspsim: headless robot grasping scenarios in MuJoCo (no ROS, GPU or display)"};
   app.require_subcommand(1);
 

@@ -1,4 +1,4 @@
-#include "sim/mujoco_version.h"
+#include "sim/mujoco_setup.h"
 
 #include <mujoco/mujoco.h>
 
@@ -12,5 +12,11 @@ std::string mujocoVersionMismatch() {
          " does not match library version " + std::to_string(mj_version()) +
          "; rebuild graspsim against the installed libmujoco-dev";
 }
+
+namespace {
+void throwMujocoError(const char* message) { throw MujocoError(std::string("MuJoCo error: ") + message); }
+}  // namespace
+
+void throwOnMujocoErrors() { mju_user_error = throwMujocoError; }
 
 }  // namespace graspsim::sim
