@@ -35,3 +35,4 @@ graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 target_compile_definitions(tools_cli_test PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
 add_dependencies(tools_cli_test graspsim)
+graspsim_add_test(sim_mujoco_setup_test SOURCES sim/mujoco_setup_test.cc LIBS graspsim_sim)
