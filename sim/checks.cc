@@ -30,9 +30,11 @@ PadContacts padContacts(const World& world, int object) {
 }
 
 std::string unexpectedRobotContact(const World& world, int grasp_object) {
-  const mjModel* m = world.model();
-  const mjData* d = world.data();
-  const Scene& scene = world.scene();
+  return unexpectedRobotContact(world.scene(), world.data(), grasp_object);
+}
+
+std::string unexpectedRobotContact(const Scene& scene, const mjData* d, int grasp_object) {
+  const mjModel* m = scene.model();
   const SceneIds& ids = scene.ids();
   const int target_geom = grasp_object >= 0 ? ids.object_geom[grasp_object] : -2;
   auto isFinger = [&](int body) { return body == ids.finger_left_body || body == ids.finger_right_body; };

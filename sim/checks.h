@@ -20,6 +20,8 @@ PadContacts padContacts(const World& world, int object);
 // there is none. Finger geoms (pads and fingers) touching `grasp_object` are allowed; pass -1
 // to allow no object contact at all.
 std::string unexpectedRobotContact(const World& world, int grasp_object);
+// The same over any mjData of the scene whose contacts are current (e.g. a planner's own).
+std::string unexpectedRobotContact(const Scene& scene, const mjData* d, int grasp_object);
 
 // Why the simulation can no longer be trusted ("qacc is not finite at t = 1.234 s" style), or
 // "" when it is sound: NaN/Inf in qpos/qvel, or MuJoCo's bad-qpos/qvel/qacc/ctrl warnings (after

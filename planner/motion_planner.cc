@@ -1,0 +1,265 @@
+#include "planner/motion_planner.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+namespace graspsim::planner {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+const char* planStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSuccess: return "success";
+    case PlanStatus::kStartInCollision: return "start_in_collision";
+    case PlanStatus::kGoalInCollision: return "goal_in_collision";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kApproximate: return "approximate";
+    case PlanStatus::kInvalidRequest: return "invalid_request";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// A distinct, reproducible 32-bit seed per (query seed, stream).
+uint32_t streamSeed(uint64_t seed, uint64_t stream) {
+  uint64_t x = seed * 0x9e3779b97f4a7c15ULL + stream * 0xbf58476d1ce4e5b9ULL + 1;
+  x ^= x >> 31;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 29;
+  return static_cast<uint32_t>(x) | 1u;  // OMPL treats seed 0 as "not set"
+}
+
+// OMPL's generators are seeded from one process-wide sequence; these subclasses reseed their
+// own so that a query depends on its seed only.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+template <class Planner>
+class Seeded : public Planner {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, uint32_t seed) : Planner(si) { this->rng_.setLocalSeed(seed); }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+ArmVector toArm(const ob::State* s) {
+  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  ArmVector q;
+  for (int i = 0; i < sim::kArmDof; ++i) q[i] = r->values[i];
+  return q;
+}
+
+void fromArm(const ArmVector& q, ob::State* s) {
+  auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+  for (int i = 0; i < sim::kArmDof; ++i) r->values[i] = q[i];
+}
+
+// Checks a motion at equal steps chosen so that no robot point moves more than the bound.
+class PointMotionValidator : public ob::MotionValidator {
+ public:
+  PointMotionValidator(const ob::SpaceInformationPtr& si, const ValidityChecker& checker,
+                       const ArmVector& reach, double max_point_motion, int allowed_object)
+      : ob::MotionValidator(si), checker_(checker), reach_(reach), bound_(max_point_motion),
+        allowed_(allowed_object) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    std::pair<ob::State*, double> unused{nullptr, 0.0};
+    return checkMotion(s1, s2, unused);
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    const ArmVector a = toArm(s1), b = toArm(s2);
+    const int n = motionSteps(a, b, reach_, bound_);
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      if (!checker_.isValid(a + (b - a) * t, allowed_)) {
+        invalid_++;
+        if (last_valid.first != nullptr) fromArm(a + (b - a) * (static_cast<double>(k - 1) / n), last_valid.first);
+        last_valid.second = static_cast<double>(k - 1) / n;
+        return false;
+      }
+    }
+    valid_++;
+    return true;
+  }
+
+ private:
+  const ValidityChecker& checker_;
+  ArmVector reach_;
+  double bound_;
+  int allowed_;
+};
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si, uint32_t seed) {
+  if (name == "RRTConnect") return std::make_shared<Seeded<og::RRTConnect>>(si, seed);
+  if (name == "RRTstar") return std::make_shared<Seeded<og::RRTstar>>(si, seed);
+  if (name == "PRM") return std::make_shared<Seeded<og::PRM>>(si, seed);
+  if (name == "KPIECE1") return std::make_shared<Seeded<og::KPIECE1>>(si, seed);
+  if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);  // draws only from samplers
+  return nullptr;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+ArmVector pointMotionPerRadian(const sim::Scene& scene) {
+  const mjModel* m = scene.model();
+  const sim::SceneIds& ids = scene.ids();
+  // Each body's largest reach from its own origin: its geoms' bounding spheres.
+  std::vector<double> extent(m->nbody, 0.0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const Eigen::Map<const Eigen::Vector3d> pos(m->geom_pos + 3 * g);
+    extent[m->geom_bodyid[g]] = std::max(extent[m->geom_bodyid[g]], pos.norm() + m->geom_rbound[g]);
+  }
+  ArmVector r = ArmVector::Zero();
+  for (int i = 0; i < sim::kArmDof; ++i) {
+    const int joint_body = m->jnt_bodyid[m->dof_jntid[ids.arm_dof[i]]];
+    for (int b = joint_body; b <= ids.last_robot_body; ++b) {
+      // Chain length from the joint's body down to b bounds their distance in any pose.
+      double chain = 0.0;
+      int k = b;
+      while (k != joint_body && k > 0) {
+        chain += Eigen::Map<const Eigen::Vector3d>(m->body_pos + 3 * k).norm();
+        k = m->body_parentid[k];
+      }
+      if (k != joint_body) continue;  // not in this joint's subtree
+      r[i] = std::max(r[i], chain + extent[b]);
+    }
+  }
+  return r;
+}
+
+int motionSteps(const ArmVector& from, const ArmVector& to, const ArmVector& reach, double max_point_motion) {
+  const double motion = (to - from).cwiseAbs().dot(reach);
+  return std::max(1, static_cast<int>(std::ceil(motion / max_point_motion)));
+}
+
+MotionPlanner::MotionPlanner(const sim::Scene& scene, const ValidityChecker& checker)
+    : scene_(scene), checker_(checker), reach_(pointMotionPerRadian(scene)) {}
+
+bool MotionPlanner::pathIsValid(const std::vector<ArmVector>& path, double max_point_motion,
+                                int allowed_object, std::string* why) const {
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (!checker_.isValid(path[i], allowed_object, why)) return false;
+    if (i + 1 == path.size()) break;
+    const int n = motionSteps(path[i], path[i + 1], reach_, max_point_motion);
+    for (int k = 1; k < n; ++k) {
+      if (!checker_.isValid(path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n),
+                            allowed_object, why)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
+                               const PlannerOptions& options) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  auto done = [&](PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.planning_time_s = secondsSince(t0);
+    return result;
+  };
+  std::string why;
+  if (!checker_.isValid(start, options.allowed_object, &why)) {
+    return done(PlanStatus::kStartInCollision, "start state invalid: " + why);
+  }
+  if (!checker_.isValid(goal, options.allowed_object, &why)) {
+    return done(PlanStatus::kGoalInCollision, "goal state invalid: " + why);
+  }
+  if (!(options.time_budget_s > 0) || !(options.max_point_motion > 0)) {
+    return done(PlanStatus::kInvalidRequest, "time budget and point-motion bound must be positive");
+  }
+
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  auto space = std::make_shared<ob::RealVectorStateSpace>(sim::kArmDof);
+  ob::RealVectorBounds bounds(sim::kArmDof);
+  const ArmVector lower = scene_.armLowerLimits(), upper = scene_.armUpperLimits();
+  for (int i = 0; i < sim::kArmDof; ++i) {
+    bounds.setLow(i, lower[i]);
+    bounds.setHigh(i, upper[i]);
+  }
+  space->setBounds(bounds);
+  uint64_t stream = 0;
+  space->setStateSamplerAllocator([seed = options.seed, &stream](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, streamSeed(seed, ++stream));
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const int allowed = options.allowed_object;
+  si->setStateValidityChecker([this, allowed](const ob::State* s) { return checker_.isValid(toArm(s), allowed); });
+  si->setMotionValidator(std::make_shared<PointMotionValidator>(si, checker_, reach_, options.max_point_motion, allowed));
+  si->setup();
+
+  ob::PlannerPtr planner = makePlanner(options.planner, si, streamSeed(options.seed, 1000));
+  if (!planner) {
+    return done(PlanStatus::kInvalidRequest, "unknown planner '" + options.planner +
+                                                 "'; expected one of: RRTConnect, RRTstar, PRM, BiTRRT, KPIECE1");
+  }
+  // Replan (new streams) while the fine verification rejects a path and time remains.
+  for (int attempt = 0;; ++attempt) {
+    const double remaining = options.time_budget_s - secondsSince(t0);
+    if (remaining <= 0) break;
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> s(space), g(space);
+    fromArm(start, s.get());
+    fromArm(goal, g.get());
+    pdef->setStartAndGoalStates(s, g);
+    planner->clear();
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(remaining));
+    if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+      return done(PlanStatus::kApproximate, "only an approximate solution within " +
+                                                std::to_string(options.time_budget_s) + " s");
+    }
+    if (status != ob::PlannerStatus::EXACT_SOLUTION) break;
+    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (options.simplify) {
+      SeededSimplifier simplifier(si, streamSeed(options.seed, 2000 + attempt));
+      const double left = std::max(0.0, options.time_budget_s - secondsSince(t0));
+      simplifier.simplify(*path, ob::timedPlannerTerminationCondition(left));
+    }
+    result.path.clear();
+    for (const ob::State* st : path->getStates()) result.path.push_back(toArm(st));
+    if (pathIsValid(result.path, options.verify_point_motion, allowed, &why)) {
+      return done(PlanStatus::kSuccess, "");
+    }
+    result.path.clear();
+  }
+  return done(PlanStatus::kTimeout, "no path within the time budget of " +
+                                        std::to_string(options.time_budget_s) + " s (" + options.planner + ")");
+}
+
+}  // namespace graspsim::planner
