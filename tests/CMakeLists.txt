@@ -25,3 +25,4 @@ graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS gr
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception)
 graspsim_add_test(planner_robot_model_test SOURCES planner/robot_model_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim_planner)
