@@ -27,3 +27,4 @@ graspsim_add_test(planner_robot_model_test SOURCES planner/robot_model_test.cc L
 graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_dls_ik_test SOURCES planner/dls_ik_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_allocation_test SOURCES planner/allocation_test.cc LIBS graspsim_planner)
