@@ -22,7 +22,8 @@ const ArmVector kTarget = (ArmVector() << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finis
 
 std::shared_ptr<const sim::Scene> bundledScene() {
   static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
-  static const std::shared_ptr<const sim::Scene> scene = sim::Scene::compile(sim::sample(scenario, 1));
+  static const std::shared_ptr<const sim::Scene> scene =
+      sim::Scene::compile(sim::sample(scenario, 1));
   return scene;
 }
 

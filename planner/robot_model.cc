@@ -16,7 +16,8 @@ namespace {
 Eigen::Isometry3d localPose(const mjtNum* pos, const mjtNum* quat) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  X.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
   return X;
 }
 
@@ -71,8 +72,10 @@ void requireSimpleHinge(const mjModel* m, int joint) {
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z).normalized().toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return X;
 }
 
@@ -86,9 +89,9 @@ std::string readFile(const std::string& path) {
 
 // The joints from base_link down to tip_link, base first.
 std::vector<urdf::JointConstSharedPtr> chainJoints(const urdf::ModelInterface& urdf,
-                                                    const std::string& path,
-                                                    const std::string& base_link,
-                                                    const std::string& tip_link) {
+                                                   const std::string& path,
+                                                   const std::string& base_link,
+                                                   const std::string& tip_link) {
   for (const std::string& name : {base_link, tip_link}) {
     if (urdf.getLink(name) == nullptr) {
       throw RobotModelError(path + ": error: no link named '" + name + "'");

@@ -34,10 +34,10 @@ struct RevoluteJoint {
 struct RobotModel {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // base in the world
   std::array<RevoluteJoint, kArmDof> joints;
-  Eigen::Isometry3d X_JF = Eigen::Isometry3d::Identity();  // flange in the last joint's frame
-  Eigen::Isometry3d X_FT = Eigen::Isometry3d::Identity();  // TCP in the flange
-  ArmVector lower_limits = ArmVector::Constant(-2 * M_PI);    // rad
-  ArmVector upper_limits = ArmVector::Constant(2 * M_PI);     // rad
+  Eigen::Isometry3d X_JF = Eigen::Isometry3d::Identity();   // flange in the last joint's frame
+  Eigen::Isometry3d X_FT = Eigen::Isometry3d::Identity();   // TCP in the flange
+  ArmVector lower_limits = ArmVector::Constant(-2 * M_PI);  // rad
+  ArmVector upper_limits = ArmVector::Constant(2 * M_PI);   // rad
   ArmVector velocity_limits = ArmVector::Constant(sim::kMaxJointVelocity);          // rad/s
   ArmVector acceleration_limits = ArmVector::Constant(sim::kMaxJointAcceleration);  // rad/s^2
 
@@ -50,7 +50,8 @@ struct RobotModel {
   // X_WB is the identity (URDF has no world); set it to place the robot. Throws
   // RobotModelError naming the file on a missing file, a parse error or a bad chain.
   static RobotModel fromUrdf(const std::string& path, const std::string& base_link,
-                             const std::string& tip_link, const std::string& flange_link = "flange");
+                             const std::string& tip_link,
+                             const std::string& flange_link = "flange");
 
   bool withinLimits(const ArmVector& q) const {
     return (q.array() >= lower_limits.array()).all() && (q.array() <= upper_limits.array()).all();

@@ -32,8 +32,8 @@ std::string notUrType(const std::string& what) {
 }
 
 // Reads a and d off a joint's fixed transform Tz(d) Tx(a) Rx(alpha), after checking its form.
-void readDhLink(const RevoluteJoint& joint, double alpha, bool a_is_zero, bool d_is_zero,
-                double& a, double& d) {
+void readDhLink(const RevoluteJoint& joint, double alpha, bool a_is_zero, bool d_is_zero, double& a,
+                double& d) {
   const Eigen::Vector3d p = joint.X_PJ.translation();
   const bool form = (joint.axis_J - Eigen::Vector3d::UnitZ()).norm() < kStructureTolerance &&
                     joint.X_PJ.linear().isApprox(
@@ -135,12 +135,13 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
                  ? seed[5]
                  : std::atan2(-y.dot(z1) * wrist_sign, x.dot(z1) * wrist_sign);
       // q2, q3, q4: a planar 2R arm to DH frame 4's origin in DH frame 1, then the sum angle.
-      const Eigen::Isometry3d X_14 = dhTransform(q[0], dh_.d1, 0, M_PI / 2).inverse() * X_06 *
-                                     (dhTransform(q[4], dh_.d5, 0, -M_PI / 2) *
-                                      dhTransform(q[5], dh_.d6, 0, 0)).inverse();
+      const Eigen::Isometry3d X_14 =
+          dhTransform(q[0], dh_.d1, 0, M_PI / 2).inverse() * X_06 *
+          (dhTransform(q[4], dh_.d5, 0, -M_PI / 2) * dhTransform(q[5], dh_.d6, 0, 0)).inverse();
       const Eigen::Vector3d p14 = X_14.translation();
-      const double elbow = safeAcos((p14.head<2>().squaredNorm() - dh_.a2 * dh_.a2 - dh_.a3 * dh_.a3) /
-                                    (2 * dh_.a2 * dh_.a3));
+      const double elbow =
+          safeAcos((p14.head<2>().squaredNorm() - dh_.a2 * dh_.a2 - dh_.a3 * dh_.a3) /
+                   (2 * dh_.a2 * dh_.a3));
       if (std::isnan(elbow)) continue;
       const double q234 = std::atan2(X_14.linear()(1, 0), X_14.linear()(0, 0));
       for (const double elbow_sign : {1.0, -1.0}) {
@@ -152,14 +153,15 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
       }
     }
   }
-  std::sort(out.q.begin(), out.q.begin() + out.count, [&seed](const ArmVector& a, const ArmVector& b) {
-    return (a - seed).squaredNorm() < (b - seed).squaredNorm();
-  });
+  std::sort(out.q.begin(), out.q.begin() + out.count,
+            [&seed](const ArmVector& a, const ArmVector& b) {
+              return (a - seed).squaredNorm() < (b - seed).squaredNorm();
+            });
   return out;
 }
 
-void UrIk::addSolution(const ArmVector& q_raw, const Eigen::Isometry3d& X_WF,
-                       const ArmVector& seed, IkSolutions& out) const {
+void UrIk::addSolution(const ArmVector& q_raw, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
+                       IkSolutions& out) const {
   ArmVector q;
   for (int i = 0; i < kArmDof; ++i) {
     q[i] = wrapNear(q_raw[i], seed[i], model_.lower_limits[i], model_.upper_limits[i]);

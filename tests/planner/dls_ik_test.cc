@@ -30,10 +30,13 @@ TEST(DlsIkTest, ConvergesOnAtLeast99PercentOfRandomReachablePoses) {
     EXPECT_LT((X.translation() - X_WT.translation()).norm(), IkOptions{}.position_tolerance);
     EXPECT_LT(testing::rotationDistance(X.linear(), X_WT.linear()), IkOptions{}.rotation_tolerance);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RecordProperty("converged_of_1000", converged);
-  std::printf("DLS IK: converged on %d of 1000 random reachable poses, %.1f iterations/pose, %.2f ms/pose\n",
-              converged, iterations / 1000.0, seconds * 1e3 / 1000);
+  std::printf(
+      "DLS IK: converged on %d of 1000 random reachable poses, %.1f iterations/pose, %.2f "
+      "ms/pose\n",
+      converged, iterations / 1000.0, seconds * 1e3 / 1000);
   EXPECT_GE(converged, 990);
 }
 

@@ -55,8 +55,10 @@ TEST_F(KinematicsTest, FlangeAndTcpMatchMujocoSites) {
     mujocoKinematics(q);
     const ChainPoses poses = forwardKinematics(model_, q);
     const mjModel* m = scene_->model();
-    worst = std::max(worst, poseDifference(poses.X_WT, sim::sitePose(m, data_, scene_->ids().tcp_site)));
-    worst = std::max(worst, poseDifference(poses.X_WF, sim::sitePose(m, data_, scene_->ids().flange_site)));
+    worst = std::max(worst,
+                     poseDifference(poses.X_WT, sim::sitePose(m, data_, scene_->ids().tcp_site)));
+    worst = std::max(
+        worst, poseDifference(poses.X_WF, sim::sitePose(m, data_, scene_->ids().flange_site)));
     EXPECT_TRUE(poses.X_WT.isApprox(tcpPose(model_, q), 1e-12));
     EXPECT_TRUE(poses.X_WF.isApprox(flangePose(model_, q), 1e-12));
   }
@@ -71,7 +73,9 @@ TEST_F(KinematicsTest, LinkFramesMatchMujocoBodies) {
   const mjModel* m = scene_->model();
   for (int i = 0; i < kArmDof; ++i) {
     const int body = m->jnt_bodyid[m->dof_jntid[scene_->ids().arm_dof[i]]];
-    EXPECT_LT((poses.X_WJ[i].translation() - Eigen::Map<Eigen::Vector3d>(data_->xpos + 3 * body)).norm(), 1e-12);
+    EXPECT_LT(
+        (poses.X_WJ[i].translation() - Eigen::Map<Eigen::Vector3d>(data_->xpos + 3 * body)).norm(),
+        1e-12);
   }
 }
 
@@ -97,8 +101,9 @@ TEST_F(KinematicsTest, JacobianMatchesMujocoAndFiniteDifferences) {
   }
   EXPECT_LT(worst_mujoco, 1e-9);
   EXPECT_LT(worst_fd, 1e-7);
-  std::printf("Jacobian over 1000 configurations: worst vs mj_jacSite %.3g, vs central differences %.3g\n",
-              worst_mujoco, worst_fd);
+  std::printf(
+      "Jacobian over 1000 configurations: worst vs mj_jacSite %.3g, vs central differences %.3g\n",
+      worst_mujoco, worst_fd);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ inline std::shared_ptr<const sim::Scene> robotScene() {
 inline ArmVector randomConfiguration(const RobotModel& model, std::mt19937_64& rng) {
   ArmVector q;
   for (int i = 0; i < kArmDof; ++i) {
-    q[i] = std::uniform_real_distribution<double>(model.lower_limits[i], model.upper_limits[i])(rng);
+    q[i] =
+        std::uniform_real_distribution<double>(model.lower_limits[i], model.upper_limits[i])(rng);
   }
   return q;
 }

@@ -53,8 +53,8 @@ TEST(RobotModelTest, UrdfAndMjcfAgreeOnForwardKinematics) {
   for (int n = 0; n < 1000; ++n) {
     const ArmVector q = testing::randomConfiguration(mjcf, rng);
     const ChainPoses a = forwardKinematics(mjcf, q), b = forwardKinematics(urdf, q);
-    for (const auto& [X_a, X_b] : {std::pair{a.X_WF, b.X_WF}, std::pair{a.X_WT, b.X_WT},
-                                   std::pair{a.X_WJ[2], b.X_WJ[2]}}) {
+    for (const auto& [X_a, X_b] :
+         {std::pair{a.X_WF, b.X_WF}, std::pair{a.X_WT, b.X_WT}, std::pair{a.X_WJ[2], b.X_WJ[2]}}) {
       worst_m = std::max(worst_m, (X_a.translation() - X_b.translation()).norm());
       worst_rad = std::max(worst_rad, rotationDistance(X_a.linear(), X_b.linear()));
     }
@@ -62,7 +62,8 @@ TEST(RobotModelTest, UrdfAndMjcfAgreeOnForwardKinematics) {
   EXPECT_LT(worst_m, 1e-6);
   EXPECT_LT(worst_rad, 1e-6);
   RecordProperty("worst_position_m", std::to_string(worst_m));
-  std::printf("URDF vs MJCF over 1000 configurations: worst %.3g m, %.3g rad\n", worst_m, worst_rad);
+  std::printf("URDF vs MJCF over 1000 configurations: worst %.3g m, %.3g rad\n", worst_m,
+              worst_rad);
 }
 
 std::string errorOf(const std::string& path, const std::string& base, const std::string& tip) {

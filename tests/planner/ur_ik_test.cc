@@ -72,8 +72,9 @@ TEST_F(UrIkTest, FindsTheGeneratingConfigurationAmongReproducingSolutions) {
       EXPECT_LE((solutions.q[k - 1] - seed).norm(), (solutions.q[k] - seed).norm());
     }
   }
-  std::printf("UR IK over 1000 poses: generating configuration found %d times, %.2f solutions/pose\n",
-              found, total / 1000.0);
+  std::printf(
+      "UR IK over 1000 poses: generating configuration found %d times, %.2f solutions/pose\n",
+      found, total / 1000.0);
 }
 
 TEST_F(UrIkTest, SeedAtTheAnswerReturnsItFirst) {
