@@ -134,23 +134,7 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
       q[5] = std::abs(s5) < kWristSingular
                  ? seed[5]
                  : std::atan2(-y.dot(z1) * wrist_sign, x.dot(z1) * wrist_sign);
-      // q2, q3, q4: a planar 2R arm to DH frame 4's origin in DH frame 1, then the sum angle.
-      const Eigen::Isometry3d X_14 =
-          dhTransform(q[0], dh_.d1, 0, M_PI / 2).inverse() * X_06 *
-          (dhTransform(q[4], dh_.d5, 0, -M_PI / 2) * dhTransform(q[5], dh_.d6, 0, 0)).inverse();
-      const Eigen::Vector3d p14 = X_14.translation();
-      const double elbow =
-          safeAcos((p14.head<2>().squaredNorm() - dh_.a2 * dh_.a2 - dh_.a3 * dh_.a3) /
-                   (2 * dh_.a2 * dh_.a3));
-      if (std::isnan(elbow)) continue;
-      const double q234 = std::atan2(X_14.linear()(1, 0), X_14.linear()(0, 0));
-      for (const double elbow_sign : {1.0, -1.0}) {
-        q[2] = elbow_sign * elbow;
-        q[1] = std::atan2(p14.y(), p14.x()) -
-               std::atan2(dh_.a3 * std::sin(q[2]), dh_.a2 + dh_.a3 * std::cos(q[2]));
-        q[3] = q234 - q[1] - q[2];
-        addSolution(q, X_WF, seed, out);
-      }
+      solveArm(X_06, q, X_WF, seed, out);
     }
   }
   std::sort(out.q.begin(), out.q.begin() + out.count,
@@ -158,6 +142,27 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
               return (a - seed).squaredNorm() < (b - seed).squaredNorm();
             });
   return out;
+}
+
+// q2, q3, q4 for given q1, q5, q6: a planar 2R arm to DH frame 4's origin in DH frame 1, then
+// the sum angle q2 + q3 + q4 from frame 4's orientation. Elbow up and down.
+void UrIk::solveArm(const Eigen::Isometry3d& X_06, ArmVector q, const Eigen::Isometry3d& X_WF,
+                    const ArmVector& seed, IkSolutions& out) const {
+  const Eigen::Isometry3d X_14 =
+      dhTransform(q[0], dh_.d1, 0, M_PI / 2).inverse() * X_06 *
+      (dhTransform(q[4], dh_.d5, 0, -M_PI / 2) * dhTransform(q[5], dh_.d6, 0, 0)).inverse();
+  const Eigen::Vector3d p14 = X_14.translation();
+  const double elbow = safeAcos((p14.head<2>().squaredNorm() - dh_.a2 * dh_.a2 - dh_.a3 * dh_.a3) /
+                                (2 * dh_.a2 * dh_.a3));
+  if (std::isnan(elbow)) return;
+  const double q234 = std::atan2(X_14.linear()(1, 0), X_14.linear()(0, 0));
+  for (const double elbow_sign : {1.0, -1.0}) {
+    q[2] = elbow_sign * elbow;
+    q[1] = std::atan2(p14.y(), p14.x()) -
+           std::atan2(dh_.a3 * std::sin(q[2]), dh_.a2 + dh_.a3 * std::cos(q[2]));
+    q[3] = q234 - q[1] - q[2];
+    addSolution(q, X_WF, seed, out);
+  }
 }
 
 void UrIk::addSolution(const ArmVector& q_raw, const Eigen::Isometry3d& X_WF, const ArmVector& seed,

@@ -47,6 +47,8 @@ class UrIk {
   IkSolutions solveTcp(const Eigen::Isometry3d& X_WT, const ArmVector& seed) const;
 
  private:
+  void solveArm(const Eigen::Isometry3d& X_06, ArmVector q, const Eigen::Isometry3d& X_WF,
+                const ArmVector& seed, IkSolutions& out) const;
   void addSolution(const ArmVector& q_raw, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
                    IkSolutions& out) const;
 
