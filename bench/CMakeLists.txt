@@ -12,3 +12,7 @@ target_link_libraries(sim_bench PRIVATE graspsim_sim benchmark::benchmark)
 add_executable(pad_contact_study pad_contact_study.cc)
 target_compile_options(pad_contact_study PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(pad_contact_study PRIVATE graspsim_runner)
+
+add_executable(kinematics_bench kinematics_bench.cc)
+target_compile_options(kinematics_bench PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(kinematics_bench PRIVATE graspsim_planner benchmark::benchmark)

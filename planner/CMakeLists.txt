@@ -1,15 +1,21 @@
 # graspsim_planner: kinematics, IK, collision checking, OMPL, Cartesian paths, task stages.
 find_package(ompl 1.5 REQUIRED)
+# urdfdom's CMake config in Debian 12 exports no usable targets: use its pkg-config file.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_library(graspsim_planner
   collision_checker.cc
   dls_ik.cc
+  kinematics.cc
   motion_planner.cc
   planning_scene.cc
+  robot_model.cc
+  ur_ik.cc
 )
 target_include_directories(graspsim_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_planner PRIVATE ${GRASPSIM_WARNINGS})
-target_link_libraries(graspsim_planner PUBLIC graspsim_sim graspsim_perception
-  PRIVATE ${OMPL_LIBRARIES})
+target_link_libraries(graspsim_planner
+  PUBLIC graspsim_sim graspsim_perception
+  PRIVATE PkgConfig::URDFDOM ${OMPL_LIBRARIES})
 # OMPL's headers (and Boost's) are third-party: no -Werror on their warnings.
 target_include_directories(graspsim_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -36,3 +36,8 @@ graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
 target_compile_definitions(tools_cli_test PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
 add_dependencies(tools_cli_test graspsim)
 graspsim_add_test(sim_mujoco_setup_test SOURCES sim/mujoco_setup_test.cc LIBS graspsim_sim)
+graspsim_add_test(planner_robot_model_test SOURCES planner/robot_model_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_dls_ik_test SOURCES planner/dls_ik_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_allocation_test SOURCES planner/allocation_test.cc LIBS graspsim_planner)
