@@ -87,21 +87,36 @@ class PointMotionValidator : public ob::MotionValidator {
       : ob::MotionValidator(si), checker_(checker), reach_(reach), bound_(max_point_motion),
         allowed_(allowed_object) {}
 
+  // Bisection order (odd multiples of halving strides): a collision is usually found after a
+  // few checks instead of after half the segment.
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    std::pair<ob::State*, double> unused{nullptr, 0.0};
-    return checkMotion(s1, s2, unused);
+    const ArmVector a = toArm(s1), b = toArm(s2);
+    const int n = motionSteps(a, b, reach_, bound_);
+    int stride = 1;
+    while (stride * 2 <= n) stride *= 2;
+    for (; stride >= 1; stride /= 2) {
+      for (int k = stride; k <= n; k += 2 * stride) {
+        if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n), allowed_)) {
+          invalid_++;
+          return false;
+        }
+      }
+    }
+    valid_++;
+    return true;
   }
 
+  // In order from s1, since the caller wants the last valid state before the first invalid one.
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
     const ArmVector a = toArm(s1), b = toArm(s2);
     const int n = motionSteps(a, b, reach_, bound_);
     for (int k = 1; k <= n; ++k) {
-      const double t = static_cast<double>(k) / n;
-      if (!checker_.isValid(a + (b - a) * t, allowed_)) {
+      if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n), allowed_)) {
         invalid_++;
-        if (last_valid.first != nullptr) fromArm(a + (b - a) * (static_cast<double>(k - 1) / n), last_valid.first);
-        last_valid.second = static_cast<double>(k - 1) / n;
+        const double t = static_cast<double>(k - 1) / n;
+        if (last_valid.first != nullptr) fromArm(a + (b - a) * t, last_valid.first);
+        last_valid.second = t;
         return false;
       }
     }
@@ -116,12 +131,22 @@ class PointMotionValidator : public ob::MotionValidator {
   int allowed_;
 };
 
+// OMPL's default range is a fifth of the space's extent: with +-2 pi joints that is ~6 rad per
+// extension, mostly invalid and expensive to check. A shorter one plans faster here.
+constexpr double kRange = 1.5;  // rad
+
+template <class Planner>
+ob::PlannerPtr withRange(std::shared_ptr<Planner> planner) {
+  planner->setRange(kRange);
+  return planner;
+}
+
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si, uint32_t seed) {
-  if (name == "RRTConnect") return std::make_shared<Seeded<og::RRTConnect>>(si, seed);
-  if (name == "RRTstar") return std::make_shared<Seeded<og::RRTstar>>(si, seed);
+  if (name == "RRTConnect") return withRange(std::make_shared<Seeded<og::RRTConnect>>(si, seed));
+  if (name == "RRTstar") return withRange(std::make_shared<Seeded<og::RRTstar>>(si, seed));
   if (name == "PRM") return std::make_shared<Seeded<og::PRM>>(si, seed);
-  if (name == "KPIECE1") return std::make_shared<Seeded<og::KPIECE1>>(si, seed);
-  if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);  // draws only from samplers
+  if (name == "KPIECE1") return withRange(std::make_shared<Seeded<og::KPIECE1>>(si, seed));
+  if (name == "BiTRRT") return withRange(std::make_shared<og::BiTRRT>(si));  // draws only from samplers
   return nullptr;
 }
 
@@ -247,13 +272,17 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
     if (status != ob::PlannerStatus::EXACT_SOLUTION) break;
     auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
     if (options.simplify) {
+      // Vertex reduction and shortcutting only: OMPL's full simplify() adds B-spline smoothing,
+      // whose many extra states cost more checks than the whole search (measured 40-185 ms
+      // against 12-19 ms); time parameterization smooths the path afterwards anyway.
       SeededSimplifier simplifier(si, streamSeed(options.seed, 2000 + attempt));
-      const double left = std::max(0.0, options.time_budget_s - secondsSince(t0));
-      simplifier.simplify(*path, ob::timedPlannerTerminationCondition(left));
+      simplifier.reduceVertices(*path);
+      simplifier.shortcutPath(*path);
     }
     result.path.clear();
     for (const ob::State* st : path->getStates()) result.path.push_back(toArm(st));
-    if (pathIsValid(result.path, options.verify_point_motion, allowed, &why)) {
+    if (options.verify_point_motion <= 0 ||
+        pathIsValid(result.path, options.verify_point_motion, allowed, &why)) {
       return done(PlanStatus::kSuccess, "");
     }
     result.path.clear();

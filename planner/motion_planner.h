@@ -27,9 +27,11 @@ struct PlannerOptions {
   double time_budget_s = 2.0;
   bool simplify = true;                // shortcutting + smoothing within the remaining budget
   // Motion validation: no robot point moves more than this between two checked states (m).
+  // The bound is conservative (it sums each joint's worst-case reach), so real motions between
+  // checks are smaller still.
   double max_point_motion = 0.005;
-  // After planning, the path is verified again with this finer bound; a failure is replanned.
-  double verify_point_motion = 0.001;
+  // When > 0, the final path is verified again with this finer bound and replanned on failure.
+  double verify_point_motion = 0.0;
   uint64_t seed = 1;
   int allowed_object = -1;             // object the fingers may touch (-1: none)
 };

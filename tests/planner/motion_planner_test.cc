@@ -1,0 +1,233 @@
+#include "planner/motion_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "planner/planning_scene.h"
+#include "sim/checks.h"
+#include "sim/scenario.h"
+
+namespace graspsim::planner {
+namespace {
+
+sim::ObjectInstance object(const std::string& name, sim::ShapeKind shape, double x, double y,
+                           double size_a, double height) {
+  sim::ObjectInstance o;
+  o.name = name;
+  o.shape = shape;
+  o.radius = size_a;
+  o.size = Eigen::Vector3d(size_a, size_a, height);
+  o.height = height;
+  o.mass = 0.3;
+  o.X_WO.translation() << x, y, height / 2;
+  return o;
+}
+
+// The bundled scenario's robot and table with five obstacles in the workspace.
+class ClutteredSceneTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = new sim::Scenario(sim::loadScenario("scenarios/pick_cylinder.yaml"));
+    scene_ = new std::shared_ptr<const sim::Scene>(compilePlanningScene(
+        *scenario_,
+        {object("can_a", sim::ShapeKind::kCylinder, 0.45, 0.10, 0.035, 0.15),
+         object("can_b", sim::ShapeKind::kCylinder, 0.55, -0.15, 0.03, 0.25),
+         object("box_a", sim::ShapeKind::kBox, 0.35, -0.35, 0.12, 0.30),
+         object("box_b", sim::ShapeKind::kBox, 0.60, 0.30, 0.10, 0.40),
+         object("post", sim::ShapeKind::kCylinder, -0.30, 0.35, 0.05, 0.60)},
+        0.01));
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    delete scenario_;
+  }
+
+  // Uniform random configurations that are valid and keep the arm above the table.
+  static std::vector<ArmVector> validConfigurations(const CollisionChecker& checker, int n, uint64_t seed) {
+    sim::World world(*scene_);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+    std::vector<ArmVector> out;
+    while (static_cast<int>(out.size()) < n) {
+      ArmVector q;
+      for (int i = 0; i < sim::kArmDof; ++i) q[i] = angle(rng);
+      if (!checker.isValid(q)) continue;
+      world.setArmQ(q);
+      world.forward();
+      // Body origins from the upper arm on (base and shoulder sit at z = 0 by construction).
+      bool above = true;
+      for (int b = (*scene_)->ids().first_robot_body + 2; b <= (*scene_)->ids().last_robot_body; ++b) {
+        above &= world.data()->xpos[3 * b + 2] > 0.02;
+      }
+      if (above) out.push_back(q);
+    }
+    return out;
+  }
+
+  // Independent re-check (mj_forward on a World, not the checker's kinematics + collision):
+  // steps along each segment so that the TCP moves at most 1 mm between checks.
+  static std::string firstCollisionAtTcpResolution(const std::vector<ArmVector>& path) {
+    sim::World world(*scene_);
+    const int tcp = (*scene_)->ids().tcp_site;
+    auto tcpAt = [&](const ArmVector& q) -> Eigen::Vector3d {
+      world.setArmQ(q);
+      world.forward();
+      return Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * tcp);
+    };
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      double t = 0;
+      Eigen::Vector3d p = tcpAt(path[i]);
+      while (t < 1.0) {
+        double dt = 1.0 - t;
+        // Halve the step until the TCP moves <= 1 mm.
+        for (;;) {
+          const Eigen::Vector3d p_next = tcpAt(path[i] + (path[i + 1] - path[i]) * (t + dt));
+          if ((p_next - p).norm() <= 1e-3 || dt < 1e-6) {
+            p = p_next;
+            break;
+          }
+          dt /= 2;
+        }
+        t += dt;
+        const std::string contact = sim::unexpectedRobotContact(world, -1);
+        if (!contact.empty()) return "segment " + std::to_string(i) + ": " + contact;
+      }
+    }
+    return {};
+  }
+
+  static sim::Scenario* scenario_;
+  static std::shared_ptr<const sim::Scene>* scene_;
+};
+sim::Scenario* ClutteredSceneTest::scenario_ = nullptr;
+std::shared_ptr<const sim::Scene>* ClutteredSceneTest::scene_ = nullptr;
+
+TEST_F(ClutteredSceneTest, SolvesRandomQueriesWithCollisionFreePaths) {
+  CollisionChecker checker(*scene_);
+  MotionPlanner planner(checker);
+  const std::vector<ArmVector> q = validConfigurations(checker, 400, 21);
+  int solved = 0;
+  std::vector<double> ms;
+  for (int k = 0; k < 200; ++k) {
+    PlannerOptions opt;
+    opt.seed = k + 1;
+    opt.time_budget_s = 2.0;
+    const PlanResult r = planner.plan(q[2 * k], q[2 * k + 1], opt);
+    ms.push_back(r.planning_time_s * 1000);
+    if (!r.ok()) {
+      ADD_FAILURE() << "query " << k << ": " << planStatusName(r.status) << ": " << r.message;
+      continue;
+    }
+    ++solved;
+    ASSERT_GE(r.path.size(), 2u);
+    EXPECT_EQ(r.path.front(), q[2 * k]);
+    EXPECT_EQ(r.path.back(), q[2 * k + 1]);
+    EXPECT_LE(r.planning_time_s, 2.2);
+    const std::string collision = firstCollisionAtTcpResolution(r.path);
+    EXPECT_EQ(collision, "") << "query " << k;
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("solved %d of 200, median %.1f ms, p95 %.1f ms\n", solved, ms[100], ms[190]);
+  EXPECT_GE(solved, 198);
+}
+
+TEST_F(ClutteredSceneTest, SameSeedSamePath) {
+  CollisionChecker checker(*scene_);
+  MotionPlanner planner(checker);
+  const std::vector<ArmVector> q = validConfigurations(checker, 2, 5);
+  PlannerOptions opt;
+  opt.seed = 42;
+  const PlanResult a = planner.plan(q[0], q[1], opt);
+  const PlanResult b = planner.plan(q[0], q[1], opt);
+  ASSERT_TRUE(a.ok()) << a.message;
+  EXPECT_EQ(a.path, b.path);
+}
+
+TEST_F(ClutteredSceneTest, EveryPlannerSolvesAnEasyQuery) {
+  CollisionChecker checker(*scene_);
+  MotionPlanner planner(checker);
+  const std::vector<ArmVector> q = validConfigurations(checker, 2, 9);
+  for (const char* name : {"RRTConnect", "RRTstar", "PRM", "BiTRRT", "KPIECE1"}) {
+    PlannerOptions opt;
+    opt.planner = name;
+    opt.time_budget_s = 3.0;
+    const PlanResult r = planner.plan(q[0], q[1], opt);
+    EXPECT_TRUE(r.ok()) << name << ": " << r.message;
+  }
+  PlannerOptions bad;
+  bad.planner = "AStar";
+  const PlanResult r = planner.plan(q[0], q[1], bad);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(r.message.find("RRTConnect"), std::string::npos) << r.message;
+}
+
+TEST_F(ClutteredSceneTest, StartAndGoalInCollisionAreNamed) {
+  CollisionChecker checker(*scene_);
+  MotionPlanner planner(checker);
+  const ArmVector ok = validConfigurations(checker, 1, 3)[0];
+  ArmVector into_table = ok;
+  into_table << 0, -0.57, 1.5708, -1.5708, -1.5708, 0;  // wrist pushed into the table
+  std::string why;
+  ASSERT_FALSE(checker.isValid(into_table, -1, &why));
+  const PlanResult s = planner.plan(into_table, ok, {});
+  EXPECT_EQ(s.status, PlanStatus::kStartInCollision);
+  EXPECT_NE(s.message.find("'table'"), std::string::npos) << s.message;
+  const PlanResult g = planner.plan(ok, into_table, {});
+  EXPECT_EQ(g.status, PlanStatus::kGoalInCollision);
+}
+
+// Valid only at the start and the goal themselves: nothing can connect them.
+class OnlyEndpointsValid : public ValidityChecker {
+ public:
+  OnlyEndpointsValid(ArmVector a, ArmVector b) : a_(std::move(a)), b_(std::move(b)) {}
+  bool isValid(const ArmVector& q, int, std::string*) const override { return q == a_ || q == b_; }
+
+ private:
+  ArmVector a_, b_;
+};
+
+TEST_F(ClutteredSceneTest, NeverValidSpaceTimesOutWithinTheBudget) {
+  ArmVector a = ArmVector::Zero(), b = ArmVector::Constant(0.5);
+  OnlyEndpointsValid mock(a, b);
+  MotionPlanner planner(**scene_, mock);
+  PlannerOptions opt;
+  opt.time_budget_s = 0.5;
+  const PlanResult r = planner.plan(a, b, opt);
+  EXPECT_EQ(r.status, PlanStatus::kTimeout) << r.message;
+  EXPECT_LE(r.planning_time_s, 0.55);
+  EXPECT_GE(r.planning_time_s, 0.45);
+}
+
+TEST_F(ClutteredSceneTest, CollisionCheckerIsThreadSafe) {
+  CollisionChecker checker(*scene_);
+  const std::vector<ArmVector> q = validConfigurations(checker, 50, 77);
+  std::vector<ArmVector> invalid;
+  std::mt19937_64 rng(78);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  while (invalid.size() < 50) {
+    ArmVector x;
+    for (int i = 0; i < sim::kArmDof; ++i) x[i] = angle(rng);
+    if (!checker.isValid(x)) invalid.push_back(x);
+  }
+  std::atomic<int> wrong{0};
+  auto work = [&] {
+    for (int rep = 0; rep < 20; ++rep) {
+      for (size_t i = 0; i < q.size(); ++i) {
+        wrong += !checker.isValid(q[i]);
+        wrong += checker.isValid(invalid[i]);
+      }
+    }
+  };
+  std::thread t1(work), t2(work), t3(work);
+  t1.join();
+  t2.join();
+  t3.join();
+  EXPECT_EQ(wrong.load(), 0);
+}
+
+}  // namespace
+}  // namespace graspsim::planner
