@@ -1,9 +1,11 @@
-# graspsim_runner: the episode runner that ties sim, perception and planner together.
-add_library(graspsim_runner episode.cc)
+# graspsim_runner: the episode runner that ties sim, perception and planner together, and the
+# perceive command (perception on a cloud file or a rendered scenario, scored against the truth).
+add_library(graspsim_runner episode.cc perceive.cc)
 target_include_directories(graspsim_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_runner PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_runner
-  PUBLIC graspsim_sim graspsim_planner graspsim_perception nlohmann_json::nlohmann_json)
+  PUBLIC graspsim_sim graspsim_planner graspsim_perception nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_executable(graspsim main.cc)
 target_compile_options(graspsim PRIVATE ${GRASPSIM_WARNINGS})

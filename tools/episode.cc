@@ -352,7 +352,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   if (options.capture && !instance.cameras.empty()) {
     t = Clock::now();
     sim::Renderer renderer(scene);
-    std::mt19937_64 noise_rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    std::mt19937_64 noise_rng(cameraNoiseSeed(seed));
     result.frame = renderer.capture(world, 0, &noise_rng);
     result.has_frame = true;
     result.timings_ms["render"] = msSince(t);

@@ -47,6 +47,10 @@ struct GraspPose {
 GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
                           double table_height, double yaw_offset = 0.0);
 
+// Seed of the camera-noise generator of an episode (kept apart from the episode's other draws,
+// so that `graspsim run` and `graspsim perceive` see the same frame for the same seed).
+inline uint64_t cameraNoiseSeed(uint64_t episode_seed) { return episode_seed ^ 0x9e3779b97f4a7c15ULL; }
+
 struct EpisodeOptions {
   bool capture = true;  // render the scenario's first camera at the start
 };

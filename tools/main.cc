@@ -1,8 +1,9 @@
 // graspsim: command-line entry point.
 //
 //   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle]
+//   graspsim perceive INPUT [--seed N] [--out DIR]
 //
-// Exit codes: 0 success, 1 the episode failed, 2 bad input or usage.
+// Exit codes: 0 success (perceive: it ran), 1 the episode failed, 2 bad input or usage.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -19,6 +20,7 @@
 #include "sim/scenario.h"
 #include "sim/scene.h"
 #include "tools/episode.h"
+#include "tools/perceive.h"
 
 namespace {
 
@@ -122,6 +124,21 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--oracle", run_args.oracle,
                     "Grasp from the true object pose instead of perception (the only source so far)");
 
+  runner::PerceiveArgs perceive_args;
+  CLI::App* perceive_cmd = app.add_subcommand(
+      "perceive", "Find cylinders and grasps in a point cloud or in a scenario's rendered camera.\n"
+                  "INPUT is a .pcd/.ply cloud in the camera frame, or a scenario .yaml whose first\n"
+                  "camera renders the sampled scene (world frame, scored against the true objects).\n"
+                  "Writes DIR/perception.json, and DIR/overlay.png for a scenario.\n"
+                  "Exit code: 0 it ran (even if nothing was found), 2 bad input or usage.");
+  perceive_cmd->add_option("input", perceive_args.input, "Cloud (.pcd, .ply) or scenario (.yaml) file")
+      ->required();
+  perceive_cmd->add_option("--seed", perceive_args.seed,
+                           "Seed of the scene sample, camera noise and RANSAC (default: the scenario's "
+                           "'seed', 1 for a cloud)");
+  perceive_cmd->add_option("--out", perceive_args.out, "Output directory (created if missing)")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -129,6 +146,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (run_cmd->parsed()) return run(run_args);
+    if (perceive_cmd->parsed()) return runner::perceiveCommand(perceive_args);
   } catch (const std::exception& e) {
     std::cerr << "graspsim: error: " << e.what() << "\n";
     return kExitBadInput;
