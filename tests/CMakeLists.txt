@@ -23,3 +23,7 @@ graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIB
 graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception)
+graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)
+# The CLI tests run the built program.
+add_dependencies(tools_perceive_test graspsim)
+target_compile_definitions(tools_perceive_test PRIVATE GRASPSIM_BIN="${CMAKE_BINARY_DIR}/bin/graspsim")

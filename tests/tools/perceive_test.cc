@@ -1,0 +1,157 @@
+#include "tools/perceive.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace graspsim::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kMugPcd = "../shared/data/table_scene_mug_stereo_textured.pcd";
+constexpr double kMugRadiusPcl = 0.0387646;  // m, PCL's answer (../shared/data/README.md)
+
+struct Limits {
+  double radius_m, axis_deg, center_m;
+};
+
+// Every true cylinder of the scenario, for each seed, found within the limits, and nothing else
+// detected (in particular not the robot arm above the table).
+void expectAccurate(const std::string& scenario_file, const Limits& limits) {
+  const sim::Scenario scenario = sim::loadScenario(scenario_file);
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PerceiveRun run = perceiveScenario(scenario, seed);
+    EXPECT_EQ(run.result.cylinders.size(), 3u);
+    ASSERT_EQ(run.gt_errors.size(), 3u);
+    for (const GroundTruthError& e : run.gt_errors) {
+      SCOPED_TRACE(e.object);
+      ASSERT_TRUE(e.detected);
+      EXPECT_LT(std::abs(e.radius_err_m), limits.radius_m);
+      EXPECT_LT(e.axis_err_deg, limits.axis_deg);
+      EXPECT_LT(e.center_err_m, limits.center_m);
+    }
+  }
+}
+
+TEST(Perceive, ThreeRenderedCylindersAreFoundAccurately) {
+  expectAccurate("scenarios/three_cylinders.yaml", {0.002, 2.0, 0.003});
+}
+
+TEST(Perceive, ThreeRenderedCylindersWithDepthNoise) {
+  expectAccurate("scenarios/three_cylinders_noisy.yaml", {0.003, 3.0, 0.005});
+}
+
+TEST(Perceive, MissingObjectIsReportedUndetected) {
+  const sim::Scenario scenario = sim::loadScenario("scenarios/three_cylinders.yaml");
+  const sim::SceneInstance instance = sim::sample(scenario, 1);
+  const std::vector<GroundTruthError> errors = groundTruthErrors(instance, {});
+  ASSERT_EQ(errors.size(), 3u);
+  for (const GroundTruthError& e : errors) EXPECT_FALSE(e.detected);
+  EXPECT_EQ(toJson(PerceiveRun{}).count("gt_errors"), 0u);  // a cloud file has no truth
+}
+
+TEST(Perceive, JsonHasCylindersGraspsTimingsAndTruth) {
+  const PerceiveRun run = perceiveScenario(sim::loadScenario("scenarios/three_cylinders.yaml"), 2);
+  const nlohmann::json j = toJson(run);
+  ASSERT_EQ(j["cylinders"].size(), run.result.cylinders.size());
+  for (const char* key : {"center", "axis", "radius", "height", "inliers", "confidence"}) {
+    EXPECT_TRUE(j["cylinders"][0].contains(key)) << key;
+  }
+  ASSERT_FALSE(j["grasps"].empty());
+  for (const char* key : {"position", "quaternion", "approach", "width", "score", "object"}) {
+    EXPECT_TRUE(j["grasps"][0].contains(key)) << key;
+  }
+  EXPECT_EQ(j["grasps"][0]["quaternion"].size(), 4u);
+  for (const char* key : {"crop", "normals", "plane", "clusters", "cylinders", "grasps", "total"}) {
+    EXPECT_TRUE(j["timings_ms"].contains(key)) << key;
+  }
+  ASSERT_EQ(j["gt_errors"].size(), 3u);
+  EXPECT_EQ(j["gt_errors"][0]["object"], "left");
+}
+
+// ---- the built program --------------------------------------------------------------------
+
+struct Outcome {
+  int exit_code = -1;
+  std::string stderr_text;
+};
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("graspsim_perceive_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Outcome runPerceive(const std::string& input, const fs::path& out) {
+  const fs::path err = out / "stderr.txt";
+  std::string command = GRASPSIM_BIN;
+  command.append(" perceive '").append(input).append("' --out '").append(out.string());
+  command.append("' > /dev/null 2> '").append(err.string()).append("'");
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(err)};
+}
+
+TEST(PerceiveCli, RealMugCloud) {
+  if (!fs::exists(kMugPcd)) GTEST_SKIP() << "shared data file absent: " << kMugPcd;
+  const fs::path out = freshDir("mug");
+  const Outcome outcome = runPerceive(kMugPcd, out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
+  const nlohmann::json j = nlohmann::json::parse(readText(out / "perception.json"));
+  ASSERT_EQ(j["cylinders"].size(), 1u);
+  EXPECT_NEAR(j["cylinders"][0]["radius"].get<double>(), kMugRadiusPcl, 0.0015);
+  EXPECT_FALSE(fs::exists(out / "overlay.png"));  // no image behind a cloud file
+}
+
+TEST(PerceiveCli, RenderedScenarioWritesOverlay) {
+  const fs::path out = freshDir("scenario");
+  const Outcome outcome = runPerceive("scenarios/three_cylinders.yaml", out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
+  EXPECT_TRUE(fs::exists(out / "overlay.png"));
+  const nlohmann::json j = nlohmann::json::parse(readText(out / "perception.json"));
+  EXPECT_EQ(j["gt_errors"].size(), 3u);
+}
+
+TEST(PerceiveCli, TruncatedPcdIsBadInputNamingTheFile) {
+  const fs::path out = freshDir("truncated");
+  const fs::path pcd = out / "truncated.pcd";
+  std::ofstream(pcd) << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\n"
+                        "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 100\nDATA ascii\n0.1 0.2 0.3\n0.4 0.5 0.6\n";
+  const Outcome outcome = runPerceive(pcd.string(), out);
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_NE(outcome.stderr_text.find(pcd.string()), std::string::npos) << outcome.stderr_text;
+  EXPECT_FALSE(fs::exists(out / "perception.json"));
+}
+
+TEST(PerceiveCli, UnknownExtensionAndBadScenarioAreBadInput) {
+  const fs::path out = freshDir("bad");
+  const fs::path txt = out / "cloud.txt";
+  std::ofstream(txt) << "1 2 3\n";
+  Outcome outcome = runPerceive(txt.string(), out);
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_NE(outcome.stderr_text.find("unknown input type"), std::string::npos) << outcome.stderr_text;
+
+  const fs::path yaml = out / "bad.yaml";
+  std::ofstream(yaml) << "name: bad\nrobot: {model: nowhere.xml, home: [0, 0, 0]}\ncolour: red\n";
+  outcome = runPerceive(yaml.string(), out);
+  EXPECT_EQ(outcome.exit_code, 2);
+  // Every validation error, each naming the file.
+  EXPECT_GE(std::count(outcome.stderr_text.begin(), outcome.stderr_text.end(), '\n'), 2) << outcome.stderr_text;
+  EXPECT_NE(outcome.stderr_text.find(yaml.string()), std::string::npos) << outcome.stderr_text;
+}
+
+}  // namespace
+}  // namespace graspsim::runner
