@@ -1,5 +1,5 @@
-// The perception pipeline on the real mug scene (PCL's test data), per step, and the depth to
-// cloud conversion at VGA. Run: build/bin/perception_bench --benchmark_repetitions=10
+// The perception pipeline on the real mug scene (PCL's test data) and on a rendered scene of
+// three cylinders, per step, and the depth to cloud conversion at VGA. Run: build/bin/perception_bench --benchmark_repetitions=10
 //   --benchmark_report_aggregates_only=true   (from the project root, for ../shared/data/).
 #include <benchmark/benchmark.h>
 
@@ -7,6 +7,8 @@
 
 #include "perception/pcd_io.h"
 #include "perception/pipeline.h"
+#include "sim/scenario.h"
+#include "tools/perceive.h"
 
 namespace graspsim::perception {
 namespace {
@@ -18,18 +20,14 @@ const PointCloud& mugCloud() {
   return cloud;
 }
 
-// Whole pipeline; the per-step wall times (ms, mean over the iterations) are counters.
-void BM_PipelineMug(benchmark::State& state) {
-  if (!std::filesystem::exists(kMugPcd)) {
-    state.SkipWithError("shared data file absent: ../shared/data/table_scene_mug_stereo_textured.pcd");
-    return;
-  }
-  const PointCloud& cloud = mugCloud();
+// Runs the pipeline once per iteration; the per-step wall times (ms, mean over the iterations)
+// and the number of cylinders found are counters.
+void benchmarkPipeline(benchmark::State& state, const PointCloud& cloud, const PipelineOptions& options) {
   PipelineTimings sum;
   size_t cylinders = 0;
   for (auto _ : state) {
     std::mt19937_64 rng(1);
-    const PerceptionResult result = runPipeline(cloud, PipelineOptions{}, rng);
+    const PerceptionResult result = runPipeline(cloud, options, rng);
     benchmark::DoNotOptimize(result.grasps.candidates.data());
     cylinders = result.cylinders.size();
     sum.crop += result.timings.crop;
@@ -48,7 +46,24 @@ void BM_PipelineMug(benchmark::State& state) {
   state.counters["grasps_ms"] = sum.grasps / n;
   state.counters["n_cylinders"] = double(cylinders);
 }
+
+void BM_PipelineMug(benchmark::State& state) {
+  if (!std::filesystem::exists(kMugPcd)) {
+    state.SkipWithError("shared data file absent: ../shared/data/table_scene_mug_stereo_textured.pcd");
+    return;
+  }
+  benchmarkPipeline(state, mugCloud(), PipelineOptions{});
+}
 BENCHMARK(BM_PipelineMug)->Unit(benchmark::kMillisecond);
+
+// The rendered 640 x 480 frame of scenarios/three_cylinders.yaml (seed 1, noiseless), world
+// frame, with the crop box and viewpoint of `graspsim perceive`. Rendering is not timed.
+void BM_PipelineThreeCylindersRendered(benchmark::State& state) {
+  static const runner::PerceiveRun run =
+      runner::perceiveScenario(sim::loadScenario("scenarios/three_cylinders.yaml"), 1);
+  benchmarkPipeline(state, run.cloud, run.options);
+}
+BENCHMARK(BM_PipelineThreeCylindersRendered)->Unit(benchmark::kMillisecond);
 
 void BM_CloudFromDepthVga(benchmark::State& state) {
   const Intrinsics K{640, 480, 525.0, 525.0, 319.5, 239.5};
