@@ -21,12 +21,17 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+// Distance along the axis from the table up to the cylinder's bottom (negative below it).
+float bottomGap(const Cylinder& c, const Plane& plane) {
+  const float along = c.axis.dot(plane.normal);
+  const Eigen::Vector3f bottom = c.center - 0.5f * c.height * c.axis;
+  return plane.signedDistance(bottom) / along;
+}
+
 // Moves the bottom of a standing cylinder down to the table when the cut-off left it just above.
 void snapBottomToTable(Cylinder& c, const Plane& plane, float max_gap) {
-  const float along = c.axis.dot(plane.normal);
-  if (along < 0.5f) return;  // not standing on this plane
-  const Eigen::Vector3f bottom = c.center - 0.5f * c.height * c.axis;
-  const float gap = plane.signedDistance(bottom) / along;  // along the axis
+  if (c.axis.dot(plane.normal) < 0.5f) return;  // not standing on this plane
+  const float gap = bottomGap(c, plane);
   if (gap <= 0 || gap > max_gap) return;
   c.height += gap;
   c.center -= 0.5f * gap * c.axis;
@@ -48,6 +53,13 @@ void fitCylinders(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
     if (fit->confidence < options.min_confidence) {
       result.notes.push_back(note(k, "cylinder confidence " + std::to_string(fit->confidence) + " below " +
                                          std::to_string(options.min_confidence)));
+      continue;
+    }
+    // Upright objects stand on the table; a fit ending higher up is something else (a robot link
+    // reaching into the working volume, an object's handle).
+    const float gap = bottomGap(*fit, *result.plane);
+    if (options.upright_only && gap > options.snap_to_table) {
+      result.notes.push_back(note(k, "cylinder bottom " + std::to_string(gap) + " m above the table: not standing on it"));
       continue;
     }
     snapBottomToTable(*fit, *result.plane, options.snap_to_table);

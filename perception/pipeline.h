@@ -26,7 +26,9 @@ struct PipelineOptions {
   float max_height_above_plane = 0.5f;
   ClusterOptions clusters;
   CylinderOptions cylinder;    // axis_direction is set to the table normal for each fit
-  bool upright_only = true;    // constrain cylinder axes to the table normal (objects standing)
+  // Objects stand on the table: cylinder axes are constrained to the table normal, and a fit
+  // whose bottom ends more than snap_to_table above the table is dropped (with a note).
+  bool upright_only = true;
   float min_confidence = 0.2f; // weaker cylinder fits are dropped (with a note)
   // A standing object's bottom is on the table, but the points near the table were cut: extend
   // the extent down to the plane when the lowest surface point is this close above it.

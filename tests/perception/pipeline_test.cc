@@ -61,5 +61,22 @@ TEST(Pipeline, SameSeedTwiceGivesIdenticalOutput) {
   EXPECT_NEAR(a.cylinders[0].center.z(), spec.height / 2, 0.003);
 }
 
+// A cylinder hanging 10 cm above the table (like a robot link reaching into the working volume)
+// does not stand on it: no detection, and a note says why.
+TEST(Pipeline, FloatingCylinderIsNotAnObjectOnTheTable) {
+  testing::SceneSpec spec;
+  spec.base = Eigen::Vector3d(0, 0, 0.10);
+  spec.look_at = Eigen::Vector3d(0, 0, 0.16);
+  const testing::Scene scene = testing::renderScene(spec);
+  PipelineOptions options;
+  options.viewpoint = scene.X_WC.translation().cast<float>();
+  options.crop = Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, -0.1f), Eigen::Vector3f(1, 1, 1));
+  std::mt19937_64 rng(1);
+  const PerceptionResult r = runPipeline(scene.cloud, options, rng);
+  EXPECT_TRUE(r.cylinders.empty());
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes[0].find("not standing on it"), std::string::npos) << r.notes[0];
+}
+
 }  // namespace
 }  // namespace graspsim::perception
