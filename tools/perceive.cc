@@ -48,7 +48,10 @@ GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cyl
   double nearest = INFINITY;
   for (size_t c = 0; c < cylinders.size(); ++c) {
     const double distance = (cylinders[c].center.cast<double>() - true_center).norm();
-    if (distance < nearest) nearest = distance, e.cylinder = int(c);
+    if (distance < nearest) {
+      nearest = distance;
+      e.cylinder = int(c);
+    }
   }
   // A nearest detection whose centre is outside the true body belongs to something else.
   e.detected = nearest < truth.radius;

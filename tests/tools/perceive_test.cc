@@ -47,12 +47,30 @@ TEST(Perceive, ThreeRenderedCylindersWithDepthNoise) {
   expectAccurate("scenarios/three_cylinders_noisy.yaml", {0.003, 3.0, 0.005});
 }
 
+// scenarios/pick_cylinder.yaml has the robot on the table with its arm above the workspace at
+// home: its links reach into the working volume but stand on nothing, so only the can is found.
+TEST(Perceive, RobotArmInViewIsNotMistakenForACylinder) {
+  const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PerceiveRun run = perceiveScenario(scenario, seed);
+    EXPECT_EQ(run.result.cylinders.size(), 1u);
+    ASSERT_EQ(run.gt_errors.size(), 1u);
+    EXPECT_TRUE(run.gt_errors[0].detected);
+  }
+}
+
 TEST(Perceive, MissingObjectIsReportedUndetected) {
   const sim::Scenario scenario = sim::loadScenario("scenarios/three_cylinders.yaml");
   const sim::SceneInstance instance = sim::sample(scenario, 1);
   const std::vector<GroundTruthError> errors = groundTruthErrors(instance, {});
   ASSERT_EQ(errors.size(), 3u);
   for (const GroundTruthError& e : errors) EXPECT_FALSE(e.detected);
+  // The nearest detection is no match when its centre lies outside the true body.
+  perception::Cylinder elsewhere;
+  elsewhere.center = instance.objects[0].X_WO.translation().cast<float>() + Eigen::Vector3f(0.05f, 0, 0);
+  elsewhere.radius = 0.03f;
+  for (const GroundTruthError& e : groundTruthErrors(instance, {elsewhere})) EXPECT_FALSE(e.detected);
   EXPECT_EQ(toJson(PerceiveRun{}).count("gt_errors"), 0u);  // a cloud file has no truth
 }
 
