@@ -42,8 +42,8 @@ struct PerceiveRun {
 };
 
 // Pipeline options for a cloud in the world frame seen from X_WC: the camera position as the
-// viewpoint, the working volume over the table from 5 cm below its top to 50 cm above (this
-// keeps the robot arm above the workspace out of the detections).
+// viewpoint, the working volume over the table's x/y extent from 5 cm below its top to 50 cm
+// above (robot links inside it stand on nothing and are dropped by the pipeline's upright_only).
 perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const Eigen::Isometry3d& X_WC);
 
 // Runs the pipeline on a sensor cloud in the camera frame (viewpoint at the origin, default
