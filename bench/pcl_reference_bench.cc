@@ -188,9 +188,10 @@ void printAnswer(const char* who, const Answer& a) {
   const double angle = std::acos(std::min(1.0, std::abs(a.axis.dot(kAxis)))) * 180 / M_PI;
   const Eigen::Vector3d offset = a.axis_point - kAxisPoint;
   const double line_offset = (offset - offset.dot(kAxis) * kAxis).norm();
-  std::printf("%-5s radius %.2f mm (error %+.2f mm), axis %.2f deg from PCL's reference, axis line %.1f mm away, "
-              "%zu inliers\n",
-              who, a.radius * 1000, (a.radius - kRadius) * 1000, angle, line_offset * 1000, a.inliers);
+  std::printf(
+      "%-5s radius %.2f mm (error %+.2f mm), axis %.2f deg from PCL's reference, axis line %.1f mm away, "
+      "%zu inliers\n",
+      who, a.radius * 1000, (a.radius - kRadius) * 1000, angle, line_offset * 1000, a.inliers);
 }
 
 void printTimes(const char* who, const Series& s) {
@@ -222,8 +223,9 @@ int main(int argc, char** argv) {
   std::printf("%d repetitions, alternating, one thread each\n", repetitions);
   printTimes("PCL", pcl_times);
   printTimes("ours", our_times);
-  std::printf("ratio PCL / ours: wall %.1fx, CPU %.1fx, normals %.1fx\n", median(pcl_times.wall) / median(our_times.wall),
-              median(pcl_times.cpu) / median(our_times.cpu), median(pcl_times.normals) / median(our_times.normals));
+  std::printf("ratio PCL / ours: wall %.1fx, CPU %.1fx, normals %.1fx\n",
+              median(pcl_times.wall) / median(our_times.wall), median(pcl_times.cpu) / median(our_times.cpu),
+              median(pcl_times.normals) / median(our_times.normals));
   printAnswer("PCL", pcl_answer);
   printAnswer("ours", our_answer);
   return 0;

@@ -69,7 +69,7 @@ GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cyl
 nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 nlohmann::json cylinderJson(const Cylinder& c) {
-  return {{"center", vec(c.center)}, {"axis", vec(c.axis)},   {"radius", c.radius},
+  return {{"center", vec(c.center)}, {"axis", vec(c.axis)},         {"radius", c.radius},
           {"height", c.height},      {"inliers", c.inliers.size()}, {"confidence", c.confidence}};
 }
 
@@ -84,9 +84,8 @@ nlohmann::json graspJson(const GraspCandidate& g) {
 }
 
 nlohmann::json timingsJson(const perception::PipelineTimings& t, std::optional<double> render_ms) {
-  nlohmann::json j = {{"crop", t.crop},           {"normals", t.normals},     {"plane", t.plane},
-                      {"clusters", t.clusters}, {"cylinders", t.cylinders}, {"grasps", t.grasps},
-                      {"total", t.total}};
+  nlohmann::json j = {{"crop", t.crop},           {"normals", t.normals}, {"plane", t.plane}, {"clusters", t.clusters},
+                      {"cylinders", t.cylinders}, {"grasps", t.grasps},   {"total", t.total}};
   if (render_ms) j["render"] = *render_ms;  // not part of total
   return j;
 }
@@ -205,8 +204,8 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
     }
     return std::nullopt;
   }
-  std::cerr << fmt::format("{}: error: unknown input type '{}'; expected .pcd, .ply or a scenario .yaml\n",
-                           args.input, ext);
+  std::cerr << fmt::format("{}: error: unknown input type '{}'; expected .pcd, .ply or a scenario .yaml\n", args.input,
+                           ext);
   return std::nullopt;
 }
 

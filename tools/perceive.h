@@ -6,9 +6,8 @@
 //   writePerceptionJson(r, "out/perceive/perception.json");
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,12 +21,12 @@ namespace graspsim::runner {
 
 // How well one true cylinder object was found: errors against the nearest detected cylinder.
 struct GroundTruthError {
-  std::string object;          // the scenario object's name
-  bool detected = false;       // a detected centre lies within the true radius of the true centre
-  int cylinder = -1;           // index of the matched detection, when detected
-  double radius_err_m = 0;     // detected - true
-  double axis_err_deg = 0;     // angle between the axes, sign ignored
-  double center_err_m = 0;     // distance between the centres (middle of the height)
+  std::string object;       // the scenario object's name
+  bool detected = false;    // a detected centre lies within the true radius of the true centre
+  int cylinder = -1;        // index of the matched detection, when detected
+  double radius_err_m = 0;  // detected - true
+  double axis_err_deg = 0;  // angle between the axes, sign ignored
+  double center_err_m = 0;  // distance between the centres (middle of the height)
 };
 
 struct PerceiveRun {
@@ -36,9 +35,9 @@ struct PerceiveRun {
   perception::PointCloud cloud;
   perception::PipelineOptions options;  // what the pipeline ran with
   perception::PerceptionResult result;
-  std::optional<sim::RgbdFrame> frame;     // scenario input: the rendered image
-  std::optional<double> render_ms;         // scenario input: rendering and cloud conversion
-  std::vector<GroundTruthError> gt_errors; // scenario input: one per true cylinder object
+  std::optional<sim::RgbdFrame> frame;      // scenario input: the rendered image
+  std::optional<double> render_ms;          // scenario input: rendering and cloud conversion
+  std::vector<GroundTruthError> gt_errors;  // scenario input: one per true cylinder object
 };
 
 // Pipeline options for a cloud in the world frame seen from X_WC: the camera position as the
