@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# Sanitized builds: third-party leaks that are not ours (tests/lsan.supp); programs that tests
+# run inherit the setting.
+if(GRASPSIM_SANITIZE)
+  set(GRASPSIM_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+
 # graspsim_add_test(NAME src.cc... LIBS lib...): one GoogleTest binary, its tests discovered by
 # ctest. Tests run from the source root so that scenarios/ and models/ resolve.
 function(graspsim_add_test name)
@@ -9,7 +15,7 @@ function(graspsim_add_test name)
   target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}")
 endfunction()
 
 graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim)
