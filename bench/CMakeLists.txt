@@ -2,7 +2,7 @@
 
 add_executable(perception_bench perception_bench.cc)
 target_compile_options(perception_bench PRIVATE ${GRASPSIM_WARNINGS})
-target_link_libraries(perception_bench PRIVATE graspsim_perception benchmark::benchmark)
+target_link_libraries(perception_bench PRIVATE graspsim_runner benchmark::benchmark)
 
 add_executable(sim_bench sim_bench.cc)
 target_compile_options(sim_bench PRIVATE ${GRASPSIM_WARNINGS})
@@ -16,3 +16,18 @@ target_link_libraries(pad_contact_study PRIVATE graspsim_runner)
 add_executable(kinematics_bench kinematics_bench.cc)
 target_compile_options(kinematics_bench PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(kinematics_bench PRIVATE graspsim_planner benchmark::benchmark)
+
+
+# PCL side by side (bench/RESULTS.md): only when libpcl-dev is installed by hand; tools/setup and
+# CI do not install it.
+find_package(PCL 1.13 QUIET COMPONENTS common io features segmentation filters search kdtree sample_consensus)
+if(PCL_FOUND)
+  add_executable(pcl_reference_bench pcl_reference_bench.cc)
+  target_compile_options(pcl_reference_bench PRIVATE ${GRASPSIM_WARNINGS})
+  # PCL's headers are third-party code: system includes, outside our warnings.
+  target_include_directories(pcl_reference_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(pcl_reference_bench PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(pcl_reference_bench PRIVATE graspsim_perception ${PCL_LIBRARIES})
+else()
+  message(STATUS "PCL 1.13 not found: pcl_reference_bench is not built")
+endif()

@@ -6,6 +6,12 @@ target_compile_options(graspsim_test_main PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_test_main PUBLIC GTest::gtest mujoco::mujoco)
 target_include_directories(graspsim_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Sanitized builds: third-party leaks that are not ours (tests/lsan.supp); programs that tests
+# run inherit the setting.
+if(GRASPSIM_SANITIZE)
+  set(GRASPSIM_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+
 # graspsim_add_test(NAME src.cc... LIBS lib...): one GoogleTest binary, its tests discovered by
 # ctest. Tests run from the source root so that scenarios/ and models/ resolve.
 function(graspsim_add_test name)
@@ -15,7 +21,7 @@ function(graspsim_add_test name)
   target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspsim_test_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}")
 endfunction()
 
 graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim)
@@ -42,3 +48,8 @@ graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim
 graspsim_add_test(planner_dls_ik_test SOURCES planner/dls_ik_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_allocation_test SOURCES planner/allocation_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_test.cc LIBS graspsim_planner)
+
+graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)
+# The CLI tests run the built program.
+add_dependencies(tools_perceive_test graspsim)
+target_compile_definitions(tools_perceive_test PRIVATE GRASPSIM_BIN="${CMAKE_BINARY_DIR}/bin/graspsim")
