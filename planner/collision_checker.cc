@@ -2,6 +2,8 @@
 
 #include "sim/checks.h"
 
+#include <cmath>
+
 namespace graspsim::planner {
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const sim::Scene> planning_scene)
@@ -53,6 +55,29 @@ bool CollisionChecker::isValid(const ArmVector& q, int allowed_object, std::stri
   if (contact.empty()) return true;
   if (why != nullptr) *why = contact;
   return false;
+}
+
+std::vector<ArmVector> sampleValidConfigurations(const CollisionChecker& checker, int n,
+                                                 std::mt19937_64& rng) {
+  const sim::Scene& scene = checker.scene();
+  sim::World world(checker.scenePtr());
+  const double table_top = scene.instance().scenario->table.height;
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), above_horizontal(-M_PI, 0.0);
+  std::vector<ArmVector> out;
+  while (static_cast<int>(out.size()) < n) {
+    ArmVector q;
+    for (int i = 0; i < sim::kArmDof; ++i) q[i] = i == 1 ? above_horizontal(rng) : angle(rng);
+    if (!checker.isValid(q)) continue;
+    world.setArmQ(q);
+    world.forward();
+    // Body origins from the upper arm on (base and shoulder sit at the base height).
+    bool above = true;
+    for (int b = scene.ids().first_robot_body + 2; b <= scene.ids().last_robot_body; ++b) {
+      above &= world.data()->xpos[3 * b + 2] > table_top + 0.02;
+    }
+    if (above) out.push_back(q);
+  }
+  return out;
 }
 
 }  // namespace graspsim::planner

@@ -232,9 +232,11 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
   auto space = std::make_shared<ob::RealVectorStateSpace>(sim::kArmDof);
   ob::RealVectorBounds bounds(sim::kArmDof);
   const ArmVector lower = scene_.armLowerLimits(), upper = scene_.armUpperLimits();
+  // Each joint searches within half a turn beyond the span of start and goal: with +-2 pi
+  // limits the full box is ~20x larger than any path needs, and sampling it wastes the budget.
   for (int i = 0; i < sim::kArmDof; ++i) {
-    bounds.setLow(i, lower[i]);
-    bounds.setHigh(i, upper[i]);
+    bounds.setLow(i, std::max(lower[i], std::min(start[i], goal[i]) - M_PI));
+    bounds.setHigh(i, std::min(upper[i], std::max(start[i], goal[i]) + M_PI));
   }
   space->setBounds(bounds);
   uint64_t stream = 0;

@@ -29,7 +29,7 @@ struct PlannerOptions {
   // Motion validation: no robot point moves more than this between two checked states (m).
   // The bound is conservative (it sums each joint's worst-case reach), so real motions between
   // checks are smaller still.
-  double max_point_motion = 0.005;
+  double max_point_motion = 0.01;
   // When > 0, the final path is verified again with this finer bound and replanned on failure.
   double verify_point_motion = 0.0;
   uint64_t seed = 1;

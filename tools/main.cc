@@ -2,8 +2,10 @@
 //
 //   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle]
 //   graspsim perceive INPUT [--seed N] [--out DIR]
+//   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //
-// Exit codes: 0 success (perceive: it ran), 1 the episode failed, 2 bad input or usage.
+// Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
+// 2 bad input or usage.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -21,6 +23,7 @@
 #include "sim/scene.h"
 #include "tools/episode.h"
 #include "tools/perceive.h"
+#include "tools/plan_command.h"
 
 namespace {
 
@@ -140,6 +143,21 @@ int main(int argc, char** argv) {
   perceive_cmd->add_option("--out", perceive_args.out, "Output directory (created if missing)")
       ->capture_default_str();
 
+  runner::PlanArgs plan_args;
+  CLI::App* plan_cmd = app.add_subcommand(
+      "plan", "Plan random collision-free start/goal queries in a scenario's scene (OMPL over\n"
+              "MuJoCo collision checking; the scenario's objects are known obstacles) and report\n"
+              "planning times, collision-check cost and IK statistics in DIR/plan.json.\n"
+              "Exit code: 0 all queries solved, 1 some failed, 2 bad input or usage.");
+  plan_cmd->add_option("scenario", plan_args.scenario, "Scenario YAML file")->required();
+  plan_cmd->add_option("--queries", plan_args.queries, "Number of start/goal queries")->capture_default_str();
+  plan_cmd->add_option("--seed", plan_args.seed, "Seed of the scene sample, the queries and the planner "
+                                                 "(default: the scenario's 'seed')");
+  plan_cmd->add_option("--planner", plan_args.planner, "RRTConnect, RRTstar, PRM, BiTRRT or KPIECE1")
+      ->capture_default_str();
+  plan_cmd->add_option("--budget", plan_args.time_budget_s, "Time budget per query, s")->capture_default_str();
+  plan_cmd->add_option("--out", plan_args.out, "Output directory (created if missing)")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -148,6 +166,7 @@ int main(int argc, char** argv) {
   try {
     if (run_cmd->parsed()) return run(run_args);
     if (perceive_cmd->parsed()) return runner::perceiveCommand(perceive_args);
+    if (plan_cmd->parsed()) return runner::planCommand(plan_args);
   } catch (const std::exception& e) {
     std::cerr << "graspsim: error: " << e.what() << "\n";
     return kExitBadInput;

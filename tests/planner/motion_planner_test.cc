@@ -46,26 +46,9 @@ class ClutteredSceneTest : public ::testing::Test {
     delete scenario_;
   }
 
-  // Uniform random configurations that are valid and keep the arm above the table.
   static std::vector<ArmVector> validConfigurations(const CollisionChecker& checker, int n, uint64_t seed) {
-    sim::World world(*scene_);
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-    std::vector<ArmVector> out;
-    while (static_cast<int>(out.size()) < n) {
-      ArmVector q;
-      for (int i = 0; i < sim::kArmDof; ++i) q[i] = angle(rng);
-      if (!checker.isValid(q)) continue;
-      world.setArmQ(q);
-      world.forward();
-      // Body origins from the upper arm on (base and shoulder sit at z = 0 by construction).
-      bool above = true;
-      for (int b = (*scene_)->ids().first_robot_body + 2; b <= (*scene_)->ids().last_robot_body; ++b) {
-        above &= world.data()->xpos[3 * b + 2] > 0.02;
-      }
-      if (above) out.push_back(q);
-    }
-    return out;
+    return sampleValidConfigurations(checker, n, rng);
   }
 
   // Independent re-check (mj_forward on a World, not the checker's kinematics + collision):

@@ -1,0 +1,154 @@
+#include "tools/plan_command.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <vector>
+
+#include "planner/collision_checker.h"
+#include "planner/dls_ik.h"
+#include "planner/kinematics.h"
+#include "planner/motion_planner.h"
+#include "planner/planning_scene.h"
+#include "planner/robot_model.h"
+#include "planner/ur_ik.h"
+#include "sim/scenario.h"
+
+namespace graspsim::runner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using planner::ArmVector;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+double usSince(Clock::time_point t) { return std::chrono::duration<double, std::micro>(Clock::now() - t).count(); }
+
+struct CheckTiming {
+  double mean_us = 0.0;         // one validity check
+  double valid_fraction = 0.0;  // of uniformly random configurations
+};
+
+CheckTiming timeCollisionChecks(const planner::CollisionChecker& checker, std::mt19937_64& rng) {
+  constexpr int kChecks = 20000;
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::vector<ArmVector> qs(kChecks);
+  for (ArmVector& q : qs) {
+    for (int i = 0; i < sim::kArmDof; ++i) q[i] = angle(rng);
+  }
+  const Clock::time_point t = Clock::now();
+  int valid = 0;
+  for (const ArmVector& q : qs) valid += checker.isValid(q);
+  return {usSince(t) / kChecks, static_cast<double>(valid) / kChecks};
+}
+
+nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
+                            const std::vector<ArmVector>& goals, const ArmVector& home, uint64_t seed) {
+  const planner::RobotModel model = planner::RobotModel::fromMujoco(*scene);
+  const planner::UrIk analytic(model);
+  planner::DlsIk numeric(scene);
+  std::mt19937_64 rng(seed);
+  std::vector<double> analytic_us, numeric_us;
+  int solutions = 0, generating_found = 0, converged = 0;
+  for (const ArmVector& q : goals) {
+    const Eigen::Isometry3d X_WT = planner::tcpPose(model, q);
+    Clock::time_point t = Clock::now();
+    const planner::IkSolutions sol = analytic.solveTcp(X_WT, q);
+    analytic_us.push_back(usSince(t));
+    solutions += sol.count;
+    for (int k = 0; k < sol.count; ++k) {
+      if ((sol.q[k] - q).cwiseAbs().maxCoeff() < 1e-6) {
+        ++generating_found;
+        break;
+      }
+    }
+    t = Clock::now();
+    converged += numeric.solve(X_WT, home, rng).ok;
+    numeric_us.push_back(usSince(t));
+  }
+  const double n = std::max<size_t>(goals.size(), 1);
+  return {{"poses", goals.size()},
+          {"analytic", {{"mean_solutions", solutions / n}, {"generating_found", generating_found},
+                        {"median_us", percentile(analytic_us, 0.5)}}},
+          {"numeric", {{"converged", converged}, {"success_rate", converged / n},
+                       {"median_us", percentile(numeric_us, 0.5)}, {"seed", "home"}}}};
+}
+
+}  // namespace
+
+int planCommand(const PlanArgs& args) {
+  sim::Scenario scenario;
+  try {
+    scenario = sim::loadScenario(args.scenario);
+  } catch (const sim::ScenarioError& e) {
+    for (const std::string& err : e.errors()) std::cerr << err << "\n";
+    return 2;
+  }
+  if (args.queries < 1) {
+    std::cerr << "graspsim plan: error: --queries must be at least 1\n";
+    return 2;
+  }
+  const uint64_t seed = args.seed.value_or(scenario.seed);
+  const sim::SceneInstance instance = sim::sample(scenario, seed);
+  const auto scene = planner::compilePlanningScene(scenario, instance.objects);
+  planner::CollisionChecker checker(scene);
+  planner::MotionPlanner motion_planner(checker);
+  std::mt19937_64 rng(seed);
+  const std::vector<ArmVector> q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);
+
+  std::vector<double> ms;
+  std::map<std::string, int> statuses;
+  int solved = 0;
+  for (int k = 0; k < args.queries; ++k) {
+    planner::PlannerOptions opt;
+    opt.planner = args.planner;
+    opt.time_budget_s = args.time_budget_s;
+    opt.seed = seed * 1000003 + k;
+    const planner::PlanResult r = motion_planner.plan(q[2 * k], q[2 * k + 1], opt);
+    if (r.status == planner::PlanStatus::kInvalidRequest) {
+      std::cerr << "graspsim plan: error: " << r.message << "\n";
+      return 2;
+    }
+    ms.push_back(r.planning_time_s * 1000);
+    ++statuses[planner::planStatusName(r.status)];
+    solved += r.ok();
+  }
+  std::vector<ArmVector> goals;
+  for (int k = 0; k < args.queries; ++k) goals.push_back(q[2 * k + 1]);
+  const sim::World home_world(scene);
+  const CheckTiming checks = timeCollisionChecks(checker, rng);
+  nlohmann::json j = {{"scenario", args.scenario},
+                      {"seed", seed},
+                      {"planner", args.planner},
+                      {"time_budget_s", args.time_budget_s},
+                      {"queries", args.queries},
+                      {"solved", solved},
+                      {"statuses", statuses},
+                      {"median_ms", percentile(ms, 0.5)},
+                      {"p95_ms", percentile(ms, 0.95)},
+                      {"max_ms", percentile(ms, 1.0)},
+                      {"collision_check_us", checks.mean_us},
+                      {"random_configurations_valid", checks.valid_fraction},
+                      {"ik", ikStatistics(scene, goals, home_world.armQ(), seed)}};
+  const std::filesystem::path dir(args.out);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "plan.json") << j.dump(2) << "\n";
+  std::cout << fmt::format("{} seed {}: {} solved {}/{}, median {:.1f} ms, p95 {:.1f} ms, check {:.1f} us -> {}\n",
+                           scenario.name, seed, args.planner, solved, args.queries, j["median_ms"].get<double>(),
+                           j["p95_ms"].get<double>(), j["collision_check_us"].get<double>(),
+                           (dir / "plan.json").string());
+  return solved == args.queries ? 0 : 1;
+}
+
+}  // namespace graspsim::runner
