@@ -4,7 +4,10 @@
 #include <cmath>
 #include <optional>
 
+#include "planner/collision_checker.h"
 #include "planner/dls_ik.h"
+#include "planner/motion_planner.h"
+#include "planner/planning_scene.h"
 #include "sim/checks.h"
 #include "sim/controller.h"
 #include "sim/mujoco_setup.h"
@@ -88,13 +91,14 @@ bool straightLine(planner::DlsIk& ik, const Eigen::Isometry3d& from, const Eigen
 }
 
 struct PickPlan {
-  ArmVector above;  // above the pre-grasp pose
+  ArmVector above;                  // above the pre-grasp pose
+  std::vector<ArmVector> transit;   // home to above, planned by OMPL around the known objects
   std::vector<ArmVector> descend, approach, lift;
   double travel = 0.0;  // largest joint change from home to above, rad
 };
 
-// Checks arm configurations for contacts on a scratch world of the same scene (the oracle
-// plans without a planning scene; the planner's collision checking replaces this).
+// Checks the straight-line segments near the target against the scene itself (the oracle's
+// premise: it knows the true objects), with the fingers allowed to touch the target.
 class PathChecker {
  public:
   explicit PathChecker(std::shared_ptr<const sim::Scene> scene) : world_(std::move(scene)) {}
@@ -141,10 +145,6 @@ std::optional<PickPlan> planPick(planner::DlsIk& ik, PathChecker& checker, const
   PickPlan plan;
   plan.above = ik.nearestEquivalent(r.q, home);
   plan.travel = (plan.above - home).cwiseAbs().maxCoeff();
-  if (!checker.free({home, plan.above}, -1, why)) {
-    why = "move to above pre-grasp: " + why;
-    return std::nullopt;
-  }
   if (!straightLine(ik, above, pregrasp, plan.above, rng, plan.descend, why) ||
       !checker.free(plan.descend, -1, why)) {
     why = "descent to pre-grasp: " + why;
@@ -162,9 +162,10 @@ std::optional<PickPlan> planPick(planner::DlsIk& ik, PathChecker& checker, const
   return plan;
 }
 
-// Tries both finger orientations from the home seed and a few random seeds; keeps the plan
-// with the least joint travel from home.
+// Tries both finger orientations from the home seed and a few random seeds; then plans the
+// transit from home for the candidates in order of joint travel and keeps the first that works.
 std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& scene,
+                                       const planner::MotionPlanner& free_space,
                                        const GraspPose& grasp, const ArmVector& home, int target,
                                        const sim::Scenario& sc, uint64_t seed, std::string& why) {
   constexpr int kSeedsPerOrientation = 6;
@@ -172,7 +173,7 @@ std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& 
   PathChecker checker(scene);
   std::mt19937_64 rng(seed);
   const ArmVector lower = scene->armLowerLimits(), upper = scene->armUpperLimits();
-  std::optional<PickPlan> best;
+  std::vector<PickPlan> candidates;
   for (int flip = 0; flip < 2; ++flip) {
     GraspPose g = grasp;
     if (flip == 1) g.X_W_TCP.linear() = g.X_W_TCP.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
@@ -190,10 +191,23 @@ std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& 
         if (why.empty()) why = why_this;
         continue;
       }
-      if (!best || p->travel < best->travel) best = std::move(p);
+      candidates.push_back(std::move(*p));
     }
   }
-  return best;
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const PickPlan& a, const PickPlan& b) { return a.travel < b.travel; });
+  for (PickPlan& c : candidates) {
+    planner::PlannerOptions opt;
+    opt.seed = seed;
+    opt.time_budget_s = 1.0;
+    const planner::PlanResult r = free_space.plan(home, c.above, opt);
+    if (r.ok()) {
+      c.transit = r.path;
+      return std::move(c);
+    }
+    why = "transit to above pre-grasp: " + r.message;
+  }
+  return std::nullopt;
 }
 
 // Steps the world at 1 kHz with every physical check, records failures into the result.
@@ -358,6 +372,10 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   // Plan from the true pose.
   t = Clock::now();
   const ArmVector home = world.armQ();
+  // The planner knows the objects as they are: that is the oracle's premise.
+  const auto planning_scene = planner::compilePlanningScene(sc, instance.objects);
+  const planner::CollisionChecker collision_checker(planning_scene);
+  const planner::MotionPlanner free_space(collision_checker);
   std::string why;
   std::optional<PickPlan> plan;
   // Straight from the base first; near the base the wrist does not fit behind a radial
@@ -366,7 +384,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
     const GraspPose grasp =
         oracleSideGrasp(object, sc.robot.base_position, sc.table.height, yaw_deg * M_PI / 180);
     std::string why_this;
-    plan = planOraclePick(scene, grasp, home, target, sc, seed, why_this);
+    plan = planOraclePick(scene, free_space, grasp, home, target, sc, seed, why_this);
     if (plan) break;
     if (why.empty()) why = why_this;
   }
@@ -404,7 +422,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
     result.message = "plan: " + why;
     return done(false);
   }
-  const bool ok = exec.follow(sim::minJerkMove(home, plan->above), "move_to_above_pregrasp") &&
+  const bool ok = exec.follow(sim::minJerkPath(plan->transit), "move_to_above_pregrasp") &&
                   exec.follow(sim::minJerkPath(plan->descend, 0.3), "descend_to_pregrasp") &&
                   exec.follow(sim::minJerkPath(plan->approach, 0.15), "approach") &&
                   exec.close("close") &&
