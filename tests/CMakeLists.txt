@@ -52,4 +52,4 @@ graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_tes
 graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)
 # The CLI tests run the built program.
 add_dependencies(tools_perceive_test graspsim)
-target_compile_definitions(tools_perceive_test PRIVATE GRASPSIM_BIN="${CMAKE_BINARY_DIR}/bin/graspsim")
+target_compile_definitions(tools_perceive_test PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")

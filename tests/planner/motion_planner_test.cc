@@ -62,22 +62,23 @@ class ClutteredSceneTest : public ::testing::Test {
       return Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * tcp);
     };
     for (size_t i = 0; i + 1 < path.size(); ++i) {
-      double t = 0;
-      Eigen::Vector3d p = tcpAt(path[i]);
+      const ArmVector& a = path[i];
+      const ArmVector& b = path[i + 1];
+      Eigen::Vector3d p = tcpAt(a);
+      double t = 0, dt = 1e-3;
       while (t < 1.0) {
-        double dt = 1.0 - t;
-        // Halve the step until the TCP moves <= 1 mm.
-        for (;;) {
-          const Eigen::Vector3d p_next = tcpAt(path[i] + (path[i + 1] - path[i]) * (t + dt));
-          if ((p_next - p).norm() <= 1e-3 || dt < 1e-6) {
-            p = p_next;
-            break;
-          }
-          dt /= 2;
+        dt = std::min(dt, 1.0 - t);
+        const Eigen::Vector3d p_next = tcpAt(a + (b - a) * (t + dt));
+        if ((p_next - p).norm() > 1e-3 && dt > 1e-7) {
+          dt /= 2;  // too far: retry closer
+          continue;
         }
+        // The world is at the accepted state: check it, then try a longer step.
         t += dt;
+        p = p_next;
         const std::string contact = sim::unexpectedRobotContact(world, -1);
         if (!contact.empty()) return "segment " + std::to_string(i) + ": " + contact;
+        dt *= 1.5;
       }
     }
     return {};

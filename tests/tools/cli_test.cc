@@ -124,6 +124,22 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   EXPECT_EQ(readText(out / "cloud.ply").rfind("ply\n", 0), 0u);
 }
 
+TEST_F(CliTest, PlanWritesPlanningStatistics) {
+  const fs::path out = dir_ / "plan";
+  const CliRun r = runCli("plan scenarios/pick_cylinder.yaml --queries 4 --seed 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readText(out / "plan.json"));
+  EXPECT_EQ(j["queries"], 4);
+  EXPECT_EQ(j["solved"], 4);
+  EXPECT_GT(j["median_ms"].get<double>(), 0.0);
+  EXPECT_GE(j["p95_ms"].get<double>(), j["median_ms"].get<double>());
+  EXPECT_GT(j["collision_check_us"].get<double>(), 0.0);
+  EXPECT_EQ(j["ik"]["analytic"]["generating_found"], 4);
+  const CliRun bad = runCli("plan scenarios/pick_cylinder.yaml --queries 1 --planner AStar --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("unknown planner 'AStar'"), std::string::npos) << bad.output;
+}
+
 TEST_F(CliTest, HelpAndUsageErrors) {
   EXPECT_EQ(runCli("--help").exit_code, 0);
   const CliRun help = runCli("run --help");

@@ -116,7 +116,7 @@ fs::path freshDir(const std::string& name) {
 
 Outcome runPerceive(const std::string& input, const fs::path& out) {
   const fs::path err = out / "stderr.txt";
-  std::string command = GRASPSIM_BIN;
+  std::string command = GRASPSIM_BINARY;
   command.append(" perceive '").append(input).append("' --out '").append(out.string());
   command.append("' > /dev/null 2> '").append(err.string()).append("'");
   const int status = std::system(command.c_str());
