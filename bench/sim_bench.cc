@@ -25,7 +25,8 @@ constexpr int kStepsPerBatch = 1000;  // one simulated second per batch
 
 // Both step benchmarks start each batch from the same state and hold the arm at home, so they
 // integrate the same motion; the bare one keeps the first step's torques constant.
-void BM_BareMjStep(benchmark::State& state) {
+template <class Step>
+void stepBatches(benchmark::State& state, Step step) {
   const auto scene = pickScene();
   World world(scene);
   Controller controller(*scene);
@@ -35,7 +36,7 @@ void BM_BareMjStep(benchmark::State& state) {
   mjData* start = mj_copyData(nullptr, world.model(), world.data());
   for (auto _ : state) {
     mj_copyData(world.data(), world.model(), start);
-    for (int k = 0; k < kStepsPerBatch; ++k) mj_step(world.model(), world.data());
+    for (int k = 0; k < kStepsPerBatch; ++k) step(world, controller);
     benchmark::DoNotOptimize(world.data()->qpos[0]);
   }
   mj_deleteData(start);
@@ -44,26 +45,14 @@ void BM_BareMjStep(benchmark::State& state) {
       static_cast<double>(state.iterations() * kStepsPerBatch) * world.model()->opt.timestep,
       benchmark::Counter::kIsRate);
 }
+
+void BM_BareMjStep(benchmark::State& state) {
+  stepBatches(state, [](World& w, const Controller&) { mj_step(w.model(), w.data()); });
+}
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond);
 
 void BM_ControlStep(benchmark::State& state) {
-  const auto scene = pickScene();
-  World world(scene);
-  Controller controller(*scene);
-  controller.hold(world.armQ());
-  mj_forward(world.model(), world.data());
-  controller.update(world.data(), world.data()->ctrl);
-  mjData* start = mj_copyData(nullptr, world.model(), world.data());
-  for (auto _ : state) {
-    mj_copyData(world.data(), world.model(), start);
-    for (int k = 0; k < kStepsPerBatch; ++k) controlStep(world, controller);
-    benchmark::DoNotOptimize(world.data()->qpos[0]);
-  }
-  mj_deleteData(start);
-  state.SetItemsProcessed(state.iterations() * kStepsPerBatch);
-  state.counters["realtime_factor"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * kStepsPerBatch) * world.model()->opt.timestep,
-      benchmark::Counter::kIsRate);
+  stepBatches(state, [](World& w, const Controller& c) { controlStep(w, c); });
 }
 BENCHMARK(BM_ControlStep)->Unit(benchmark::kMillisecond);
 

@@ -22,6 +22,7 @@
 #include "sim/scenario.h"
 #include "sim/scene.h"
 #include "tools/episode.h"
+#include "tools/cli_support.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
 
@@ -67,13 +68,9 @@ struct RunArgs {
 };
 
 int run(const RunArgs& args) {
-  sim::Scenario scenario;
-  try {
-    scenario = sim::loadScenario(args.scenario);
-  } catch (const sim::ScenarioError& e) {
-    for (const std::string& err : e.errors()) std::cerr << err << "\n";
-    return kExitBadInput;
-  }
+  const std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
+  if (!loaded) return kExitBadInput;
+  const sim::Scenario& scenario = *loaded;
   if (!args.oracle) {
     // Perception and the stage machine become the default grasp source in later work.
     std::cerr << "graspsim run: error: only --oracle is available as a grasp source so far\n";

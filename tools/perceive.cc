@@ -16,6 +16,7 @@
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
 #include "sim/scene.h"
+#include "tools/cli_support.h"
 #include "tools/episode.h"
 
 namespace graspsim::runner {
@@ -186,13 +187,9 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
     return perceiveCloud(std::move(cloud), args.input, args.seed.value_or(1));
   }
   if (ext == ".yaml" || ext == ".yml") {
-    sim::Scenario scenario;
-    try {
-      scenario = sim::loadScenario(args.input);
-    } catch (const sim::ScenarioError& e) {
-      for (const std::string& err : e.errors()) std::cerr << err << "\n";
-      return std::nullopt;
-    }
+    const std::optional<sim::Scenario> loaded = loadScenarioOrReport(args.input);
+    if (!loaded) return std::nullopt;
+    const sim::Scenario& scenario = *loaded;
     try {
       return perceiveScenario(scenario, args.seed.value_or(scenario.seed));
     } catch (const sim::SampleError& e) {

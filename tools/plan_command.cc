@@ -20,6 +20,7 @@
 #include "planner/robot_model.h"
 #include "planner/ur_ik.h"
 #include "sim/scenario.h"
+#include "tools/cli_support.h"
 
 namespace graspsim::runner {
 namespace {
@@ -88,13 +89,9 @@ nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
 }  // namespace
 
 int planCommand(const PlanArgs& args) {
-  sim::Scenario scenario;
-  try {
-    scenario = sim::loadScenario(args.scenario);
-  } catch (const sim::ScenarioError& e) {
-    for (const std::string& err : e.errors()) std::cerr << err << "\n";
-    return 2;
-  }
+  const std::optional<sim::Scenario> loaded = loadScenarioOrReport(args.scenario);
+  if (!loaded) return 2;
+  const sim::Scenario& scenario = *loaded;
   if (args.queries < 1) {
     std::cerr << "graspsim plan: error: --queries must be at least 1\n";
     return 2;

@@ -45,19 +45,6 @@ inline ObjectInstance cylinder(const std::string& name, double x, double y, doub
   return o;
 }
 
-// Optical frame looking from eye to target with the image upright (world z up in the image).
-inline Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(0) = x;
-  X.linear().col(1) = y;
-  X.linear().col(2) = z;
-  X.translation() = eye;
-  return X;
-}
-
 // An instance of basicScenario() with the given objects and its camera, without sampling.
 inline SceneInstance instanceOf(const Scenario& s, std::vector<ObjectInstance> objects) {
   SceneInstance inst;
@@ -73,7 +60,9 @@ inline SceneInstance instanceOf(const Scenario& s, std::vector<ObjectInstance> o
     ci.far = c.far;
     const Eigen::Vector3d eye(c.position[0].a, c.position[1].a, c.position[2].a);
     const Eigen::Vector3d target((*c.look_at)[0].a, (*c.look_at)[1].a, (*c.look_at)[2].a);
-    ci.X_WC = lookAt(eye, target);
+    ci.X_WC = Eigen::Isometry3d::Identity();
+    ci.X_WC.linear() = lookAtRotation(eye, target);
+    ci.X_WC.translation() = eye;
     inst.cameras.push_back(ci);
   }
   return inst;

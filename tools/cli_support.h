@@ -1,0 +1,23 @@
+// Small pieces shared by the graspsim subcommands.
+#pragma once
+
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "sim/scenario.h"
+
+namespace graspsim::runner {
+
+// Loads a scenario; on validation errors prints every one of them to stderr and returns nullopt
+// (the caller exits with 2).
+inline std::optional<sim::Scenario> loadScenarioOrReport(const std::string& path) {
+  try {
+    return sim::loadScenario(path);
+  } catch (const sim::ScenarioError& e) {
+    for (const std::string& err : e.errors()) std::cerr << err << "\n";
+    return std::nullopt;
+  }
+}
+
+}  // namespace graspsim::runner
