@@ -25,6 +25,7 @@ const char* outcomeName(EpisodeOutcome outcome) {
     case EpisodeOutcome::kDropped: return "dropped";
     case EpisodeOutcome::kCollision: return "collision";
     case EpisodeOutcome::kIkFailed: return "ik_failed";
+    case EpisodeOutcome::kPlanningFailed: return "planning_failed";
     case EpisodeOutcome::kDiverged: return "diverged";
     case EpisodeOutcome::kTimeout: return "timeout";
   }
@@ -167,7 +168,8 @@ std::optional<PickPlan> planPick(planner::DlsIk& ik, PathChecker& checker, const
 std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& scene,
                                        const planner::MotionPlanner& free_space,
                                        const GraspPose& grasp, const ArmVector& home, int target,
-                                       const sim::Scenario& sc, uint64_t seed, std::string& why) {
+                                       const sim::Scenario& sc, uint64_t seed, std::string& why,
+                                       bool& kinematically_feasible) {
   constexpr int kSeedsPerOrientation = 6;
   planner::DlsIk ik(scene);
   PathChecker checker(scene);
@@ -194,6 +196,7 @@ std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& 
       candidates.push_back(std::move(*p));
     }
   }
+  kinematically_feasible |= !candidates.empty();
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const PickPlan& a, const PickPlan& b) { return a.travel < b.travel; });
   for (PickPlan& c : candidates) {
@@ -378,13 +381,15 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   const planner::MotionPlanner free_space(collision_checker);
   std::string why;
   std::optional<PickPlan> plan;
+  bool kinematically_feasible = false;  // some grasp had IK and clear straight-line segments
   // Straight from the base first; near the base the wrist does not fit behind a radial
   // approach, so turn the approach around the object.
   for (const double yaw_deg : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0}) {
     const GraspPose grasp =
         oracleSideGrasp(object, sc.robot.base_position, sc.table.height, yaw_deg * M_PI / 180);
     std::string why_this;
-    plan = planOraclePick(scene, free_space, grasp, home, target, sc, seed, why_this);
+    plan = planOraclePick(scene, free_space, grasp, home, target, sc, seed, why_this,
+                          kinematically_feasible);
     if (plan) break;
     if (why.empty()) why = why_this;
   }
@@ -418,7 +423,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   };
 
   if (!plan) {
-    result.outcome = EpisodeOutcome::kIkFailed;
+    result.outcome = kinematically_feasible ? EpisodeOutcome::kPlanningFailed : EpisodeOutcome::kIkFailed;
     result.message = "plan: " + why;
     return done(false);
   }

@@ -22,6 +22,7 @@ enum class EpisodeOutcome {
   kDropped,    // the target left the gripper during lift or hold
   kCollision,  // the robot touched something it must not (table, another object, itself)
   kIkFailed,   // no inverse-kinematics solution for a required pose
+  kPlanningFailed,  // IK solutions exist, but no collision-free motion to them was found
   kDiverged,   // the simulation produced NaN/Inf or MuJoCo reported an instability
   kTimeout,    // the simulated or wall-clock time budget ran out
 };
