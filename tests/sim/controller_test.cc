@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "test_scenes.h"
@@ -66,6 +67,7 @@ TEST_F(ControllerTest, GravityCompensationHoldsTheArmStill) {
       controlStep(world, controller);
       max_drift = std::max(max_drift, (world.tcpPose().translation() - p0).norm());
     }
+    std::printf("hold for 5 s: TCP drift %.3g mm\n", max_drift * 1000);
     EXPECT_LE(max_drift, 1e-3) << "q = " << q.transpose();
   }
 }
@@ -111,6 +113,8 @@ TEST_F(ControllerTest, TracksAOneRadianMoveOfEachJoint) {
       max_torque_ratio = std::max(max_torque_ratio, (tau.cwiseAbs().cwiseQuotient(torque_limit)).maxCoeff());
     }
     const double rms = std::sqrt(sq_err / steps);
+    std::printf("joint %d: 1 rad in %.2f s, RMS error %.5f rad, peak torque %.0f%% of its limit\n", joint,
+                traj.duration(), rms, 100 * max_torque_ratio);
     EXPECT_LE(rms, 0.01) << "joint " << joint;
     EXPECT_LE(max_torque_ratio, 1.0) << "joint " << joint << " needed more than its torque limit";
     EXPECT_NEAR(world.armQ()[joint], q1[joint], 2e-3) << "joint " << joint;
