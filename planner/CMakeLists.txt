@@ -11,6 +11,7 @@ add_library(graspsim_planner
   planning_scene.cc
   robot_model.cc
   ur_ik.cc
+  valid_ik.cc
 )
 target_include_directories(graspsim_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_planner PRIVATE ${GRASPSIM_WARNINGS})

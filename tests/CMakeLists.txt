@@ -53,3 +53,4 @@ graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS grasps
 # The CLI tests run the built program.
 add_dependencies(tools_perceive_test graspsim)
 target_compile_definitions(tools_perceive_test PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
+graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)
