@@ -47,6 +47,7 @@ graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIB
 graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_dls_ik_test SOURCES planner/dls_ik_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_allocation_test SOURCES planner/allocation_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_task_test SOURCES planner/task_test.cc LIBS graspsim_task)
 graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_test.cc LIBS graspsim_planner)
 
 graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)

@@ -1,0 +1,398 @@
+// The task core with mock stages (after MTC's stage_mockups.h): no robot, no MuJoCo.
+#include "planner/task/task.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace graspsim::planner::task {
+namespace {
+
+using std::chrono::milliseconds;
+
+// Mock states are the path that led to them, e.g. "grasp1>ik".
+const std::string& label(const InterfaceState& s) { return s.get<std::string>(); }
+
+// Spawns states "<name><k>" at the given costs, one per call.
+class MockGenerator : public Generator {
+ public:
+  MockGenerator(std::string name, std::vector<double> costs)
+      : Generator(std::move(name)), costs_(std::move(costs)) {}
+  int calls = 0;
+
+ protected:
+  std::optional<SubTrajectory> spawn() override {
+    if (next_ == costs_.size()) return std::nullopt;
+    ++calls;
+    SubTrajectory s;
+    s.end = InterfaceState(name() + std::to_string(next_));
+    s.cost = costs_[next_++];
+    return s;
+  }
+  void restart() override {
+    next_ = 0;
+    calls = 0;
+  }
+
+ private:
+  std::vector<double> costs_;
+  std::size_t next_ = 0;
+};
+
+// Decides per input state; counts its calls.
+class MockPropagator : public PropagatingForward {
+ public:
+  using Decide = std::function<SubTrajectory(const std::string& input)>;
+  MockPropagator(std::string name, Decide decide)
+      : PropagatingForward(std::move(name)), decide_(std::move(decide)) {}
+  int calls = 0;
+
+ protected:
+  std::vector<SubTrajectory> propagate(const InterfaceState& start) override {
+    ++calls;
+    SubTrajectory s = decide_(label(start));
+    if (!s.failed()) s.end = InterfaceState(label(start) + ">" + name());
+    return {s};
+  }
+
+ private:
+  Decide decide_;
+};
+
+MockPropagator::Decide succeed(double cost) {
+  return [cost](const std::string&) {
+    SubTrajectory s;
+    s.cost = cost;
+    return s;
+  };
+}
+
+// Fails for the inputs named in `rejected` with `comment`, succeeds at `cost` otherwise.
+MockPropagator::Decide reject(std::set<std::string> rejected, std::string comment, double cost) {
+  return [=](const std::string& input) {
+    if (rejected.count(input)) return SubTrajectory::failure(comment);
+    SubTrajectory s;
+    s.cost = cost;
+    return s;
+  };
+}
+
+// Sleeps, then fails: a stage that only costs time.
+MockPropagator::Decide slowFailure(milliseconds duration) {
+  return [duration](const std::string&) {
+    std::this_thread::sleep_for(duration);
+    return SubTrajectory::failure("too slow to help");
+  };
+}
+
+class MockConnector : public Connecting {
+ public:
+  MockConnector(std::string name, double cost) : Connecting(std::move(name)), cost_(cost) {}
+  std::vector<std::pair<std::string, std::string>> calls;
+
+ protected:
+  SubTrajectory connect(const InterfaceState& from, const InterfaceState& to) override {
+    calls.emplace_back(label(from), label(to));
+    SubTrajectory s;
+    s.cost = cost_;
+    return s;
+  }
+
+ private:
+  double cost_;
+};
+
+std::vector<double> costsOf(const std::vector<SolutionSequence>& solutions) {
+  std::vector<double> costs;
+  for (const SolutionSequence& s : solutions) costs.push_back(s.cost);
+  return costs;
+}
+
+std::vector<std::string> stagesOf(const SolutionSequence& solution) {
+  std::vector<std::string> stages;
+  for (const SubTrajectory& step : solution.steps) stages.push_back(step.stage);
+  return stages;
+}
+
+TEST(TaskTest, SerialCostsAddInOrder) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{3, 1, 2});
+  task.emplace<MockPropagator>("ik", succeed(10));
+  task.emplace<MockPropagator>("approach", succeed(100));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::success) << result.comment;
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{111, 112, 113}));
+  const SolutionSequence& best = result.solutions.front();
+  EXPECT_EQ(stagesOf(best), (std::vector<std::string>{"grasp", "ik", "approach"}));
+  EXPECT_EQ(label(best.start()), "grasp1");
+  EXPECT_EQ(label(best.end()), "grasp1>ik>approach");
+  // Each step starts where the one before it ended.
+  EXPECT_EQ(label(best.steps[1].start), "grasp1");
+  EXPECT_EQ(label(best.steps[2].start), "grasp1>ik");
+}
+
+TEST(TaskTest, FailureCommentsAreReportedUnderTheirStage) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>(24, 1.0));
+  task.emplace<MockPropagator>("ComputeIK",
+                               reject({"grasp3"}, "no IK solution for grasp 3 of 24: out of reach", 1));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::success);
+  EXPECT_EQ(result.solutions.size(), 23u);
+
+  const StageReport report = task.report();
+  ASSERT_EQ(report.children.size(), 2u);
+  const StageReport& ik = report.children[1];
+  EXPECT_EQ(ik.type, "PropagatingForward");
+  EXPECT_EQ(ik.solutions, 23u);
+  EXPECT_EQ(ik.failures, 1u);
+  const std::string comment = "ComputeIK: no IK solution for grasp 3 of 24: out of reach";
+  EXPECT_EQ(ik.comments, std::vector<std::string>{comment});
+  // Carried up: the root container counts the dead branch too.
+  EXPECT_EQ(report.failures, 1u);
+  EXPECT_EQ(report.comments, std::vector<std::string>{comment});
+  EXPECT_EQ(report.children[0].failures, 0u);
+
+  const std::string text = report.toText();
+  EXPECT_NE(text.find("pick (SerialContainer) succeeded: 23 solutions, 1 failures"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("  grasp (Generator) succeeded: 24 solutions, 0 failures"), std::string::npos)
+      << text;
+  // The comment sits on the line right after its stage's line, indented below it.
+  const std::size_t ik_line = text.find("  ComputeIK (PropagatingForward) succeeded: 23 solutions, 1 failures");
+  ASSERT_NE(ik_line, std::string::npos) << text;
+  const std::size_t next_line = text.find('\n', ik_line) + 1;
+  EXPECT_EQ(text.compare(next_line, 6 + comment.size(), "    - " + comment), 0) << text;
+
+  const nlohmann::json json = report.toJson();
+  EXPECT_EQ(json["name"], "pick");
+  EXPECT_EQ(json["children"][1]["name"], "ComputeIK");
+  EXPECT_EQ(json["children"][1]["failures"], 1);
+  EXPECT_EQ(json["children"][1]["comments"][0], comment);
+  EXPECT_EQ(json["children"][1]["min_cost"], 1.0);
+}
+
+TEST(TaskTest, BestCandidateUnreachableFallsBackToTheNext) {
+  // Candidates ranked by score (cost = 1 - score); the best one is out of reach.
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0.1, 0.3, 0.5});
+  task.emplace<MockPropagator>("ComputeIK", reject({"grasp0"}, "out of reach", 0));
+
+  for (std::size_t max_solutions : {kUnlimited, std::size_t{1}}) {
+    const PlanResult result = task.plan(max_solutions);
+    ASSERT_EQ(result.status, PlanStatus::success);
+    EXPECT_EQ(label(result.solutions.front().end()), "grasp1>ComputeIK");
+    EXPECT_DOUBLE_EQ(result.solutions.front().cost, 0.3);
+  }
+}
+
+TEST(TaskTest, AlternativesKeepEverySolutionRankedByCost) {
+  Task task("pick");
+  task.emplace<MockGenerator>("start", std::vector<double>{0});
+  auto& alternatives = task.emplace<Alternatives>("grasp side");
+  alternatives.emplace<MockPropagator>("left", succeed(3));
+  alternatives.emplace<MockPropagator>("right", succeed(1));
+  alternatives.emplace<MockPropagator>("top", reject({"start0"}, "blocked", 0));
+  alternatives.emplace<MockPropagator>("front", succeed(2));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(label(result.solutions[0].end()), "start0>right");
+  EXPECT_EQ(label(result.solutions[1].end()), "start0>front");
+  EXPECT_EQ(label(result.solutions[2].end()), "start0>left");
+
+  const StageReport report = task.report().children[1];
+  EXPECT_EQ(report.solutions, 3u);
+  EXPECT_EQ(report.failures, 1u);
+  EXPECT_EQ(report.comments, std::vector<std::string>{"top: blocked"});
+  EXPECT_EQ(report.min_cost, 1.0);
+  EXPECT_EQ(report.max_cost, 3.0);
+}
+
+TEST(TaskTest, FallbacksStopAtTheFirstChildThatYieldsASolution) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0, 0});
+  auto& fallbacks = task.emplace<Fallbacks>("planner");
+  auto& precise = fallbacks.emplace<MockPropagator>("precise", reject({"grasp0", "grasp1"}, "no path", 0));
+  auto& coarse = fallbacks.emplace<MockPropagator>("coarse", succeed(5));
+  auto& last_resort = fallbacks.emplace<MockPropagator>("last resort", succeed(1));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{5, 5}));
+  EXPECT_EQ(precise.calls, 2);
+  EXPECT_EQ(coarse.calls, 2);
+  EXPECT_EQ(last_resort.calls, 0);
+
+  const StageReport report = task.report().children[1];
+  // The fallback's failures were recovered: none are passed on.
+  EXPECT_EQ(report.failures, 0u);
+  EXPECT_EQ(report.children[0].failures, 2u);
+  EXPECT_EQ(report.children[2].status, "not_run");
+}
+
+TEST(TaskTest, FallbacksPassFailuresOnWhenNoChildSucceeds) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  auto& fallbacks = task.emplace<Fallbacks>("planner");
+  fallbacks.emplace<MockPropagator>("precise", reject({"grasp0"}, "no path", 0));
+  fallbacks.emplace<MockPropagator>("coarse", reject({"grasp0"}, "collides", 0));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::failed);
+  EXPECT_NE(result.comment.find("precise: no path"), std::string::npos) << result.comment;
+  EXPECT_EQ(task.report().children[1].comments,
+            (std::vector<std::string>{"precise: no path", "coarse: collides"}));
+}
+
+TEST(TaskTest, MaxSolutionsPerStageAndTask) {
+  Task task("pick");
+  auto& grasps = task.emplace<MockGenerator>("grasp", std::vector<double>(10, 1.0));
+  grasps.setMaxSolutions(4);
+  task.emplace<MockPropagator>("ik", succeed(1));
+
+  EXPECT_EQ(task.plan().solutions.size(), 4u);
+  EXPECT_EQ(grasps.calls, 4);
+
+  // The task's limit stops the generator as soon as enough complete solutions exist.
+  EXPECT_EQ(task.plan(2).solutions.size(), 2u);
+  EXPECT_EQ(grasps.calls, 2);
+}
+
+TEST(TaskTest, MaxSolutionsOfAPropagator) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>(10, 1.0));
+  auto& ik = task.emplace<MockPropagator>("ik", succeed(1));
+  ik.setMaxSolutions(3);
+
+  EXPECT_EQ(task.plan().solutions.size(), 3u);
+  EXPECT_EQ(ik.calls, 3);
+  EXPECT_EQ(task.report().children[1].solutions, 3u);
+}
+
+TEST(TaskTest, ConnectingBridgesTheCurrentStateAndGeneratedGrasps) {
+  // MTC's pick: CurrentState -> Connect -> [grasp generator -> ComputeIK -> approach].
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  auto& move_to_grasp = task.emplace<MockConnector>("move to grasp", 7);
+  auto& grasp = task.emplace<SerialContainer>("grasp");
+  auto& grasps = grasp.emplace<MockGenerator>("candidate", std::vector<double>{1, 2, 3});
+  grasp.emplace<MockPropagator>("ComputeIK", reject({"candidate0"}, "out of reach", 10));
+  grasp.emplace<MockPropagator>("approach", succeed(100));
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{119, 120}));
+  const SolutionSequence& best = result.solutions.front();
+  EXPECT_EQ(stagesOf(best),
+            (std::vector<std::string>{"current", "move to grasp", "candidate", "ComputeIK", "approach"}));
+  EXPECT_EQ(label(best.steps[1].start), "current0");
+  EXPECT_EQ(label(best.steps[1].end), "candidate1");
+  // Only the reachable grasps are connected, each once.
+  using Call = std::pair<std::string, std::string>;
+  EXPECT_EQ(move_to_grasp.calls,
+            (std::vector<Call>{{"current0", "candidate1"}, {"current0", "candidate2"}}));
+  EXPECT_EQ(grasps.calls, 3);
+  EXPECT_EQ(task.report().children[2].comments, std::vector<std::string>{"ComputeIK: out of reach"});
+}
+
+TEST(TaskTest, ConnectingReusesTheGoalSideForEveryStart) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0, 1});
+  task.emplace<MockConnector>("move", 1);
+  auto& goals = task.emplace<MockGenerator>("place", std::vector<double>{0, 10});
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{1, 2, 11, 12}));
+  EXPECT_EQ(goals.calls, 2);
+}
+
+TEST(TaskTest, StageTimeoutStopsCallingTheStage) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>(20, 0.0));
+  auto& slow = task.emplace<MockPropagator>("slow", slowFailure(milliseconds(20)));
+  slow.setTimeout(milliseconds(50));
+
+  const auto begin = std::chrono::steady_clock::now();
+  const PlanResult result = task.plan();
+  const auto elapsed = std::chrono::steady_clock::now() - begin;
+  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  // Checked between calls: the call that crosses the budget finishes, no further call starts.
+  EXPECT_EQ(slow.calls, 3);
+  EXPECT_LT(elapsed, milliseconds(50 + 20 + 100));
+  EXPECT_EQ(task.report().children[1].status, "timed_out");
+}
+
+TEST(TaskTest, TaskTimeoutStopsThePlan) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>(1000, 0.0));
+  task.emplace<MockPropagator>("slow", slowFailure(milliseconds(10)));
+  task.setTimeout(milliseconds(100));
+
+  const auto begin = std::chrono::steady_clock::now();
+  const PlanResult result = task.plan();
+  const auto elapsed = std::chrono::steady_clock::now() - begin;
+  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  EXPECT_TRUE(result.solutions.empty());
+  EXPECT_GE(elapsed, milliseconds(100));
+  EXPECT_LT(elapsed, milliseconds(100 + 10 + 100));
+}
+
+TEST(TaskTest, SolutionsFoundBeforeTheTimeoutAreKept) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>(1000, 0.0));
+  task.emplace<MockPropagator>("slow", [](const std::string&) {
+    std::this_thread::sleep_for(milliseconds(10));
+    return SubTrajectory{};
+  });
+  task.setTimeout(milliseconds(50));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::success);
+  EXPECT_FALSE(result.solutions.empty());
+  EXPECT_LT(result.solutions.size(), 1000u);
+  EXPECT_NE(result.comment.find("timeout"), std::string::npos) << result.comment;
+}
+
+TEST(TaskTest, InvalidStructuresAreExplained) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  task.emplace<MockConnector>("move", 1);
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::failed);
+  EXPECT_NE(result.comment.find("grasp generates states in the middle"), std::string::npos)
+      << result.comment;
+  EXPECT_NE(result.comment.find("move is Connecting and needs a stage before and after it"),
+            std::string::npos)
+      << result.comment;
+}
+
+TEST(TaskTest, PlanningAgainStartsFresh) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{1, 2});
+  task.emplace<MockPropagator>("ik", reject({"grasp0"}, "out of reach", 1));
+
+  const std::string first = task.report().toText();
+  task.plan();
+  const nlohmann::json once = task.report().toJson();
+  task.plan();
+  nlohmann::json twice = task.report().toJson();
+  // Timings differ from run to run; counts and comments do not.
+  EXPECT_EQ(twice["failures"], once["failures"]);
+  EXPECT_EQ(twice["children"][1]["comments"], once["children"][1]["comments"]);
+  EXPECT_EQ(twice["children"][0]["solutions"], 2);
+  EXPECT_NE(first.find("not_run"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace graspsim::planner::task
