@@ -11,7 +11,7 @@ constexpr std::size_t kTextComments = 5;
 void appendText(const StageReport& r, int depth, std::string& text) {
   const std::string indent(2 * static_cast<std::size_t>(depth), ' ');
   char numbers[160];
-  std::snprintf(numbers, sizeof numbers, ": %zu solutions, %zu failures, %.1f ms", r.solutions,
+  std::snprintf(numbers, sizeof numbers, ": %zu solutions, %zu failures, %.3f ms", r.solutions,
                 r.failures, r.time_ms);
   text += indent;
   text += r.name;

@@ -89,6 +89,12 @@ bool Stage::Output::push(SolutionSequence solution) {
   return !success || s.solutions_ < s.max_solutions_;
 }
 
+SubTrajectory Stage::threwFailure(const std::exception& e) {
+  std::string comment = "threw: ";
+  comment += e.what();
+  return SubTrajectory::failure(std::move(comment));
+}
+
 SolutionSequence Stage::wrap(SubTrajectory step) const {
   step.stage = name_;
   SolutionSequence sequence;
@@ -111,7 +117,14 @@ bool Generator::run(const InterfaceState*, RunContext& ctx, const Sink& sink) {
   ++calls_;
   Output out(*this, sink);
   while (mayCompute(ctx)) {
-    std::optional<SubTrajectory> spawned = timed([&] { return spawn(); });
+    std::optional<SubTrajectory> spawned;
+    try {
+      spawned = timed([&] { return spawn(); });
+    } catch (const std::exception& e) {
+      // A generator that threw is in no state to continue.
+      out.push(wrap(threwFailure(e)));
+      break;
+    }
     if (!spawned) break;
     spawned->start = spawned->end;
     if (!out.push(wrap(std::move(*spawned)))) break;
@@ -123,7 +136,12 @@ bool PropagatingForward::run(const InterfaceState* start, RunContext& ctx, const
   ++calls_;
   Output out(*this, sink);
   if (!mayCompute(ctx)) return true;
-  std::vector<SubTrajectory> results = timed([&] { return propagate(*start); });
+  std::vector<SubTrajectory> results;
+  try {
+    results = timed([&] { return propagate(*start); });
+  } catch (const std::exception& e) {
+    results = {threwFailure(e)};
+  }
   if (results.empty()) results.push_back(SubTrajectory::failure("produced no solution"));
   for (SubTrajectory& result : results) {
     result.start = *start;
@@ -142,7 +160,12 @@ bool Connecting::connectStates(const InterfaceState& from, const InterfaceState&
   ++calls_;
   Output out(*this, sink);
   if (!mayCompute(ctx)) return true;
-  SubTrajectory bridge = timed([&] { return connect(from, to); });
+  SubTrajectory bridge;
+  try {
+    bridge = timed([&] { return connect(from, to); });
+  } catch (const std::exception& e) {
+    bridge = threwFailure(e);
+  }
   bridge.start = from;
   bridge.end = to;
   out.push(wrap(std::move(bridge)));

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -107,6 +108,8 @@ class Stage {
   // Wraps a primitive stage's SubTrajectory into a one-step sequence, naming the stage in its
   // failure comment.
   SolutionSequence wrap(SubTrajectory step) const;
+  // A hook's exception becomes a failure: a stage's error must not abort the whole plan.
+  static SubTrajectory threwFailure(const std::exception& e);
 
   std::size_t calls_ = 0;
 

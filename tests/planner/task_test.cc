@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
@@ -326,9 +327,48 @@ TEST(TaskTest, StageTimeoutStopsCallingTheStage) {
   const auto elapsed = std::chrono::steady_clock::now() - begin;
   EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
   // Checked between calls: the call that crosses the budget finishes, no further call starts.
-  EXPECT_EQ(slow.calls, 3);
+  // Each call takes at least 20 ms, so at most 3 fit (0, 20, 40 ms into the budget).
+  EXPECT_LE(slow.calls, 3);
   EXPECT_LT(elapsed, milliseconds(50 + 20 + 100));
+  const StageReport report = task.report().children[1];
+  EXPECT_EQ(report.status, "timed_out");
+  EXPECT_GE(report.time_ms, 50.0);
+  EXPECT_EQ(report.failures, static_cast<std::size_t>(slow.calls));
+}
+
+TEST(TaskTest, ContainerTimeoutCoversItsChildren) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>(20, 0.0));
+  auto& approach = task.emplace<SerialContainer>("approach");
+  approach.setTimeout(milliseconds(50));
+  auto& first = approach.emplace<MockPropagator>("first", [](const std::string&) {
+    std::this_thread::sleep_for(milliseconds(10));
+    return SubTrajectory{};
+  });
+  auto& second = approach.emplace<MockPropagator>("second", slowFailure(milliseconds(10)));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  // Both children's time counts: about 20 ms per grasp, so 3 grasps fit in 50 ms.
+  EXPECT_LE(first.calls, 3);
+  EXPECT_LE(second.calls, first.calls);
   EXPECT_EQ(task.report().children[1].status, "timed_out");
+}
+
+TEST(TaskTest, AStageThatThrowsFailsItsBranchOnly) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0, 1});
+  task.emplace<MockPropagator>("ik", [](const std::string& input) {
+    if (input == "grasp0") throw std::runtime_error("singular Jacobian");
+    return SubTrajectory{};
+  });
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::success);
+  ASSERT_EQ(result.solutions.size(), 1u);
+  EXPECT_EQ(label(result.solutions[0].end()), "grasp1>ik");
+  EXPECT_EQ(task.report().children[1].comments,
+            std::vector<std::string>{"ik: threw: singular Jacobian"});
 }
 
 TEST(TaskTest, TaskTimeoutStopsThePlan) {
