@@ -1,6 +1,7 @@
 #include "planner/task/stage.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -96,6 +97,7 @@ SubTrajectory Stage::threwFailure(const std::exception& e) {
 }
 
 SolutionSequence Stage::wrap(SubTrajectory step) const {
+  if (std::isnan(step.cost)) step = SubTrajectory::failure("returned a NaN cost");
   step.stage = name_;
   SolutionSequence sequence;
   sequence.cost = step.cost;

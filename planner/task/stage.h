@@ -79,7 +79,7 @@ class Stage {
   // Whether another call may be made: the task deadline, this stage's budget and its
   // max_solutions allow it. A refusal for time marks the stage and the context timed out.
   bool mayCompute(RunContext& ctx);
-  // Measures a call of a hook into this stage's compute time.
+  // Measures a call of a hook into this stage's compute time, also when the hook throws.
   template <class Call>
   auto timed(Call&& call) {
     const Clock::time_point begin = Clock::now();
@@ -106,12 +106,13 @@ class Stage {
   };
 
   // Wraps a primitive stage's SubTrajectory into a one-step sequence, naming the stage in its
-  // failure comment.
+  // failure comment. A NaN cost is a stage's bug: it becomes a failure rather than poisoning
+  // the ranking.
   SolutionSequence wrap(SubTrajectory step) const;
   // A hook's exception becomes a failure: a stage's error must not abort the whole plan.
   static SubTrajectory threwFailure(const std::exception& e);
 
-  std::size_t calls_ = 0;
+  std::size_t calls_ = 0;  // runs of this stage in the current plan; counted by each run()
 
  private:
   static constexpr std::size_t kMaxComments = 20;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <set>
@@ -400,6 +401,15 @@ TEST(TaskTest, SolutionsFoundBeforeTheTimeoutAreKept) {
   EXPECT_FALSE(result.solutions.empty());
   EXPECT_LT(result.solutions.size(), 1000u);
   EXPECT_NE(result.comment.find("timeout"), std::string::npos) << result.comment;
+}
+
+TEST(TaskTest, ANaNCostIsAFailure) {
+  Task task("pick");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{std::nan(""), 2});
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), std::vector<double>{2});
+  EXPECT_EQ(task.report().children[0].comments, std::vector<std::string>{"grasp: returned a NaN cost"});
 }
 
 TEST(TaskTest, InvalidStructuresAreExplained) {
