@@ -94,14 +94,17 @@ MockPropagator::Decide slowFailure(milliseconds duration) {
   };
 }
 
+// Connects at `cost`, except towards the states named in `unreachable`.
 class MockConnector : public Connecting {
  public:
-  MockConnector(std::string name, double cost) : Connecting(std::move(name)), cost_(cost) {}
+  MockConnector(std::string name, double cost, std::set<std::string> unreachable = {})
+      : Connecting(std::move(name)), cost_(cost), unreachable_(std::move(unreachable)) {}
   std::vector<std::pair<std::string, std::string>> calls;
 
  protected:
   SubTrajectory connect(const InterfaceState& from, const InterfaceState& to) override {
     calls.emplace_back(label(from), label(to));
+    if (unreachable_.count(label(to))) return SubTrajectory::failure("no path to " + label(to));
     SubTrajectory s;
     s.cost = cost_;
     return s;
@@ -109,6 +112,7 @@ class MockConnector : public Connecting {
 
  private:
   double cost_;
+  std::set<std::string> unreachable_;
 };
 
 std::vector<double> costsOf(const std::vector<SolutionSequence>& solutions) {
@@ -317,6 +321,47 @@ TEST(TaskTest, ConnectingReusesTheGoalSideForEveryStart) {
   EXPECT_EQ(goals.calls, 2);
 }
 
+TEST(TaskTest, AFailedConnectionIsExplainedAndOthersAreKept) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  task.emplace<MockConnector>("move", 1, std::set<std::string>{"grasp0"});
+  auto& grasp = task.emplace<SerialContainer>("grasp");
+  grasp.emplace<MockGenerator>("grasp", std::vector<double>{0, 5});
+  // The goal side may itself fall back: a precise approach first, a coarse one if it fails.
+  auto& approach = grasp.emplace<Fallbacks>("approach");
+  approach.emplace<MockPropagator>("precise", reject({"grasp1"}, "too close to the table", 1));
+  approach.emplace<MockPropagator>("coarse", succeed(2));
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(costsOf(result.solutions), std::vector<double>{1 + 5 + 2});
+  EXPECT_EQ(stagesOf(result.solutions[0]),
+            (std::vector<std::string>{"current", "move", "grasp", "coarse"}));
+  const StageReport report = task.report();
+  EXPECT_EQ(report.children[1].comments, std::vector<std::string>{"move: no path to grasp0"});
+  EXPECT_EQ(report.children[2].children[1].children[0].comments,
+            std::vector<std::string>{"precise: too close to the table"});
+  // Recovered by the fallback: not a dead branch of the pipeline.
+  EXPECT_EQ(report.failures, 1u);
+}
+
+TEST(TaskTest, AlternativeGeneratorRootedPipelinesMergeIntoOneRanking) {
+  // Two grasp families, each with its own IK, followed by a common lift.
+  Task task("pick");
+  auto& families = task.emplace<Alternatives>("grasp families");
+  auto& top = families.emplace<SerialContainer>("top");
+  top.emplace<MockGenerator>("top", std::vector<double>{4, 1});
+  top.emplace<MockPropagator>("top ik", succeed(0));
+  auto& side = families.emplace<SerialContainer>("side");
+  side.emplace<MockGenerator>("side", std::vector<double>{2});
+  side.emplace<MockPropagator>("side ik", succeed(1));
+  task.emplace<MockPropagator>("lift", succeed(10));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{11, 13, 14}));
+  EXPECT_EQ(label(result.solutions[0].end()), "top1>top ik>lift");
+  EXPECT_EQ(label(result.solutions[1].end()), "side0>side ik>lift");
+}
+
 TEST(TaskTest, StageTimeoutStopsCallingTheStage) {
   Task task("pick");
   task.emplace<MockGenerator>("grasp", std::vector<double>(20, 0.0));
@@ -425,6 +470,24 @@ TEST(TaskTest, InvalidStructuresAreExplained) {
   EXPECT_NE(result.comment.find("move is Connecting and needs a stage before and after it"),
             std::string::npos)
       << result.comment;
+}
+
+TEST(TaskTest, AlternativesMustAgreeOnTheirStart) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  auto& alternatives = task.emplace<Alternatives>("next");
+  alternatives.emplace<MockPropagator>("ik", succeed(0));
+  alternatives.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  alternatives.emplace<MockConnector>("move", 0);
+  task.emplace<Fallbacks>("empty");
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::failed);
+  for (const char* error : {"next (Alternatives): grasp generates its start and ik does not",
+                            "next (Alternatives): move is Connecting",
+                            "empty (Fallbacks): has no children"}) {
+    EXPECT_NE(result.comment.find(error), std::string::npos) << result.comment;
+  }
 }
 
 TEST(TaskTest, PlanningAgainStartsFresh) {
