@@ -4,12 +4,14 @@ find_package(ompl 1.5 REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_library(graspsim_planner
+  cartesian_path.cc
   collision_checker.cc
   dls_ik.cc
   kinematics.cc
   motion_planner.cc
   planning_scene.cc
   robot_model.cc
+  time_parameterization.cc
   ur_ik.cc
 )
 target_include_directories(graspsim_planner PUBLIC ${PROJECT_SOURCE_DIR})

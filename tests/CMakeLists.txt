@@ -48,6 +48,8 @@ graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim
 graspsim_add_test(planner_dls_ik_test SOURCES planner/dls_ik_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_allocation_test SOURCES planner/allocation_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_cartesian_path_test SOURCES planner/cartesian_path_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_time_parameterization_test SOURCES planner/time_parameterization_test.cc LIBS graspsim_planner)
 
 graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)
 # The CLI tests run the built program.
