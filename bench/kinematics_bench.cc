@@ -1,14 +1,18 @@
 // Kinematics of the bundled UR5e (scenarios/pick_cylinder.yaml, base yawed 180 deg): forward
 // kinematics, the TCP Jacobian, closed-form IK (all solutions) and numeric DLS IK, with
-// MuJoCo's own forward kinematics for scale. Run from the project root:
+// MuJoCo's own forward kinematics for scale; Cartesian paths and time parameterization built on
+// them. Run from the project root:
 //   build/bin/kinematics_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "planner/cartesian_path.h"
+#include "planner/collision_checker.h"
 #include "planner/dls_ik.h"
 #include "planner/kinematics.h"
 #include "planner/robot_model.h"
+#include "planner/time_parameterization.h"
 #include "planner/ur_ik.h"
 #include "sim/scenario.h"
 #include "sim/scene.h"
@@ -107,6 +111,54 @@ void BM_DlsIkFromHome(benchmark::State& state) {
   state.counters["ok"] = ok;
 }
 BENCHMARK(BM_DlsIkFromHome)->Unit(benchmark::kMicrosecond);
+
+// A 15 cm vertical lift from kTarget at 1 cm steps (16 waypoints); with the collision checker
+// on the bundled scene when state.range(0) is 1 (every waypoint and the motion between).
+Eigen::Isometry3d liftGoal() {
+  Eigen::Isometry3d X_WT = tcpPose(bundledRobot(), kTarget);
+  X_WT.translation().z() += 0.15;
+  return X_WT;
+}
+
+void BM_CartesianLift15cm(benchmark::State& state) {
+  const CartesianPlanner planner(bundledRobot());
+  const CollisionChecker checker(bundledScene());
+  CartesianPathOptions options;
+  if (state.range(0) == 1) options.checker = &checker;
+  const Eigen::Isometry3d X_WT_goal = liftGoal();
+  size_t waypoints = 0;
+  for (auto _ : state) {
+    const CartesianPathResult r = planner.plan(kTarget, X_WT_goal, options);
+    waypoints = r.path.size();
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  state.counters["waypoints"] = static_cast<double>(waypoints);
+}
+BENCHMARK(BM_CartesianLift15cm)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The lift's 16 waypoints (range 0) or a 5-waypoint path with sharp corners, 4.3 rad of joint
+// travel, as OMPL returns them (range 1).
+std::vector<ArmVector> parameterizationPath(int which) {
+  if (which == 0) return CartesianPlanner(bundledRobot()).plan(kTarget, liftGoal()).path;
+  const ArmVector turn = (ArmVector() << 1.2, 0, 0, 0, 0, 0).finished();
+  const ArmVector up = (ArmVector() << 0, -0.8, 0.6, 0, 0.5, -1.0).finished();
+  return {kTarget, kTarget + turn, kTarget + turn + up, kTarget + up, kTarget};
+}
+
+void BM_TimeParameterization(benchmark::State& state) {
+  const std::vector<ArmVector> path = parameterizationPath(static_cast<int>(state.range(0)));
+  size_t knots = 0;
+  double duration = 0;
+  for (auto _ : state) {
+    const sim::JointTrajectory traj = timeParameterize(path, bundledRobot());
+    knots = traj.points().size();
+    duration = traj.duration();
+    benchmark::DoNotOptimize(traj.points().data());
+  }
+  state.counters["knots"] = static_cast<double>(knots);
+  state.counters["duration_s"] = duration;
+}
+BENCHMARK(BM_TimeParameterization)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace graspsim::planner
