@@ -54,11 +54,11 @@ class SplinePath {
     m_in_.assign(q_.size(), ArmVector::Zero());
     m_out_.assign(q_.size(), ArmVector::Zero());
     stop_.assign(q_.size(), true);
-    for (size_t i = 0; i + 1 < q_.size(); ++i) {
+    for (int i = 0; i < segments(); ++i) {
       m_out_[i] = m_in_[i + 1] = (q_[i + 1] - q_[i]) / length(i);
     }
-    for (size_t i = 1; i + 1 < q_.size(); ++i) {
-      const ArmVector &d_in = m_in_[i], &d_out = m_out_[i];
+    for (int i = 1; i < segments(); ++i) {
+      const ArmVector d_in = m_in_[i], d_out = m_out_[i];
       const double turn = std::acos(std::clamp(d_in.dot(d_out), -1.0, 1.0));
       if (turn > max_blend_angle) continue;
       const double h_in = length(i - 1), h_out = length(i);
@@ -66,7 +66,6 @@ class SplinePath {
       stop_[i] = false;
     }
   }
-  double length(size_t i) const { return s_[i + 1] - s_[i]; }
 
   std::vector<ArmVector> q_;             // waypoints, no consecutive duplicates
   std::vector<ArmVector> m_in_, m_out_;  // tangents dq/ds arriving at and leaving each waypoint
