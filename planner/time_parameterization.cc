@@ -73,11 +73,13 @@ class SplinePath {
   std::vector<double> s_;                // path parameter at each waypoint
 };
 
+// A point of the grid along s. At a waypoint q'' (and, where the motion stops, q') differs
+// between the segment arriving and the one leaving; elsewhere p_in and p_out are the same.
 struct GridPoint {
-  int segment;
-  double sigma, s;
-  PathPoint p;
-  bool stop;  // at a waypoint where the motion is at rest
+  int segment;  // the one leaving the point
+  double s;
+  PathPoint p_in, p_out;
+  bool stop;    // at a waypoint where the motion is at rest
 };
 
 struct Limits {
@@ -161,13 +163,15 @@ std::vector<GridPoint> makeGrid(const SplinePath& path, double resolution) {
     const int n = std::max(2, static_cast<int>(std::ceil(path.length(i) / resolution)));
     for (int k = 0; k < n; ++k) {
       const double sigma = static_cast<double>(k) / n;
-      grid.push_back({i, sigma, path.start(i) + sigma * path.length(i), path.at(i, sigma),
-                      k == 0 && path.stopsAt(i)});
+      const PathPoint p = path.at(i, sigma);
+      const bool waypoint = k == 0 && i > 0;
+      grid.push_back({i, path.start(i) + sigma * path.length(i),
+                      waypoint ? path.at(i - 1, 1.0) : p, p, k == 0 && path.stopsAt(i)});
     }
   }
   const int last = path.segments() - 1;
-  grid.push_back({last, 1.0, path.start(last) + path.length(last), path.at(last, 1.0), true});
-  grid.back().p.q = path.waypoint(last + 1);
+  const PathPoint end = path.at(last, 1.0);
+  grid.push_back({last, path.start(last) + path.length(last), end, end, true});
   return grid;
 }
 
@@ -176,14 +180,17 @@ std::vector<GridPoint> makeGrid(const SplinePath& path, double resolution) {
 std::vector<double> speedProfile(const std::vector<GridPoint>& grid, const Limits& limits) {
   const size_t n = grid.size();
   std::vector<double> x(n);
-  for (size_t k = 0; k < n; ++k) x[k] = grid[k].stop ? 0.0 : maxSpeedSquared(grid[k].p, limits);
+  for (size_t k = 0; k < n; ++k) {
+    const GridPoint& g = grid[k];
+    x[k] = g.stop ? 0.0 : std::min(maxSpeedSquared(g.p_in, limits), maxSpeedSquared(g.p_out, limits));
+  }
   for (size_t k = 0; k + 1 < n; ++k) {
     const double ds = grid[k + 1].s - grid[k].s;
-    x[k + 1] = std::min(x[k + 1], forwardBound(grid[k].p, x[k], grid[k + 1].p, ds, limits));
+    x[k + 1] = std::min(x[k + 1], forwardBound(grid[k].p_out, x[k], grid[k + 1].p_in, ds, limits));
   }
   for (size_t k = n - 1; k > 0; --k) {
     const double ds = grid[k].s - grid[k - 1].s;
-    x[k - 1] = std::min(x[k - 1], backwardBound(grid[k - 1].p, grid[k].p, x[k], ds, limits));
+    x[k - 1] = std::min(x[k - 1], backwardBound(grid[k - 1].p_out, grid[k].p_in, x[k], ds, limits));
   }
   return x;
 }
@@ -200,12 +207,12 @@ void appendInterval(const SplinePath& path, const GridPoint& a, const GridPoint&
   for (int k = 1; k < m; ++k) {
     const double tau = dt * k / m;
     const double s = a.s + va * tau + 0.5 * u * tau * tau;
-    // The last interval of a segment ends at sigma = 1 of that segment.
+    // An interval lies within a.segment; the last of a segment ends at its sigma = 1.
     const double sigma = std::clamp((s - path.start(a.segment)) / path.length(a.segment), 0.0, 1.0);
     const PathPoint p = path.at(a.segment, sigma);
     knots.push_back({t0 + tau, p.q, p.dq * (va + u * tau)});
   }
-  knots.push_back({t0 + dt, b.p.q, b.p.dq * vb});
+  knots.push_back({t0 + dt, b.p_in.q, b.p_in.dq * vb});
 }
 
 void checkArguments(const std::vector<ArmVector>& waypoints, const Limits& limits,
@@ -236,7 +243,7 @@ sim::JointTrajectory timeParameterize(const std::vector<ArmVector>& waypoints,
   const std::vector<double> x = speedProfile(grid, limits);
   std::vector<sim::TrajectoryPoint> knots;
   knots.reserve(2 * grid.size());
-  knots.push_back({0.0, grid.front().p.q, ArmVector::Zero()});
+  knots.push_back({0.0, grid.front().p_out.q, ArmVector::Zero()});
   for (size_t k = 0; k + 1 < grid.size(); ++k) {
     appendInterval(path, grid[k], grid[k + 1], x[k], x[k + 1], options.knot_dt, knots);
   }

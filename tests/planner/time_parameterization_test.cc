@@ -80,6 +80,37 @@ TEST(TimeParameterizationTest, CartesianLiftWithinLimitsThroughEveryWaypoint) {
   std::printf("lift: %.3f s blended, %.3f s stopping at every waypoint\n", traj.duration(), stopping);
 }
 
+TEST(TimeParameterizationTest, CartesianLiftTrajectoryKeepsTheTcpOnTheLine) {
+  const std::vector<ArmVector> path = liftPath();
+  const sim::JointTrajectory traj = timeParameterize(path, bundledRobot());
+  const Eigen::Vector3d p_a = tcpPose(bundledRobot(), path.front()).translation();
+  double worst = 0;
+  for (double t = 0; t <= traj.duration() + 1e-9; t += 1e-3) {
+    const Eigen::Vector3d d = tcpPose(bundledRobot(), traj.sample(t).q).translation() - p_a;
+    worst = std::max(worst, std::hypot(d.x(), d.y()));
+  }
+  EXPECT_LE(worst, 1e-3);
+  std::printf("lift trajectory: TCP within %.3f mm of the line\n", worst * 1e3);
+}
+
+// A joint-space circle of radius 0.5 rad in 200 waypoints: blended at every waypoint, the speed
+// limited by the curvature (centripetal acceleration).
+TEST(TimeParameterizationTest, DenseCurvedPathKeepsSpeedWithinLimits) {
+  std::vector<ArmVector> path;
+  for (int k = 0; k <= 200; ++k) {
+    const double phi = 2 * M_PI * k / 200;
+    ArmVector q = kOverTable;
+    q[0] += 0.5 * std::sin(phi);
+    q[1] += 0.5 * (1 - std::cos(phi));
+    q[5] += 0.3 * std::sin(phi);
+    path.push_back(q);
+  }
+  const sim::JointTrajectory traj = timeParameterize(path, bundledRobot());
+  expectValid(traj, path);
+  // v^2 / r <= a: about sqrt(8 * 0.5) = 2 rad/s on the circle, so well under two seconds.
+  EXPECT_LT(traj.duration(), 2.5);
+}
+
 TEST(TimeParameterizationTest, SharpCornersAndDuplicatesWithinLimits) {
   const std::vector<ArmVector> path = cornerPath();
   expectValid(timeParameterize(path, bundledRobot()), path);
