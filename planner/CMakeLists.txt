@@ -18,12 +18,14 @@ target_link_libraries(graspsim_task PUBLIC nlohmann_json::nlohmann_json)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_library(graspsim_planner
+  cartesian_path.cc
   collision_checker.cc
   dls_ik.cc
   kinematics.cc
   motion_planner.cc
   planning_scene.cc
   robot_model.cc
+  time_parameterization.cc
   ur_ik.cc
   valid_ik.cc
 )
