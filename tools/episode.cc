@@ -4,10 +4,13 @@
 #include <cmath>
 #include <optional>
 
+#include "planner/cartesian_path.h"
 #include "planner/collision_checker.h"
-#include "planner/dls_ik.h"
 #include "planner/motion_planner.h"
 #include "planner/planning_scene.h"
+#include "planner/robot_model.h"
+#include "planner/time_parameterization.h"
+#include "planner/valid_ik.h"
 #include "sim/checks.h"
 #include "sim/controller.h"
 #include "sim/mujoco_setup.h"
@@ -64,30 +67,16 @@ Eigen::Isometry3d translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& 
   return out;
 }
 
-// Joint waypoints for a straight TCP line, IK every `step` metres seeded by the previous
-// solution. Fails on an IK failure or a joint jump (an IK branch flip).
-bool straightLine(planner::DlsIk& ik, const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
-                  const ArmVector& seed, std::mt19937_64& rng, std::vector<ArmVector>& out,
-                  std::string& why) {
-  constexpr double kStep = 0.01, kMaxJump = 0.25;
-  const Eigen::Vector3d delta = to.translation() - from.translation();
-  const int n = std::max(1, static_cast<int>(std::ceil(delta.norm() / kStep)));
-  planner::IkOptions opt;
-  opt.restarts = 0;  // stay on the seed's branch
-  out.assign(1, seed);
-  for (int k = 1; k <= n; ++k) {
-    const Eigen::Isometry3d X = translated(from, delta * (static_cast<double>(k) / n));
-    const planner::IkResult r = ik.solve(X, out.back(), rng, opt);
-    if (!r.ok) {
-      why = r.message;
-      return false;
-    }
-    if ((r.q - out.back()).cwiseAbs().maxCoeff() > kMaxJump) {
-      why = "IK branch flip at " + std::to_string(k) + " of " + std::to_string(n) + " steps";
-      return false;
-    }
-    out.push_back(r.q);
+// Joint waypoints of a straight TCP line from q_start to X_WT_goal: the planner's Cartesian path,
+// accepted only when complete.
+bool straightLine(const planner::CartesianPlanner& lines, const ArmVector& q_start,
+                  const Eigen::Isometry3d& X_WT_goal, std::vector<ArmVector>& out, std::string& why) {
+  const planner::CartesianPathResult r = lines.plan(q_start, X_WT_goal);
+  if (!r.complete()) {
+    why = r.comment;
+    return false;
   }
+  out = r.path;
   return true;
 }
 
@@ -127,68 +116,56 @@ class PathChecker {
   sim::World world_;
 };
 
-// Plans the oracle pick for one grasp orientation from one IK seed; nullopt with `why` on
-// failure.
-std::optional<PickPlan> planPick(planner::DlsIk& ik, PathChecker& checker, const GraspPose& grasp,
-                                 const ArmVector& home, const ArmVector& seed, int target,
-                                 const sim::Scenario& sc, std::mt19937_64& rng, std::string& why) {
+// Completes the oracle pick from one IK solution above the pre-grasp pose: the straight lines
+// down, in and up, each checked for contacts; nullopt with `why` on failure.
+std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, PathChecker& checker,
+                                 const GraspPose& grasp, const ArmVector& above, const ArmVector& home,
+                                 int target, const sim::Scenario& sc, std::string& why) {
   const Eigen::Vector3d approach_dir = grasp.X_W_TCP.linear().col(2);
   const Eigen::Isometry3d pregrasp = translated(grasp.X_W_TCP, -sc.task.approach * approach_dir);
-  const Eigen::Isometry3d above = translated(pregrasp, Eigen::Vector3d(0, 0, 0.15));
   const Eigen::Isometry3d lifted = translated(grasp.X_W_TCP, Eigen::Vector3d(0, 0, sc.task.lift));
-  planner::IkOptions opt;
-  opt.restarts = 0;
-  const planner::IkResult r = ik.solve(above, seed, rng, opt);
-  if (!r.ok) {
-    why = "above pre-grasp: " + r.message;
-    return std::nullopt;
-  }
   PickPlan plan;
-  plan.above = ik.nearestEquivalent(r.q, home);
+  plan.above = above;
   plan.travel = (plan.above - home).cwiseAbs().maxCoeff();
-  if (!straightLine(ik, above, pregrasp, plan.above, rng, plan.descend, why) ||
+  if (!straightLine(lines, plan.above, pregrasp, plan.descend, why) ||
       !checker.free(plan.descend, -1, why)) {
     why = "descent to pre-grasp: " + why;
     return std::nullopt;
   }
-  if (!straightLine(ik, pregrasp, grasp.X_W_TCP, plan.descend.back(), rng, plan.approach, why) ||
+  if (!straightLine(lines, plan.descend.back(), grasp.X_W_TCP, plan.approach, why) ||
       !checker.free(plan.approach, target, why)) {
     why = "approach: " + why;
     return std::nullopt;
   }
-  if (!straightLine(ik, grasp.X_W_TCP, lifted, plan.approach.back(), rng, plan.lift, why)) {
+  if (!straightLine(lines, plan.approach.back(), lifted, plan.lift, why)) {
     why = "lift: " + why;
     return std::nullopt;
   }
   return plan;
 }
 
-// Tries both finger orientations from the home seed and a few random seeds; then plans the
-// transit from home for the candidates in order of joint travel and keeps the first that works.
-std::optional<PickPlan> planOraclePick(const std::shared_ptr<const sim::Scene>& scene,
-                                       const planner::MotionPlanner& free_space,
+// Tries both finger orientations and every collision-free analytic IK solution above the
+// pre-grasp pose; then plans the transit from home for the candidates in order of joint travel
+// and keeps the first that works.
+std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
+                                       const planner::CollisionChecker& known_scene,
+                                       const planner::CartesianPlanner& lines, PathChecker& checker,
                                        const GraspPose& grasp, const ArmVector& home, int target,
                                        const sim::Scenario& sc, uint64_t seed, std::string& why,
                                        bool& kinematically_feasible) {
-  constexpr int kSeedsPerOrientation = 6;
-  planner::DlsIk ik(scene);
-  PathChecker checker(scene);
-  std::mt19937_64 rng(seed);
-  const ArmVector lower = scene->armLowerLimits(), upper = scene->armUpperLimits();
+  const planner::UrIk ik(lines.model());
   std::vector<PickPlan> candidates;
   for (int flip = 0; flip < 2; ++flip) {
     GraspPose g = grasp;
     if (flip == 1) g.X_W_TCP.linear() = g.X_W_TCP.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
-    for (int k = 0; k < kSeedsPerOrientation; ++k) {
-      ArmVector ik_seed = home;
-      if (k > 0) {
-        for (int i = 0; i < sim::kArmDof; ++i) {
-          ik_seed[i] = std::uniform_real_distribution<double>(std::max(lower[i], -M_PI),
-                                                              std::min(upper[i], M_PI))(rng);
-        }
-      }
+    const Eigen::Vector3d approach_dir = g.X_W_TCP.linear().col(2);
+    const Eigen::Isometry3d above =
+        translated(g.X_W_TCP, -sc.task.approach * approach_dir + Eigen::Vector3d(0, 0, 0.15));
+    const planner::ValidIkResult solutions = planner::validIkSolutions(ik, known_scene, above, home);
+    if (!solutions.ok() && why.empty()) why = "above pre-grasp: " + solutions.comment;
+    for (const ArmVector& q_above : solutions.solutions) {
       std::string why_this;
-      std::optional<PickPlan> p = planPick(ik, checker, g, home, ik_seed, target, sc, rng, why_this);
+      std::optional<PickPlan> p = planPick(lines, checker, g, q_above, home, target, sc, why_this);
       if (!p) {
         if (why.empty()) why = why_this;
         continue;
@@ -379,6 +356,9 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   const auto planning_scene = planner::compilePlanningScene(sc, instance.objects);
   const planner::CollisionChecker collision_checker(planning_scene);
   const planner::MotionPlanner free_space(collision_checker);
+  const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
+  const planner::CartesianPlanner lines(robot);
+  PathChecker path_checker(scene);
   std::string why;
   std::optional<PickPlan> plan;
   bool kinematically_feasible = false;  // some grasp had IK and clear straight-line segments
@@ -388,8 +368,8 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
     const GraspPose grasp =
         oracleSideGrasp(object, sc.robot.base_position, sc.table.height, yaw_deg * M_PI / 180);
     std::string why_this;
-    plan = planOraclePick(scene, free_space, grasp, home, target, sc, seed, why_this,
-                          kinematically_feasible);
+    plan = planOraclePick(free_space, collision_checker, lines, path_checker, grasp, home, target, sc,
+                          seed, why_this, kinematically_feasible);
     if (plan) break;
     if (why.empty()) why = why_this;
   }
@@ -427,11 +407,15 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
     result.message = "plan: " + why;
     return done(false);
   }
-  const bool ok = exec.follow(sim::minJerkPath(plan->transit), "move_to_above_pregrasp") &&
-                  exec.follow(sim::minJerkPath(plan->descend, 0.3), "descend_to_pregrasp") &&
-                  exec.follow(sim::minJerkPath(plan->approach, 0.15), "approach") &&
+  // Free motion at half the limits, the moves near the object slower still.
+  auto timed = [&](const std::vector<ArmVector>& path, double scale) {
+    return planner::timeParameterize(path, robot, {.velocity_scale = scale, .acceleration_scale = scale});
+  };
+  const bool ok = exec.follow(timed(plan->transit, 0.5), "move_to_above_pregrasp") &&
+                  exec.follow(timed(plan->descend, 0.3), "descend_to_pregrasp") &&
+                  exec.follow(timed(plan->approach, 0.1), "approach") &&
                   exec.close("close") &&
-                  exec.follow(sim::minJerkPath(plan->lift, 0.15), "lift") &&
+                  exec.follow(timed(plan->lift, 0.1), "lift") &&
                   exec.hold(sc.task.hold, "hold");
   return done(ok);
 }
