@@ -31,3 +31,7 @@ if(PCL_FOUND)
 else()
   message(STATUS "PCL 1.13 not found: pcl_reference_bench is not built")
 endif()
+
+add_executable(planning_bench planning_bench.cc)
+target_compile_options(planning_bench PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(planning_bench PRIVATE graspsim_planner benchmark::benchmark)
