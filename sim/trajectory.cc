@@ -71,44 +71,19 @@ void JointTrajectory::append(const JointTrajectory& next) {
 
 JointTrajectory minJerkMove(const ArmVector& q0, const ArmVector& q1, double speed_scale,
                             double knot_dt) {
-  return minJerkPath({q0, q1}, speed_scale, knot_dt);
-}
-
-JointTrajectory minJerkPath(const std::vector<ArmVector>& waypoints, double speed_scale,
-                            double knot_dt) {
-  if (waypoints.empty()) throw std::invalid_argument("minJerkPath: no waypoints");
-  // Cumulative path parameter: the largest single-joint change, so that every joint's speed is
-  // bounded by the scaling's speed along it.
-  std::vector<double> arc(waypoints.size(), 0.0);
-  for (size_t i = 1; i < waypoints.size(); ++i) {
-    arc[i] = arc[i - 1] + (waypoints[i] - waypoints[i - 1]).cwiseAbs().maxCoeff();
-  }
-  const double L = arc.back();
-  if (L < 1e-12) return JointTrajectory({{0.0, waypoints.front(), ArmVector::Zero()}});
+  // The largest single-joint change sets the duration: every joint's speed is bounded by it.
+  const ArmVector delta = q1 - q0;
+  const double L = delta.cwiseAbs().maxCoeff();
+  if (L < 1e-12) return JointTrajectory({{0.0, q0, ArmVector::Zero()}});
   const double T = minJerkDuration(L, speed_scale);
   const int n = std::max(2, static_cast<int>(std::ceil(T / knot_dt)) + 1);
-  std::vector<TrajectoryPoint> pts;
-  pts.reserve(n);
-  size_t seg = 1;
+  std::vector<TrajectoryPoint> pts(n);
   for (int k = 0; k < n; ++k) {
     const double tau = static_cast<double>(k) / (n - 1);
     const Scaling sc = minJerk(tau);
-    const double s = sc.s * L, sdot = sc.ds * L / T;
-    while (seg + 1 < arc.size() && arc[seg] < s) ++seg;
-    // Skip zero-length segments so the slope is defined.
-    size_t a = seg - 1;
-    while (a > 0 && arc[seg] - arc[a] < 1e-12) --a;
-    const double len = std::max(arc[seg] - arc[a], 1e-12);
-    const ArmVector slope = (waypoints[seg] - waypoints[a]) / len;
-    const double u = std::clamp((s - arc[a]) / len, 0.0, 1.0);
-    TrajectoryPoint p;
-    p.t = tau * T;
-    p.q = waypoints[a] + u * (waypoints[seg] - waypoints[a]);
-    p.qd = slope * sdot;
-    pts.push_back(p);
+    pts[k] = {tau * T, q0 + sc.s * delta, delta * (sc.ds / T)};
   }
-  pts.back().q = waypoints.back();
-  pts.back().qd.setZero();
+  pts.back().q = q1;
   return JointTrajectory(std::move(pts));
 }
 

@@ -1,5 +1,6 @@
 // Time-stamped joint trajectories for the arm, evaluated with cubic Hermite interpolation
-// (continuous position and velocity), and min-jerk point-to-point moves within limits.
+// (continuous position and velocity), and min-jerk point-to-point moves within limits. Paths
+// through many waypoints are timed by planner/time_parameterization.
 #pragma once
 
 #include <vector>
@@ -42,11 +43,6 @@ class JointTrajectory {
 // duration the shortest that keeps every joint within the velocity and acceleration limits
 // (scaled by speed_scale in (0, 1]), knots every knot_dt seconds.
 JointTrajectory minJerkMove(const ArmVector& q0, const ArmVector& q1, double speed_scale = 0.5,
-                            double knot_dt = 0.01);
-
-// Through a dense list of joint waypoints (e.g. IK along a Cartesian line), piecewise linear in
-// the path parameter, with one min-jerk time scaling over the whole path.
-JointTrajectory minJerkPath(const std::vector<ArmVector>& waypoints, double speed_scale = 0.5,
                             double knot_dt = 0.01);
 
 }  // namespace graspsim::sim
