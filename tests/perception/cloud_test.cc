@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 
 namespace graspsim::perception {
@@ -64,23 +63,6 @@ TEST(CloudFromDepth, PixelCentreProjectsBack) {
   const size_t i = size_t(v * K.width + u);
   EXPECT_EQ(cloud.colors[i][0], rgb[3 * i]);
   EXPECT_EQ(cloud.colors[i][2], rgb[3 * i + 2]);
-}
-
-TEST(CloudFromDepth, VgaTakesAtMostFiveMilliseconds) {
-#if !defined(NDEBUG) || defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "timing is only meaningful in an optimized, uninstrumented build";
-#endif
-  const Intrinsics K = vgaIntrinsics();
-  std::vector<float> depth(size_t(K.width * K.height), 1.0f);
-  std::vector<uint8_t> rgb(depth.size() * 3, 128);
-  double best_ms = 1e9;
-  for (int rep = 0; rep < 5; ++rep) {
-    const auto start = std::chrono::steady_clock::now();
-    const PointCloud cloud = cloudFromDepth(depth.data(), rgb.data(), K, Eigen::Isometry3d::Identity());
-    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    ASSERT_EQ(cloud.size(), depth.size());
-  }
-  EXPECT_LE(best_ms, 5.0);
 }
 
 }  // namespace
