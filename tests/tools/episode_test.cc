@@ -54,6 +54,17 @@ TEST(OraclePickTest, UnreachableTargetIsIkFailedNamingThePlan) {
   EXPECT_EQ(r.sim_time_s, 0.0);
 }
 
+TEST(OraclePickTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunningStage) {
+  sim::Scenario s = bundledScenario();
+  s.budgets.sim_time_s = 1.0;  // the move to the pre-grasp alone takes longer
+  const EpisodeResult r = runOraclePick(s, 2, {.capture = false});
+  EXPECT_EQ(r.outcome, EpisodeOutcome::kTimeout);
+  EXPECT_EQ(r.message.rfind("move_to_above_pregrasp: simulated time budget", 0), 0u) << r.message;
+  EXPECT_NEAR(r.sim_time_s, 1.0, 0.002);
+  ASSERT_FALSE(r.stages.empty());
+  EXPECT_FALSE(r.stages.back().ok);
+}
+
 TEST(OraclePickTest, ResultJsonHasTheDocumentedFields) {
   const EpisodeResult r = runOraclePick(bundledScenario(), 3, {.capture = false});
   const nlohmann::json j = toJson(r);
