@@ -45,26 +45,11 @@ inline ObjectInstance cylinder(const std::string& name, double x, double y, doub
   return o;
 }
 
-// An instance of basicScenario() with the given objects and its camera, without sampling.
+// An instance of a scenario whose objects are given here instead of drawn (its cameras and
+// table friction are sampled as usual).
 inline SceneInstance instanceOf(const Scenario& s, std::vector<ObjectInstance> objects) {
-  SceneInstance inst;
-  inst.scenario = &s;
+  SceneInstance inst = sample(s, 0);
   inst.objects = std::move(objects);
-  for (const CameraSpec& c : s.cameras) {
-    CameraInstance ci;
-    ci.name = c.name;
-    ci.width = c.width;
-    ci.height = c.height;
-    ci.fovy_deg = c.fovy_deg;
-    ci.near = c.near;
-    ci.far = c.far;
-    const Eigen::Vector3d eye(c.position[0].a, c.position[1].a, c.position[2].a);
-    const Eigen::Vector3d target((*c.look_at)[0].a, (*c.look_at)[1].a, (*c.look_at)[2].a);
-    ci.X_WC = Eigen::Isometry3d::Identity();
-    ci.X_WC.linear() = lookAtRotation(eye, target);
-    ci.X_WC.translation() = eye;
-    inst.cameras.push_back(ci);
-  }
   return inst;
 }
 
