@@ -1,5 +1,5 @@
 // Collision-check cost in the bundled scenario's planning scene, on uniformly random arm
-// configurations, with and without the solid block below the table top.
+// configurations: the planner's solid table against the simulation's 5 cm slab.
 //
 //   build/bin/planning_bench --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -40,7 +40,7 @@ void checkAll(benchmark::State& state, const planner::CollisionChecker& checker)
   state.counters["valid_fraction"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
 
-// The planning scene as the planner builds it: padded objects and the block below the table.
+// The planning scene as the planner builds it: padded objects, the table solid to the floor.
 void BM_CollisionCheck_PlanningScene(benchmark::State& state) {
   const sim::SceneInstance inst = sim::sample(scenario(), 1);
   const planner::CollisionChecker checker(planner::compilePlanningScene(scenario(), inst.objects));
@@ -48,8 +48,8 @@ void BM_CollisionCheck_PlanningScene(benchmark::State& state) {
 }
 BENCHMARK(BM_CollisionCheck_PlanningScene);
 
-// The same objects, padded the same, without the block: the table is the 5 cm slab only.
-void BM_CollisionCheck_WithoutBelowTableBlock(benchmark::State& state) {
+// The same objects, padded the same, on the simulation's 5 cm table slab.
+void BM_CollisionCheck_ThinTableSlab(benchmark::State& state) {
   sim::SceneInstance inst = sim::sample(scenario(), 1);
   for (sim::ObjectInstance& o : inst.objects) {
     o.radius += 0.01;
@@ -59,7 +59,7 @@ void BM_CollisionCheck_WithoutBelowTableBlock(benchmark::State& state) {
   const planner::CollisionChecker checker(sim::Scene::compile(inst));
   checkAll(state, checker);
 }
-BENCHMARK(BM_CollisionCheck_WithoutBelowTableBlock);
+BENCHMARK(BM_CollisionCheck_ThinTableSlab);
 
 }  // namespace
 

@@ -11,8 +11,7 @@
 namespace graspsim::planner {
 
 // `objects` are what the planner knows (shape, size, pose; mass and friction are ignored);
-// sizes grow by `padding` (m) on every side. The space below the table top is added as a solid
-// block ("below_table"), so the planning scene's objects are `objects` followed by it.
+// sizes grow by `padding` (m) on every side. The table is solid from its top to the floor.
 std::shared_ptr<const sim::Scene> compilePlanningScene(const sim::Scenario& scenario,
                                                        std::vector<sim::ObjectInstance> objects,
                                                        double padding = 0.01);

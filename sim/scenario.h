@@ -174,6 +174,7 @@ struct SceneInstance {
   const Scenario* scenario = nullptr;  // what it was drawn from (outlives the instance)
   uint64_t seed = 0;
   double table_friction = 1.0;
+  double table_thickness = 0.05;  // m, below the top; a planner makes it solid to the floor
   std::vector<ObjectInstance> objects;
   std::vector<CameraInstance> cameras;
   int targetIndex() const;  // index of task.target in objects

@@ -33,7 +33,7 @@ std::string composeXml(const SceneInstance& inst) {
     off_w = std::max(off_w, c.width);
     off_h = std::max(off_h, c.height);
   }
-  const double table_thickness = 0.05;
+  const double table_thickness = inst.table_thickness;
   const Eigen::Vector3d table_pos(sc.table.center_xy[0], sc.table.center_xy[1],
                                   sc.table.height - table_thickness / 2);
 
