@@ -24,6 +24,12 @@ function(graspsim_add_test name)
     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}")
 endfunction()
 
+# For tests that run the built program: GRASPSIM_BINARY is its path, and it is built first.
+function(graspsim_runs_cli name)
+  add_dependencies(${name} graspsim)
+  target_compile_definitions(${name} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
+endfunction()
+
 graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim)
 graspsim_add_test(sim_scene_test SOURCES sim/scene_test.cc LIBS graspsim_sim)
 graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS graspsim_sim)
@@ -39,8 +45,7 @@ graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
 graspsim_add_test(tools_episode_test SOURCES tools/episode_test.cc LIBS graspsim_runner)
 graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
-target_compile_definitions(tools_cli_test PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
-add_dependencies(tools_cli_test graspsim)
+graspsim_runs_cli(tools_cli_test)
 graspsim_add_test(sim_mujoco_setup_test SOURCES sim/mujoco_setup_test.cc LIBS graspsim_sim)
 graspsim_add_test(planner_robot_model_test SOURCES planner/robot_model_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIBS graspsim_planner)
@@ -57,7 +62,5 @@ graspsim_add_test(planner_cartesian_path_test SOURCES planner/cartesian_path_tes
 graspsim_add_test(planner_time_parameterization_test SOURCES planner/time_parameterization_test.cc LIBS graspsim_planner)
 
 graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)
-# The CLI tests run the built program.
-add_dependencies(tools_perceive_test graspsim)
-target_compile_definitions(tools_perceive_test PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
+graspsim_runs_cli(tools_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)

@@ -87,38 +87,18 @@ struct PickPlan {
   double travel = 0.0;  // largest joint change from home to above, rad
 };
 
-// Checks the straight-line segments near the target against the scene itself (the oracle's
-// premise: it knows the true objects), with the fingers allowed to touch the target.
-class PathChecker {
- public:
-  explicit PathChecker(std::shared_ptr<const sim::Scene> scene) : world_(std::move(scene)) {}
-  // Every configuration along the joint-space polyline, at most kResolution rad apart.
-  bool free(const std::vector<ArmVector>& path, int allowed_object, std::string& why) {
-    constexpr double kResolution = 0.02;
-    for (size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i) {
-      const ArmVector& a = path[i];
-      const ArmVector& b = path.size() == 1 ? a : path[i + 1];
-      const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kResolution)));
-      for (int k = 0; k <= n; ++k) {
-        world_.setArmQ(a + (b - a) * (static_cast<double>(k) / n));
-        world_.forward();
-        const std::string contact = sim::unexpectedRobotContact(world_, allowed_object);
-        if (!contact.empty()) {
-          why = "contact " + contact;
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
- private:
-  sim::World world_;
-};
-
 // Completes the oracle pick from one IK solution above the pre-grasp pose: the straight lines
 // down, in and up, each checked for contacts; nullopt with `why` on failure.
-std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, PathChecker& checker,
+// The straight-line segments near the target are checked against the scene itself (the oracle's
+// premise: it knows the true objects), unpadded, the fingers allowed to touch the target.
+constexpr double kLineCheckPointMotion = 0.005;  // m, see PlannerOptions::max_point_motion
+
+bool linesFree(const planner::MotionPlanner& truth, const std::vector<ArmVector>& path,
+               int allowed_object, std::string& why) {
+  return truth.pathIsValid(path, kLineCheckPointMotion, allowed_object, &why);
+}
+
+std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, const planner::MotionPlanner& truth,
                                  const GraspPose& grasp, const ArmVector& above, const ArmVector& home,
                                  int target, const sim::Scenario& sc, std::string& why) {
   const Eigen::Vector3d approach_dir = grasp.X_W_TCP.linear().col(2);
@@ -128,12 +108,12 @@ std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, PathChe
   plan.above = above;
   plan.travel = (plan.above - home).cwiseAbs().maxCoeff();
   if (!straightLine(lines, plan.above, pregrasp, plan.descend, why) ||
-      !checker.free(plan.descend, -1, why)) {
+      !linesFree(truth, plan.descend, -1, why)) {
     why = "descent to pre-grasp: " + why;
     return std::nullopt;
   }
   if (!straightLine(lines, plan.descend.back(), grasp.X_W_TCP, plan.approach, why) ||
-      !checker.free(plan.approach, target, why)) {
+      !linesFree(truth, plan.approach, target, why)) {
     why = "approach: " + why;
     return std::nullopt;
   }
@@ -149,7 +129,8 @@ std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, PathChe
 // and keeps the first that works.
 std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
                                        const planner::CollisionChecker& known_scene,
-                                       const planner::CartesianPlanner& lines, PathChecker& checker,
+                                       const planner::CartesianPlanner& lines,
+                                       const planner::MotionPlanner& truth,
                                        const GraspPose& grasp, const ArmVector& home, int target,
                                        const sim::Scenario& sc, uint64_t seed, std::string& why,
                                        bool& kinematically_feasible) {
@@ -165,7 +146,7 @@ std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
     if (!solutions.ok() && why.empty()) why = "above pre-grasp: " + solutions.comment;
     for (const ArmVector& q_above : solutions.solutions) {
       std::string why_this;
-      std::optional<PickPlan> p = planPick(lines, checker, g, q_above, home, target, sc, why_this);
+      std::optional<PickPlan> p = planPick(lines, truth, g, q_above, home, target, sc, why_this);
       if (!p) {
         if (why.empty()) why = why_this;
         continue;
@@ -358,7 +339,8 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   const planner::MotionPlanner free_space(collision_checker);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   const planner::CartesianPlanner lines(robot);
-  PathChecker path_checker(scene);
+  const planner::CollisionChecker truth_checker(scene);
+  const planner::MotionPlanner truth(truth_checker);
   std::string why;
   std::optional<PickPlan> plan;
   bool kinematically_feasible = false;  // some grasp had IK and clear straight-line segments
@@ -368,7 +350,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
     const GraspPose grasp =
         oracleSideGrasp(object, sc.robot.base_position, sc.table.height, yaw_deg * M_PI / 180);
     std::string why_this;
-    plan = planOraclePick(free_space, collision_checker, lines, path_checker, grasp, home, target, sc,
+    plan = planOraclePick(free_space, collision_checker, lines, truth, grasp, home, target, sc,
                           seed, why_this, kinematically_feasible);
     if (plan) break;
     if (why.empty()) why = why_this;
