@@ -55,7 +55,6 @@ GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector
   const double z = std::max(top - std::min(kBelowTop, object.height / 2),
                             table_height + kWristClearance);
   g.X_W_TCP.translation() = Eigen::Vector3d(centre.x(), centre.y(), z);
-  g.width = 0.085;
   return g;
 }
 

@@ -36,10 +36,9 @@ struct StageReport {
 };
 
 // A grasp as the executor needs it: the TCP pose at the grasp (z = approach direction,
-// y = finger closing direction) and the opening to pre-shape.
+// y = finger closing direction); the gripper approaches fully open.
 struct GraspPose {
   Eigen::Isometry3d X_W_TCP = Eigen::Isometry3d::Identity();
-  double width = 0.085;  // m
 };
 
 // Side grasp of an upright cylinder from its true pose ("oracle"): approach horizontally toward
