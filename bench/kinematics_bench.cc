@@ -122,7 +122,8 @@ Eigen::Isometry3d liftGoal() {
 
 void BM_CartesianLift15cm(benchmark::State& state) {
   const CartesianPlanner planner(bundledRobot());
-  const CollisionChecker checker(bundledScene());
+  const sim::SceneInstance& truth = bundledScene()->instance();
+  const CollisionChecker checker(PlanningScene(*truth.scenario, truth.objects, 0.0));
   CartesianPathOptions options;
   if (state.range(0) == 1) options.checker = &checker;
   const Eigen::Isometry3d X_WT_goal = liftGoal();

@@ -1,5 +1,5 @@
 // Collision-check cost in the bundled scenario's planning scene, on uniformly random arm
-// configurations: the planner's solid table against the simulation's 5 cm slab.
+// configurations: the planner's CollisionChecker against mj_collision on the same model.
 //
 //   build/bin/planning_bench --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -10,6 +10,7 @@
 #include "planner/collision_checker.h"
 #include "planner/planning_scene.h"
 #include "sim/scenario.h"
+#include "sim/scene.h"
 
 namespace {
 
@@ -43,23 +44,40 @@ void checkAll(benchmark::State& state, const planner::CollisionChecker& checker)
 // The planning scene as the planner builds it: padded objects, the table solid to the floor.
 void BM_CollisionCheck_PlanningScene(benchmark::State& state) {
   const sim::SceneInstance inst = sim::sample(scenario(), 1);
-  const planner::CollisionChecker checker(planner::compilePlanningScene(scenario(), inst.objects));
+  const planner::CollisionChecker checker(planner::PlanningScene(scenario(), inst.objects));
+  state.counters["pairs"] = checker.pairCount();
   checkAll(state, checker);
 }
 BENCHMARK(BM_CollisionCheck_PlanningScene);
 
-// The same objects, padded the same, on the simulation's 5 cm table slab.
-void BM_CollisionCheck_ThinTableSlab(benchmark::State& state) {
-  sim::SceneInstance inst = sim::sample(scenario(), 1);
-  for (sim::ObjectInstance& o : inst.objects) {
-    o.radius += 0.01;
-    o.size += Eigen::Vector3d::Constant(0.02);
-    o.height += 0.02;
+// The same model checked the way MuJoCo simulates it: mj_collision over every pair its filters
+// leave, then a scan of the contacts for one that involves the robot. What the checker did
+// before it listed its pairs itself.
+void BM_CollisionCheck_MjCollisionBaseline(benchmark::State& state) {
+  const sim::SceneInstance inst = sim::sample(scenario(), 1);
+  const planner::PlanningScene planning(scenario(), inst.objects);
+  const sim::Scene& scene = planning.model();
+  sim::World world(planning.modelPtr());
+  const mjModel* m = scene.model();
+  mjData* d = world.data();
+  const std::vector<sim::ArmVector> qs = randomConfigurations();
+  size_t k = 0;
+  int valid = 0;
+  for (auto _ : state) {
+    const sim::ArmVector& q = qs[k++ % qs.size()];
+    for (int i = 0; i < sim::kArmDof; ++i) d->qpos[scene.ids().arm_qpos[i]] = q[i];
+    mj_kinematics(m, d);
+    mj_collision(m, d);
+    bool ok = true;
+    for (int c = 0; c < d->ncon && ok; ++c) {
+      ok = !scene.isRobotBody(m->geom_bodyid[d->contact[c].geom1]) &&
+           !scene.isRobotBody(m->geom_bodyid[d->contact[c].geom2]);
+    }
+    valid += ok;
   }
-  const planner::CollisionChecker checker(sim::Scene::compile(inst));
-  checkAll(state, checker);
+  state.counters["valid_fraction"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_CollisionCheck_ThinTableSlab);
+BENCHMARK(BM_CollisionCheck_MjCollisionBaseline);
 
 }  // namespace
 

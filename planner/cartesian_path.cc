@@ -81,7 +81,7 @@ std::string invalidMotion(const ArmVector& q_a, const ArmVector& q_b,
   std::string why;
   for (int k = 1; k < n; ++k) {
     const ArmVector q = q_a + (q_b - q_a) * (static_cast<double>(k) / n);
-    if (!options.checker->isValid(q, options.allowed_object, &why)) return why.empty() ? "invalid" : why;
+    if (!options.checker->isValid(q, &why)) return why.empty() ? "invalid" : why;
   }
   return {};
 }
@@ -113,7 +113,7 @@ CartesianPathResult CartesianPlanner::plan(const ArmVector& q_start,
   }
   result.path.push_back(q_start);
   std::string why;
-  if (options.checker != nullptr && !options.checker->isValid(q_start, options.allowed_object, &why)) {
+  if (options.checker != nullptr && !options.checker->isValid(q_start, &why)) {
     return stopped(std::move(result), CartesianStatus::kWaypointInvalid,
                    "start invalid: " + why, 0.0);
   }
@@ -136,7 +136,7 @@ CartesianPathResult CartesianPlanner::plan(const ArmVector& q_start,
       return stopped(std::move(result), CartesianStatus::kJump, atPercent("IK jump", s) + jump, s_done);
     }
     if (options.checker != nullptr) {
-      if (!options.checker->isValid(q, options.allowed_object, &why)) {
+      if (!options.checker->isValid(q, &why)) {
         return stopped(std::move(result), CartesianStatus::kWaypointInvalid,
                        atPercent("waypoint in collision", s) + ": " + why, s_done);
       }

@@ -36,9 +36,8 @@ struct CartesianPathOptions {
   double jump_threshold = 3.0;
   double max_joint_step = 0.3;      // rad, any single joint between waypoints; 0 disables it
   // When set, every waypoint and the joint-space motion between waypoints (at most
-  // motion_resolution rad per joint apart) must be valid; allowed_object is passed through.
+  // motion_resolution rad per joint apart) must be valid.
   const ValidityChecker* checker = nullptr;
-  int allowed_object = -1;
   double motion_resolution = 0.02;  // rad
 };
 

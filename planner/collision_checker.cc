@@ -1,24 +1,107 @@
 #include "planner/collision_checker.h"
 
-#include "sim/checks.h"
-
+#include <algorithm>
 #include <cmath>
 
 namespace graspsim::planner {
 
-CollisionChecker::CollisionChecker(std::shared_ptr<const sim::Scene> planning_scene)
-    : scene_(std::move(planning_scene)),
-      lower_(scene_->armLowerLimits()),
-      upper_(scene_->armUpperLimits()) {}
+namespace {
+
+std::string geomName(const mjModel* m, int geom) {
+  const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+  return name != nullptr ? name : "geom " + std::to_string(geom);
+}
+
+bool excludedByModel(const mjModel* m, int body1, int body2) {
+  // MuJoCo's rules (mj_collision): bodies welded together, a body and its parent, <exclude>.
+  const int weld1 = m->body_weldid[body1], weld2 = m->body_weldid[body2];
+  if (weld1 == weld2) return true;
+  const int parent1 = m->body_weldid[m->body_parentid[weld1]];
+  const int parent2 = m->body_weldid[m->body_parentid[weld2]];
+  if (!mjDISABLED(mjDSBL_FILTERPARENT) && weld1 != 0 && weld2 != 0 &&
+      (weld1 == parent2 || weld2 == parent1)) {
+    return true;
+  }
+  const int lo = std::min(body1, body2), hi = std::max(body1, body2);
+  for (int i = 0; i < m->nexclude; ++i) {
+    if (m->exclude_signature[i] == (lo << 16) + hi) return true;
+  }
+  return false;
+}
+
+bool compatible(const mjModel* m, int g1, int g2) {
+  return (m->geom_contype[g1] & m->geom_conaffinity[g2]) || (m->geom_contype[g2] & m->geom_conaffinity[g1]);
+}
+
+void setPose(mjData* d, int geom, const Eigen::Isometry3d& X) {
+  Eigen::Map<Eigen::Vector3d>(d->geom_xpos + 3 * geom) = X.translation();
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * geom) = X.linear();
+}
+
+}  // namespace
+
+CollisionChecker::CollisionChecker(PlanningScene planning_scene)
+    : planning_scene_(std::move(planning_scene)),
+      lower_(scene().armLowerLimits()),
+      upper_(scene().armUpperLimits()) {
+  listPairs();
+}
 
 CollisionChecker::~CollisionChecker() = default;
+
+void CollisionChecker::listPairs() {
+  const mjModel* m = scene().model();
+  const sim::SceneIds& ids = scene().ids();
+  const PlanningScene& ps = planning_scene_;
+  const AllowedCollisions& acm = ps.allowedCollisions();
+  const int held = ps.attached() ? ids.object_geom[ps.attached()->object] : -1;
+  const std::vector<int> gripper = ps.gripperBodies();
+
+  std::vector<int> robot, world;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    if (g == held) continue;
+    (scene().isRobotBody(m->geom_bodyid[g]) ? robot : world).push_back(g);
+  }
+  auto add = [&](int g1, int g2) {
+    const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
+    if (!compatible(m, g1, g2) || acm.allowed(b1, b2)) return;
+    const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
+    if (mjCOLLISIONFUNC[std::min(t1, t2)][std::max(t1, t2)] == nullptr) return;
+    pairs_.push_back({g1, g2});
+  };
+  // Most invalid states touch the table or an object: those pairs first, so checks stop early.
+  for (int w : world) {
+    for (int r : robot) {
+      if (m->body_weldid[m->geom_bodyid[r]] != 0) add(r, w);  // the base never moves
+    }
+  }
+  if (held >= 0) {
+    for (int w : world) add(held, w);
+    for (int r : robot) {
+      const int b = m->geom_bodyid[r];
+      if (m->body_weldid[b] == 0) continue;
+      if (std::find(gripper.begin(), gripper.end(), b) == gripper.end()) add(held, r);
+    }
+  }
+  for (std::size_t i = 0; i < robot.size(); ++i) {
+    for (std::size_t j = i + 1; j < robot.size(); ++j) {
+      const int b1 = m->geom_bodyid[robot[i]], b2 = m->geom_bodyid[robot[j]];
+      if (b1 != b2 && !excludedByModel(m, b1, b2)) add(robot[i], robot[j]);
+    }
+  }
+}
 
 sim::World* CollisionChecker::acquire() const {
   std::lock_guard<std::mutex> lock(mutex_);
   ++checks_;
   if (free_.empty()) {
-    all_.push_back(std::make_unique<sim::World>(scene_));  // home, gripper open: conservative
-    return all_.back().get();
+    all_.push_back(std::make_unique<sim::World>(planning_scene_.modelPtr()));
+    sim::World& w = *all_.back();
+    const sim::SceneIds& ids = scene().ids();
+    w.data()->qpos[ids.finger_left_qpos] = 0.5 * planning_scene_.gripperWidth();
+    w.data()->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
+    return &w;
   }
   sim::World* w = free_.back();
   free_.pop_back();
@@ -35,7 +118,17 @@ long CollisionChecker::checks() const {
   return checks_;
 }
 
-bool CollisionChecker::isValid(const ArmVector& q, int allowed_object, std::string* why) const {
+void CollisionChecker::placeObjects(mjData* d) const {
+  const sim::SceneIds& ids = scene().ids();
+  for (int i = 0; i < planning_scene_.objectCount(); ++i) {
+    setPose(d, ids.object_geom[i], planning_scene_.objectPose(i));
+  }
+  if (const auto& held = planning_scene_.attached()) {
+    setPose(d, ids.object_geom[held->object], sim::sitePose(scene().model(), d, ids.tcp_site) * held->X_TCP_O);
+  }
+}
+
+bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
   for (int i = 0; i < sim::kArmDof; ++i) {
     if (q[i] < lower_[i] || q[i] > upper_[i]) {
       if (why != nullptr) *why = "joint " + std::to_string(i) + " outside its limits";
@@ -43,24 +136,41 @@ bool CollisionChecker::isValid(const ArmVector& q, int allowed_object, std::stri
     }
   }
   sim::World* w = acquire();
-  const mjModel* m = scene_->model();
+  const mjModel* m = scene().model();
   mjData* d = w->data();
-  const sim::SceneIds& ids = scene_->ids();
+  const sim::SceneIds& ids = scene().ids();
   for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
-  // Positions only: kinematics places the geoms, collision finds the contacts.
-  mj_kinematics(m, d);
-  mj_collision(m, d);
-  const std::string contact = sim::unexpectedRobotContact(*scene_, d, allowed_object);
+  mj_kinematics(m, d);  // positions only: places the geoms
+  placeObjects(d);
+  mjContact contacts[mjMAXCONPAIR];
+  int hit = -1;
+  for (std::size_t k = 0; k < pairs_.size() && hit < 0; ++k) {
+    int g1 = pairs_[k].geom1, g2 = pairs_[k].geom2;
+    const Eigen::Map<const Eigen::Vector3d> p1(d->geom_xpos + 3 * g1), p2(d->geom_xpos + 3 * g2);
+    if ((p1 - p2).norm() > m->geom_rbound[g1] + m->geom_rbound[g2]) continue;
+    if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
+    if (mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]](m, d, contacts, g1, g2, 0.0) > 0) {
+      hit = static_cast<int>(k);
+    }
+  }
   release(w);
-  if (contact.empty()) return true;
-  if (why != nullptr) *why = contact;
+  if (hit < 0) return true;
+  if (why != nullptr) {
+    // Built by appending: GCC 12 -O3 warns falsely (-Wrestrict) on a chain of '+'.
+    std::string pair = "'";
+    pair += geomName(m, pairs_[hit].geom1);
+    pair += "' vs '";
+    pair += geomName(m, pairs_[hit].geom2);
+    pair += "'";
+    *why = pair;
+  }
   return false;
 }
 
 std::vector<ArmVector> sampleValidConfigurations(const CollisionChecker& checker, int n,
                                                  std::mt19937_64& rng) {
   const sim::Scene& scene = checker.scene();
-  sim::World world(checker.scenePtr());
+  sim::World world(checker.planningScene().modelPtr());
   const double table_top = scene.instance().scenario->table.height;
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), above_horizontal(-M_PI, 0.0);
   std::vector<ArmVector> out;

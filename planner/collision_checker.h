@@ -1,6 +1,6 @@
 // Arm-configuration validity through MuJoCo collision detection on planner-owned data.
 // Thread-safe: each call borrows an mjData from a pool, so any number of threads may check
-// concurrently against the same (immutable) planning scene.
+// concurrently against the same planning scene.
 #pragma once
 
 #include <memory>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/planning_scene.h"
 #include "sim/scene.h"
 
 namespace graspsim::planner {
@@ -20,32 +21,46 @@ using sim::ArmVector;
 class ValidityChecker {
  public:
   virtual ~ValidityChecker() = default;
-  virtual bool isValid(const ArmVector& q, int allowed_object = -1, std::string* why = nullptr) const = 0;
+  virtual bool isValid(const ArmVector& q, std::string* why = nullptr) const = 0;
 };
 
+// Checks configurations against one state of a planning scene (a copy of it is kept: build a
+// new checker when the scene changes, e.g. after an attach). The geom pairs that can touch are
+// listed once at construction, from MuJoCo's own filters (weld and parent bodies, <exclude>,
+// contype/conaffinity) and the scene's allowed collisions; a check places the geoms with
+// mj_kinematics and tests the pairs with MuJoCo's collision functions, stopping at the first
+// contact. That is 2.2x faster than mj_collision over all pairs (bench/planning_bench).
 class CollisionChecker : public ValidityChecker {
  public:
-  explicit CollisionChecker(std::shared_ptr<const sim::Scene> planning_scene);
+  explicit CollisionChecker(PlanningScene scene);
   ~CollisionChecker() override;
   CollisionChecker(const CollisionChecker&) = delete;
   CollisionChecker& operator=(const CollisionChecker&) = delete;
 
-  // True when q is within the joint limits and no robot geom touches anything, except the
-  // fingers touching object `allowed_object` (-1: none). Otherwise `why` (if given) says what
-  // is wrong, e.g. "'wrist_3_link' vs 'table'".
-  bool isValid(const ArmVector& q, int allowed_object = -1, std::string* why = nullptr) const override;
+  // True when q is within the joint limits and no listed pair touches. Otherwise `why` (if
+  // given) says what is wrong, e.g. "'wrist_3_link' vs 'table'".
+  bool isValid(const ArmVector& q, std::string* why = nullptr) const override;
 
-  const sim::Scene& scene() const { return *scene_; }
-  const std::shared_ptr<const sim::Scene>& scenePtr() const { return scene_; }
+  const PlanningScene& planningScene() const { return planning_scene_; }
+  const sim::Scene& scene() const { return planning_scene_.model(); }
+  // Geom pairs tested per check (at most).
+  int pairCount() const { return static_cast<int>(pairs_.size()); }
   // Number of isValid calls so far (all threads).
   long checks() const;
 
  private:
+  struct GeomPair {
+    int geom1, geom2;  // the robot's (or the held object's) first, as `why` names them
+  };
   sim::World* acquire() const;
   void release(sim::World* world) const;
+  void listPairs();
+  // Writes the object geoms' poses (moved and attached objects) after mj_kinematics.
+  void placeObjects(mjData* d) const;
 
-  std::shared_ptr<const sim::Scene> scene_;
+  PlanningScene planning_scene_;
   ArmVector lower_, upper_;
+  std::vector<GeomPair> pairs_;
   mutable std::mutex mutex_;
   mutable std::vector<std::unique_ptr<sim::World>> all_;
   mutable std::vector<sim::World*> free_;

@@ -13,6 +13,8 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include "planner/valid_ik.h"
+
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -30,6 +32,8 @@ const char* planStatusName(PlanStatus status) {
     case PlanStatus::kTimeout: return "timeout";
     case PlanStatus::kApproximate: return "approximate";
     case PlanStatus::kInvalidRequest: return "invalid_request";
+    case PlanStatus::kNoIk: return "no_ik";
+    case PlanStatus::kPathInCollision: return "path_in_collision";
   }
   return "unknown";
 }
@@ -83,9 +87,8 @@ void fromArm(const ArmVector& q, ob::State* s) {
 class PointMotionValidator : public ob::MotionValidator {
  public:
   PointMotionValidator(const ob::SpaceInformationPtr& si, const ValidityChecker& checker,
-                       const ArmVector& reach, double max_point_motion, int allowed_object)
-      : ob::MotionValidator(si), checker_(checker), reach_(reach), bound_(max_point_motion),
-        allowed_(allowed_object) {}
+                       const ArmVector& reach, double max_point_motion)
+      : ob::MotionValidator(si), checker_(checker), reach_(reach), bound_(max_point_motion) {}
 
   // Bisection order (odd multiples of halving strides): a collision is usually found after a
   // few checks instead of after half the segment.
@@ -96,7 +99,7 @@ class PointMotionValidator : public ob::MotionValidator {
     while (stride * 2 <= n) stride *= 2;
     for (; stride >= 1; stride /= 2) {
       for (int k = stride; k <= n; k += 2 * stride) {
-        if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n), allowed_)) {
+        if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n))) {
           invalid_++;
           return false;
         }
@@ -112,7 +115,7 @@ class PointMotionValidator : public ob::MotionValidator {
     const ArmVector a = toArm(s1), b = toArm(s2);
     const int n = motionSteps(a, b, reach_, bound_);
     for (int k = 1; k <= n; ++k) {
-      if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n), allowed_)) {
+      if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n))) {
         invalid_++;
         const double t = static_cast<double>(k - 1) / n;
         if (last_valid.first != nullptr) fromArm(a + (b - a) * t, last_valid.first);
@@ -128,7 +131,6 @@ class PointMotionValidator : public ob::MotionValidator {
   const ValidityChecker& checker_;
   ArmVector reach_;
   double bound_;
-  int allowed_;
 };
 
 // OMPL's default range is a fifth of the space's extent: with +-2 pi joints that is ~6 rad per
@@ -192,14 +194,14 @@ MotionPlanner::MotionPlanner(const sim::Scene& scene, const ValidityChecker& che
     : scene_(scene), checker_(checker), reach_(pointMotionPerRadian(scene)) {}
 
 bool MotionPlanner::pathIsValid(const std::vector<ArmVector>& path, double max_point_motion,
-                                int allowed_object, std::string* why) const {
+                                std::string* why) const {
   for (size_t i = 0; i < path.size(); ++i) {
-    if (!checker_.isValid(path[i], allowed_object, why)) return false;
+    if (!checker_.isValid(path[i], why)) return false;
     if (i + 1 == path.size()) break;
     const int n = motionSteps(path[i], path[i + 1], reach_, max_point_motion);
     for (int k = 1; k < n; ++k) {
       if (!checker_.isValid(path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n),
-                            allowed_object, why)) {
+                            why)) {
         return false;
       }
     }
@@ -218,10 +220,10 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
     return result;
   };
   std::string why;
-  if (!checker_.isValid(start, options.allowed_object, &why)) {
+  if (!checker_.isValid(start, &why)) {
     return done(PlanStatus::kStartInCollision, "start state invalid: " + why);
   }
-  if (!checker_.isValid(goal, options.allowed_object, &why)) {
+  if (!checker_.isValid(goal, &why)) {
     return done(PlanStatus::kGoalInCollision, "goal state invalid: " + why);
   }
   if (!(options.time_budget_s > 0) || !(options.max_point_motion > 0)) {
@@ -244,9 +246,8 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
     return std::make_shared<SeededSampler>(s, streamSeed(seed, ++stream));
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  const int allowed = options.allowed_object;
-  si->setStateValidityChecker([this, allowed](const ob::State* s) { return checker_.isValid(toArm(s), allowed); });
-  si->setMotionValidator(std::make_shared<PointMotionValidator>(si, checker_, reach_, options.max_point_motion, allowed));
+  si->setStateValidityChecker([this](const ob::State* s) { return checker_.isValid(toArm(s)); });
+  si->setMotionValidator(std::make_shared<PointMotionValidator>(si, checker_, reach_, options.max_point_motion));
   si->setup();
 
   ob::PlannerPtr planner = makePlanner(options.planner, si, streamSeed(options.seed, 1000));
@@ -284,13 +285,57 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
     result.path.clear();
     for (const ob::State* st : path->getStates()) result.path.push_back(toArm(st));
     if (options.verify_point_motion <= 0 ||
-        pathIsValid(result.path, options.verify_point_motion, allowed, &why)) {
+        pathIsValid(result.path, options.verify_point_motion, &why)) {
       return done(PlanStatus::kSuccess, "");
     }
     result.path.clear();
   }
   return done(PlanStatus::kTimeout, "no path within the time budget of " +
                                         std::to_string(options.time_budget_s) + " s (" + options.planner + ")");
+}
+
+PlanResult MotionPlanner::planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP,
+                                     const UrIk& ik, const PlannerOptions& options) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ValidIkResult goals = validIkSolutions(ik, checker_, X_W_TCP, start);
+  PlanResult result;
+  if (!goals.ok()) {
+    result.status = goals.kinematic_solutions == 0 ? PlanStatus::kNoIk : PlanStatus::kGoalInCollision;
+    result.message = "goal pose: " + goals.comment;
+    result.planning_time_s = secondsSince(t0);
+    return result;
+  }
+  for (const ArmVector& goal : goals.solutions) {
+    PlannerOptions remaining = options;
+    remaining.time_budget_s = options.time_budget_s - secondsSince(t0);
+    if (remaining.time_budget_s <= 0) break;
+    result = plan(start, goal, remaining);
+    if (result.ok() || result.status == PlanStatus::kStartInCollision) break;
+  }
+  result.planning_time_s = secondsSince(t0);
+  return result;
+}
+
+PlanResult MotionPlanner::interpolate(const ArmVector& start, const ArmVector& goal,
+                                      double max_point_motion) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  std::string why;
+  if (!checker_.isValid(start, &why)) {
+    result.status = PlanStatus::kStartInCollision;
+    result.message = "start state invalid: " + why;
+  } else if (!checker_.isValid(goal, &why)) {
+    result.status = PlanStatus::kGoalInCollision;
+    result.message = "goal state invalid: " + why;
+  } else if (!pathIsValid({start, goal}, max_point_motion, &why)) {
+    result.status = PlanStatus::kPathInCollision;
+    result.message = "joint interpolation in collision: " + why;
+  } else {
+    result.status = PlanStatus::kSuccess;
+    result.path = {start, goal};
+  }
+  result.planning_time_s = secondsSince(t0);
+  return result;
 }
 
 }  // namespace graspsim::planner

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/collision_checker.h"
+#include "planner/ur_ik.h"
 
 namespace graspsim::planner {
 
@@ -19,6 +20,8 @@ enum class PlanStatus {
   kTimeout,            // no path within the time budget
   kApproximate,        // only a path that ends short of the goal (not returned as a solution)
   kInvalidRequest,     // unknown planner name or bad options
+  kNoIk,               // a pose goal that no configuration reaches (out of reach, joint limits)
+  kPathInCollision,    // joint interpolation: the straight joint-space path is not free
 };
 const char* planStatusName(PlanStatus status);
 
@@ -33,7 +36,6 @@ struct PlannerOptions {
   // When > 0, the final path is verified again with this finer bound and replanned on failure.
   double verify_point_motion = 0.0;
   uint64_t seed = 1;
-  int allowed_object = -1;             // object the fingers may touch (-1: none)
 };
 
 struct PlanResult {
@@ -60,8 +62,17 @@ class MotionPlanner {
   explicit MotionPlanner(const CollisionChecker& checker) : MotionPlanner(checker.scene(), checker) {}
 
   PlanResult plan(const ArmVector& start, const ArmVector& goal, const PlannerOptions& options) const;
+  // To a TCP pose: plans to the collision-free IK solutions nearest the start first, within one
+  // time budget. kNoIk when no configuration reaches the pose, kGoalInCollision when all do
+  // collide.
+  PlanResult planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP, const UrIk& ik,
+                        const PlannerOptions& options) const;
+  // Joint interpolation (MTC's JointInterpolationPlanner) for short moves in free space: the
+  // straight line in joint space, checked so that no robot point moves more than
+  // max_point_motion between checks; kPathInCollision, naming the contact, when it is not free.
+  PlanResult interpolate(const ArmVector& start, const ArmVector& goal, double max_point_motion = 0.005) const;
   // Every state along the polyline at the given point-motion bound is valid.
-  bool pathIsValid(const std::vector<ArmVector>& path, double max_point_motion, int allowed_object,
+  bool pathIsValid(const std::vector<ArmVector>& path, double max_point_motion,
                    std::string* why = nullptr) const;
 
  private:

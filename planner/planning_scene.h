@@ -1,19 +1,88 @@
 // The planner's world: the robot, the known static scene (table) and the objects as the planner
 // believes them to be (from perception, never the simulator's ground truth), inflated by a
-// padding and compiled into a MuJoCo model of its own.
+// padding and compiled into a MuJoCo model of its own; plus what changes while a task is
+// planned without recompiling: where objects are, which one the gripper holds, how wide the
+// gripper is open and which collisions are allowed.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/scene.h"
 
 namespace graspsim::planner {
 
-// `objects` are what the planner knows (shape, size, pose; mass and friction are ignored);
-// sizes grow by `padding` (m) on every side. The table is solid from its top to the floor.
-std::shared_ptr<const sim::Scene> compilePlanningScene(const sim::Scenario& scenario,
-                                                       std::vector<sim::ObjectInstance> objects,
-                                                       double padding = 0.01);
+// Pairs of bodies of the planning model that may touch (MoveIt's allowed collision matrix, by
+// body). Symmetric.
+class AllowedCollisions {
+ public:
+  void allow(int body_a, int body_b);
+  void forbid(int body_a, int body_b);
+  // Every pair between the two groups.
+  void allow(const std::vector<int>& group_a, const std::vector<int>& group_b);
+  void forbid(const std::vector<int>& group_a, const std::vector<int>& group_b);
+  bool allowed(int body_a, int body_b) const;
+  bool operator==(const AllowedCollisions&) const = default;
+
+ private:
+  std::set<std::pair<int, int>> pairs_;  // (smaller id, larger id)
+};
+
+// An object held by the gripper: it moves with the TCP.
+struct AttachedObject {
+  int object = -1;                                          // index into the scene's objects
+  Eigen::Isometry3d X_TCP_O = Eigen::Isometry3d::Identity();  // its pose in the TCP frame
+};
+
+class PlanningScene {
+ public:
+  // `objects` are what the planner knows (shape, size, pose; mass and friction are ignored);
+  // sizes grow by `padding` (m) on every side. The table is solid from its top to the floor,
+  // and every object is welded to the world in the model (poses are overridden per check).
+  PlanningScene(const sim::Scenario& scenario, std::vector<sim::ObjectInstance> objects,
+                double padding = 0.01);
+
+  const sim::Scene& model() const { return *model_; }
+  const std::shared_ptr<const sim::Scene>& modelPtr() const { return model_; }
+  int objectCount() const { return static_cast<int>(X_WO_.size()); }
+  // Index of the object named `name`, -1 if there is none.
+  int objectIndex(const std::string& name) const;
+
+  // Where object i is believed to be, unless attached.
+  const Eigen::Isometry3d& objectPose(int i) const { return X_WO_.at(i); }
+  void setObjectPose(int i, const Eigen::Isometry3d& X_WO);
+
+  // The held object moves with the TCP; touching the gripper's bodies is allowed for it.
+  void attach(int object, const Eigen::Isometry3d& X_TCP_O);
+  // Releases the held object where the TCP (at X_W_TCP) has put it.
+  void detach(const Eigen::Isometry3d& X_W_TCP);
+  const std::optional<AttachedObject>& attached() const { return attached_; }
+
+  // Opening of the gripper in collision checks, m (default: fully open, the conservative one).
+  double gripperWidth() const { return gripper_width_; }
+  void setGripperWidth(double width);
+
+  AllowedCollisions& allowedCollisions() { return acm_; }
+  const AllowedCollisions& allowedCollisions() const { return acm_; }
+
+  // Body groups that allowed-collision rules are written in.
+  std::vector<int> fingerBodies() const;   // both fingers (with their pads)
+  std::vector<int> gripperBodies() const;  // gripper base and fingers
+  std::vector<int> robotBodies() const;    // every moving robot body
+  int objectBody(int i) const { return model_->ids().object_body.at(i); }
+  int tableBody() const { return 0; }      // the table is the world body's only geom
+
+ private:
+  std::shared_ptr<const sim::Scene> model_;
+  std::vector<Eigen::Isometry3d> X_WO_;
+  std::optional<AttachedObject> attached_;
+  double gripper_width_ = 0.0;
+  AllowedCollisions acm_;
+};
 
 }  // namespace graspsim::planner

@@ -3,15 +3,14 @@
 namespace graspsim::planner {
 
 ValidIkResult validIkSolutions(const UrIk& ik, const ValidityChecker& checker,
-                               const Eigen::Isometry3d& X_WT, const ArmVector& seed,
-                               int allowed_object) {
+                               const Eigen::Isometry3d& X_WT, const ArmVector& seed) {
   const IkSolutions kinematic = ik.solveTcp(X_WT, seed);
   ValidIkResult result;
   result.kinematic_solutions = kinematic.count;
   std::string first_reason;
   for (int k = 0; k < kinematic.count; ++k) {
     std::string why;
-    if (checker.isValid(kinematic.q[k], allowed_object, &why)) {
+    if (checker.isValid(kinematic.q[k], &why)) {
       result.solutions.push_back(kinematic.q[k]);
     } else if (first_reason.empty()) {
       first_reason = why;

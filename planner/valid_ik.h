@@ -18,7 +18,6 @@ struct ValidIkResult {
 };
 
 ValidIkResult validIkSolutions(const UrIk& ik, const ValidityChecker& checker,
-                               const Eigen::Isometry3d& X_WT, const ArmVector& seed,
-                               int allowed_object = -1);
+                               const Eigen::Isometry3d& X_WT, const ArmVector& seed);
 
 }  // namespace graspsim::planner

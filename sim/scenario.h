@@ -158,6 +158,9 @@ struct ObjectInstance {
   double mass = 0.0, friction = 1.0;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // body frame at the geometric centre
   std::array<float, 4> rgba{};
+  // Welded to the world (no free joint). A planner's static obstacles are fixed: MuJoCo never
+  // tests two bodies welded to the world against each other, so object-table pairs cost nothing.
+  bool fixed = false;
 };
 
 struct CameraInstance {
@@ -175,6 +178,7 @@ struct SceneInstance {
   uint64_t seed = 0;
   double table_friction = 1.0;
   double table_thickness = 0.05;  // m, below the top; a planner makes it solid to the floor
+  bool floor = true;              // a planner whose table reaches the floor needs no floor
   std::vector<ObjectInstance> objects;
   std::vector<CameraInstance> cameras;
   int targetIndex() const;  // index of task.target in objects

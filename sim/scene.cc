@@ -51,10 +51,12 @@ std::string composeXml(const SceneInstance& inst) {
     << "  </visual>\n"
     << "  <worldbody>\n"
     << "    <light name=\"top\" pos=\"" << vec(table_pos + Eigen::Vector3d(0, 0, 2.5))
-    << "\" dir=\"0 0 -1\" directional=\"false\" castshadow=\"true\" diffuse=\"0.6 0.6 0.6\"/>\n"
-    << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << num(sc.table.height - 0.75)
-    << "\" size=\"3 3 0.1\" rgba=\"0.35 0.37 0.40 1\"/>\n"
-    << "    <geom name=\"table\" type=\"box\" pos=\"" << vec(table_pos) << "\" size=\""
+    << "\" dir=\"0 0 -1\" directional=\"false\" castshadow=\"true\" diffuse=\"0.6 0.6 0.6\"/>\n";
+  if (inst.floor) {
+    x << "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " << num(sc.table.height - 0.75)
+      << "\" size=\"3 3 0.1\" rgba=\"0.35 0.37 0.40 1\"/>\n";
+  }
+  x << "    <geom name=\"table\" type=\"box\" pos=\"" << vec(table_pos) << "\" size=\""
     << num(sc.table.size[0] / 2) << " " << num(sc.table.size[1] / 2) << " "
     << num(table_thickness / 2) << "\" friction=\"" << num(inst.table_friction)
     << " 0.005 0.0001\" rgba=\"0.78 0.72 0.62 1\"/>\n";
@@ -62,8 +64,8 @@ std::string composeXml(const SceneInstance& inst) {
   for (const ObjectInstance& o : inst.objects) {
     const Eigen::Quaterniond q(o.X_WO.rotation());
     x << "    <body name=\"" << o.name << "\" pos=\"" << vec(o.X_WO.translation()) << "\" quat=\""
-      << quat(q) << "\">\n"
-      << "      <freejoint name=\"" << o.name << "\"/>\n";
+      << quat(q) << "\">\n";
+    if (!o.fixed) x << "      <freejoint name=\"" << o.name << "\"/>\n";
     x << "      <geom name=\"" << o.name << "\" ";
     if (o.shape == ShapeKind::kCylinder) {
       x << "type=\"cylinder\" size=\"" << num(o.radius) << " " << num(o.height / 2) << "\"";
@@ -142,8 +144,8 @@ SceneIds resolveIds(const mjModel* m, const SceneInstance& inst) {
     const int j = m->body_jntadr[b];
     ids.object_body.push_back(b);
     ids.object_geom.push_back(requireId(m, mjOBJ_GEOM, o.name, file));
-    ids.object_qpos.push_back(m->jnt_qposadr[j]);
-    ids.object_dof.push_back(m->jnt_dofadr[j]);
+    ids.object_qpos.push_back(o.fixed ? -1 : m->jnt_qposadr[j]);
+    ids.object_dof.push_back(o.fixed ? -1 : m->jnt_dofadr[j]);
   }
   for (const CameraInstance& c : inst.cameras) {
     ids.camera.push_back(requireId(m, mjOBJ_CAMERA, c.name, file));

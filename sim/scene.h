@@ -35,7 +35,7 @@ struct SceneIds {
   int pad_left_geom = -1, pad_right_geom = -1;
   int finger_left_body = -1, finger_right_body = -1;
   int table_geom = -1;
-  std::vector<int> object_body, object_geom, object_qpos, object_dof;  // per scene object
+  std::vector<int> object_body, object_geom, object_qpos, object_dof;  // per object; qpos, dof -1 if fixed
   std::vector<int> camera;                                              // per scene camera
   int first_robot_body = -1, last_robot_body = -1;  // robot bodies are a contiguous id range
 };

@@ -88,18 +88,22 @@ struct PickPlan {
 
 // Completes the oracle pick from one IK solution above the pre-grasp pose: the straight lines
 // down, in and up, each checked for contacts; nullopt with `why` on failure.
-// The straight-line segments near the target are checked against the scene itself (the oracle's
-// premise: it knows the true objects), unpadded, the fingers allowed to touch the target.
+// The straight-line segments near the target are checked against the true objects (the
+// oracle's premise: it knows them), unpadded; on the approach the fingers may touch the target.
 constexpr double kLineCheckPointMotion = 0.005;  // m, see PlannerOptions::max_point_motion
 
-bool linesFree(const planner::MotionPlanner& truth, const std::vector<ArmVector>& path,
-               int allowed_object, std::string& why) {
-  return truth.pathIsValid(path, kLineCheckPointMotion, allowed_object, &why);
+struct TruthCheckers {
+  const planner::MotionPlanner& untouched;
+  const planner::MotionPlanner& fingers_on_target;
+};
+
+bool linesFree(const planner::MotionPlanner& truth, const std::vector<ArmVector>& path, std::string& why) {
+  return truth.pathIsValid(path, kLineCheckPointMotion, &why);
 }
 
-std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, const planner::MotionPlanner& truth,
+std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, const TruthCheckers& truth,
                                  const GraspPose& grasp, const ArmVector& above, const ArmVector& home,
-                                 int target, const sim::Scenario& sc, std::string& why) {
+                                 const sim::Scenario& sc, std::string& why) {
   const Eigen::Vector3d approach_dir = grasp.X_W_TCP.linear().col(2);
   const Eigen::Isometry3d pregrasp = translated(grasp.X_W_TCP, -sc.task.approach * approach_dir);
   const Eigen::Isometry3d lifted = translated(grasp.X_W_TCP, Eigen::Vector3d(0, 0, sc.task.lift));
@@ -107,12 +111,12 @@ std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, const p
   plan.above = above;
   plan.travel = (plan.above - home).cwiseAbs().maxCoeff();
   if (!straightLine(lines, plan.above, pregrasp, plan.descend, why) ||
-      !linesFree(truth, plan.descend, -1, why)) {
+      !linesFree(truth.untouched, plan.descend, why)) {
     why = "descent to pre-grasp: " + why;
     return std::nullopt;
   }
   if (!straightLine(lines, plan.descend.back(), grasp.X_W_TCP, plan.approach, why) ||
-      !linesFree(truth, plan.approach, target, why)) {
+      !linesFree(truth.fingers_on_target, plan.approach, why)) {
     why = "approach: " + why;
     return std::nullopt;
   }
@@ -129,8 +133,8 @@ std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, const p
 std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
                                        const planner::CollisionChecker& known_scene,
                                        const planner::CartesianPlanner& lines,
-                                       const planner::MotionPlanner& truth,
-                                       const GraspPose& grasp, const ArmVector& home, int target,
+                                       const TruthCheckers& truth,
+                                       const GraspPose& grasp, const ArmVector& home,
                                        const sim::Scenario& sc, uint64_t seed, std::string& why,
                                        bool& kinematically_feasible) {
   const planner::UrIk ik(lines.model());
@@ -145,7 +149,7 @@ std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
     if (!solutions.ok() && why.empty()) why = "above pre-grasp: " + solutions.comment;
     for (const ArmVector& q_above : solutions.solutions) {
       std::string why_this;
-      std::optional<PickPlan> p = planPick(lines, truth, g, q_above, home, target, sc, why_this);
+      std::optional<PickPlan> p = planPick(lines, truth, g, q_above, home, sc, why_this);
       if (!p) {
         if (why.empty()) why = why_this;
         continue;
@@ -333,13 +337,16 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   t = Clock::now();
   const ArmVector home = world.armQ();
   // The planner knows the objects as they are: that is the oracle's premise.
-  const auto planning_scene = planner::compilePlanningScene(sc, instance.objects);
-  const planner::CollisionChecker collision_checker(planning_scene);
+  const planner::CollisionChecker collision_checker(planner::PlanningScene(sc, instance.objects));
   const planner::MotionPlanner free_space(collision_checker);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   const planner::CartesianPlanner lines(robot);
-  const planner::CollisionChecker truth_checker(scene);
-  const planner::MotionPlanner truth(truth_checker);
+  planner::PlanningScene truth_scene(sc, instance.objects, /*padding=*/0.0);
+  const planner::CollisionChecker truth_checker(truth_scene);
+  truth_scene.allowedCollisions().allow(truth_scene.fingerBodies(), {truth_scene.objectBody(target)});
+  const planner::CollisionChecker touching_checker(truth_scene);
+  const planner::MotionPlanner truth_untouched(truth_checker), truth_touching(touching_checker);
+  const TruthCheckers truth{truth_untouched, truth_touching};
   std::string why;
   std::optional<PickPlan> plan;
   bool kinematically_feasible = false;  // some grasp had IK and clear straight-line segments
@@ -349,7 +356,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
     const GraspPose grasp =
         oracleSideGrasp(object, sc.robot.base_position, sc.table.height, yaw_deg * M_PI / 180);
     std::string why_this;
-    plan = planOraclePick(free_space, collision_checker, lines, truth, grasp, home, target, sc,
+    plan = planOraclePick(free_space, collision_checker, lines, truth, grasp, home, sc,
                           seed, why_this, kinematically_feasible);
     if (plan) break;
     if (why.empty()) why = why_this;

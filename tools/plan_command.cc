@@ -98,8 +98,8 @@ int planCommand(const PlanArgs& args) {
   }
   const uint64_t seed = args.seed.value_or(scenario.seed);
   const sim::SceneInstance instance = sim::sample(scenario, seed);
-  const auto scene = planner::compilePlanningScene(scenario, instance.objects);
-  planner::CollisionChecker checker(scene);
+  planner::CollisionChecker checker(planner::PlanningScene(scenario, instance.objects));
+  const std::shared_ptr<const sim::Scene>& scene = checker.planningScene().modelPtr();
   planner::MotionPlanner motion_planner(checker);
   std::mt19937_64 rng(seed);
   const std::vector<ArmVector> q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);

@@ -34,22 +34,19 @@ double largestJointStep(const std::vector<ArmVector>& path) {
 }
 
 // Rejects configurations whose TCP is in a 1 mm horizontal band, thinner than a path step, so
-// only the motion between two waypoints can meet it; records the allowed object it was given.
+// only the motion between two waypoints can meet it.
 class BandChecker : public ValidityChecker {
  public:
   BandChecker(const RobotModel& model, double z) : model_(model), z_(z) {}
-  bool isValid(const ArmVector& q, int allowed_object, std::string* why) const override {
-    allowed_object_ = allowed_object;
+  bool isValid(const ArmVector& q, std::string* why) const override {
     if (std::abs(tcpPose(model_, q).translation().z() - z_) > 5e-4) return true;
     if (why != nullptr) *why = "'tcp' vs 'band'";
     return false;
   }
-  int allowedObject() const { return allowed_object_; }
 
  private:
   const RobotModel& model_;
   double z_;
-  mutable int allowed_object_ = -1;  // single-threaded test
 };
 
 class CartesianPathTest : public ::testing::Test {
@@ -95,7 +92,6 @@ TEST_F(CartesianPathTest, InvalidMotionBetweenWaypointsStopsThePath) {
   const BandChecker band(model_, X_WT_start.translation().z() + 0.0755);  // between 7 and 8 cm
   CartesianPathOptions options;
   options.checker = &band;
-  options.allowed_object = 3;
   options.motion_resolution = 1e-3;
   const CartesianPathResult r =
       planner_.plan(kOverTable, translated(X_WT_start, Eigen::Vector3d(0, 0, 0.15)), options);
@@ -103,7 +99,6 @@ TEST_F(CartesianPathTest, InvalidMotionBetweenWaypointsStopsThePath) {
   EXPECT_EQ(r.path.size(), 8u);  // the start and 7 steps
   EXPECT_NEAR(r.fraction, 7.0 / 15.0, 1e-12);
   EXPECT_EQ(r.comment, "motion in collision at 53% of the path: 'tcp' vs 'band'");
-  EXPECT_EQ(band.allowedObject(), 3);
 }
 
 TEST_F(CartesianPathTest, StretchingBeyondReachStopsShortWithoutJumping) {
@@ -136,7 +131,8 @@ TEST_F(CartesianPathTest, ThroughTheWristSingularityStopsShortWithoutJumping) {
 }
 
 TEST_F(CartesianPathTest, WaypointInCollisionStopsThePathNamingTheGeoms) {
-  const CollisionChecker checker(scene_);
+  const sim::SceneInstance& truth = scene_->instance();
+  const CollisionChecker checker(PlanningScene(*truth.scenario, truth.objects, 0.0));
   CartesianPathOptions options;
   options.checker = &checker;
   const Eigen::Isometry3d X_WT_start = tcpPose(model_, kOverTable);

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <thread>
 
+#include "planner/kinematics.h"
 #include "planner/planning_scene.h"
+#include "planner/robot_model.h"
 #include "sim/checks.h"
 #include "sim/scenario.h"
 
@@ -32,14 +35,14 @@ class ClutteredSceneTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     scenario_ = new sim::Scenario(sim::loadScenario("scenarios/pick_cylinder.yaml"));
-    scene_ = new std::shared_ptr<const sim::Scene>(compilePlanningScene(
+    scene_ = new PlanningScene(
         *scenario_,
         {object("can_a", sim::ShapeKind::kCylinder, 0.45, 0.10, 0.035, 0.15),
          object("can_b", sim::ShapeKind::kCylinder, 0.55, -0.15, 0.03, 0.25),
          object("box_a", sim::ShapeKind::kBox, 0.35, -0.35, 0.12, 0.30),
          object("box_b", sim::ShapeKind::kBox, 0.60, 0.30, 0.10, 0.40),
          object("post", sim::ShapeKind::kCylinder, -0.30, 0.35, 0.05, 0.60)},
-        0.01));
+        0.01);
   }
   static void TearDownTestSuite() {
     delete scene_;
@@ -54,8 +57,8 @@ class ClutteredSceneTest : public ::testing::Test {
   // Independent re-check (mj_forward on a World, not the checker's kinematics + collision):
   // steps along each segment so that the TCP moves at most 1 mm between checks.
   static std::string firstCollisionAtTcpResolution(const std::vector<ArmVector>& path) {
-    sim::World world(*scene_);
-    const int tcp = (*scene_)->ids().tcp_site;
+    sim::World world(scene_->modelPtr());
+    const int tcp = scene_->model().ids().tcp_site;
     auto tcpAt = [&](const ArmVector& q) -> Eigen::Vector3d {
       world.setArmQ(q);
       world.forward();
@@ -85,10 +88,10 @@ class ClutteredSceneTest : public ::testing::Test {
   }
 
   static sim::Scenario* scenario_;
-  static std::shared_ptr<const sim::Scene>* scene_;
+  static PlanningScene* scene_;
 };
 sim::Scenario* ClutteredSceneTest::scenario_ = nullptr;
-std::shared_ptr<const sim::Scene>* ClutteredSceneTest::scene_ = nullptr;
+PlanningScene* ClutteredSceneTest::scene_ = nullptr;
 
 TEST_F(ClutteredSceneTest, SolvesRandomQueriesWithCollisionFreePaths) {
   CollisionChecker checker(*scene_);
@@ -156,7 +159,7 @@ TEST_F(ClutteredSceneTest, StartAndGoalInCollisionAreNamed) {
   ArmVector into_table = ok;
   into_table << 0, -0.57, 1.5708, -1.5708, -1.5708, 0;  // wrist pushed into the table
   std::string why;
-  ASSERT_FALSE(checker.isValid(into_table, -1, &why));
+  ASSERT_FALSE(checker.isValid(into_table, &why));
   const PlanResult s = planner.plan(into_table, ok, {});
   EXPECT_EQ(s.status, PlanStatus::kStartInCollision);
   EXPECT_NE(s.message.find("'table'"), std::string::npos) << s.message;
@@ -164,11 +167,68 @@ TEST_F(ClutteredSceneTest, StartAndGoalInCollisionAreNamed) {
   EXPECT_EQ(g.status, PlanStatus::kGoalInCollision);
 }
 
+TEST_F(ClutteredSceneTest, PoseGoalsReportNoIkAndGoalsInCollision) {
+  CollisionChecker checker(*scene_);
+  MotionPlanner planner(checker);
+  const RobotModel robot = RobotModel::fromMujoco(scene_->model());
+  const UrIk ik(robot);
+  const ArmVector start = validConfigurations(checker, 1, 4)[0];
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
+
+  X_WT.translation() << 2.0, 0.0, 0.3;  // beyond the arm's 0.85 m reach
+  const PlanResult far = planner.planToPose(start, X_WT, ik, {});
+  EXPECT_EQ(far.status, PlanStatus::kNoIk) << far.message;
+  EXPECT_NE(far.message.find("no IK solution"), std::string::npos) << far.message;
+
+  X_WT.translation() << 0.45, 0.10, 0.10;  // inside can_a (15 cm tall)
+  const PlanResult inside = planner.planToPose(start, X_WT, ik, {});
+  EXPECT_EQ(inside.status, PlanStatus::kGoalInCollision) << inside.message;
+  EXPECT_NE(inside.message.find("'can_a'"), std::string::npos) << inside.message;
+
+  X_WT.translation() << 0.45, 0.10, 0.35;  // above it
+  const PlanResult above = planner.planToPose(start, X_WT, ik, {});
+  ASSERT_TRUE(above.ok()) << above.message;
+  EXPECT_EQ(above.path.front(), start);
+  const Eigen::Isometry3d reached = tcpPose(robot, above.path.back());
+  EXPECT_LT((reached.translation() - X_WT.translation()).norm(), 1e-6);
+  EXPECT_TRUE(reached.linear().isApprox(X_WT.linear(), 1e-6));
+}
+
+TEST_F(ClutteredSceneTest, JointInterpolationIsCheckedAlongTheLine) {
+  CollisionChecker checker(*scene_);
+  MotionPlanner planner(checker);
+  // Shoulder pan swinging the arm on an arc low over the table, through can_a at (0.45, 0.10).
+  const RobotModel robot = RobotModel::fromMujoco(scene_->model());
+  const double radius = std::hypot(0.45, 0.10), angle = std::atan2(0.10, 0.45);
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+  X_WT.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
+  X_WT.translation() << radius * std::cos(angle - 0.6), radius * std::sin(angle - 0.6), 0.12;
+  const ArmVector home = Eigen::Map<const ArmVector>(scenario_->robot.home.data());
+  const ArmVector a = UrIk(robot).solveTcp(X_WT, home).q[0];
+  ArmVector b = a;
+  b[0] += 1.2;
+  ASSERT_NEAR(std::atan2(tcpPose(robot, b).translation().y(), tcpPose(robot, b).translation().x()), angle + 0.6, 1e-6);
+  std::string why;
+  ASSERT_TRUE(checker.isValid(a, &why)) << why;
+  ASSERT_TRUE(checker.isValid(b, &why)) << why;
+  const PlanResult swing = planner.interpolate(a, b);
+  EXPECT_EQ(swing.status, PlanStatus::kPathInCollision);
+  EXPECT_NE(swing.message.find("'can_a'"), std::string::npos) << swing.message;
+  EXPECT_TRUE(swing.path.empty());
+
+  ArmVector c = a;
+  c[5] += 0.5;  // turning the wrist in place
+  const PlanResult turn = planner.interpolate(a, c);
+  ASSERT_TRUE(turn.ok()) << turn.message;
+  EXPECT_EQ(turn.path, (std::vector<ArmVector>{a, c}));
+}
+
 // Valid only at the start and the goal themselves: nothing can connect them.
 class OnlyEndpointsValid : public ValidityChecker {
  public:
   OnlyEndpointsValid(ArmVector a, ArmVector b) : a_(std::move(a)), b_(std::move(b)) {}
-  bool isValid(const ArmVector& q, int, std::string*) const override { return q == a_ || q == b_; }
+  bool isValid(const ArmVector& q, std::string*) const override { return q == a_ || q == b_; }
 
  private:
   ArmVector a_, b_;
@@ -177,7 +237,7 @@ class OnlyEndpointsValid : public ValidityChecker {
 TEST_F(ClutteredSceneTest, NeverValidSpaceTimesOutWithinTheBudget) {
   ArmVector a = ArmVector::Zero(), b = ArmVector::Constant(0.5);
   OnlyEndpointsValid mock(a, b);
-  MotionPlanner planner(**scene_, mock);
+  MotionPlanner planner(scene_->model(), mock);
   PlannerOptions opt;
   opt.time_budget_s = 0.5;
   const PlanResult r = planner.plan(a, b, opt);

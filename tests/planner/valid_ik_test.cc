@@ -13,8 +13,8 @@ namespace {
 class ValidIkTest : public ::testing::Test {
  protected:
   sim::Scenario scenario_ = sim::loadScenario("scenarios/pick_cylinder.yaml");
-  std::shared_ptr<const sim::Scene> scene_ = compilePlanningScene(scenario_, {});
-  CollisionChecker checker_{scene_};
+  CollisionChecker checker_{PlanningScene(scenario_, {})};
+  const std::shared_ptr<const sim::Scene>& scene_ = checker_.planningScene().modelPtr();
   RobotModel model_ = RobotModel::fromMujoco(*scene_);
   UrIk ik_{model_};
 };
