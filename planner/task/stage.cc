@@ -11,6 +11,7 @@ const char* toString(StageKind kind) {
   switch (kind) {
     case StageKind::Generator: return "Generator";
     case StageKind::PropagatingForward: return "PropagatingForward";
+    case StageKind::PropagatingBackward: return "PropagatingBackward";
     case StageKind::Connecting: return "Connecting";
     case StageKind::SerialContainer: return "SerialContainer";
     case StageKind::Alternatives: return "Alternatives";
@@ -147,6 +148,29 @@ bool PropagatingForward::run(const InterfaceState* start, RunContext& ctx, const
   if (results.empty()) results.push_back(SubTrajectory::failure("produced no solution"));
   for (SubTrajectory& result : results) {
     result.start = *start;
+    if (!out.push(wrap(std::move(result)))) break;
+  }
+  return !out.consumerStopped();
+}
+
+bool PropagatingBackward::run(const InterfaceState*, RunContext&, const Sink&) {
+  throw std::logic_error("planner/task/stage.cc: PropagatingBackward stage '" + name() +
+                         "' run outside a SerialContainer");
+}
+
+bool PropagatingBackward::runBackward(const InterfaceState& end, RunContext& ctx, const Sink& sink) {
+  ++calls_;
+  Output out(*this, sink);
+  if (!mayCompute(ctx)) return true;
+  std::vector<SubTrajectory> results;
+  try {
+    results = timed([&] { return propagate(end); });
+  } catch (const std::exception& e) {
+    results = {threwFailure(e)};
+  }
+  if (results.empty()) results.push_back(SubTrajectory::failure("produced no solution"));
+  for (SubTrajectory& result : results) {
+    result.end = end;
     if (!out.push(wrap(std::move(result)))) break;
   }
   return !out.consumerStopped();

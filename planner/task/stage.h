@@ -1,6 +1,7 @@
 // Stages of a task, after MoveIt Task Constructor: generators spawn states, forward propagators
-// extend a state into a new one, connectors bridge the end of one stage and the start of the
-// next. Containers (containers.h) compose stages; Task (task.h) is the root.
+// extend a state into a new one, backward propagators compute from a generated state the motion
+// that leads to it (an approach ending in a grasp), connectors bridge the end of one stage and
+// the start of the next. Containers (containers.h) compose stages; Task (task.h) is the root.
 //
 // Scheduling is depth-first and push-style: a stage hands each solution (or failure) to the
 // consumer as soon as it has it, and the consumer extends it through the following stages
@@ -23,7 +24,15 @@ namespace graspsim::planner::task {
 
 using Clock = std::chrono::steady_clock;
 
-enum class StageKind { Generator, PropagatingForward, Connecting, SerialContainer, Alternatives, Fallbacks };
+enum class StageKind {
+  Generator,
+  PropagatingForward,
+  PropagatingBackward,
+  Connecting,
+  SerialContainer,
+  Alternatives,
+  Fallbacks
+};
 const char* toString(StageKind kind);
 
 enum class StageStatus { not_run, succeeded, failed, timed_out };
@@ -160,6 +169,28 @@ class PropagatingForward : public Stage {
  private:
   bool needsStart() const final { return true; }
   bool run(const InterfaceState* start, RunContext& ctx, const Sink& sink) final;
+};
+
+// Computes, from an end state, solutions that start in new states: the approach that ends in a
+// generated grasp. Lives inside a SerialContainer, in a run of backward stages that begins the
+// container or follows a Connecting stage and ends at a generator-rooted stage, whose solutions
+// it extends towards their start. An empty result counts as a failure.
+class PropagatingBackward : public Stage {
+ public:
+  using Stage::Stage;
+  StageKind kind() const final { return StageKind::PropagatingBackward; }
+
+ protected:
+  // The base sets each result's `end` to `end` (overwriting it): the stage fills in `start`.
+  virtual std::vector<SubTrajectory> propagate(const InterfaceState& end) = 0;
+
+ private:
+  friend class SerialContainer;
+  // It takes no start from its predecessor: its end state comes from the stage after it.
+  bool needsStart() const final { return false; }
+  // Backward stages are run by their SerialContainer through runBackward.
+  bool run(const InterfaceState* start, RunContext& ctx, const Sink& sink) final;
+  bool runBackward(const InterfaceState& end, RunContext& ctx, const Sink& sink);
 };
 
 // Bridges the end state of the previous stage and the start state of the next (e.g. a free-space
