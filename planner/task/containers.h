@@ -45,22 +45,34 @@ class Container : public Stage {
 
 // Children in sequence: each solution of a child is extended depth-first through the following
 // children. A Connecting child bridges the solutions before it and the solutions of the
-// generator-rooted children after it; those are enumerated once per plan.
+// generator-rooted children after it; those are enumerated once per plan. A run of
+// PropagatingBackward children, first or right after a Connecting child, extends each solution
+// of the generator-rooted child after it towards its start (nearest first), so a container
+// beginning with one, [approach <- grasps -> lift], is generator-rooted too.
 class SerialContainer : public Container {
  public:
   using Container::Container;
   StageKind kind() const final { return StageKind::SerialContainer; }
 
  protected:
+  // As the first child that is not backward: backward children take no start, only an end.
+  bool needsStart() const override;
   void validate(std::vector<std::string>& errors) const override;
   void reset() override;
   bool run(const InterfaceState* start, RunContext& ctx, const Sink& sink) override;
 
  private:
+  void validateBackward(std::size_t index, std::vector<std::string>& errors) const;
   // Extends `prefix` (ending in `end`, nullptr before the first child) through children from
   // `index` on; complete sequences go to `done`, failures to `out`. False: stop.
   bool extend(std::size_t index, const SolutionSequence& prefix, const InterfaceState* end,
               RunContext& ctx, Output& out, const Sink& done);
+  // Extends `suffix` backward through the children from `first` to `index - 1`, nearest first,
+  // then forward from `next` on. Nothing precedes a backward run in its branch: it begins the
+  // container or the goal side of a connector.
+  bool extendBackward(std::size_t first, std::size_t index, std::size_t next,
+                      const SolutionSequence& suffix, RunContext& ctx, Output& out,
+                      const Sink& done);
   bool connect(std::size_t index, const SolutionSequence& prefix, const InterfaceState& from,
                RunContext& ctx, Output& out, const Sink& done);
 

@@ -35,7 +35,8 @@ struct SubTrajectory {
 };
 
 // A container's solution: its sub-solutions in execution order, cost the sum of theirs.
-// A failed sequence ends with the failing step and carries its comment ("Stage: reason").
+// A failed sequence ends with the failing step and carries its comment ("Stage: reason"); when
+// a backward stage failed, it starts with the failing step, followed by the steps it extended.
 struct SolutionSequence {
   std::vector<SubTrajectory> steps;
   double cost = 0.0;
