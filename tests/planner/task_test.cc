@@ -94,6 +94,36 @@ MockPropagator::Decide slowFailure(milliseconds duration) {
   };
 }
 
+// Decides per end state, like MockPropagator; each of its `results` solutions starts in
+// "<end><<name>" ("<end><<name>#k" after the first) at the decided cost + k.
+class MockBackward : public PropagatingBackward {
+ public:
+  MockBackward(std::string name, MockPropagator::Decide decide, int results = 1)
+      : PropagatingBackward(std::move(name)), decide_(std::move(decide)), results_(results) {}
+  int calls = 0;
+
+ protected:
+  std::vector<SubTrajectory> propagate(const InterfaceState& end) override {
+    ++calls;
+    SubTrajectory s = decide_(label(end));
+    if (s.failed()) return {s};
+    std::vector<SubTrajectory> solutions;
+    for (int k = 0; k < results_; ++k) {
+      std::string start = label(end) + "<" + name();
+      if (k > 0) start += '#' + std::to_string(k);
+      SubTrajectory solution = s;
+      solution.start = InterfaceState(std::move(start));
+      solution.cost += k;
+      solutions.push_back(std::move(solution));
+    }
+    return solutions;
+  }
+
+ private:
+  MockPropagator::Decide decide_;
+  int results_;
+};
+
 // Connects at `cost`, except towards the states named in `unreachable`.
 class MockConnector : public Connecting {
  public:
@@ -125,6 +155,14 @@ std::vector<std::string> stagesOf(const SolutionSequence& solution) {
   std::vector<std::string> stages;
   for (const SubTrajectory& step : solution.steps) stages.push_back(step.stage);
   return stages;
+}
+
+// Each step starts where the one before it ended.
+void expectChained(const SolutionSequence& solution) {
+  for (std::size_t i = 1; i < solution.steps.size(); ++i) {
+    EXPECT_EQ(label(solution.steps[i].start), label(solution.steps[i - 1].end))
+        << "step " << i << " (" << solution.steps[i].stage << ")";
+  }
 }
 
 TEST(TaskTest, SerialCostsAddInOrder) {
@@ -488,6 +526,259 @@ TEST(TaskTest, AlternativesMustAgreeOnTheirStart) {
                             "empty (Fallbacks): has no children"}) {
     EXPECT_NE(result.comment.find(error), std::string::npos) << result.comment;
   }
+}
+
+TEST(TaskTest, BackwardApproachFromGeneratedGraspsIsConnectedToTheCurrentState) {
+  // MTC's pick: CurrentState -> Connect -> [approach <- grasps -> lift].
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  auto& move = task.emplace<MockConnector>("move to pre-grasp", 7);
+  auto& grasp = task.emplace<SerialContainer>("grasp");
+  // The approach depends on the grasp: 10 for candidate0, 20 for candidate1, 30 for candidate2.
+  auto& approach = grasp.emplace<MockBackward>("approach", [](const std::string& input) {
+    SubTrajectory s;
+    s.cost = 10.0 * (1 + (input.back() - '0'));
+    return s;
+  });
+  grasp.emplace<MockGenerator>("candidate", std::vector<double>{3, 1, 2});
+  grasp.emplace<MockPropagator>("lift", succeed(100));
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{7 + 10 + 3 + 100, 7 + 20 + 1 + 100,
+                                                            7 + 30 + 2 + 100}));
+  const SolutionSequence& best = result.solutions.front();
+  // In execution order: the approach runs before the grasp it was computed from.
+  EXPECT_EQ(stagesOf(best), (std::vector<std::string>{"current", "move to pre-grasp", "approach",
+                                                      "candidate", "lift"}));
+  expectChained(best);
+  EXPECT_EQ(label(best.start()), "current0");
+  EXPECT_EQ(label(best.steps[2].start), "candidate0<approach");
+  EXPECT_EQ(label(best.steps[2].end), "candidate0");
+  EXPECT_EQ(label(best.end()), "candidate0>lift");
+  // The connector bridges to the pre-grasp states, not to the grasps.
+  using Call = std::pair<std::string, std::string>;
+  EXPECT_EQ(move.calls, (std::vector<Call>{{"current0", "candidate0<approach"},
+                                           {"current0", "candidate1<approach"},
+                                           {"current0", "candidate2<approach"}}));
+  EXPECT_EQ(approach.calls, 3);
+
+  const StageReport report = task.report().children[2].children[0];
+  EXPECT_EQ(report.type, "PropagatingBackward");
+  EXPECT_EQ(report.status, "succeeded");
+  EXPECT_EQ(report.solutions, 3u);
+  EXPECT_EQ(report.min_cost, 10.0);
+  EXPECT_EQ(report.max_cost, 30.0);
+}
+
+TEST(TaskTest, ABackwardFailureIsReportedAndOtherGraspsStillSucceed) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  auto& move = task.emplace<MockConnector>("move", 1);
+  auto& grasp = task.emplace<SerialContainer>("grasp");
+  grasp.emplace<MockBackward>("approach", reject({"candidate1"}, "the approach hits the shelf", 10));
+  grasp.emplace<MockGenerator>("candidate", std::vector<double>{0, 0, 0});
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  ASSERT_EQ(result.solutions.size(), 2u);
+  EXPECT_EQ(label(result.solutions[0].steps[2].end), "candidate0");
+  EXPECT_EQ(label(result.solutions[1].steps[2].end), "candidate2");
+  // The dead grasp is not connected.
+  EXPECT_EQ(move.calls.size(), 2u);
+
+  const std::string comment = "approach: the approach hits the shelf";
+  const StageReport report = task.report();
+  const StageReport& approach = report.children[2].children[0];
+  EXPECT_EQ(approach.solutions, 2u);
+  EXPECT_EQ(approach.failures, 1u);
+  EXPECT_EQ(approach.comments, std::vector<std::string>{comment});
+  // Carried up through the goal side and the root, as forward failures are.
+  EXPECT_EQ(report.children[2].comments, std::vector<std::string>{comment});
+  EXPECT_EQ(report.comments, std::vector<std::string>{comment});
+  EXPECT_EQ(report.children[2].children[1].failures, 0u);
+
+  const std::string text = report.toText();
+  EXPECT_NE(text.find("    approach (PropagatingBackward) succeeded: 2 solutions, 1 failures"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("      - " + comment), std::string::npos) << text;
+  EXPECT_EQ(report.toJson()["children"][2]["children"][0]["type"], "PropagatingBackward");
+}
+
+TEST(TaskTest, ChainedBackwardStagesRunNearestFirstAndExecuteInOrder) {
+  // At the task's root: the backward run begins the root container.
+  Task task("pick");
+  auto& pre_approach = task.emplace<MockBackward>("pre-approach", succeed(1));
+  auto& approach = task.emplace<MockBackward>("approach", succeed(10));
+  task.emplace<MockGenerator>("grasp", std::vector<double>{100, 200});
+  task.emplace<MockPropagator>("lift", succeed(1000));
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{1111, 1211}));
+  const SolutionSequence& best = result.solutions.front();
+  EXPECT_EQ(stagesOf(best), (std::vector<std::string>{"pre-approach", "approach", "grasp", "lift"}));
+  expectChained(best);
+  // The approach was computed from the grasp, the pre-approach from the approach's start.
+  EXPECT_EQ(label(best.start()), "grasp0<approach<pre-approach");
+  EXPECT_EQ(label(best.steps[1].start), "grasp0<approach");
+  EXPECT_EQ(label(best.end()), "grasp0>lift");
+  EXPECT_EQ(approach.calls, 2);
+  EXPECT_EQ(pre_approach.calls, 2);
+}
+
+TEST(TaskTest, MaxSolutionsOfABackwardStage) {
+  Task task("pick");
+  // Two approach directions per grasp, the second one costlier.
+  auto& approach = task.emplace<MockBackward>("approach", succeed(1), 2);
+  approach.setMaxSolutions(3);
+  task.emplace<MockGenerator>("grasp", std::vector<double>(10, 1.0));
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(result.solutions.size(), 3u) << result.comment;
+  // The second grasp's second direction is not passed on, and no third grasp is tried.
+  EXPECT_EQ(approach.calls, 2);
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{2, 2, 3}));
+  EXPECT_EQ(label(result.solutions[0].start()), "grasp0<approach");
+  EXPECT_EQ(label(result.solutions[1].start()), "grasp1<approach");
+  EXPECT_EQ(label(result.solutions[2].start()), "grasp0<approach#1");
+  EXPECT_EQ(task.report().children[0].solutions, 3u);
+}
+
+TEST(TaskTest, ABackwardStageThatThrowsOrReturnsNaNFailsItsBranchOnly) {
+  Task task("pick");
+  task.emplace<MockBackward>("approach", [](const std::string& input) {
+    if (input == "grasp0") throw std::runtime_error("singular Jacobian");
+    SubTrajectory s;
+    if (input == "grasp1") s.cost = std::nan("");
+    return s;
+  });
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0, 1, 2});
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::success);
+  ASSERT_EQ(result.solutions.size(), 1u);
+  EXPECT_EQ(label(result.solutions[0].start()), "grasp2<approach");
+  EXPECT_EQ(task.report().children[0].comments,
+            (std::vector<std::string>{"approach: threw: singular Jacobian",
+                                      "approach: returned a NaN cost"}));
+}
+
+TEST(TaskTest, BackwardStageTimeoutStopsCallingIt) {
+  Task task("pick");
+  auto& slow = task.emplace<MockBackward>("slow", slowFailure(milliseconds(20)));
+  slow.setTimeout(milliseconds(50));
+  task.emplace<MockGenerator>("grasp", std::vector<double>(20, 0.0));
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  EXPECT_LE(slow.calls, 3);
+  const StageReport report = task.report().children[0];
+  EXPECT_EQ(report.status, "timed_out");
+  EXPECT_GE(report.time_ms, 50.0);
+  EXPECT_EQ(report.failures, static_cast<std::size_t>(slow.calls));
+}
+
+TEST(TaskTest, TheBackwardGoalSideIsEnumeratedOnceForEveryStart) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0, 1});
+  auto& move = task.emplace<MockConnector>("move", 1);
+  auto& approach = task.emplace<MockBackward>("approach", succeed(2));
+  auto& goals = task.emplace<MockGenerator>("place", std::vector<double>{0, 10});
+
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{3, 4, 13, 14}));
+  EXPECT_EQ(goals.calls, 2);
+  EXPECT_EQ(approach.calls, 2);
+  using Call = std::pair<std::string, std::string>;
+  EXPECT_EQ(move.calls, (std::vector<Call>{{"current0", "place0<approach"},
+                                           {"current0", "place1<approach"},
+                                           {"current1", "place0<approach"},
+                                           {"current1", "place1<approach"}}));
+  for (const SolutionSequence& s : result.solutions) expectChained(s);
+}
+
+TEST(TaskTest, BackwardRootedPipelinesAreAlternativesToGenerators) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0});
+  task.emplace<MockConnector>("move", 1);
+  auto& families = task.emplace<Alternatives>("grasp families");
+  auto& top = families.emplace<SerialContainer>("top");
+  top.emplace<MockBackward>("top approach", succeed(10));
+  top.emplace<MockGenerator>("top", std::vector<double>{0});
+  families.emplace<MockGenerator>("side", std::vector<double>{5});
+
+  const PlanResult result = task.plan();
+  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{6, 11}));
+  EXPECT_EQ(stagesOf(result.solutions[1]),
+            (std::vector<std::string>{"current", "move", "top approach", "top"}));
+  expectChained(result.solutions[1]);
+}
+
+TEST(TaskTest, MisplacedBackwardStagesAreExplained) {
+  const auto errorsOf = [](Task& task) {
+    const PlanResult result = task.plan();
+    EXPECT_EQ(result.status, PlanStatus::failed);
+    return result.comment;
+  };
+  const auto expectError = [](const std::string& comment, const std::string& error) {
+    EXPECT_NE(comment.find(error), std::string::npos) << comment;
+  };
+
+  Task after_forward("pick");
+  after_forward.emplace<MockGenerator>("current", std::vector<double>{0});
+  after_forward.emplace<MockPropagator>("ik", succeed(0));
+  auto& approach = after_forward.emplace<MockBackward>("approach", succeed(0));
+  after_forward.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  const std::string after_forward_errors = errorsOf(after_forward);
+  expectError(after_forward_errors,
+              "pick (SerialContainer): approach is PropagatingBackward and must come first or "
+              "right after a Connecting stage, not after ik");
+  // The generator it extends is not blamed as well.
+  EXPECT_EQ(after_forward_errors.find("grasp generates states"), std::string::npos)
+      << after_forward_errors;
+  EXPECT_EQ(approach.calls, 0);
+
+  Task last("pick");
+  last.emplace<MockGenerator>("current", std::vector<double>{0});
+  last.emplace<MockConnector>("move", 0);
+  auto& grasp = last.emplace<SerialContainer>("grasp");
+  grasp.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  grasp.emplace<MockBackward>("retreat", succeed(0));
+  expectError(errorsOf(last),
+              "grasp (SerialContainer): retreat is PropagatingBackward and needs a "
+              "generator-rooted stage after it; nothing follows it");
+
+  Task before_connector("pick");
+  before_connector.emplace<MockBackward>("approach", succeed(0));
+  before_connector.emplace<MockConnector>("move", 0);
+  before_connector.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  expectError(errorsOf(before_connector),
+              "approach is PropagatingBackward and needs a generator-rooted stage after it, not "
+              "the Connecting stage move");
+
+  Task before_forward("pick");
+  before_forward.emplace<MockGenerator>("current", std::vector<double>{0});
+  before_forward.emplace<MockConnector>("move", 0);
+  auto& pipeline = before_forward.emplace<SerialContainer>("pipeline");
+  pipeline.emplace<MockBackward>("approach", succeed(0));
+  pipeline.emplace<MockPropagator>("ik", succeed(0));
+  const std::string before_forward_errors = errorsOf(before_forward);
+  expectError(before_forward_errors,
+              "pipeline (SerialContainer): approach is PropagatingBackward and needs a "
+              "generator-rooted stage after it; ik needs a start state");
+  // The container needs a start like ik: the connector is blamed for the goal side too.
+  expectError(before_forward_errors, "pipeline follows a Connecting stage and must generate its own start");
+
+  Task in_alternatives("pick");
+  auto& alternatives = in_alternatives.emplace<Alternatives>("approaches");
+  alternatives.emplace<MockBackward>("approach", succeed(0));
+  alternatives.emplace<MockGenerator>("grasp", std::vector<double>{0});
+  expectError(errorsOf(in_alternatives),
+              "approaches (Alternatives): approach is PropagatingBackward; put it in a "
+              "SerialContainer before the generator-rooted stage it extends");
 }
 
 TEST(TaskTest, PlanningAgainStartsFresh) {
