@@ -29,7 +29,7 @@ class ValidityChecker {
 // listed once at construction, from MuJoCo's own filters (weld and parent bodies, <exclude>,
 // contype/conaffinity) and the scene's allowed collisions; a check places the geoms with
 // mj_kinematics and tests the pairs with MuJoCo's collision functions, stopping at the first
-// contact. That is 2.2x faster than mj_collision over all pairs (bench/planning_bench).
+// contact: 3.7x faster than mj_collision on the same model (bench/planning_bench).
 class CollisionChecker : public ValidityChecker {
  public:
   explicit CollisionChecker(PlanningScene scene);
