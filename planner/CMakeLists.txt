@@ -25,6 +25,7 @@ add_library(graspsim_planner
   motion_planner.cc
   planning_scene.cc
   robot_model.cc
+  stages/robot_stages.cc
   time_parameterization.cc
   ur_ik.cc
   valid_ik.cc

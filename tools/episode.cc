@@ -14,6 +14,7 @@
 #include "sim/checks.h"
 #include "sim/controller.h"
 #include "sim/mujoco_setup.h"
+#include "tools/executor.h"
 
 namespace graspsim::runner {
 
@@ -23,7 +24,9 @@ using Clock = std::chrono::steady_clock;
 const char* outcomeName(EpisodeOutcome outcome) {
   switch (outcome) {
     case EpisodeOutcome::kSuccess: return "success";
-    case EpisodeOutcome::kMissed: return "missed";
+    case EpisodeOutcome::kPerceptionMiss: return "perception_miss";
+    case EpisodeOutcome::kNoGrasp: return "no_grasp";
+    case EpisodeOutcome::kMissedGrasp: return "missed_grasp";
     case EpisodeOutcome::kSlipped: return "slipped";
     case EpisodeOutcome::kDropped: return "dropped";
     case EpisodeOutcome::kCollision: return "collision";
@@ -31,6 +34,7 @@ const char* outcomeName(EpisodeOutcome outcome) {
     case EpisodeOutcome::kPlanningFailed: return "planning_failed";
     case EpisodeOutcome::kDiverged: return "diverged";
     case EpisodeOutcome::kTimeout: return "timeout";
+    case EpisodeOutcome::kPlaceFailed: return "place_failed";
   }
   return "unknown";
 }
@@ -174,132 +178,6 @@ std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
   return std::nullopt;
 }
 
-// Steps the world at 1 kHz with every physical check, records failures into the result.
-class Executor {
- public:
-  Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
-           EpisodeResult& result, Clock::time_point wall_start)
-      : world_(world), controller_(controller), sc_(sc), target_(target), result_(result),
-        wall_start_(wall_start) {}
-
-  // Follows traj to its end plus `settle` seconds.
-  bool follow(const sim::JointTrajectory& traj, const std::string& stage, double settle = 0.2) {
-    begin(stage);
-    controller_.setTrajectory(traj, now());
-    const double end = now() + traj.duration() + settle;
-    while (now() < end) {
-      if (!step()) return false;
-    }
-    return finish(true, "");
-  }
-
-  // Closes the gripper with the scenario's force until the fingers stop, then checks contact.
-  bool close(const std::string& stage) {
-    begin(stage);
-    controller_.setGripper(sim::GripperMode::kClose, sc_.gripper.grip_force);
-    constexpr double kMaxClose = 1.5, kStillFor = 0.1, kStillSpeed = 1e-3;  // s, s, m/s
-    double still = 0, prev = world_.gripperWidth();
-    const double start = now();
-    while (now() - start < kMaxClose && still < kStillFor) {
-      if (!step()) return false;
-      const double w = world_.gripperWidth();
-      still = std::abs(w - prev) / 0.001 < kStillSpeed ? still + 0.001 : 0.0;
-      prev = w;
-    }
-    result_.metrics["grip_width_m"] = world_.gripperWidth();
-    const sim::PadContacts pads = sim::padContacts(world_, target_);
-    if (!pads.both() || world_.gripperWidth() < 0.002) {
-      result_.outcome = EpisodeOutcome::kMissed;
-      return finish(false, std::string("after closing, ") +
-                               (pads.left ? "" : "the left pad ") +
-                               (!pads.left && !pads.right ? "and " : "") +
-                               (pads.right ? "" : "the right pad ") + "do not touch '" +
-                               sc_.objects[target_].name + "' (width " +
-                               std::to_string(world_.gripperWidth() * 1000) + " mm)");
-    }
-    // From here on the target may touch the table and is tracked relative to the TCP.
-    X_TCP_O_ = world_.tcpPose().inverse() * world_.objectPose(target_);
-    return finish(true, "");
-  }
-
-  bool hold(double seconds, const std::string& stage) {
-    begin(stage);
-    const double end = now() + seconds;
-    const Eigen::Vector3d p_TCP_O = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
-    double hold_slip = 0;
-    while (now() < end) {
-      if (!step()) return false;
-      const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
-      hold_slip = std::max(hold_slip, (p - p_TCP_O).norm());
-    }
-    result_.metrics["hold_slip_m"] = hold_slip;
-    return finish(true, "");
-  }
-
-  double now() const { return world_.data()->time; }
-  double maxSlip() const { return max_slip_; }
-  double controlMs() const { return control_ms_; }
-
- private:
-  void begin(const std::string& stage) {
-    result_.stages.push_back({stage, true, now(), now(), ""});
-    stage_clock_ = Clock::now();
-  }
-  bool finish(bool ok, const std::string& comment) {
-    StageReport& s = result_.stages.back();
-    s.ok = ok;
-    s.end_s = now();
-    s.comment = comment;
-    control_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - stage_clock_).count();
-    if (!ok) result_.message = s.name + ": " + comment;
-    return ok;
-  }
-
-  // One control step and the checks that apply at every step.
-  bool step() {
-    try {
-      sim::controlStep(world_, controller_);
-    } catch (const sim::MujocoError& e) {
-      result_.outcome = EpisodeOutcome::kDiverged;
-      return finish(false, e.what());
-    }
-    if (const std::string fault = sim::simulationFault(world_); !fault.empty()) {
-      result_.outcome = EpisodeOutcome::kDiverged;
-      return finish(false, "simulation diverged: " + fault);
-    }
-    const std::string contact = sim::unexpectedRobotContact(world_, target_);
-    if (!contact.empty()) {
-      result_.outcome = EpisodeOutcome::kCollision;
-      return finish(false, "unplanned contact " + contact + " at t = " + std::to_string(now()) + " s");
-    }
-    if (X_TCP_O_) {
-      const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
-      max_slip_ = std::max(max_slip_, (p - X_TCP_O_->translation()).norm());
-    }
-    if (now() > sc_.budgets.sim_time_s) {
-      result_.outcome = EpisodeOutcome::kTimeout;
-      return finish(false, "simulated time budget of " + std::to_string(sc_.budgets.sim_time_s) + " s exceeded");
-    }
-    // The wall clock is read every 100 steps: cheap, and precise enough for a budget.
-    if (++steps_ % 100 == 0 &&
-        std::chrono::duration<double>(Clock::now() - wall_start_).count() > sc_.budgets.wall_time_s) {
-      result_.outcome = EpisodeOutcome::kTimeout;
-      return finish(false, "wall-clock budget of " + std::to_string(sc_.budgets.wall_time_s) + " s exceeded");
-    }
-    return true;
-  }
-
-  sim::World& world_;
-  sim::Controller& controller_;
-  const sim::Scenario& sc_;
-  int target_;
-  EpisodeResult& result_;
-  Clock::time_point wall_start_, stage_clock_;
-  std::optional<Eigen::Isometry3d> X_TCP_O_;
-  double max_slip_ = 0.0, control_ms_ = 0.0;
-  long steps_ = 0;
-};
-
 double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
@@ -408,6 +286,14 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   return done(ok);
 }
 
+namespace {
+// A task tree without its compute times, which vary from run to run.
+void withoutTimes(nlohmann::json& node) {
+  node.erase("time_ms");
+  for (nlohmann::json& child : node["children"]) withoutTimes(child);
+}
+}  // namespace
+
 nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
   nlohmann::json j;
   j["scenario"] = r.scenario;
@@ -423,6 +309,12 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
                       {"comment", s.comment}});
   }
   j["stages"] = stages;
+  if (!r.perception.is_null()) j["perception"] = r.perception;
+  if (!r.attempts.is_null()) j["attempts"] = r.attempts;
+  if (!r.task.is_null()) {
+    j["task"] = r.task;
+    if (!with_timings) withoutTimes(j["task"]);
+  }
   if (with_timings) {
     j["wall_time_s"] = r.wall_time_s;
     j["timings_ms"] = r.timings_ms;

@@ -1,6 +1,6 @@
 // graspsim: command-line entry point.
 //
-//   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle]
+//   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle] [--explain]
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //
@@ -25,6 +25,8 @@
 #include "tools/cli_support.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
+#include "tools/task_builder.h"
+#include "tools/task_episode.h"
 
 namespace {
 
@@ -65,21 +67,23 @@ struct RunArgs {
   std::optional<uint64_t> seed;
   std::string out = "out/run";
   bool oracle = false;
+  bool explain = false;
 };
 
 int run(const RunArgs& args) {
   const std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
   if (!loaded) return kExitBadInput;
   const sim::Scenario& scenario = *loaded;
-  if (!args.oracle) {
-    // Perception and the stage machine become the default grasp source in later work.
-    std::cerr << "graspsim run: error: only --oracle is available as a grasp source so far\n";
-    return kExitBadInput;
-  }
   const uint64_t seed = args.seed.value_or(scenario.seed);
   runner::EpisodeResult result;
   try {
-    result = runner::runOraclePick(scenario, seed);
+    result = args.oracle ? runner::runOraclePick(scenario, seed) : runner::runTaskEpisode(scenario, seed);
+  } catch (const runner::TaskBuildError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
   } catch (const sim::SampleError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -91,6 +95,7 @@ int run(const RunArgs& args) {
   fs::create_directories(dir);
   writeJson(runner::toJson(result), dir / "result.json");
   if (result.has_frame) writeFrame(result.frame, dir);
+  if (args.explain && !result.task_text.empty()) std::cout << result.task_text;
   std::cout << fmt::format("{} seed {}: {}{}{} (sim {:.2f} s, wall {:.2f} s, lift {:.1f} mm, slip {:.2f} mm) -> {}\n",
                            scenario.name, seed, runner::outcomeName(result.outcome),
                            result.message.empty() ? "" : ": ", result.message, result.sim_time_s,
@@ -123,7 +128,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run_args.out, "Output directory (created if missing)")
       ->capture_default_str();
   run_cmd->add_flag("--oracle", run_args.oracle,
-                    "Grasp from the true object pose instead of perception (the only source so far)");
+                    "Grasp from the true object pose instead of perception and the stage machine");
+  run_cmd->add_flag("--explain", run_args.explain,
+                    "Print the planned task tree: every stage's solutions, failures and comments");
 
   runner::PerceiveArgs perceive_args;
   CLI::App* perceive_cmd = app.add_subcommand(

@@ -36,11 +36,6 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
 }
 
-perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
-  const sim::PinholeIntrinsics& k = f.intrinsics;
-  const perception::Intrinsics K{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC);
-}
 
 GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cylinder>& cylinders) {
   GroundTruthError e;
@@ -207,6 +202,12 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
 }
 
 }  // namespace
+
+perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
+  const sim::PinholeIntrinsics& k = f.intrinsics;
+  const perception::Intrinsics K{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
+  return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC);
+}
 
 perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const Eigen::Isometry3d& X_WC) {
   perception::PipelineOptions options;

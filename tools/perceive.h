@@ -40,6 +40,9 @@ struct PerceiveRun {
   std::vector<GroundTruthError> gt_errors;  // scenario input: one per true cylinder object
 };
 
+// The organized, coloured cloud of a frame, in the world frame.
+perception::PointCloud cloudOf(const sim::RgbdFrame& frame);
+
 // Pipeline options for a cloud in the world frame seen from X_WC: the camera position as the
 // viewpoint, the working volume over the table's x/y extent from 5 cm below its top to 50 cm
 // above (robot links inside it stand on nothing and are dropped by the pipeline's upright_only).

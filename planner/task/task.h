@@ -35,6 +35,8 @@ class Task {
     return root_.emplace<S>(std::forward<Args>(args)...);
   }
 
+  // The task's serial pipeline, for builders that add stages through the Container interface.
+  Container& root() { return root_; }
   // Wall-time budget of plan(); checked between stage calls.
   void setTimeout(std::chrono::nanoseconds budget) { timeout_ = budget; }
 

@@ -1,0 +1,281 @@
+#include "planner/stages/robot_stages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "planner/kinematics.h"
+#include "planner/time_parameterization.h"
+#include "planner/valid_ik.h"
+
+namespace graspsim::planner::stages {
+
+namespace {
+
+std::string mm(double m) { return std::to_string(static_cast<int>(std::lround(m * 1000))) + " mm"; }
+
+task::SubTrajectory scenePropagation(task::InterfaceState end, Segment segment) {
+  task::SubTrajectory s;
+  s.end = std::move(end);
+  s.trajectory = std::move(segment);
+  return s;
+}
+
+// The Cartesian line from `s` along `step` (world frame, its length the distance to go),
+// checked in the state's scene.
+CartesianPathResult line(const StageContext& ctx, const RobotState& s, const Eigen::Vector3d& step) {
+  Eigen::Isometry3d goal = tcpPose(ctx.robot, s.q);
+  goal.translation() += step;
+  CartesianPathOptions options;
+  options.checker = s.checker.get();
+  return ctx.cartesian.plan(s.q, goal, options);
+}
+
+Eigen::Vector3d worldDirection(const StageContext& ctx, const RobotState& s, const RelativeMotion& m) {
+  const Eigen::Vector3d d = m.direction.normalized();
+  return m.tcp_frame ? Eigen::Vector3d(tcpPose(ctx.robot, s.q).linear() * d) : d;
+}
+
+std::string shortfall(const RelativeMotion& m, double achieved, const std::string& why) {
+  std::string text = "moved ";
+  text += mm(achieved);
+  text += " of at least ";
+  text += mm(m.min_distance);
+  text += why.empty() ? std::string() : ": " + why;
+  return text;
+}
+
+}  // namespace
+
+task::InterfaceState makeState(const ArmVector& q, PlanningScene scene, double grasp_width) {
+  auto checker = std::make_shared<const CollisionChecker>(scene);
+  return task::InterfaceState(std::make_shared<const RobotState>(
+      RobotState{q, std::move(scene), std::move(checker), grasp_width}));
+}
+
+task::InterfaceState withQ(const RobotState& s, const ArmVector& q) {
+  auto copy = std::make_shared<RobotState>(s);
+  copy->q = q;
+  return task::InterfaceState(std::shared_ptr<const RobotState>(std::move(copy)));
+}
+
+const RobotState& robotState(const task::InterfaceState& s) {
+  return *s.get<std::shared_ptr<const RobotState>>();
+}
+
+StageContext::StageContext(RobotModel robot_model, int target_object, uint64_t plan_seed)
+    : robot(std::move(robot_model)), ik(robot), cartesian(robot), target(target_object), seed(plan_seed) {}
+
+double StageContext::timeParameterizedCost(const std::vector<ArmVector>& path, double speed,
+                                           sim::JointTrajectory& out) const {
+  out = timeParameterize(path, robot, {.velocity_scale = speed, .acceleration_scale = speed});
+  return out.duration();
+}
+
+// --- FixedState ------------------------------------------------------------------------------
+
+std::optional<task::SubTrajectory> FixedState::spawn() {
+  if (spawned_) return std::nullopt;
+  spawned_ = true;
+  task::SubTrajectory s;
+  s.end = state_;
+  s.trajectory = Segment{};
+  return s;
+}
+
+// --- Gripper ---------------------------------------------------------------------------------
+
+std::vector<task::SubTrajectory> Gripper::propagate(const task::InterfaceState& start) {
+  const RobotState& s = robotState(start);
+  PlanningScene scene = s.scene;
+  Segment segment;
+  segment.kind = Segment::Kind::kGripper;
+  segment.close = close_;
+  if (close_) {
+    if (s.grasp_width <= 0) return {task::SubTrajectory::failure("closing without a grasp to close on")};
+    scene.setGripperWidth(s.grasp_width);
+    segment.object = ctx_.target;
+  } else {
+    scene.setGripperWidth(scene.model().maxGripperWidth());
+    if (const auto& held = s.scene.attached()) {
+      segment.object = held->object;
+      segment.place_pose = tcpPose(ctx_.robot, s.q) * held->X_TCP_O;
+    }
+  }
+  return {scenePropagation(makeState(s.q, std::move(scene), close_ ? s.grasp_width : 0.0), std::move(segment))};
+}
+
+// --- ModifyPlanningScene ---------------------------------------------------------------------
+
+std::vector<task::SubTrajectory> ModifyPlanningScene::propagate(const task::InterfaceState& start) {
+  const RobotState& s = robotState(start);
+  PlanningScene scene = s.scene;
+  const Eigen::Isometry3d X_W_TCP = tcpPose(ctx_.robot, s.q);
+  std::string done;
+  for (const SceneChange& c : changes_) {
+    switch (c.kind) {
+      case SceneChange::Kind::kAttach:
+        if (scene.attached()) return {task::SubTrajectory::failure(c.text + ": the gripper already holds an object")};
+        scene.attach(c.object, X_W_TCP.inverse() * scene.objectPose(c.object));
+        break;
+      case SceneChange::Kind::kDetach:
+        if (!scene.attached() || scene.attached()->object != c.object) {
+          return {task::SubTrajectory::failure(c.text + ": the gripper does not hold it")};
+        }
+        scene.detach(X_W_TCP);
+        break;
+      case SceneChange::Kind::kAllow: scene.allowedCollisions().allow(c.bodies_a, c.bodies_b); break;
+      case SceneChange::Kind::kForbid: scene.allowedCollisions().forbid(c.bodies_a, c.bodies_b); break;
+    }
+    if (!done.empty()) done += "; ";
+    done += c.text;
+  }
+  task::SubTrajectory out = scenePropagation(makeState(s.q, std::move(scene), s.grasp_width), Segment{});
+  out.comment = done;
+  return {std::move(out)};
+}
+
+// --- MoveRelative ----------------------------------------------------------------------------
+
+std::vector<task::SubTrajectory> MoveRelative::propagate(const task::InterfaceState& start) {
+  const RobotState& s = robotState(start);
+  const CartesianPathResult r = line(ctx_, s, worldDirection(ctx_, s, motion_) * motion_.max_distance);
+  const double achieved = r.fraction * motion_.max_distance;
+  if (r.path.size() < 2 || achieved < motion_.min_distance - 1e-9) {
+    return {task::SubTrajectory::failure(shortfall(motion_, achieved, r.comment))};
+  }
+  Segment segment;
+  segment.kind = Segment::Kind::kArm;
+  segment.path = r.path;
+  task::SubTrajectory out;
+  out.end = withQ(s, r.path.back());
+  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.contact_speed, segment.trajectory);
+  out.trajectory = std::move(segment);
+  return {std::move(out)};
+}
+
+std::vector<task::SubTrajectory> MoveRelativeBackward::propagate(const task::InterfaceState& end) {
+  const RobotState& s = robotState(end);
+  const CartesianPathResult r = line(ctx_, s, -worldDirection(ctx_, s, motion_) * motion_.max_distance);
+  const double achieved = r.fraction * motion_.max_distance;
+  if (r.path.size() < 2 || achieved < motion_.min_distance - 1e-9) {
+    return {task::SubTrajectory::failure(shortfall(motion_, achieved, r.comment))};
+  }
+  Segment segment;
+  segment.kind = Segment::Kind::kArm;
+  segment.path.assign(r.path.rbegin(), r.path.rend());
+  task::SubTrajectory out;
+  out.start = withQ(s, segment.path.front());
+  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.contact_speed, segment.trajectory);
+  out.trajectory = std::move(segment);
+  return {std::move(out)};
+}
+
+// --- Connect ---------------------------------------------------------------------------------
+
+task::SubTrajectory Connect::connect(const task::InterfaceState& from, const task::InterfaceState& to) {
+  const RobotState& a = robotState(from);
+  const RobotState& b = robotState(to);
+  const MotionPlanner planner(*a.checker);
+  PlannerOptions options = options_;
+  options.seed = ctx_.seed * 1000003 + ++ctx_.queries;
+  const PlanResult r = planner.plan(a.q, b.q, options);
+  if (!r.ok()) return task::SubTrajectory::failure(std::string(planStatusName(r.status)) + ": " + r.message);
+  Segment segment;
+  segment.kind = Segment::Kind::kArm;
+  segment.path = r.path;
+  task::SubTrajectory out;
+  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory);
+  out.trajectory = std::move(segment);
+  return out;
+}
+
+// --- GraspIk ---------------------------------------------------------------------------------
+
+GraspIk::GraspIk(std::string name, const StageContext& ctx, PlanningScene scene, ArmVector seed,
+                 std::vector<GraspOption> grasps, int max_ik_solutions)
+    : Generator(std::move(name)), ctx_(ctx), scene_(std::move(scene)), seed_(std::move(seed)),
+      grasps_(std::move(grasps)), max_ik_solutions_(max_ik_solutions) {
+  scene_.allowedCollisions().allow(scene_.fingerBodies(), {scene_.objectBody(ctx_.target)});
+  checker_ = std::make_shared<const CollisionChecker>(scene_);
+}
+
+void GraspIk::restart() {
+  next_grasp_ = 0;
+  pending_.clear();
+}
+
+std::optional<task::SubTrajectory> GraspIk::spawn() {
+  while (pending_.empty()) {
+    if (next_grasp_ >= grasps_.size()) return std::nullopt;
+    const std::size_t index = next_grasp_++;
+    const GraspOption& g = grasps_[index];
+    const ValidIkResult ik = validIkSolutions(ctx_.ik, *checker_, g.X_W_TCP, seed_);
+    std::string label = "grasp ";
+    label += std::to_string(index + 1);
+    label += " of ";
+    label += std::to_string(grasps_.size());
+    if (!ik.ok()) return task::SubTrajectory::failure("no IK solution for " + label + ": " + ik.comment);
+    const int n = std::min<int>(max_ik_solutions_, static_cast<int>(ik.solutions.size()));
+    for (int k = n - 1; k >= 0; --k) {  // pending_ is popped from the back: nearest first
+      task::SubTrajectory s;
+      s.end = task::InterfaceState(
+          std::make_shared<const RobotState>(RobotState{ik.solutions[k], scene_, checker_, g.width}));
+      s.cost = kGraspScoreCost * (1.0 - g.score);
+      s.comment = label + ", score " + std::to_string(g.score).substr(0, 4) + ", IK solution " + std::to_string(k + 1);
+      s.trajectory = Segment{};
+      pending_.push_back(std::move(s));
+    }
+  }
+  task::SubTrajectory next = std::move(pending_.back());
+  pending_.pop_back();
+  return next;
+}
+
+// --- MoveTo ----------------------------------------------------------------------------------
+
+task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_W_TCP) {
+  const MotionPlanner planner(*s.checker);
+  PlannerOptions options = options_;
+  options.seed = ctx_.seed * 1000003 + ++ctx_.queries;
+  PlanResult r;
+  if (joints != nullptr) {
+    r = planner.interpolate(s.q, *joints);  // short free moves need no search
+    if (r.status == PlanStatus::kPathInCollision) r = planner.plan(s.q, *joints, options);
+  } else {
+    r = planner.planToPose(s.q, *X_W_TCP, ctx_.ik, options);
+  }
+  if (!r.ok()) return task::SubTrajectory::failure(std::string(planStatusName(r.status)) + ": " + r.message);
+  Segment segment;
+  segment.kind = Segment::Kind::kArm;
+  segment.path = r.path;
+  task::SubTrajectory out;
+  out.end = withQ(s, r.path.back());
+  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory);
+  out.trajectory = std::move(segment);
+  return out;
+}
+
+std::vector<task::SubTrajectory> MoveTo::propagate(const task::InterfaceState& start) {
+  const RobotState& s = robotState(start);
+  if (goal_.joints) return {moveTo(s, &*goal_.joints, nullptr)};
+  if (goal_.X_W_TCP) return {moveTo(s, nullptr, &*goal_.X_W_TCP)};
+  const auto& held = s.scene.attached();
+  if (!held) return {task::SubTrajectory::failure("a place goal needs a held object")};
+  std::vector<task::SubTrajectory> out;
+  for (std::size_t i = 0; i < goal_.object_poses.size(); ++i) {
+    const Eigen::Isometry3d X_W_TCP = goal_.object_poses[i] * held->X_TCP_O.inverse();
+    task::SubTrajectory t = moveTo(s, nullptr, &X_W_TCP);
+    std::string label = "place pose ";
+    label += std::to_string(i + 1);
+    label += " of ";
+    label += std::to_string(goal_.object_poses.size());
+    t.comment = t.failed() ? label + ": " + t.comment : label;
+    const bool ok = !t.failed();
+    out.push_back(std::move(t));
+    if (ok) break;  // the first reachable place, in the order given
+  }
+  return out;
+}
+
+}  // namespace graspsim::planner::stages

@@ -1,0 +1,270 @@
+#include "tools/task_builder.h"
+
+#include <cmath>
+
+#include "planner/kinematics.h"
+
+namespace graspsim::runner {
+
+namespace task = planner::task;
+namespace st = planner::stages;
+
+namespace {
+
+constexpr double kTransitBudgetS = 1.0;  // OMPL budget of one free-space query
+constexpr int kIkSolutionsPerGrasp = 4;
+
+planner::PlannerOptions transitOptions(double budget = kTransitBudgetS, const std::string& planner = "RRTConnect") {
+  planner::PlannerOptions o;
+  o.planner = planner;
+  o.time_budget_s = budget;
+  return o;
+}
+
+const st::RobotState& now(const TaskInputs& in) { return st::robotState(in.current); }
+
+st::SceneChange attachTarget(const TaskInputs& in) {
+  return {st::SceneChange::Kind::kAttach, in.context->target, {}, {}, "attach target"};
+}
+
+st::SceneChange targetTable(const TaskInputs& in, bool allow) {
+  const planner::PlanningScene& scene = now(in).scene;
+  return {allow ? st::SceneChange::Kind::kAllow : st::SceneChange::Kind::kForbid, -1,
+          {scene.objectBody(in.context->target)}, {scene.tableBody()},
+          allow ? "allow target vs table" : "forbid target vs table"};
+}
+
+// pick: open, connect, [approach <- grasp IK, close, attach, lift].
+void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& success, const TaskInputs& in) {
+  st::StageContext& ctx = *in.context;
+  t.emplace<st::FixedState>("current state", in.current);
+  t.emplace<st::Gripper>("open gripper", ctx, false);
+  t.emplace<st::Connect>("move to pre-grasp", ctx, transitOptions());
+  auto& grasp = t.emplace<task::SerialContainer>("grasp");
+  grasp.emplace<st::MoveRelativeBackward>(
+      "approach", ctx, st::RelativeMotion{Eigen::Vector3d::UnitZ(), true, spec.approach_min, spec.approach_max});
+  grasp.emplace<st::GraspIk>("grasp pose IK", ctx, now(in).scene, now(in).q, in.grasps, kIkSolutionsPerGrasp);
+  grasp.emplace<st::Gripper>("close gripper", ctx, true);
+  grasp.emplace<st::ModifyPlanningScene>("attach target", ctx,
+                                         std::vector<st::SceneChange>{attachTarget(in), targetTable(in, true)});
+  grasp.emplace<st::MoveRelative>(
+      "lift", ctx, st::RelativeMotion{Eigen::Vector3d::UnitZ(), false, std::min(success.min_lift, spec.lift), spec.lift});
+  grasp.emplace<st::ModifyPlanningScene>("forbid target vs table", ctx,
+                                         std::vector<st::SceneChange>{targetTable(in, false)});
+}
+
+// pick_place: the pick, then transport, lower, release, detach and retreat.
+void addPlace(task::Task& t, const sim::TaskSpec& spec, const TaskInputs& in) {
+  st::StageContext& ctx = *in.context;
+  st::MoveGoal goal;
+  goal.object_poses = in.place_poses;
+  t.emplace<st::MoveTo>("transport", ctx, goal, transitOptions());
+  t.emplace<st::ModifyPlanningScene>("allow target vs table", ctx, std::vector<st::SceneChange>{targetTable(in, true)});
+  t.emplace<st::MoveRelative>("lower", ctx,
+                              st::RelativeMotion{-Eigen::Vector3d::UnitZ(), false, spec.lift, spec.lift});
+  t.emplace<st::Gripper>("release", ctx, false);
+  t.emplace<st::ModifyPlanningScene>(
+      "detach target", ctx,
+      std::vector<st::SceneChange>{{st::SceneChange::Kind::kDetach, ctx.target, {}, {}, "detach target"}});
+  t.emplace<st::MoveRelative>("retreat", ctx,
+                              st::RelativeMotion{-Eigen::Vector3d::UnitZ(), true, 0.5 * spec.retreat, spec.retreat});
+}
+
+// --- custom trees ----------------------------------------------------------------------------
+
+class CustomBuilder {
+ public:
+  CustomBuilder(const sim::Scenario& sc, const TaskInputs& in) : sc_(sc), in_(in) {}
+
+  void addChildren(task::Container& parent, const std::vector<sim::StageSpec>& specs) {
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      std::unique_ptr<task::Stage> stage = build(specs[i], backwardAt(specs, i));
+      const sim::StageSpec& s = specs[i];
+      if (const auto n = s.number("max_solutions")) stage->setMaxSolutions(static_cast<std::size_t>(*n));
+      if (const auto t = s.number("timeout_s")) {
+        stage->setTimeout(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(*t)));
+      }
+      parent.add(std::move(stage));
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const sim::StageSpec& s, const std::string& what) const {
+    std::string text = s.loc.str();
+    text += ": error: stage '";
+    text += s.name;
+    text += "' (";
+    text += s.type;
+    text += "): ";
+    text += what;
+    throw TaskBuildError(text);
+  }
+
+  static bool generatesStart(const sim::StageSpec& s) {
+    if (s.type == "compute_ik" || s.type == "current_state" || s.type == "fixed_state") return true;
+    if (s.type == "serial" || s.type == "alternatives" || s.type == "fallbacks") {
+      return !s.children.empty() && generatesStart(s.children.front());
+    }
+    return false;
+  }
+
+  // A move_relative runs backward when it leads up to a generator-rooted sibling (the approach
+  // before a grasp); the task core checks that such a run starts its container or follows a
+  // connect.
+  static bool backwardAt(const std::vector<sim::StageSpec>& specs, std::size_t i) {
+    if (specs[i].type != "move_relative") return false;
+    for (std::size_t j = i + 1; j < specs.size(); ++j) {
+      if (specs[j].type != "move_relative") return generatesStart(specs[j]);
+    }
+    return false;
+  }
+
+  std::vector<int> entity(const sim::StageSpec& s, const std::string& name) const {
+    const planner::PlanningScene& scene = now(in_).scene;
+    if (name == "target") return {scene.objectBody(in_.context->target)};
+    if (name == "table") return {scene.tableBody()};
+    if (name == "fingers") return scene.fingerBodies();
+    if (name == "gripper") return scene.gripperBodies();
+    if (name == "robot") return scene.robotBodies();
+    fail(s, "'" + name + "': the planner knows objects only as perception found them and can name only the target");
+  }
+
+  sim::ArmVector joints(const sim::StageSpec& s) const {
+    if (s.text("named")) {  // the schema allows only `home`
+      return Eigen::Map<const sim::ArmVector>(sc_.robot.home.data());
+    }
+    const std::vector<double> v = s.vec("joints");
+    return Eigen::Map<const sim::ArmVector>(v.data());
+  }
+
+  std::unique_ptr<task::Stage> build(const sim::StageSpec& s, bool backward) {
+    st::StageContext& ctx = *in_.context;
+    const std::string& type = s.type;
+    if (type == "serial" || type == "alternatives" || type == "fallbacks") {
+      std::unique_ptr<task::Container> c;
+      if (type == "serial") c = std::make_unique<task::SerialContainer>(s.name);
+      if (type == "alternatives") c = std::make_unique<task::Alternatives>(s.name);
+      if (type == "fallbacks") c = std::make_unique<task::Fallbacks>(s.name);
+      addChildren(*c, s.children);
+      return c;
+    }
+    if (type == "current_state") return std::make_unique<st::FixedState>(s.name, in_.current);
+    if (type == "fixed_state") {
+      const st::RobotState& cur = now(in_);
+      return std::make_unique<st::FixedState>(s.name, st::withQ(cur, joints(s)));
+    }
+    if (type == "gripper") {
+      const auto width = s.text("width");
+      if (!width) fail(s, "the gripper is force-controlled: width must be open or close");
+      return std::make_unique<st::Gripper>(s.name, ctx, *width == "close");
+    }
+    if (type == "connect") {
+      return std::make_unique<st::Connect>(
+          s.name, ctx, transitOptions(s.number("time_budget_s", kTransitBudgetS), s.text("planner", "RRTConnect")));
+    }
+    if (type == "move_to") {
+      st::MoveGoal goal;
+      if (s.has("position")) {
+        const std::vector<double> p = s.vec("position");
+        Eigen::Isometry3d X = planner::tcpPose(ctx.robot, now(in_).q);
+        X.translation() << p[0], p[1], p[2];
+        goal.X_W_TCP = X;
+      } else {
+        goal.joints = joints(s);
+      }
+      return std::make_unique<st::MoveTo>(s.name, ctx, goal, transitOptions());
+    }
+    if (type == "move_relative") {
+      const std::vector<double> d = s.vec("direction");
+      const st::RelativeMotion m{Eigen::Vector3d(d[0], d[1], d[2]), s.text("frame", "world") == "tcp",
+                                 s.number("min_distance", 0.0), s.number("max_distance", 0.0)};
+      if (backward) return std::make_unique<st::MoveRelativeBackward>(s.name, ctx, m);
+      return std::make_unique<st::MoveRelative>(s.name, ctx, m);
+    }
+    if (type == "compute_ik") {
+      const sim::StageSpec& child = s.children.at(0);
+      if (child.type != "generate_grasps") {
+        fail(child, "a generator cannot see how the held object is held; pick_place puts objects down with a "
+                    "place goal of its transport stage");
+      }
+      std::vector<st::GraspOption> grasps;
+      const double min_score = child.number("min_score", 0.0);
+      const auto max_candidates = static_cast<std::size_t>(child.number("max_candidates", 1e9));
+      for (const st::GraspOption& g : in_.grasps) {
+        if (g.score >= min_score && grasps.size() < max_candidates) grasps.push_back(g);
+      }
+      return std::make_unique<st::GraspIk>(s.name, ctx, now(in_).scene, now(in_).q, std::move(grasps),
+                                           static_cast<int>(s.number("max_ik_solutions", 8)));
+    }
+    if (type == "modify_planning_scene") {
+      st::SceneChange c;
+      if (const auto a = s.text("attach")) {
+        if (*a != "target") fail(s, "only the target can be attached");
+        c = attachTarget(in_);
+      } else if (const auto d = s.text("detach")) {
+        if (*d != "target") fail(s, "only the target can be detached");
+        c = {st::SceneChange::Kind::kDetach, ctx.target, {}, {}, "detach target"};
+      } else {
+        const bool allow = s.has("allow");
+        const std::vector<std::string> pair = s.texts(allow ? "allow" : "forbid");
+        c = {allow ? st::SceneChange::Kind::kAllow : st::SceneChange::Kind::kForbid, -1,
+             entity(s, pair.at(0)), entity(s, pair.at(1)),
+             std::string(allow ? "allow " : "forbid ") + pair.at(0) + " vs " + pair.at(1)};
+      }
+      return std::make_unique<st::ModifyPlanningScene>(s.name, ctx, std::vector<st::SceneChange>{c});
+    }
+    fail(s, "no such stage type");
+  }
+
+  const sim::Scenario& sc_;
+  const TaskInputs& in_;
+};
+
+}  // namespace
+
+std::unique_ptr<task::Task> buildTask(const sim::Scenario& sc, const TaskInputs& in) {
+  const sim::TaskSpec& spec = sc.task;
+  std::unique_ptr<task::Task> t;
+  switch (spec.type) {
+    case sim::TaskType::kPick:
+      t = std::make_unique<task::Task>("pick");
+      addPick(*t, spec, sc.success, in);
+      break;
+    case sim::TaskType::kPickPlace:
+      t = std::make_unique<task::Task>("pick_place");
+      addPick(*t, spec, sc.success, in);
+      addPlace(*t, spec, in);
+      break;
+    case sim::TaskType::kCustom: {
+      t = std::make_unique<task::Task>("custom");
+      CustomBuilder(sc, in).addChildren(t->root(), spec.stages);
+      break;
+    }
+  }
+  t->setTimeout(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(spec.planning_timeout_s)));
+  return t;
+}
+
+std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height, double object_height,
+                                          const Eigen::Matrix3d& R_WO, double yaw, double lift, double clearance) {
+  constexpr int kGrid = 3;
+  std::vector<std::pair<double, Eigen::Isometry3d>> poses;
+  const double cx = 0.5 * (place.region_x[0] + place.region_x[1]);
+  const double cy = 0.5 * (place.region_y[0] + place.region_y[1]);
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WO;
+      const double x = place.region_x[0] + (place.region_x[1] - place.region_x[0]) * (i + 0.5) / kGrid;
+      const double y = place.region_y[0] + (place.region_y[1] - place.region_y[0]) * (j + 0.5) / kGrid;
+      X.translation() << x, y, table_height + 0.5 * object_height + clearance + lift;
+      poses.emplace_back(std::hypot(x - cx, y - cy), X);
+    }
+  }
+  std::stable_sort(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::Isometry3d> out;
+  for (auto& p : poses) out.push_back(p.second);
+  return out;
+}
+
+}  // namespace graspsim::runner

@@ -1,0 +1,42 @@
+// The scenario's `task:` section as a stage tree: the pick and pick_place pipelines, or a custom
+// tree written in the YAML, over the robot stages of planner/stages.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planner/stages/robot_stages.h"
+#include "planner/task/task.h"
+#include "sim/scenario.h"
+
+namespace graspsim::runner {
+
+// What the task is built from: the state the robot is in, what perception proposed, and where
+// a held object may be put down.
+struct TaskInputs {
+  planner::stages::StageContext* context = nullptr;  // outlives the task
+  planner::task::InterfaceState current;             // RobotState: configuration and scene now
+  std::vector<planner::stages::GraspOption> grasps;  // for the target, best first
+  std::vector<Eigen::Isometry3d> place_poses;        // of the target, lifted, in order of preference
+  sim::SourceLoc where;                              // of the task section, for errors
+};
+
+// A custom tree that cannot be built (a stage the simulated robot cannot do); names the file,
+// line and key.
+class TaskBuildError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::unique_ptr<planner::task::Task> buildTask(const sim::Scenario& scenario, const TaskInputs& inputs);
+
+// Candidate places for the target: a grid over the place region, the centre first, with the
+// target's base `clearance` above the table and lifted by `lift`; the held orientation turned
+// by `yaw` (rad) about the vertical.
+std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height,
+                                          double object_height, const Eigen::Matrix3d& R_WO,
+                                          double yaw, double lift, double clearance = 0.005);
+
+}  // namespace graspsim::runner

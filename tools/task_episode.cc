@@ -1,0 +1,296 @@
+#include "tools/task_episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "perception/pipeline.h"
+#include "planner/planning_scene.h"
+#include "planner/robot_model.h"
+#include "planner/stages/robot_stages.h"
+#include "sim/camera.h"
+#include "sim/controller.h"
+#include "tools/executor.h"
+#include "tools/perceive.h"
+#include "tools/task_builder.h"
+
+namespace graspsim::runner {
+
+namespace st = planner::stages;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr std::size_t kMaxSolutions = 3;     // complete plans ranked before executing the best
+constexpr std::size_t kMaxGrasps = 24;       // best perception candidates handed to the planner
+constexpr double kMaxTargetColourDistance = 0.12;  // chromaticity, see matchTarget
+
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+Eigen::Vector3d chromaticity(double r, double g, double b) {
+  const double sum = std::max(r + g + b, 1e-9);
+  return Eigen::Vector3d(r, g, b) / sum;
+}
+
+// The detected cylinder that is the target: the one whose points have the target's colour
+// (chromaticity, which shading scales away). -1 when none is close enough.
+int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Cylinder>& cylinders,
+                const std::array<float, 4>& rgba, double& distance) {
+  const Eigen::Vector3d want = chromaticity(rgba[0], rgba[1], rgba[2]);
+  int best = -1;
+  distance = INFINITY;
+  for (std::size_t c = 0; c < cylinders.size(); ++c) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int i : cylinders[c].inliers) {
+      const auto& rgb = cloud.colors[static_cast<std::size_t>(i)];
+      sum += Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+    }
+    const double d = (chromaticity(sum.x(), sum.y(), sum.z()) - want).norm();
+    if (d < distance) {
+      distance = d;
+      best = static_cast<int>(c);
+    }
+  }
+  return distance <= kMaxTargetColourDistance ? best : -1;
+}
+
+// What the planner knows: each detected cylinder, and every other cluster as the box that
+// bounds it from the table up. Names are the detections', never the scenario's.
+std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
+                                                  const perception::PerceptionResult& p, double table_height) {
+  std::vector<sim::ObjectInstance> objects;
+  for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
+    const perception::Cylinder& cyl = p.cylinders[c];
+    sim::ObjectInstance o;
+    o.name = "cylinder_" + std::to_string(c);
+    o.shape = sim::ShapeKind::kCylinder;
+    o.radius = cyl.radius;
+    o.height = cyl.height;
+    o.X_WO.translation() = cyl.center.cast<double>();
+    o.X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
+    objects.push_back(o);
+  }
+  for (std::size_t k = 0; k < p.clusters.size(); ++k) {
+    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) != p.cylinder_cluster.end()) {
+      continue;
+    }
+    Eigen::AlignedBox3d box;
+    for (int i : p.clusters[k]) box.extend(cloud.points[static_cast<std::size_t>(i)].cast<double>());
+    box.min().z() = table_height;
+    sim::ObjectInstance o;
+    o.name = "cluster_" + std::to_string(k);
+    o.shape = sim::ShapeKind::kBox;
+    o.size = box.sizes().cwiseMax(0.01);
+    o.height = o.size.z();
+    o.X_WO.translation() = box.center();
+    objects.push_back(o);
+  }
+  return objects;
+}
+
+std::vector<st::GraspOption> graspsFor(const perception::GraspPlan& plan, int cylinder) {
+  std::vector<st::GraspOption> out;
+  for (const perception::GraspCandidate& g : plan.candidates) {
+    if (g.cylinder != cylinder || out.size() >= kMaxGrasps) continue;
+    st::GraspOption o;
+    o.X_W_TCP.translation() = g.position.cast<double>();
+    o.X_W_TCP.linear() = g.orientation.cast<double>().toRotationMatrix();
+    o.score = g.score;
+    o.width = g.width;
+    out.push_back(o);
+  }
+  return out;
+}
+
+nlohmann::json scoreSummary(const std::vector<st::GraspOption>& grasps) {
+  std::vector<double> s;
+  for (const auto& g : grasps) s.push_back(g.score);
+  std::sort(s.begin(), s.end());
+  if (s.empty()) return {{"count", 0}};
+  return {{"count", s.size()}, {"min", s.front()}, {"median", s[s.size() / 2]}, {"max", s.back()}};
+}
+
+// The stage whose failures killed the plan: the first generator-side stage without solutions
+// names IK; anything else is planning.
+bool ikWasTheProblem(const planner::task::StageReport& r) {
+  if (r.name == "grasp pose IK" || r.type == "Generator") {
+    if (r.solutions == 0 && r.failures > 0) return true;
+  }
+  for (const auto& c : r.children) {
+    if (ikWasTheProblem(c)) return true;
+  }
+  return false;
+}
+
+// Where every branch died: the comments of the stages that failed, deepest first.
+void collectFailures(const planner::task::StageReport& r, std::vector<std::string>& out) {
+  for (const auto& c : r.children) collectFailures(c, out);
+  if (r.children.empty() && r.failures > 0 && !r.comments.empty()) out.push_back(r.comments.front());
+}
+
+bool retryable(EpisodeOutcome o) {
+  return o == EpisodeOutcome::kMissedGrasp || o == EpisodeOutcome::kSlipped || o == EpisodeOutcome::kDropped ||
+         o == EpisodeOutcome::kPlaceFailed;
+}
+
+}  // namespace
+
+EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
+  const Clock::time_point wall_start = Clock::now();
+  EpisodeResult result;
+  result.scenario = sc.file;
+  result.seed = seed;
+  result.attempts = nlohmann::json::array();
+
+  Clock::time_point t = Clock::now();
+  const sim::SceneInstance instance = sim::sample(sc, seed);
+  const auto scene = sim::Scene::compile(instance);
+  sim::World world(scene);
+  sim::Renderer renderer(scene);
+  result.timings_ms["build"] = msSince(t);
+  if (instance.cameras.empty()) throw std::invalid_argument(sc.file + ": error: the stage machine perceives; the scenario has no camera");
+
+  const int target = instance.targetIndex();
+  const sim::ObjectSpec* target_spec = nullptr;
+  for (const sim::ObjectSpec& o : sc.objects) {
+    if (o.name == sc.task.target) target_spec = &o;
+  }
+  const double initial_z = world.objectPose(target).translation().z();
+  sim::Controller controller(*scene);
+  Executor exec(world, controller, sc, target, result, wall_start);
+  const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
+  std::mt19937_64 noise_rng(cameraNoiseSeed(seed));
+  std::mt19937_64 place_rng(seed ^ 0x5bd1e995ULL);
+  const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * M_PI / 180 : 0.0;
+
+  auto finish = [&]() {
+    result.sim_time_s = world.data()->time;
+    result.timings_ms["control"] = exec.controlMs();
+    result.final_qpos.assign(world.data()->qpos, world.data()->qpos + world.model()->nq);
+    result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    return result;
+  };
+
+  for (int attempt = 0; attempt <= sc.task.retries; ++attempt) {
+    nlohmann::json record = {{"attempt", attempt}};
+    // --- perceive
+    t = Clock::now();
+    const sim::RgbdFrame frame = renderer.capture(world, 0, &noise_rng);
+    if (attempt == 0) {
+      result.frame = frame;
+      result.has_frame = options.capture;
+    }
+    const perception::PointCloud cloud = cloudOf(frame);
+    std::mt19937_64 rng(seed + static_cast<uint64_t>(attempt));
+    const perception::PerceptionResult seen =
+        perception::runPipeline(cloud, worldFrameOptions(sc.table, frame.X_WC), rng);
+    result.timings_ms["perceive"] += msSince(t);
+    sim::SceneInstance now_true = instance;  // the truth now, to score perception
+    for (std::size_t i = 0; i < now_true.objects.size(); ++i) now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
+    double colour_distance = 0;
+    const int detected = matchTarget(cloud, seen.cylinders, target_spec->rgba, colour_distance);
+    const std::vector<st::GraspOption> grasps = detected >= 0 ? graspsFor(seen.grasps, detected) : std::vector<st::GraspOption>{};
+    nlohmann::json perceived = {{"cylinders", seen.cylinders.size()},
+                                {"clusters", seen.clusters.size()},
+                                {"target_detection", detected},
+                                {"target_colour_distance", colour_distance},
+                                {"grasp_scores", scoreSummary(grasps)},
+                                {"notes", seen.notes}};
+    nlohmann::json errors = nlohmann::json::array();
+    for (const GroundTruthError& e : groundTruthErrors(now_true, seen.cylinders)) {
+      errors.push_back({{"object", e.object}, {"detected", e.detected}, {"radius_err_m", e.radius_err_m},
+                        {"axis_err_deg", e.axis_err_deg}, {"center_err_m", e.center_err_m}});
+    }
+    perceived["gt_errors"] = errors;
+    result.perception = perceived;
+    if (detected < 0) {
+      result.outcome = EpisodeOutcome::kPerceptionMiss;
+      result.message = seen.cylinders.empty() ? "perception: no cylinder detected"
+                                              : "perception: no detected cylinder has the colour of '" + sc.task.target + "'";
+      break;
+    }
+    if (grasps.empty()) {
+      result.outcome = EpisodeOutcome::kNoGrasp;
+      result.message = "perception: every grasp candidate of the target was rejected";
+      for (const std::string& r : seen.grasps.rejections) result.message += "; " + r;
+      break;
+    }
+
+    // --- plan
+    t = Clock::now();
+    const std::vector<sim::ObjectInstance> objects = perceivedObjects(cloud, seen, sc.table.height);
+    planner::PlanningScene planning(sc, objects);
+    st::StageContext ctx(robot, detected, seed * 7919 + static_cast<uint64_t>(attempt));
+    TaskInputs in;
+    in.context = &ctx;
+    in.current = st::makeState(world.armQ(), planning);
+    in.grasps = grasps;
+    if (sc.task.place) {
+      in.place_poses = placePoses(*sc.task.place, sc.table.height, objects[detected].height,
+                                  objects[detected].X_WO.linear(), place_yaw, sc.task.lift);
+    }
+    std::unique_ptr<planner::task::Task> task = buildTask(sc, in);
+    const planner::task::PlanResult plan = task->plan(kMaxSolutions);
+    const planner::task::StageReport report = task->report();
+    result.task = report.toJson();
+    result.task_text = report.toText();
+    result.timings_ms["plan"] += msSince(t);
+    record["plan"] = planner::task::toString(plan.status);
+    if (plan.solutions.empty()) {
+      std::vector<std::string> why;
+      collectFailures(report, why);
+      result.outcome = ikWasTheProblem(report) && plan.status == planner::task::PlanStatus::failed
+                           ? EpisodeOutcome::kIkFailed
+                           : EpisodeOutcome::kPlanningFailed;
+      result.message = "task " + std::string(planner::task::toString(plan.status));
+      for (std::size_t i = 0; i < why.size() && i < 3; ++i) result.message += (i == 0 ? ": " : "; ") + why[i];
+      record["outcome"] = outcomeName(result.outcome);
+      result.attempts.push_back(record);
+      break;
+    }
+
+    // --- execute the best solution, segment by segment
+    const planner::task::SolutionSequence& best = plan.solutions.front();
+    record["cost"] = best.cost;
+    std::optional<Eigen::Isometry3d> place;
+    bool ok = true;
+    for (const planner::task::SubTrajectory& step : best.steps) {
+      const auto* segment = std::any_cast<st::Segment>(&step.trajectory);
+      if (segment == nullptr || segment->kind == st::Segment::Kind::kScene) continue;
+      if (segment->kind == st::Segment::Kind::kArm) {
+        ok = exec.follow(segment->trajectory, step.stage);
+      } else if (segment->close) {
+        ok = exec.close(step.stage);
+      } else {
+        if (segment->place_pose) place = segment->place_pose;
+        ok = exec.open(step.stage);
+      }
+      if (!ok) break;
+    }
+    if (ok && place && sc.task.place) {
+      ok = exec.checkPlaced(*place, sc.task.place->tolerance, sc.task.place->max_tilt_deg, "place check");
+    } else if (ok && exec.holding()) {
+      ok = exec.hold(sc.task.hold, "hold");
+      if (ok) {
+        const double lift = world.objectPose(target).translation().z() - initial_z;
+        result.metrics["lift_height_m"] = lift;
+        result.metrics["max_slip_m"] = exec.maxSlip();
+        if (exec.maxSlip() > sc.success.max_slip || lift < sc.success.min_lift) {
+          result.outcome = EpisodeOutcome::kSlipped;
+          result.message = "hold: '" + sc.task.target + "' lifted " + std::to_string(lift * 1000) + " mm, slipped " +
+                           std::to_string(exec.maxSlip() * 1000) + " mm";
+          ok = false;
+        }
+      }
+    }
+    record["outcome"] = outcomeName(result.outcome);
+    if (!ok) record["message"] = result.message;
+    result.attempts.push_back(record);
+    if (ok || !retryable(result.outcome) || attempt == sc.task.retries) break;
+    result.outcome = EpisodeOutcome::kSuccess;  // try again from where the robot is
+    result.message.clear();
+  }
+  return finish();
+}
+
+}  // namespace graspsim::runner
