@@ -918,7 +918,11 @@ bool clearOf(const std::vector<Footprint>& placed, const Footprint& f) {
 Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, double radius,
                        const std::vector<Footprint>& placed, std::mt19937_64& rng) {
   for (int i = 0; i < kPlacementTries; ++i) {
-    const Footprint f{Eigen::Vector2d(draw(spec.xy[0], rng), draw(spec.xy[1], rng)), radius};
+    // y before x: the order in which GCC evaluated the arguments of the former
+    // Vector2d(draw(x), draw(y)), kept explicit so that instances do not change.
+    const double y = draw(spec.xy[1], rng);
+    const double x = draw(spec.xy[0], rng);
+    const Footprint f{Eigen::Vector2d(x, y), radius};
     if (onTable(s.table, f) && clearOf(placed, f)) return f;
   }
   throw SampleError(s.file + ": cannot place object '" + spec.name + "' on the table clear of " +

@@ -191,8 +191,8 @@ class SampleError : public std::runtime_error {
 //
 // The engine is std::mt19937_64 seeded with std::seed_seq{low 32 bits, high 32 bits}. Draw
 // order: table friction; then each object in file order: radius and height (cylinder) or size
-// x, y, z (box), mass, friction, then x, y per placement try, then yaw; then each camera in
-// file order: position x, y, z, then look_at x, y, z. A normal is truncated to its validated
+// x, y, z (box), mass, friction, then y, x (in this order) per placement try, then yaw; then
+// each camera in file order: position x, y, z, then look_at x, y, z. A normal is truncated to its validated
 // support (mean +- 3 sigma) by redrawing; fixed values draw nothing.
 SceneInstance sample(const Scenario& scenario, uint64_t seed);
 
