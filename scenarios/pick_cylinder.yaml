@@ -40,12 +40,15 @@ cameras:
     far: 3.0
     noise: {depth_sigma: 0.0, dropout: 0.0}
 
+# What the stage machine is asked to do (sim/scenario.h, TaskSpec).
 task:
-  type: pick
-  target: can
-  approach: 0.10      # pre-grasp stand-off, m
-  lift: 0.15          # m
-  hold: 2.0           # s
+  type: pick          # pick | pick_place | custom (a stage tree in `stages:`)
+  target: can         # the object to grasp: a name in objects (one without a count)
+  approach: {min: 0.10, max: 0.15}   # pre-grasp stand-off along the approach direction, m
+  lift: 0.15          # lift height after grasping, m
+  hold: 2.0           # s to hold the target up after lifting
+  retries: 2          # re-perceive and re-plan this often after a failed execution
+  planning_timeout_s: 10   # wall-clock budget of one plan, s
 
 success:
   min_lift: 0.10      # m

@@ -37,6 +37,52 @@ double Distribution::hi() const {
   return kind == Kind::kFixed ? a : kind == Kind::kUniform ? b : a + 3.0 * b;
 }
 
+const char* taskTypeName(TaskType type) {
+  switch (type) {
+    case TaskType::kPick: return "pick";
+    case TaskType::kPickPlace: return "pick_place";
+    case TaskType::kCustom: return "custom";
+  }
+  return "pick";
+}
+
+const StageProperty* StageSpec::find(const std::string& key) const {
+  const auto it = properties.find(key);
+  return it == properties.end() ? nullptr : &it->second;
+}
+
+std::optional<double> StageSpec::number(const std::string& key) const {
+  const StageProperty* p = find(key);
+  if (!p || !std::holds_alternative<double>(p->value)) return std::nullopt;
+  return std::get<double>(p->value);
+}
+
+double StageSpec::number(const std::string& key, double fallback) const {
+  return number(key).value_or(fallback);
+}
+
+std::optional<std::string> StageSpec::text(const std::string& key) const {
+  const StageProperty* p = find(key);
+  if (!p || !std::holds_alternative<std::string>(p->value)) return std::nullopt;
+  return std::get<std::string>(p->value);
+}
+
+std::string StageSpec::text(const std::string& key, const std::string& fallback) const {
+  return text(key).value_or(fallback);
+}
+
+std::vector<double> StageSpec::vec(const std::string& key) const {
+  const StageProperty* p = find(key);
+  if (!p || !std::holds_alternative<std::vector<double>>(p->value)) return {};
+  return std::get<std::vector<double>>(p->value);
+}
+
+std::vector<std::string> StageSpec::texts(const std::string& key) const {
+  const StageProperty* p = find(key);
+  if (!p || !std::holds_alternative<std::vector<std::string>>(p->value)) return {};
+  return std::get<std::vector<std::string>>(p->value);
+}
+
 namespace {
 
 std::string join(const std::vector<std::string>& parts, std::string_view sep) {
@@ -272,8 +318,10 @@ class Fields {
     return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
   }
 
-  // Reports every key not in `keys`; returns whether there was none.
-  bool allowOnly(const std::vector<std::string_view>& keys, const Misplaced& misplaced = {}) {
+  // Reports every key not in `keys`; returns whether there was none. `context` follows the key
+  // in the message (" of connect stage 'plan'").
+  bool allowOnly(const std::vector<std::string_view>& keys, const Misplaced& misplaced = {},
+                 std::string_view context = {}) {
     bool ok = true;
     for (const Entry& e : entries_) {
       if (std::find(keys.begin(), keys.end(), e.key) != keys.end()) continue;
@@ -283,8 +331,11 @@ class Fields {
       if (why != misplaced.end()) {
         p_.error(e.key_mark, keyName(path(e.key)) + " " + why->second);
       } else {
-        p_.error(e.key_mark,
-                 "unknown key " + keyName(path(e.key)) + "; expected one of: " + join(keys, ", "));
+        std::string message = "unknown key " + keyName(path(e.key));
+        message.append(context);
+        message.append("; expected one of: ");
+        message.append(join(keys, ", "));
+        p_.error(e.key_mark, message);
       }
     }
     return ok;
@@ -525,14 +576,14 @@ std::optional<ShapeKind> parseShape(Parser& p, Fields& f) {
 std::vector<std::string_view> objectKeys(std::optional<ShapeKind> shape) {
   if (shape == ShapeKind::kCylinder) {
     return {"name",     "shape",    "radius",  "height", "mass",
-            "friction", "position", "yaw_deg", "color"};
+            "friction", "position", "yaw_deg", "color",  "count"};
   }
   if (shape == ShapeKind::kBox) {
-    return {"name", "shape", "size", "mass", "friction", "position", "yaw_deg", "color"};
+    return {"name", "shape", "size", "mass", "friction", "position", "yaw_deg", "color", "count"};
   }
   // Shape unknown: accept the keys of every shape rather than guess which ones are wrong.
-  return {"name", "shape",    "radius",   "height",  "size",
-          "mass", "friction", "position", "yaw_deg", "color"};
+  return {"name", "shape",    "radius",   "height",  "size", "mass",
+          "friction", "position", "yaw_deg", "color", "count"};
 }
 
 Misplaced misplacedShapeKeys(std::optional<ShapeKind> shape) {
@@ -584,6 +635,21 @@ void checkOnTable(Parser& p, const Fields& f, const TableSpec& table, const Obje
               "], y in [" + fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
 }
 
+constexpr Range kCount{1.0, 1000.0, false, false};
+
+void parseCount(Parser& p, Fields& f, ObjectSpec& o) {
+  const auto count = f.integers<2>("count", kCount);
+  if (!count) return;
+  if ((*count)[0] > (*count)[1]) {
+    p.error(f.get("count")->Mark(), keyName(f.path("count")) +
+                                        " must be [lo, hi] with lo <= hi, got [" +
+                                        std::to_string((*count)[0]) + ", " +
+                                        std::to_string((*count)[1]) + "]");
+    return;
+  }
+  o.count = {static_cast<int>((*count)[0]), static_cast<int>((*count)[1])};
+}
+
 void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const TableSpec* table,
                  ObjectSpec& o) {
   const size_t errors_before = p.errorCount();
@@ -603,6 +669,7 @@ void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const 
   if (const auto rgba = f.numbers<4>("color", kUnit)) {
     for (size_t i = 0; i < 4; ++i) o.rgba[i] = static_cast<float>((*rgba)[i]);
   }
+  parseCount(p, f, o);
   // Only a fully valid object on a valid table can be checked for its placement.
   if (table && p.errorCount() == errors_before) checkOnTable(p, f, *table, o);
 }
@@ -620,6 +687,38 @@ void checkUniqueName(Parser& p, const YAML::Node& n, const std::string& list, si
   seen.push_back(name);
 }
 
+// Whether `name` is "base_k" for some k in [1, hi].
+bool isCopyName(const std::string& name, const std::string& base, int hi) {
+  if (name.size() <= base.size() + 1 || name.compare(0, base.size(), base) != 0 ||
+      name[base.size()] != '_') {
+    return false;
+  }
+  int k = 0;
+  const char* first = name.data() + base.size() + 1;
+  const char* last = name.data() + name.size();
+  const auto [end, ec] = std::from_chars(first, last, k);
+  return ec == std::errc() && end == last && *first != '0' && k >= 1 && k <= hi;
+}
+
+// The copies of a counted object are named base_1 .. base_n: no other object may have one of
+// those names. (Two copy names cannot collide unless the bases are equal, reported already.)
+void checkCopyNames(Parser& p, const YAML::Node& list, const std::vector<ObjectSpec>& objects) {
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (!objects[i].count || objects[i].name.empty()) continue;
+    for (size_t j = 0; j < objects.size(); ++j) {
+      if (objects[j].count || !isCopyName(objects[j].name, objects[i].name, (*objects[i].count)[1])) {
+        continue;
+      }
+      std::string message = "'objects[" + std::to_string(j) + "].name' '";
+      message.append(objects[j].name);
+      message.append("' is also the name of a copy of objects[" + std::to_string(i) + "] ('");
+      message.append(objects[i].name);
+      message.append("' with a count)");
+      p.error(list[j]["name"].Mark(), message);
+    }
+  }
+}
+
 void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table,
                   std::vector<ObjectSpec>& objects) {
   if (!n.IsSequence() || n.size() == 0) {
@@ -635,6 +734,7 @@ void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table,
       checkUniqueName(p, element["name"], "objects", objects.size() - 1, o.name, names);
     }
   }
+  checkCopyNames(p, n, objects);
 }
 
 void parseCameraNoise(Parser& p, const YAML::Node& n, const std::string& path, CameraNoise& noise) {
@@ -733,11 +833,19 @@ void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& camer
   }
 }
 
-void checkTargetExists(Parser& p, const YAML::Node& n, const std::string& target,
-                       const std::vector<ObjectSpec>& objects) {
+// ---- task ----------------------------------------------------------------------------------
+
+void checkTarget(Parser& p, const YAML::Node& n, const std::string& target,
+                 const std::vector<ObjectSpec>& objects) {
   std::vector<std::string> names;
   for (const ObjectSpec& o : objects) {
-    if (o.name == target) return;
+    if (o.name == target) {
+      if (o.count) {
+        p.error(n.Mark(), "'task.target' names object '" + target +
+                              "', which has a count; the target must be a single object");
+      }
+      return;
+    }
     if (!o.name.empty()) names.push_back(o.name);
   }
   // Without any parsed object name the objects' own errors already say what is wrong.
@@ -746,23 +854,541 @@ void checkTargetExists(Parser& p, const YAML::Node& n, const std::string& target
           "'task.target' names no object: '" + target + "'; objects are: " + join(names, ", "));
 }
 
+std::optional<TaskType> parseTaskType(Parser& p, Fields& f) {
+  const std::optional<std::string> type = f.text("type", kRequired);
+  if (!type) return std::nullopt;
+  for (const TaskType t : {TaskType::kPick, TaskType::kPickPlace, TaskType::kCustom}) {
+    if (*type == taskTypeName(t)) return t;
+  }
+  p.error(f.get("type")->Mark(), "unknown task type '" + *type +
+                                     "' in 'task.type'; expected one of: pick, pick_place, custom");
+  return std::nullopt;
+}
+
+// approach: a number (min = max) or {min, max}, both > 0 and min <= max.
+void parseApproach(Parser& p, Fields& f, TaskSpec& task) {
+  const std::optional<YAML::Node> n = f.get("approach");
+  if (!n) return;
+  const std::string path = f.path("approach");
+  if (!n->IsMap()) {
+    if (!n->IsScalar()) {
+      p.error(n->Mark(), keyName(path) + " must be a number or {min, max}, got " + describe(*n));
+    } else if (const auto v = p.number(*n, path, kPositive)) {
+      task.approach_min = task.approach_max = *v;
+    }
+    return;
+  }
+  Fields a(p, *n, path);
+  a.allowOnly({"min", "max"});
+  const auto lo = a.number("min", kPositive, kRequired);
+  const auto hi = a.number("max", kPositive, kRequired);
+  if (!lo || !hi) return;
+  if (*lo > *hi) {
+    p.error(n->Mark(), keyName(path) + " must have min <= max, got min " + fmtNumber(*lo) +
+                           " and max " + fmtNumber(*hi));
+    return;
+  }
+  task.approach_min = *lo;
+  task.approach_max = *hi;
+}
+
+// One axis of place.region: [lo, hi] with lo < hi.
+std::optional<std::array<double, 2>> parseInterval(Parser& p, Fields& f, std::string_view key) {
+  const auto v = f.numbers<2>(key, kAnyValue, kRequired);
+  if (!v) return std::nullopt;
+  if ((*v)[0] >= (*v)[1]) {
+    p.error(f.get(key)->Mark(), keyName(f.path(key)) + " must be [lo, hi] with lo < hi, got [" +
+                                    fmtNumber((*v)[0]) + ", " + fmtNumber((*v)[1]) + "]");
+    return std::nullopt;
+  }
+  return v;
+}
+
+void checkRegionOnTable(Parser& p, const YAML::Node& n, const TableSpec& t,
+                        const PlaceSpec& place) {
+  const double x0 = t.center_xy[0] - t.size[0] / 2, x1 = t.center_xy[0] + t.size[0] / 2;
+  const double y0 = t.center_xy[1] - t.size[1] / 2, y1 = t.center_xy[1] + t.size[1] / 2;
+  if (place.region_x[0] >= x0 && place.region_x[1] <= x1 && place.region_y[0] >= y0 &&
+      place.region_y[1] <= y1) {
+    return;
+  }
+  p.error(n.Mark(), "'task.place.region' is not on the table top: x in [" +
+                        fmtNumber(place.region_x[0]) + ", " + fmtNumber(place.region_x[1]) +
+                        "], y in [" + fmtNumber(place.region_y[0]) + ", " +
+                        fmtNumber(place.region_y[1]) + "], table x in [" + fmtNumber(x0) + ", " +
+                        fmtNumber(x1) + "], y in [" + fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
+}
+
+constexpr Range kTiltDeg{0.0, 90.0, true, false};
+
+std::optional<PlaceSpec> parsePlace(Parser& p, const YAML::Node& n, const TableSpec* table) {
+  Fields f(p, n, "task.place");
+  if (!f.isMap()) return std::nullopt;
+  f.allowOnly({"region", "yaw_deg", "tolerance", "max_tilt_deg"});
+  PlaceSpec place;
+  place.loc = p.loc(n.Mark());
+  if (const auto region = f.get("region", kRequired)) {
+    Fields r(p, *region, "task.place.region");
+    if (r.isMap()) {
+      r.allowOnly({"x", "y"});
+      const auto x = parseInterval(p, r, "x");
+      const auto y = parseInterval(p, r, "y");
+      assign(place.region_x, x);
+      assign(place.region_y, y);
+      if (x && y && table) checkRegionOnTable(p, *region, *table, place);
+    }
+  }
+  assign(place.yaw_deg, f.distribution("yaw_deg"));
+  assign(place.tolerance, f.number("tolerance", kPositive));
+  assign(place.max_tilt_deg, f.number("max_tilt_deg", kTiltDeg));
+  return place;
+}
+
+// ---- custom stage trees: the schema --------------------------------------------------------
+
+enum class PropKind {
+  kNumber,    // a plain number in `range`
+  kInteger,   // an integer in `range`
+  kChoice,    // one of `choices`
+  kNumbers,   // a list of exactly `count` numbers
+  kEntity,    // one planning-scene entity
+  kEntities,  // a list of exactly `count` different entities
+  kWidth,     // open | close | a number in `range` (m)
+};
+
+struct PropRule {
+  std::string_view key;
+  PropKind kind = PropKind::kNumber;
+  Range range = kAnyValue;
+  std::vector<std::string_view> choices = {};
+  size_t count = 0;
+  bool required = false;
+  bool nonzero = false;         // kNumbers: not all zero
+  std::string_view at_least{};  // kNumber: not less than this other property of the stage
+};
+
+struct StageRule {
+  std::string_view type;
+  std::vector<PropRule> props = {};
+  std::vector<std::string_view> exactly_one = {};  // exactly one of these keys must be given
+  size_t min_children = 0;
+  size_t max_children = 0;                         // 0: no `children` key at all
+  std::vector<std::string_view> child_types = {};  // empty: any
+  bool needs_place = false;                        // task.place must be given
+};
+
+constexpr size_t kUnbounded = std::numeric_limits<size_t>::max();
+constexpr Range kAtLeastOne{1.0, kInf, false, false};
+constexpr Range kGripperWidth{0.0, 0.085, false, false};  // the gripper model's stroke, m
+
+// Properties every stage may have, besides `type`.
+const std::vector<PropRule>& commonStageProps() {
+  static const std::vector<PropRule> props = {
+      {.key = "max_solutions", .kind = PropKind::kInteger, .range = kAtLeastOne},
+      {.key = "timeout_s", .kind = PropKind::kNumber, .range = kPositive},
+  };
+  return props;
+}
+
+// The one table of stage types and their properties (documented at StageSpec in the header).
+const std::vector<StageRule>& stageSchema() {
+  const PropRule joints{.key = "joints", .kind = PropKind::kNumbers, .count = 6};
+  const PropRule named{.key = "named", .kind = PropKind::kChoice, .choices = {"home"}};
+  static const std::vector<StageRule> schema = {
+      {.type = "serial", .min_children = 1, .max_children = kUnbounded},
+      {.type = "alternatives", .min_children = 1, .max_children = kUnbounded},
+      {.type = "fallbacks", .min_children = 1, .max_children = kUnbounded},
+      {.type = "current_state"},
+      {.type = "fixed_state", .props = {joints, named}, .exactly_one = {"joints", "named"}},
+      {.type = "gripper",
+       .props = {{.key = "width", .kind = PropKind::kWidth, .range = kGripperWidth,
+                  .required = true}}},
+      {.type = "connect",
+       .props = {{.key = "planner",
+                  .kind = PropKind::kChoice,
+                  .choices = {"RRTConnect", "RRTstar", "PRM", "BiTRRT", "KPIECE1"}},
+                 {.key = "time_budget_s", .kind = PropKind::kNumber, .range = kPositive}}},
+      {.type = "move_to",
+       .props = {joints, named, {.key = "position", .kind = PropKind::kNumbers, .count = 3}},
+       .exactly_one = {"joints", "named", "position"}},
+      {.type = "move_relative",
+       .props = {{.key = "direction",
+                  .kind = PropKind::kNumbers,
+                  .count = 3,
+                  .required = true,
+                  .nonzero = true},
+                 {.key = "frame", .kind = PropKind::kChoice, .choices = {"world", "tcp"}},
+                 {.key = "min_distance", .kind = PropKind::kNumber, .range = kPositive,
+                  .required = true},
+                 {.key = "max_distance", .kind = PropKind::kNumber, .range = kPositive,
+                  .required = true, .at_least = "min_distance"}}},
+      {.type = "compute_ik",
+       .props = {{.key = "max_ik_solutions", .kind = PropKind::kInteger, .range = kAtLeastOne}},
+       .min_children = 1,
+       .max_children = 1,
+       .child_types = {"generate_grasps", "generate_place_pose"}},
+      {.type = "generate_grasps",
+       .props = {{.key = "max_candidates", .kind = PropKind::kInteger, .range = kAtLeastOne},
+                 {.key = "min_score", .kind = PropKind::kNumber, .range = kUnit}}},
+      {.type = "generate_place_pose", .needs_place = true},
+      {.type = "modify_planning_scene",
+       .props = {{.key = "attach", .kind = PropKind::kEntity},
+                 {.key = "detach", .kind = PropKind::kEntity},
+                 {.key = "allow", .kind = PropKind::kEntities, .count = 2},
+                 {.key = "forbid", .kind = PropKind::kEntities, .count = 2}},
+       .exactly_one = {"attach", "detach", "allow", "forbid"}},
+  };
+  return schema;
+}
+
+const StageRule* findStageRule(std::string_view type) {
+  for (const StageRule& r : stageSchema()) {
+    if (r.type == type) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<std::string_view> stageTypeNames() {
+  std::vector<std::string_view> names;
+  for (const StageRule& r : stageSchema()) names.push_back(r.type);
+  return names;
+}
+
+std::vector<std::string_view> typesWithChildren() {
+  std::vector<std::string_view> names;
+  for (const StageRule& r : stageSchema()) {
+    if (r.max_children > 0) names.push_back(r.type);
+  }
+  return names;
+}
+
+// ---- custom stage trees: parsing -----------------------------------------------------------
+
+// Parses task.stages against the schema; knows the entities and whether task.place exists.
+class StageParser {
+ public:
+  StageParser(Parser& p, std::vector<std::string> entities, bool has_place)
+      : p_(p), entities_(std::move(entities)), has_place_(has_place) {}
+
+  // A non-empty list of stages at `path` ("task.stages").
+  void list(const YAML::Node& n, const std::string& path, std::vector<StageSpec>& out) {
+    if (!n.IsSequence() || n.size() == 0) {
+      const std::string got = n.IsSequence() ? "an empty list" : describe(n);
+      p_.error(n.Mark(), keyName(path) + " must be a non-empty list of stages, got " + got);
+      return;
+    }
+    for (const YAML::Node& element : n) {
+      StageSpec& s = out.emplace_back();
+      stage(element, path + "[" + std::to_string(out.size() - 1) + "]", s);
+    }
+  }
+
+ private:
+  // " of move_relative stage 'approach'"
+  static std::string ofStage(const StageSpec& s) {
+    std::string out = " of ";
+    out.append(s.type);
+    out.append(" stage '");
+    out.append(s.name);
+    out.push_back('\'');
+    return out;
+  }
+
+  void stage(const YAML::Node& n, const std::string& path, StageSpec& s) {
+    Fields f(p_, n, path);
+    if (!f.isMap()) return;
+    s.loc = p_.loc(n.Mark());
+    const std::optional<std::string> type = f.text("type", kRequired);
+    const std::optional<std::string> name = f.text("name");
+    if (type) s.type = *type;
+    s.name = name ? *name : s.type;
+    const StageRule* rule = type ? findStageRule(*type) : nullptr;
+    if (type && !rule) {
+      std::string message = "unknown stage type '" + *type + "' in ";
+      message.append(keyName(f.path("type")));
+      message.append("; expected one of: ");
+      message.append(join(stageTypeNames(), ", "));
+      p_.error(f.get("type")->Mark(), message);
+    }
+    if (!rule) {
+      // Unknown type: its keys cannot be checked, but children can.
+      if (const auto children = f.get("children")) list(*children, f.path("children"), s.children);
+      return;
+    }
+    checkKeys(f, *rule, s);
+    for (const PropRule& prop : commonStageProps()) property(f, prop, s);
+    for (const PropRule& prop : rule->props) {
+      if (prop.required && !f.get(prop.key)) {
+        p_.error(n.Mark(), "missing required key " + keyName(f.path(prop.key)) + ofStage(s));
+      }
+      property(f, prop, s);
+    }
+    checkExactlyOne(f, *rule, s);
+    checkAtLeast(f, *rule, s);
+    if (rule->needs_place && !has_place_) {
+      p_.error(n.Mark(), keyName(path) + ": a " + s.type +
+                             " stage needs 'task.place', which is not given");
+    }
+    if (rule->max_children > 0) children(f, *rule, s);
+  }
+
+  void checkKeys(Fields& f, const StageRule& rule, const StageSpec& s) {
+    std::vector<std::string_view> keys = {"type", "name"};
+    for (const PropRule& prop : commonStageProps()) keys.push_back(prop.key);
+    for (const PropRule& prop : rule.props) keys.push_back(prop.key);
+    Misplaced misplaced;
+    if (rule.max_children > 0) {
+      keys.push_back("children");
+    } else {
+      std::string why = "is not allowed: a ";
+      why.append(rule.type);
+      why.append(" stage has no children (only ");
+      why.append(join(typesWithChildren(), ", "));
+      why.append(" have)");
+      misplaced.emplace_back("children", why);
+    }
+    f.allowOnly(keys, misplaced, ofStage(s));
+  }
+
+  void checkExactlyOne(Fields& f, const StageRule& rule, const StageSpec& s) {
+    if (rule.exactly_one.empty()) return;
+    std::vector<std::string_view> given;
+    for (std::string_view key : rule.exactly_one) {
+      if (f.get(key)) given.push_back(key);
+    }
+    if (given.size() == 1) return;
+    std::string message = f.where() + " (" + s.type + " stage '" + s.name +
+                          "') must give exactly one of: " + join(rule.exactly_one, ", ");
+    message.append("; got ");
+    message.append(given.empty() ? std::string("none") : join(given, ", "));
+    p_.error(f.node().Mark(), message);
+  }
+
+  void checkAtLeast(Fields& f, const StageRule& rule, const StageSpec& s) {
+    for (const PropRule& prop : rule.props) {
+      if (prop.at_least.empty()) continue;
+      const auto v = s.number(std::string(prop.key));
+      const auto floor = s.number(std::string(prop.at_least));
+      if (!v || !floor || *v >= *floor) continue;
+      std::string message = keyName(f.path(prop.key)) + " must be >= ";
+      message.append(prop.at_least);
+      message.append(", got " + fmtNumber(*v) + " < " + fmtNumber(*floor));
+      p_.error(f.get(prop.key)->Mark(), message);
+    }
+  }
+
+  void children(Fields& f, const StageRule& rule, StageSpec& s) {
+    const std::optional<YAML::Node> n = f.get("children");
+    if (!n) {
+      p_.error(f.node().Mark(), "missing required key " + keyName(f.path("children")) + ofStage(s));
+      return;
+    }
+    const std::string path = f.path("children");
+    list(*n, path, s.children);
+    if (!n->IsSequence() || n->size() == 0) return;
+    if (s.children.size() > rule.max_children) {
+      std::string message = keyName(path) + ofStage(s) + " must hold exactly " +
+                            std::to_string(rule.max_children) + " stage";
+      message.append(rule.max_children == 1 ? "" : "s");
+      message.append(", got " + std::to_string(s.children.size()));
+      p_.error(n->Mark(), message);
+    }
+    if (rule.child_types.empty()) return;
+    for (size_t i = 0; i < s.children.size(); ++i) {
+      const StageSpec& child = s.children[i];
+      if (child.type.empty() || !findStageRule(child.type) ||
+          std::find(rule.child_types.begin(), rule.child_types.end(), child.type) !=
+              rule.child_types.end()) {
+        continue;  // fine, or already reported
+      }
+      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " +
+                            child.type + "; the child of a " + s.type + " stage must be one of: ";
+      message.append(join(rule.child_types, ", "));
+      p_.error((*n)[i]["type"].Mark(), message);
+    }
+  }
+
+  void property(Fields& f, const PropRule& prop, StageSpec& s) {
+    const std::optional<YAML::Node> n = f.get(prop.key);
+    if (!n) return;
+    const std::string path = f.path(prop.key);
+    std::optional<StageProperty> v = value(*n, path, prop);
+    if (!v) return;
+    v->loc = p_.loc(n->Mark());
+    s.properties[std::string(prop.key)] = std::move(*v);
+  }
+
+  std::optional<StageProperty> value(const YAML::Node& n, const std::string& path,
+                                     const PropRule& prop) {
+    switch (prop.kind) {
+      case PropKind::kNumber:
+        if (const auto v = p_.number(n, path, prop.range)) return StageProperty{*v, {}};
+        return std::nullopt;
+      case PropKind::kInteger:
+        if (const auto v = p_.integer(n, path, prop.range)) {
+          return StageProperty{static_cast<double>(*v), {}};
+        }
+        return std::nullopt;
+      case PropKind::kChoice:
+        if (const auto v = choice(n, path, prop.choices)) return StageProperty{*v, {}};
+        return std::nullopt;
+      case PropKind::kNumbers:
+        if (auto v = numbers(n, path, prop)) return StageProperty{std::move(*v), {}};
+        return std::nullopt;
+      case PropKind::kEntity:
+        if (auto v = entity(n, path)) return StageProperty{std::move(*v), {}};
+        return std::nullopt;
+      case PropKind::kEntities:
+        if (auto v = entityList(n, path, prop.count)) return StageProperty{std::move(*v), {}};
+        return std::nullopt;
+      case PropKind::kWidth:
+        return width(n, path, prop.range);
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> choice(const YAML::Node& n, const std::string& path,
+                                    const std::vector<std::string_view>& choices) {
+    const std::optional<std::string> v = p_.text(n, path);
+    if (!v) return std::nullopt;
+    if (std::find(choices.begin(), choices.end(), *v) != choices.end()) return v;
+    p_.error(n.Mark(), keyName(path) + " must be one of: " + join(choices, ", ") + "; got '" + *v +
+                           "'");
+    return std::nullopt;
+  }
+
+  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& path,
+                                             const PropRule& prop) {
+    if (!n.IsSequence() || n.size() != prop.count) {
+      const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
+      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(prop.count) +
+                             " numbers, got " + got);
+      return std::nullopt;
+    }
+    std::vector<double> out;
+    bool ok = true;
+    for (const YAML::Node& e : n) {
+      const auto v = p_.number(e, path + "[" + std::to_string(out.size()) + "]", kAnyValue);
+      out.push_back(v.value_or(0.0));
+      ok = ok && v.has_value();
+    }
+    if (!ok) return std::nullopt;
+    if (prop.nonzero && std::all_of(out.begin(), out.end(), [](double x) { return x == 0.0; })) {
+      p_.error(n.Mark(), keyName(path) + " must not be all zero");
+      return std::nullopt;
+    }
+    return out;
+  }
+
+  std::optional<std::string> entity(const YAML::Node& n, const std::string& path) {
+    const std::optional<std::string> v = p_.text(n, path);
+    if (!v) return std::nullopt;
+    if (std::find(entities_.begin(), entities_.end(), *v) != entities_.end()) return v;
+    p_.error(n.Mark(), keyName(path) + " names no entity: '" + *v +
+                           "'; expected one of: " + join(entities_, ", "));
+    return std::nullopt;
+  }
+
+  std::optional<std::vector<std::string>> entityList(const YAML::Node& n, const std::string& path,
+                                                     size_t count) {
+    if (!n.IsSequence() || n.size() != count) {
+      const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
+      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(count) +
+                             " entities, got " + got);
+      return std::nullopt;
+    }
+    std::vector<std::string> out;
+    bool ok = true;
+    for (const YAML::Node& e : n) {
+      auto v = entity(e, path + "[" + std::to_string(out.size()) + "]");
+      out.push_back(v.value_or(""));
+      ok = ok && v.has_value();
+    }
+    if (!ok) return std::nullopt;
+    if (count == 2 && out[0] == out[1]) {
+      p_.error(n.Mark(), keyName(path) + " must name two different entities, got '" + out[0] +
+                             "' twice");
+      return std::nullopt;
+    }
+    return out;
+  }
+
+  std::optional<StageProperty> width(const YAML::Node& n, const std::string& path,
+                                     const Range& r) {
+    if (n.IsScalar() && (n.Scalar() == "open" || n.Scalar() == "close")) {
+      return StageProperty{n.Scalar(), {}};
+    }
+    if (const auto v = scalarNumber(n); v && r.contains(*v)) return StageProperty{*v, {}};
+    std::string message = keyName(path) + ": expected open, close or a width " + r.str() +
+                          " m, got " + describe(n);
+    p_.error(n.Mark(), message);
+    return std::nullopt;
+  }
+
+  Parser& p_;
+  std::vector<std::string> entities_;
+  bool has_place_;
+};
+
+// Entities a modify_planning_scene stage may name: the fixed ones, then every object.
+std::vector<std::string> planningEntities(const std::vector<ObjectSpec>& objects) {
+  std::vector<std::string> out = {"target", "table", "fingers", "gripper", "robot"};
+  for (const ObjectSpec& o : objects) {
+    // A counted object's base name stands for all of its copies.
+    if (!o.name.empty()) out.push_back(o.name);
+  }
+  return out;
+}
+
+Misplaced misplacedTaskKeys(std::optional<TaskType> type) {
+  Misplaced out;
+  if (type && *type != TaskType::kCustom) {
+    std::string why = "is only valid for type custom (this task is ";
+    why.append(taskTypeName(*type));
+    why.push_back(')');
+    out.emplace_back("stages", why);
+  }
+  if (type == TaskType::kPick) {
+    out.emplace_back("place", "is not valid for type pick (use type pick_place to place)");
+  }
+  return out;
+}
+
+constexpr Range kRetries{0.0, 1000.0, false, false};
+
 void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects,
-               PickTaskSpec& task) {
+               const TableSpec* table, TaskSpec& task) {
   Fields f(p, n, "task");
   if (!f.isMap()) return;
-  f.allowOnly({"type", "target", "approach", "lift", "hold"});
   task.loc = p.loc(n.Mark());
-  if (const auto type = f.text("type", kRequired); type && *type != "pick") {
-    p.error(f.get("type")->Mark(),
-            "unknown task type '" + *type + "' in 'task.type'; expected one of: pick");
-  }
+  const std::optional<TaskType> type = parseTaskType(p, f);
+  std::vector<std::string_view> keys = {"type", "target", "approach", "lift", "hold", "retreat",
+                                        "retries", "planning_timeout_s"};
+  if (!type || *type != TaskType::kPick) keys.push_back("place");
+  if (!type || *type == TaskType::kCustom) keys.push_back("stages");
+  f.allowOnly(keys, misplacedTaskKeys(type));
+  if (type) task.type = *type;
   if (const auto target = f.text("target", kRequired)) {
     task.target = *target;
-    checkTargetExists(p, *f.get("target"), *target, objects);
+    checkTarget(p, *f.get("target"), *target, objects);
   }
-  assign(task.approach, f.number("approach", kPositive));
+  parseApproach(p, f, task);
   assign(task.lift, f.number("lift", kPositive));
   assign(task.hold, f.number("hold", kNonNegative));
+  assign(task.retreat, f.number("retreat", kPositive));
+  if (const auto retries = f.integer("retries", kRetries)) task.retries = static_cast<int>(*retries);
+  assign(task.planning_timeout_s, f.number("planning_timeout_s", kPositive));
+  const bool place_allowed = !type || *type != TaskType::kPick;
+  const std::optional<YAML::Node> place =
+      f.get("place", type == TaskType::kPickPlace ? Need::kRequired : Need::kOptional);
+  if (place && place_allowed) task.place = parsePlace(p, *place, table);
+  const bool custom = !type || *type == TaskType::kCustom;
+  const std::optional<YAML::Node> stages =
+      f.get("stages", type == TaskType::kCustom ? Need::kRequired : Need::kOptional);
+  if (stages && custom) {
+    StageParser(p, planningEntities(objects), place.has_value())
+        .list(*stages, "task.stages", task.stages);
+  }
 }
 
 void parseSuccess(Parser& p, const YAML::Node& n, SuccessSpec& success) {
@@ -809,7 +1435,9 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
     parseObjects(p, *n, table_ok ? &s.table : nullptr, s.objects);
   }
   if (const auto n = f.get("cameras")) parseCameras(p, *n, s.cameras);
-  if (const auto n = f.get("task", kRequired)) parseTask(p, *n, s.objects, s.task);
+  if (const auto n = f.get("task", kRequired)) {
+    parseTask(p, *n, s.objects, table_ok ? &s.table : nullptr, s.task);
+  }
   if (const auto n = f.get("success")) parseSuccess(p, *n, s.success);
   if (const auto n = f.get("budgets")) parseBudgets(p, *n, s.budgets);
 }
@@ -915,8 +1543,9 @@ bool clearOf(const std::vector<Footprint>& placed, const Footprint& f) {
   });
 }
 
-Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, double radius,
-                       const std::vector<Footprint>& placed, std::mt19937_64& rng) {
+Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, const std::string& name,
+                       double radius, const std::vector<Footprint>& placed,
+                       std::mt19937_64& rng) {
   for (int i = 0; i < kPlacementTries; ++i) {
     // y before x: the order in which GCC evaluated the arguments of the former
     // Vector2d(draw(x), draw(y)), kept explicit so that instances do not change.
@@ -925,8 +1554,11 @@ Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, double radius,
     const Footprint f{Eigen::Vector2d(x, y), radius};
     if (onTable(s.table, f) && clearOf(placed, f)) return f;
   }
-  throw SampleError(s.file + ": cannot place object '" + spec.name + "' on the table clear of " +
-                    "the others after " + std::to_string(kPlacementTries) + " tries");
+  std::string message = s.file + ": cannot place object '";
+  message.append(name);
+  message.append("' on the table clear of the others after " + std::to_string(kPlacementTries) +
+                 " tries");
+  throw SampleError(message);
 }
 
 Eigen::Isometry3d uprightPose(const Footprint& f, double table_height, double height,
@@ -985,10 +1617,19 @@ CameraInstance drawCamera(const Scenario& s, const CameraSpec& spec, std::mt1993
   return c;
 }
 
+// The number of copies of an object: first draw for a counted object, none for lo == hi.
+int drawCount(const ObjectSpec& spec, std::mt19937_64& rng) {
+  if (!spec.count) return 1;
+  const auto [lo, hi] = *spec.count;
+  if (lo >= hi) return lo;
+  return std::uniform_int_distribution<int>(lo, hi)(rng);
+}
+
 }  // namespace
 
-// Draw order: table friction; each object in file order (see drawObjectShape); each camera
-// in file order (position x, y, z, then look_at x, y, z).
+// Draw order (documented at sample() in the header): table friction; each object in file order
+// (its count, then per copy see drawObjectShape, y, x per try, yaw); each camera in file order
+// (position x, y, z, then look_at x, y, z).
 SceneInstance sample(const Scenario& scenario, uint64_t seed) {
   std::mt19937_64 rng = seededRng(seed);
   SceneInstance inst;
@@ -996,12 +1637,18 @@ SceneInstance sample(const Scenario& scenario, uint64_t seed) {
   inst.seed = seed;
   inst.table_friction = draw(scenario.table.friction, rng);
   std::vector<Footprint> placed;
-  for (const ObjectSpec& spec : scenario.objects) {
-    ObjectInstance o = drawObjectShape(spec, rng);
-    const Footprint f = placeOnTable(scenario, spec, footprintRadius(o), placed, rng);
-    placed.push_back(f);
-    o.X_WO = uprightPose(f, scenario.table.height, o.height, draw(spec.yaw_deg, rng));
-    inst.objects.push_back(std::move(o));
+  for (size_t i = 0; i < scenario.objects.size(); ++i) {
+    const ObjectSpec& spec = scenario.objects[i];
+    const int copies = drawCount(spec, rng);
+    for (int k = 1; k <= copies; ++k) {
+      ObjectInstance o = drawObjectShape(spec, rng);
+      o.spec = static_cast<int>(i);
+      if (spec.count) o.name = spec.name + "_" + std::to_string(k);
+      const Footprint f = placeOnTable(scenario, spec, o.name, footprintRadius(o), placed, rng);
+      placed.push_back(f);
+      o.X_WO = uprightPose(f, scenario.table.height, o.height, draw(spec.yaw_deg, rng));
+      inst.objects.push_back(std::move(o));
+    }
   }
   for (const CameraSpec& spec : scenario.cameras) {
     inst.cameras.push_back(drawCamera(scenario, spec, rng));

@@ -11,10 +11,12 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace graspsim::sim {
@@ -61,6 +63,9 @@ struct ObjectSpec {
   std::array<Distribution, 2> xy;      // position of the base centre on the table top, world m
   Distribution yaw_deg;                // rotation about world z
   std::array<float, 4> rgba{0.8f, 0.2f, 0.2f, 1.0f};
+  // `count: [lo, hi]` (1 <= lo <= hi): the number of copies is drawn uniformly in [lo, hi]
+  // per episode and the copies are named name_1 .. name_n. Absent: one object named `name`.
+  std::optional<std::array<int, 2>> count;
   SourceLoc loc;
 };
 
@@ -101,11 +106,89 @@ struct TableSpec {
   SourceLoc loc;
 };
 
-struct PickTaskSpec {
-  std::string target;          // name of an object
-  double approach = 0.10;      // pre-grasp stand-off along the approach direction, m
-  double lift = 0.15;          // lift height, m
-  double hold = 2.0;           // hold time after lifting, s
+enum class TaskType {
+  kPick,       // grasp the target, lift it and hold it
+  kPickPlace,  // grasp the target, lift it, put it down in task.place, release and retreat
+  kCustom,     // the stage tree in task.stages
+};
+const char* taskTypeName(TaskType type);  // "pick", "pick_place", "custom"
+
+// Where a pick_place task puts the target down.
+struct PlaceSpec {
+  std::array<double, 2> region_x{};  // world x interval [lo, hi] for the target's base centre, m
+  std::array<double, 2> region_y{};  // world y interval [lo, hi], m
+  Distribution yaw_deg = Distribution::fixed(0.0);  // target yaw about world z once placed
+  double tolerance = 0.02;     // allowed error of the placed target's base centre, m
+  double max_tilt_deg = 10.0;  // allowed tilt of the placed target's axis from world z
+  SourceLoc loc;
+};
+
+// One value of a custom stage as written in the YAML: a number (integers too), a string, or a
+// list of numbers or strings. Absent properties are absent: their defaults are in the schema
+// below and are given by the caller of the accessors.
+struct StageProperty {
+  std::variant<double, std::string, std::vector<double>, std::vector<std::string>> value;
+  SourceLoc loc;  // of the value
+};
+
+// One node of a custom stage tree (task.stages), validated against the schema in scenario.cc:
+//
+//   every stage      name (string, default: the type), max_solutions (integer >= 1),
+//                    timeout_s (> 0)
+//   serial, alternatives, fallbacks
+//                    children (list of stages, at least one)
+//   current_state    -
+//   fixed_state      exactly one of joints (6 numbers, rad) | named (home)
+//   gripper          width: open | close | a number in [0, 0.085] m (required)
+//   connect          planner (RRTConnect | RRTstar | PRM | BiTRRT | KPIECE1; default
+//                    RRTConnect), time_budget_s (> 0)
+//   move_to          exactly one of joints (6 numbers, rad) | named (home) | position (3 numbers,
+//                    world m: TCP target, orientation kept)
+//   move_relative    direction (3 numbers, not all zero; required), frame (world | tcp; default
+//                    world), min_distance (> 0; required), max_distance (>= min_distance;
+//                    required), m
+//   compute_ik       max_ik_solutions (integer >= 1, default 8); children: exactly one,
+//                    generate_grasps or generate_place_pose
+//   generate_grasps  max_candidates (integer >= 1), min_score (in [0, 1])
+//   generate_place_pose  -  (uses task.place, which must be given)
+//   modify_planning_scene  exactly one of attach (entity) | detach (entity) |
+//                    allow (2 entities) | forbid (2 entities)
+//
+// Entities are target, table, fingers, gripper, robot or an object's name; the base name of an
+// object with a count means all of its copies.
+//
+// The accessors read a property of the expected alternative; an absent property, or one of
+// another alternative (gripper width is a number or a string), reads as absent / the fallback.
+struct StageSpec {
+  std::string type;   // from the schema above
+  std::string name;   // `name:` or, when absent, the type
+  std::map<std::string, StageProperty> properties;  // every key except type, name, children
+  std::vector<StageSpec> children;
+  SourceLoc loc;      // of the stage's map
+
+  bool has(const std::string& key) const { return properties.count(key) > 0; }
+  const StageProperty* find(const std::string& key) const;
+  std::optional<double> number(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  std::optional<std::string> text(const std::string& key) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  std::vector<double> vec(const std::string& key) const;            // empty when absent
+  std::vector<std::string> texts(const std::string& key) const;     // empty when absent
+};
+
+// The `task:` section: what the stage machine is asked to do.
+struct TaskSpec {
+  TaskType type = TaskType::kPick;
+  std::string target;          // name of an object without a count
+  double approach_min = 0.10;  // pre-grasp stand-off along the approach direction, m
+  double approach_max = 0.15;  //   (a plain number in the YAML means min = max)
+  double lift = 0.15;          // lift height after grasping, m
+  double hold = 2.0;           // hold time after lifting (pick), s
+  double retreat = 0.10;       // move back after releasing (pick_place), m
+  int retries = 2;             // re-perceive and re-plan after a failed execution
+  double planning_timeout_s = 10.0;  // budget of one Task::plan, s
+  std::optional<PlaceSpec> place;    // required for pick_place, optional for custom
+  std::vector<StageSpec> stages;     // custom only: children of the root serial container
   SourceLoc loc;
 };
 
@@ -128,7 +211,7 @@ struct Scenario {
   TableSpec table;
   std::vector<ObjectSpec> objects;
   std::vector<CameraSpec> cameras;
-  PickTaskSpec task;
+  TaskSpec task;
   SuccessSpec success;
   BudgetSpec budgets;
 };
@@ -150,7 +233,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file_nam
 // ---- one concrete draw -------------------------------------------------------------------
 
 struct ObjectInstance {
-  std::string name;
+  std::string name;   // the spec's name, or name_1 .. name_n for the copies of a counted one
+  int spec = -1;      // index of its ObjectSpec in scenario.objects
   ShapeKind shape = ShapeKind::kCylinder;
   double radius = 0.0;                                     // cylinder, m
   Eigen::Vector3d size = Eigen::Vector3d::Zero();          // box full extents x, y, z, m
@@ -190,10 +274,13 @@ class SampleError : public std::runtime_error {
 // throws SampleError naming the object when that fails.
 //
 // The engine is std::mt19937_64 seeded with std::seed_seq{low 32 bits, high 32 bits}. Draw
-// order: table friction; then each object in file order: radius and height (cylinder) or size
-// x, y, z (box), mass, friction, then y, x (in this order) per placement try, then yaw; then
-// each camera in file order: position x, y, z, then look_at x, y, z. A normal is truncated to its validated
-// support (mean +- 3 sigma) by redrawing; fixed values draw nothing.
+// order: table friction; then each object in file order: first, for an object with a count
+// [lo, hi], the number of copies n (std::uniform_int_distribution<int>(lo, hi); nothing when
+// lo == hi); then for each of its n copies (the one object when it has no count): radius and
+// height (cylinder) or size x, y, z (box), mass, friction, then y, x (in this order) per
+// placement try, then yaw; then each camera in file order: position x, y, z, then look_at x,
+// y, z. A normal is truncated to its validated support (mean +- 3 sigma) by redrawing; fixed
+// values draw nothing. A scenario without counts draws exactly as before counts existed.
 SceneInstance sample(const Scenario& scenario, uint64_t seed);
 
 // Orientation of a camera's optical frame (x right, y down, z forward) at `eye` looking at

@@ -101,7 +101,7 @@ std::optional<PickPlan> planPick(const planner::CartesianPlanner& lines, const p
                                  const GraspPose& grasp, const ArmVector& above, const ArmVector& home,
                                  int target, const sim::Scenario& sc, std::string& why) {
   const Eigen::Vector3d approach_dir = grasp.X_W_TCP.linear().col(2);
-  const Eigen::Isometry3d pregrasp = translated(grasp.X_W_TCP, -sc.task.approach * approach_dir);
+  const Eigen::Isometry3d pregrasp = translated(grasp.X_W_TCP, -sc.task.approach_min * approach_dir);
   const Eigen::Isometry3d lifted = translated(grasp.X_W_TCP, Eigen::Vector3d(0, 0, sc.task.lift));
   PickPlan plan;
   plan.above = above;
@@ -140,7 +140,7 @@ std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
     if (flip == 1) g.X_W_TCP.linear() = g.X_W_TCP.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
     const Eigen::Vector3d approach_dir = g.X_W_TCP.linear().col(2);
     const Eigen::Isometry3d above =
-        translated(g.X_W_TCP, -sc.task.approach * approach_dir + Eigen::Vector3d(0, 0, 0.15));
+        translated(g.X_W_TCP, -sc.task.approach_min * approach_dir + Eigen::Vector3d(0, 0, 0.15));
     const planner::ValidIkResult solutions = planner::validIkSolutions(ik, known_scene, above, home);
     if (!solutions.ok() && why.empty()) why = "above pre-grasp: " + solutions.comment;
     for (const ArmVector& q_above : solutions.solutions) {
@@ -210,7 +210,7 @@ class Executor {
                                (pads.left ? "" : "the left pad ") +
                                (!pads.left && !pads.right ? "and " : "") +
                                (pads.right ? "" : "the right pad ") + "do not touch '" +
-                               sc_.objects[target_].name + "' (width " +
+                               sc_.task.target + "' (width " +
                                std::to_string(world_.gripperWidth() * 1000) + " mm)");
     }
     // From here on the target may touch the table and is tracked relative to the TCP.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 namespace graspsim::sim {
@@ -198,9 +199,15 @@ TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   EXPECT_EQ(cam.noise.dropout, 0.0);
 
   EXPECT_EQ(s.task.target, "can");
-  EXPECT_EQ(s.task.approach, 0.10);
+  EXPECT_EQ(s.task.type, TaskType::kPick);
+  EXPECT_EQ(s.task.approach_min, 0.10);
+  EXPECT_EQ(s.task.approach_max, 0.15);
   EXPECT_EQ(s.task.lift, 0.15);
   EXPECT_EQ(s.task.hold, 2.0);
+  EXPECT_EQ(s.task.retries, 2);
+  EXPECT_EQ(s.task.planning_timeout_s, 10.0);
+  EXPECT_FALSE(s.task.place.has_value());
+  EXPECT_TRUE(s.task.stages.empty());
   EXPECT_EQ(s.success.min_lift, 0.10);
   EXPECT_EQ(s.success.max_slip, 0.005);
   EXPECT_EQ(s.budgets.sim_time_s, 30.0);
@@ -284,7 +291,7 @@ TEST_F(ScenarioFileTest, UnknownKeyListsTheValidKeys) {
   const auto errors = errorsOf(edited("radius:", "radus:"));
   EXPECT_TRUE(hasError(errors, "11:5",
                        "unknown key 'objects[0].radus'; expected one of: name, shape, radius, "
-                       "height, mass, friction, position, yaw_deg, color"));
+                       "height, mass, friction, position, yaw_deg, color, count"));
 }
 
 TEST_F(ScenarioFileTest, UnknownTopLevelKey) {
@@ -379,7 +386,9 @@ TEST_F(ScenarioFileTest, UnknownTaskTypeListsTheValidOnes) {
   const auto errors = errorsOf(edited("type: pick", "type: place"));
   ASSERT_EQ(errors.size(), 1u) << joined(errors);
   EXPECT_TRUE(
-      hasError(errors, "16:9", "unknown task type 'place' in 'task.type'; expected one of: pick"));
+      hasError(errors, "16:9",
+               "unknown task type 'place' in 'task.type'; expected one of: pick, pick_place, "
+               "custom"));
 }
 
 TEST_F(ScenarioFileTest, TargetNamingNoObject) {
@@ -687,6 +696,794 @@ TEST_F(ScenarioFileTest, SampleErrorWhenObjectsCannotFit) {
     EXPECT_NE(what.find(file()), std::string::npos) << what;
     EXPECT_NE(what.find("'can"), std::string::npos) << what;
   }
+}
+
+// ---- task ----------------------------------------------------------------------------------
+
+// kValid's task section ends the text, so lines appended to kValid (from line 18) are keys of
+// the task map.
+std::string withTask(const std::string& lines) { return std::string(kValid) + lines; }
+
+TEST_F(ScenarioFileTest, TaskDefaults) {
+  const Scenario s = parseScenario(kValid, file());
+  const TaskSpec& t = s.task;
+  EXPECT_EQ(t.type, TaskType::kPick);
+  EXPECT_EQ(t.target, "can");
+  EXPECT_EQ(t.approach_min, 0.10);
+  EXPECT_EQ(t.approach_max, 0.15);
+  EXPECT_EQ(t.lift, 0.15);
+  EXPECT_EQ(t.hold, 2.0);
+  EXPECT_EQ(t.retreat, 0.10);
+  EXPECT_EQ(t.retries, 2);
+  EXPECT_EQ(t.planning_timeout_s, 10.0);
+  EXPECT_FALSE(t.place.has_value());
+  EXPECT_TRUE(t.stages.empty());
+  EXPECT_EQ(t.loc.str(), file() + ":16:3");
+  EXPECT_STREQ(taskTypeName(TaskType::kPick), "pick");
+  EXPECT_STREQ(taskTypeName(TaskType::kPickPlace), "pick_place");
+  EXPECT_STREQ(taskTypeName(TaskType::kCustom), "custom");
+}
+
+TEST_F(ScenarioFileTest, TaskKeysParse) {
+  const Scenario s = parseScenario(withTask("  approach: {min: 0.05, max: 0.2}\n"
+                                            "  lift: 0.2\n"
+                                            "  hold: 0\n"
+                                            "  retreat: 0.07\n"
+                                            "  retries: 0\n"
+                                            "  planning_timeout_s: 2.5\n"),
+                                   file());
+  const TaskSpec& t = s.task;
+  EXPECT_EQ(t.approach_min, 0.05);
+  EXPECT_EQ(t.approach_max, 0.2);
+  EXPECT_EQ(t.lift, 0.2);
+  EXPECT_EQ(t.hold, 0.0);
+  EXPECT_EQ(t.retreat, 0.07);
+  EXPECT_EQ(t.retries, 0);
+  EXPECT_EQ(t.planning_timeout_s, 2.5);
+  // A plain number means min = max.
+  const Scenario plain = parseScenario(withTask("  approach: 0.12\n  retries: 5\n"), file());
+  EXPECT_EQ(plain.task.approach_min, 0.12);
+  EXPECT_EQ(plain.task.approach_max, 0.12);
+  EXPECT_EQ(plain.task.retries, 5);
+}
+
+TEST_F(ScenarioFileTest, PickPlaceParsesThePlace) {
+  const std::string text = edited("type: pick", "type: pick_place") +
+                           "  retreat: 0.12\n"
+                           "  place:\n"
+                           "    region: {x: [0.30, 0.50], y: [-0.35, -0.15]}\n"
+                           "    yaw_deg: {uniform: [0, 360]}\n"
+                           "    tolerance: 0.01\n"
+                           "    max_tilt_deg: 5\n";
+  const Scenario s = parseScenario(text, file());
+  EXPECT_EQ(s.task.type, TaskType::kPickPlace);
+  EXPECT_EQ(s.task.retreat, 0.12);
+  ASSERT_TRUE(s.task.place.has_value());
+  const PlaceSpec& place = *s.task.place;
+  EXPECT_EQ(place.region_x, (std::array<double, 2>{0.30, 0.50}));
+  EXPECT_EQ(place.region_y, (std::array<double, 2>{-0.35, -0.15}));
+  expectUniform(place.yaw_deg, 0, 360);
+  EXPECT_EQ(place.tolerance, 0.01);
+  EXPECT_EQ(place.max_tilt_deg, 5.0);
+  EXPECT_EQ(place.loc.str(), file() + ":20:5");
+  // Defaults of the optional keys.
+  const Scenario d = parseScenario(edited("type: pick", "type: pick_place") +
+                                       "  place: {region: {x: [0.3, 0.5], y: [-0.3, -0.1]}}\n",
+                                   file());
+  ASSERT_TRUE(d.task.place.has_value());
+  expectFixed(d.task.place->yaw_deg, 0.0);
+  EXPECT_EQ(d.task.place->tolerance, 0.02);
+  EXPECT_EQ(d.task.place->max_tilt_deg, 10.0);
+  EXPECT_EQ(d.task.retreat, 0.10);
+}
+
+TEST_F(ScenarioFileTest, TaskErrorsNameTheKey) {
+  EXPECT_TRUE(hasError(errorsOf(withTask("  approach: {min: 0.2, max: 0.1}\n")), "18:13",
+                       "'task.approach' must have min <= max, got min 0.2 and max 0.1"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  approach: -1\n")), "18:13",
+                       "'task.approach' must be > 0, got -1"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  approach: {min: 0.1}\n")), "18:13",
+                       "missing required key 'task.approach.max'"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  approach: {min: 0, max: 0.1}\n")), "18:19",
+                       "'task.approach.min' must be > 0, got 0"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  approach: [0.1, 0.2]\n")), "18:13",
+                       "'task.approach' must be a number or {min, max}, got a sequence"));
+  EXPECT_TRUE(hasErrorWith(errorsOf(withTask("  approach: {min: 0.1, max: 0.2, mid: 1}\n")),
+                           "18:34", {"unknown key 'task.approach.mid'", "min, max"}));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  retries: 2.5\n")), "18:12",
+                       "'task.retries' must be an integer, got the scalar '2.5'"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  retries: -1\n")), "18:12",
+                       "'task.retries' must be in [0, 1000], got -1"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  planning_timeout_s: 0\n")), "18:23",
+                       "'task.planning_timeout_s' must be > 0, got 0"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  lift: 0\n")), "18:9", "'task.lift' must be > 0, got 0"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  hold: -1\n")), "18:9",
+                       "'task.hold' must be >= 0, got -1"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  retreat: 0\n")), "18:12",
+                       "'task.retreat' must be > 0, got 0"));
+  EXPECT_TRUE(hasErrorWith(errorsOf(withTask("  aproach: 0.1\n")), "18:3",
+                           {"unknown key 'task.aproach'; expected one of: type, target, approach, "
+                            "lift, hold, retreat, retries, planning_timeout_s"}));
+}
+
+TEST_F(ScenarioFileTest, PlaceAndStagesBelongToTheirTaskTypes) {
+  EXPECT_TRUE(hasError(errorsOf(edited("type: pick", "type: pick_place")), "16:3",
+                       "missing required key 'task.place'"));
+  EXPECT_TRUE(hasError(
+      errorsOf(withTask("  place: {region: {x: [0.3, 0.5], y: [-0.3, -0.1]}}\n")), "18:3",
+      "'task.place' is not valid for type pick (use type pick_place to place)"));
+  EXPECT_TRUE(hasError(errorsOf(withTask("  stages: [{type: current_state}]\n")), "18:3",
+                       "'task.stages' is only valid for type custom (this task is pick)"));
+  EXPECT_TRUE(hasError(errorsOf(edited("type: pick", "type: pick_place") +
+                                "  place: {region: {x: [0.3, 0.5], y: [-0.3, -0.1]}}\n"
+                                "  stages: [{type: current_state}]\n"),
+                       "19:3",
+                       "'task.stages' is only valid for type custom (this task is pick_place)"));
+  EXPECT_TRUE(hasError(errorsOf(edited("type: pick", "type: custom")), "16:3",
+                       "missing required key 'task.stages'"));
+  // A custom task may have a place (generate_place_pose uses it).
+  const Scenario s = parseScenario(edited("type: pick", "type: custom") +
+                                       "  place: {region: {x: [0.3, 0.5], y: [-0.3, -0.1]}}\n"
+                                       "  stages: [{type: current_state}]\n",
+                                   file());
+  EXPECT_EQ(s.task.type, TaskType::kCustom);
+  EXPECT_TRUE(s.task.place.has_value());
+}
+
+TEST_F(ScenarioFileTest, PlaceErrors) {
+  const std::string pp = edited("type: pick", "type: pick_place");
+  // Line 18 is "  place:", 19 the first key in it.
+  EXPECT_TRUE(hasError(errorsOf(pp + "  place:\n    region: {x: [0.5, 0.3], y: [-0.3, -0.1]}\n"),
+                       "19:17", "'task.place.region.x' must be [lo, hi] with lo < hi, got [0.5, 0.3]"));
+  EXPECT_TRUE(hasError(errorsOf(pp + "  place:\n    region: {x: [0.3, 0.5]}\n"), "19:13",
+                       "missing required key 'task.place.region.y'"));
+  EXPECT_TRUE(hasError(errorsOf(pp + "  place:\n    tolerance: 0.01\n"), "19:5",
+                       "missing required key 'task.place.region'"));
+  // The table's top is x in [0, 1], y in [-0.5, 0.5].
+  EXPECT_TRUE(hasErrorWith(errorsOf(pp + "  place:\n    region: {x: [0.3, 1.5], y: [-0.3, -0.1]}\n"),
+                           "19:13", {"'task.place.region' is not on the table top"}));
+  const std::string region = pp + "  place:\n    region: {x: [0.3, 0.5], y: [-0.3, -0.1]}\n";
+  EXPECT_TRUE(hasError(errorsOf(region + "    tolerence: 0.1\n"), "20:5",
+                       "unknown key 'task.place.tolerence'; expected one of: region, yaw_deg, "
+                       "tolerance, max_tilt_deg"));
+  EXPECT_TRUE(hasError(errorsOf(region + "    tolerance: 0\n"), "20:16",
+                       "'task.place.tolerance' must be > 0, got 0"));
+  EXPECT_TRUE(hasError(errorsOf(region + "    max_tilt_deg: 95\n"), "20:19",
+                       "'task.place.max_tilt_deg' must be in (0, 90], got 95"));
+  EXPECT_TRUE(hasErrorWith(errorsOf(region + "    yaw_deg: {uniform: [360, 0]}\n"), "20:14",
+                           {"'task.place.yaw_deg.uniform'", "lo <= hi"}));
+  EXPECT_TRUE(hasError(errorsOf(pp + "  place: [0.3, 0.5]\n"), "18:10",
+                       "'task.place' must be a map, got a sequence"));
+}
+
+// A custom task whose stages start at line 19 ("  stages:" is line 18).
+std::string customWith(const std::string& stage_lines) {
+  std::string text = kValid;
+  text.replace(text.find("type: pick"), 10, "type: custom");
+  return text + "  stages:\n" + stage_lines;
+}
+
+constexpr const char* kTree =
+    "    - type: current_state\n"                                               // 19
+    "    - {type: fixed_state, name: start, named: home}\n"                     // 20
+    "    - {type: gripper, width: open}\n"                                      // 21
+    "    - {type: gripper, name: half, width: 0.04}\n"                          // 22
+    "    - type: connect\n"                                                     // 23
+    "      planner: RRTstar\n"                                                  // 24
+    "      time_budget_s: 2\n"                                                  // 25
+    "      timeout_s: 30\n"                                                     // 26
+    "      max_solutions: 3\n"                                                  // 27
+    "    - type: serial\n"                                                      // 28
+    "      name: grasp\n"                                                       // 29
+    "      children:\n"                                                         // 30
+    "        - {type: move_relative, name: approach, direction: [0, 0, 1], frame: tcp,\n"  // 31
+    "           min_distance: 0.1, max_distance: 0.15}\n"                       // 32
+    "        - type: compute_ik\n"                                              // 33
+    "          max_ik_solutions: 4\n"                                           // 34
+    "          children:\n"                                                     // 35
+    "            - {type: generate_grasps, max_candidates: 10, min_score: 0.5}\n"  // 36
+    "        - {type: modify_planning_scene, allow: [fingers, target]}\n"       // 37
+    "        - {type: modify_planning_scene, attach: target}\n"                 // 38
+    "    - type: alternatives\n"                                                // 39
+    "      children:\n"                                                         // 40
+    "        - {type: move_to, named: home}\n"                                  // 41
+    "        - {type: move_to, position: [0.4, 0, 0.3]}\n"                      // 42
+    "        - {type: move_to, joints: [0, -1, 1, 0, 0, 0]}\n"                  // 43
+    "    - type: fallbacks\n"                                                   // 44
+    "      children:\n"                                                         // 45
+    "        - {type: fixed_state, joints: [0, 0, 0, 0, 0, 0.5]}\n"             // 46
+    "        - {type: modify_planning_scene, detach: can}\n"                    // 47
+    "        - {type: modify_planning_scene, forbid: [robot, table]}\n";        // 48
+
+TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
+  const Scenario s = parseScenario(customWith(kTree), file());
+  const std::vector<StageSpec>& st = s.task.stages;
+  ASSERT_EQ(st.size(), 8u);
+  EXPECT_EQ(st[0].type, "current_state");
+  EXPECT_EQ(st[0].name, "current_state");  // the type when no name is given
+  EXPECT_TRUE(st[0].properties.empty());
+  EXPECT_EQ(st[0].loc.str(), file() + ":19:7");
+
+  EXPECT_EQ(st[1].name, "start");
+  EXPECT_EQ(st[1].text("named"), "home");
+  EXPECT_FALSE(st[1].has("name"));  // name, type and children are not properties
+  EXPECT_FALSE(st[1].has("type"));
+
+  EXPECT_EQ(st[2].text("width"), "open");
+  EXPECT_FALSE(st[2].number("width").has_value());  // of another alternative: absent
+  EXPECT_EQ(st[3].number("width"), 0.04);
+  EXPECT_EQ(st[3].text("width", "none"), "none");
+
+  const StageSpec& connect = st[4];
+  EXPECT_EQ(connect.text("planner", "RRTConnect"), "RRTstar");
+  EXPECT_EQ(connect.number("time_budget_s", 1.0), 2.0);
+  EXPECT_EQ(connect.number("timeout_s", 1.0), 30.0);
+  EXPECT_EQ(connect.number("max_solutions", 1.0), 3.0);
+  EXPECT_EQ(connect.number("absent", 7.0), 7.0);
+  ASSERT_NE(connect.find("planner"), nullptr);
+  EXPECT_EQ(connect.find("planner")->loc.str(), file() + ":24:16");
+  EXPECT_EQ(connect.find("absent"), nullptr);
+
+  const StageSpec& grasp = st[5];
+  EXPECT_EQ(grasp.type, "serial");
+  EXPECT_EQ(grasp.name, "grasp");
+  ASSERT_EQ(grasp.children.size(), 4u);
+  const StageSpec& approach = grasp.children[0];
+  EXPECT_EQ(approach.name, "approach");
+  EXPECT_EQ(approach.vec("direction"), (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(approach.text("frame", "world"), "tcp");
+  EXPECT_EQ(approach.number("min_distance"), 0.1);
+  EXPECT_EQ(approach.number("max_distance"), 0.15);
+  EXPECT_EQ(approach.loc.str(), file() + ":31:11");
+  const StageSpec& ik = grasp.children[1];
+  EXPECT_EQ(ik.type, "compute_ik");
+  EXPECT_EQ(ik.number("max_ik_solutions", 8), 4.0);
+  ASSERT_EQ(ik.children.size(), 1u);
+  EXPECT_EQ(ik.children[0].type, "generate_grasps");
+  EXPECT_EQ(ik.children[0].number("max_candidates"), 10.0);
+  EXPECT_EQ(ik.children[0].number("min_score"), 0.5);
+  EXPECT_EQ(ik.children[0].loc.str(), file() + ":36:15");
+  EXPECT_EQ(grasp.children[2].texts("allow"), (std::vector<std::string>{"fingers", "target"}));
+  EXPECT_EQ(grasp.children[3].text("attach"), "target");
+  EXPECT_TRUE(grasp.children[3].texts("attach").empty());
+
+  const StageSpec& alternatives = st[6];
+  EXPECT_EQ(alternatives.type, "alternatives");
+  ASSERT_EQ(alternatives.children.size(), 3u);
+  EXPECT_EQ(alternatives.children[0].text("named"), "home");
+  EXPECT_EQ(alternatives.children[1].vec("position"), (std::vector<double>{0.4, 0, 0.3}));
+  EXPECT_EQ(alternatives.children[2].vec("joints"), (std::vector<double>{0, -1, 1, 0, 0, 0}));
+  EXPECT_TRUE(alternatives.children[2].vec("position").empty());
+
+  const StageSpec& fallbacks = st[7];
+  EXPECT_EQ(fallbacks.type, "fallbacks");
+  ASSERT_EQ(fallbacks.children.size(), 3u);
+  EXPECT_EQ(fallbacks.children[0].vec("joints"), (std::vector<double>{0, 0, 0, 0, 0, 0.5}));
+  EXPECT_EQ(fallbacks.children[1].text("detach"), "can");  // an object's name is an entity
+  EXPECT_EQ(fallbacks.children[2].texts("forbid"), (std::vector<std::string>{"robot", "table"}));
+}
+
+// Garbage in every value of a custom tree (and of a counted object): only ScenarioError may
+// come out.
+TEST_F(ScenarioFileTest, GarbageInAStageTreeNeverEscapesAsAnotherException) {
+  const std::vector<std::string> junk = {"", "~", "[]", "{}", "[1, [2]]", "{a: 1}", "\"x\"",
+                                         "-1e999", ".nan", "2.5", "true", "[target, target]"};
+  const std::string text = customWith(kTree) + "    - {type: compute_ik, children: " +
+                           "[{type: generate_place_pose}]}\n";
+  std::string with_count = text;
+  with_count.replace(with_count.find("    mass: 0.3\n"), 14, "    mass: 0.3\n    count: [1, 2]\n");
+  for (const std::string& base : {text, with_count}) {
+    std::istringstream lines(base);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(lines, l);) all.push_back(l);
+    for (size_t i = 0; i < all.size(); ++i) {
+      // Replace the value after each ": " of the line in turn.
+      for (size_t colon = all[i].find(": "); colon != std::string::npos;
+           colon = all[i].find(": ", colon + 1)) {
+        for (const std::string& j : junk) {
+          std::string text_i;
+          for (size_t k = 0; k < all.size(); ++k) {
+            text_i += (k == i ? all[k].substr(0, colon + 2) + j : all[k]) + "\n";
+          }
+          try {
+            parseScenario(text_i, file());
+          } catch (const ScenarioError&) {
+          } catch (const std::exception& e) {
+            ADD_FAILURE() << "line " << i + 1 << " = '" << j << "': " << e.what();
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_F(ScenarioFileTest, UnknownStageTypeNamesItsPathAndListsTheTypes) {
+  const auto errors = errorsOf(customWith("    - type: current_state\n"
+                                          "    - type: serial\n"
+                                          "      children:\n"
+                                          "        - type: computeik\n"));
+  ASSERT_EQ(errors.size(), 1u) << joined(errors);
+  EXPECT_TRUE(hasError(errors, "22:17",
+                       "unknown stage type 'computeik' in 'task.stages[1].children[0].type'; "
+                       "expected one of: serial, alternatives, fallbacks, current_state, "
+                       "fixed_state, gripper, connect, move_to, move_relative, compute_ik, "
+                       "generate_grasps, generate_place_pose, modify_planning_scene"));
+}
+
+TEST_F(ScenarioFileTest, StagePropertyErrors) {
+  const auto one = [&](const std::string& stage) { return errorsOf(customWith(stage)); };
+  // Line 19 is the stage; in "    - {type: gripper, width: 0.2}" the map starts at column 7.
+  EXPECT_TRUE(hasError(one("    - {type: gripper, width: 0.2}\n"), "19:30",
+                       "'task.stages[0].width': expected open, close or a width in [0, 0.085] m, "
+                       "got the scalar '0.2'"));
+  EXPECT_TRUE(hasError(one("    - {type: gripper, width: wide}\n"), "19:30",
+                       "'task.stages[0].width': expected open, close or a width in [0, 0.085] m, "
+                       "got the scalar 'wide'"));
+  EXPECT_TRUE(hasError(one("    - {type: gripper}\n"), "19:7",
+                       "missing required key 'task.stages[0].width' of gripper stage 'gripper'"));
+  EXPECT_TRUE(hasError(one("    - {type: connect, name: plan, planer: PRM}\n"), "19:35",
+                       "unknown key 'task.stages[0].planer' of connect stage 'plan'; expected one "
+                       "of: type, name, max_solutions, timeout_s, planner, time_budget_s"));
+  EXPECT_TRUE(hasError(one("    - {type: connect, planner: RRT}\n"), "19:32",
+                       "'task.stages[0].planner' must be one of: RRTConnect, RRTstar, PRM, "
+                       "BiTRRT, KPIECE1; got 'RRT'"));
+  EXPECT_TRUE(hasError(one("    - {type: connect, time_budget_s: 0}\n"), "19:38",
+                       "'task.stages[0].time_budget_s' must be > 0, got 0"));
+  EXPECT_TRUE(hasError(one("    - {type: current_state, max_solutions: 2.5}\n"), "19:44",
+                       "'task.stages[0].max_solutions' must be an integer, got the scalar '2.5'"));
+  EXPECT_TRUE(hasError(one("    - {type: current_state, max_solutions: 0}\n"), "19:44",
+                       "'task.stages[0].max_solutions' must be >= 1, got 0"));
+  EXPECT_TRUE(hasError(one("    - {type: current_state, timeout_s: -1}\n"), "19:40",
+                       "'task.stages[0].timeout_s' must be > 0, got -1"));
+  EXPECT_TRUE(hasError(one("    - {type: current_state, name: [a]}\n"), "19:35",
+                       "'task.stages[0].name' must be a non-empty string, got a sequence"));
+  EXPECT_TRUE(hasError(one("    - {type: current_state, children: [{type: current_state}]}\n"),
+                       "19:29",
+                       "'task.stages[0].children' is not allowed: a current_state stage has no "
+                       "children (only serial, alternatives, fallbacks, compute_ik have)"));
+  EXPECT_TRUE(hasError(one("    - {name: x}\n"), "19:7", "missing required key 'task.stages[0].type'"));
+  EXPECT_TRUE(hasError(one("    - current_state\n"), "19:7",
+                       "'task.stages[0]' must be a map, got the scalar 'current_state'"));
+  EXPECT_TRUE(hasError(errorsOf(customWith("").substr(0, customWith("").size() - 1) +
+                                " {type: serial}\n"),
+                       "18:11", "'task.stages' must be a non-empty list of stages, got a map"));
+  EXPECT_TRUE(hasError(errorsOf(customWith("").substr(0, customWith("").size() - 1) + " []\n"),
+                       "18:11", "'task.stages' must be a non-empty list of stages, got an empty list"));
+}
+
+TEST_F(ScenarioFileTest, StageGeometryErrors) {
+  const auto one = [&](const std::string& stage) { return errorsOf(customWith(stage)); };
+  const std::string lift = "    - {type: move_relative, name: lift, direction: [0, 0, 1], ";
+  EXPECT_TRUE(hasError(one(lift + "min_distance: 0.1}\n"), "19:7",
+                       "missing required key 'task.stages[0].max_distance' of move_relative "
+                       "stage 'lift'"));
+  EXPECT_TRUE(hasError(one(lift + "min_distance: 0.1, max_distance: 0.05}\n"), "19:96",
+                       "'task.stages[0].max_distance' must be >= min_distance, got 0.05 < 0.1"));
+  EXPECT_TRUE(hasError(one(lift + "min_distance: 0, max_distance: 0.05}\n"), "19:77",
+                       "'task.stages[0].min_distance' must be > 0, got 0"));
+  EXPECT_TRUE(hasError(one(lift + "min_distance: 0.1, max_distance: 0.2, frame: base}\n"), "19:108",
+                       "'task.stages[0].frame' must be one of: world, tcp; got 'base'"));
+  const std::string distances = "min_distance: 0.1, max_distance: 0.2}\n";
+  EXPECT_TRUE(hasError(one("    - {type: move_relative, direction: [0, 0, 0], " + distances),
+                       "19:40", "'task.stages[0].direction' must not be all zero"));
+  EXPECT_TRUE(hasError(one("    - {type: move_relative, direction: [0, 1], " + distances), "19:40",
+                       "'task.stages[0].direction' must be a list of 3 numbers, got 2 elements"));
+  EXPECT_TRUE(hasError(one("    - {type: move_relative, direction: [0, up, 1], " + distances),
+                       "19:44", "'task.stages[0].direction[1]' must be a plain number, got the "
+                       "scalar 'up'"));
+  EXPECT_TRUE(hasError(one("    - {type: move_relative, " + distances), "19:7",
+                       "missing required key 'task.stages[0].direction' of move_relative stage "
+                       "'move_relative'"));
+  EXPECT_TRUE(hasError(one("    - {type: fixed_state, joints: [0, 0, 0, 0, 0]}\n"), "19:35",
+                       "'task.stages[0].joints' must be a list of 6 numbers, got 5 elements"));
+  EXPECT_TRUE(hasError(one("    - {type: fixed_state}\n"), "19:7",
+                       "'task.stages[0]' (fixed_state stage 'fixed_state') must give exactly one "
+                       "of: joints, named; got none"));
+  EXPECT_TRUE(hasError(one("    - {type: fixed_state, named: home, joints: [0, 0, 0, 0, 0, 0]}\n"),
+                       "19:7",
+                       "'task.stages[0]' (fixed_state stage 'fixed_state') must give exactly one "
+                       "of: joints, named; got joints, named"));
+  EXPECT_TRUE(hasError(one("    - {type: fixed_state, named: away}\n"), "19:34",
+                       "'task.stages[0].named' must be one of: home; got 'away'"));
+  EXPECT_TRUE(hasError(one("    - {type: move_to, name: up, position: [0, 0, 1], named: home}\n"),
+                       "19:7",
+                       "'task.stages[0]' (move_to stage 'up') must give exactly one of: joints, "
+                       "named, position; got named, position"));
+  EXPECT_TRUE(hasError(one("    - {type: generate_grasps, min_score: 1.5}\n"), "19:42",
+                       "'task.stages[0].min_score' must be in [0, 1], got 1.5"));
+  EXPECT_TRUE(hasError(one("    - {type: generate_grasps, max_candidates: 0}\n"), "19:47",
+                       "'task.stages[0].max_candidates' must be >= 1, got 0"));
+}
+
+TEST_F(ScenarioFileTest, StageChildrenErrors) {
+  const auto one = [&](const std::string& stage) { return errorsOf(customWith(stage)); };
+  EXPECT_TRUE(hasError(one("    - {type: serial, name: grasp}\n"), "19:7",
+                       "missing required key 'task.stages[0].children' of serial stage 'grasp'"));
+  EXPECT_TRUE(hasError(one("    - {type: alternatives, children: []}\n"), "19:38",
+                       "'task.stages[0].children' must be a non-empty list of stages, got an "
+                       "empty list"));
+  EXPECT_TRUE(hasError(one("    - type: compute_ik\n"
+                           "      children:\n"
+                           "        - {type: generate_grasps}\n"
+                           "        - {type: generate_grasps}\n"),
+                       "21:9",
+                       "'task.stages[0].children' of compute_ik stage 'compute_ik' must hold "
+                       "exactly 1 stage, got 2"));
+  EXPECT_TRUE(hasError(one("    - type: compute_ik\n"
+                           "      children:\n"
+                           "        - {type: connect}\n"),
+                       "21:18",
+                       "'task.stages[0].children[0].type' is connect; the child of a compute_ik "
+                       "stage must be one of: generate_grasps, generate_place_pose"));
+  EXPECT_TRUE(hasError(one("    - type: compute_ik\n"
+                           "      children:\n"
+                           "        - {type: generate_place_pose}\n"),
+                       "21:11",
+                       "'task.stages[0].children[0]': a generate_place_pose stage needs "
+                       "'task.place', which is not given"));
+  // With a place, generate_place_pose is fine.
+  std::string with_place = customWith("    - type: compute_ik\n"
+                                      "      children:\n"
+                                      "        - {type: generate_place_pose}\n");
+  with_place.replace(with_place.find("  stages:"), 9,
+                     "  place: {region: {x: [0.3, 0.5], y: [-0.3, -0.1]}}\n  stages:");
+  EXPECT_TRUE(errorsOf(with_place).empty()) << joined(errorsOf(with_place));
+}
+
+TEST_F(ScenarioFileTest, PlanningSceneEntityErrors) {
+  const auto one = [&](const std::string& stage) { return errorsOf(customWith(stage)); };
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, attach: cup}\n"), "19:45",
+                       "'task.stages[0].attach' names no entity: 'cup'; expected one of: target, "
+                       "table, fingers, gripper, robot, can"));
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, allow: [fingers, cups]}\n"),
+                       "19:54",
+                       "'task.stages[0].allow[1]' names no entity: 'cups'; expected one of: "
+                       "target, table, fingers, gripper, robot, can"));
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, allow: [fingers]}\n"), "19:44",
+                       "'task.stages[0].allow' must be a list of 2 entities, got 1 elements"));
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, forbid: [robot, robot]}\n"),
+                       "19:45",
+                       "'task.stages[0].forbid' must name two different entities, got 'robot' "
+                       "twice"));
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, attach: target, detach: target}\n"),
+                       "19:7",
+                       "'task.stages[0]' (modify_planning_scene stage 'modify_planning_scene') "
+                       "must give exactly one of: attach, detach, allow, forbid; got attach, "
+                       "detach"));
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene}\n"), "19:7",
+                       "'task.stages[0]' (modify_planning_scene stage 'modify_planning_scene') "
+                       "must give exactly one of: attach, detach, allow, forbid; got none"));
+}
+
+TEST_F(ScenarioFileTest, AllStageErrorsAreCollectedInFileOrder) {
+  const std::string text = customWith("    - {type: gripper, width: 1}\n"             // 19
+                                      "    - type: serial\n"                           // 20
+                                      "      children:\n"                              // 21
+                                      "        - {type: connect, planner: RRT}\n"      // 22
+                                      "        - {type: move_to}\n"                    // 23
+                                      "    - {type: teleport}\n");                     // 24
+  const std::string with_task_error =
+      text.substr(0, text.find("  stages:")) + "  retries: 1.5\n" + text.substr(text.find("  stages:"));
+  try {
+    parseScenario(with_task_error, file());
+    FAIL() << "no ScenarioError";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.errors().size(), 5u) << e.what();
+    const std::vector<std::string> at = {":18:12: error: 'task.retries'",
+                                         ":20:30: error: 'task.stages[0].width'",
+                                         ":23:36: error: 'task.stages[1].children[0].planner'",
+                                         ":24:11: error: 'task.stages[1].children[1]' (move_to",
+                                         ":25:14: error: unknown stage type 'teleport'"};
+    for (size_t i = 0; i < at.size(); ++i) {
+      EXPECT_EQ(e.errors()[i].rfind(file() + at[i], 0), 0u) << e.errors()[i];
+    }
+  }
+}
+
+// ---- objects with a count ------------------------------------------------------------------
+
+TEST_F(ScenarioFileTest, CountParses) {
+  const Scenario s = parseScenario(
+      edited("task:", "  - {name: box, shape: box, size: [0.05, 0.05, 0.05], mass: 0.2, "
+                      "position: [0.2, 0.2], count: [1, 3]}\ntask:"),
+      file());
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_FALSE(s.objects[0].count.has_value());
+  ASSERT_TRUE(s.objects[1].count.has_value());
+  EXPECT_EQ(*s.objects[1].count, (std::array<int, 2>{1, 3}));
+}
+
+TEST_F(ScenarioFileTest, CountErrors) {
+  // Line 15 is the added object; its count value starts at column 14.
+  const auto with = [&](const std::string& count) {
+    return errorsOf(edited("task:", "  - name: box\n    count: " + count +
+                                        "\n    shape: box\n    size: [0.05, 0.05, 0.05]\n"
+                                        "    mass: 0.2\n    position: [0.2, 0.2]\ntask:"));
+  };
+  EXPECT_TRUE(hasError(with("[3, 2]"), "16:12",
+                       "'objects[1].count' must be [lo, hi] with lo <= hi, got [3, 2]"));
+  EXPECT_TRUE(hasError(with("[0, 2]"), "16:13", "'objects[1].count[0]' must be in [1, 1000], got 0"));
+  EXPECT_TRUE(hasError(with("[1.5, 2]"), "16:13",
+                       "'objects[1].count[0]' must be an integer, got the scalar '1.5'"));
+  EXPECT_TRUE(hasError(with("2"), "16:12",
+                       "'objects[1].count' must be a list of 2 integers, got the scalar '2'"));
+  // The target must be a single object.
+  EXPECT_TRUE(hasError(errorsOf(edited("    mass: 0.3\n", "    mass: 0.3\n    count: [1, 2]\n")),
+                       "18:11",
+                       "'task.target' names object 'can', which has a count; the target must be "
+                       "a single object"));
+  // No other object may take the name of a copy.
+  std::string clash = edited("task:", "  - {name: box, shape: box, size: [0.05, 0.05, 0.05], "
+                                      "mass: 0.2, position: [0.2, 0.2], count: [1, 3]}\n"
+                                      "  - {name: box_3, shape: box, size: [0.05, 0.05, 0.05], "
+                                      "mass: 0.2, position: [0.2, -0.2]}\ntask:");
+  EXPECT_TRUE(hasError(errorsOf(clash), "16:12",
+                       "'objects[2].name' 'box_3' is also the name of a copy of objects[1] ('box' "
+                       "with a count)"));
+  clash.replace(clash.find("box_3"), 5, "box_4");  // beyond the count: no copy has that name
+  EXPECT_TRUE(errorsOf(clash).empty()) << joined(errorsOf(clash));
+}
+
+TEST_F(ScenarioFileTest, PlanningSceneEntitiesIncludeCountedObjectsByBaseName) {
+  const std::string text =
+      edited("task:", "  - {name: box, shape: box, size: [0.05, 0.05, 0.05], mass: 0.2, "
+                      "position: [0.2, 0.2], count: [1, 3]}\ntask:");
+  const std::string custom = text.substr(0, text.find("  type: pick")) + "  type: custom\n" +
+                             "  target: can\n  stages:\n"
+                             "    - {type: modify_planning_scene, allow: [fingers, box]}\n";
+  const Scenario s = parseScenario(custom, file());
+  EXPECT_EQ(s.task.stages.at(0).texts("allow"), (std::vector<std::string>{"fingers", "box"}));
+  const auto errors = errorsOf(custom.substr(0, custom.find("box]}")) + "box_1]}\n");
+  EXPECT_TRUE(hasErrorWith(errors, "20:54", {"names no entity: 'box_1'", "robot, can, box"}));
+}
+
+// Drawn by the sampler before objects had counts (values printed with %.17g from the code of
+// commit 5da73ea): a scenario without counts must still sample exactly these.
+TEST_F(SampleTest, ScenariosWithoutCountsSampleAsBeforeCounts) {
+  const SceneInstance inst = sample(scenario_, 7);
+  EXPECT_EQ(inst.table_friction, 0.91890825337970261);
+  ASSERT_EQ(inst.objects.size(), 5u);
+  const ObjectInstance& a = inst.objects[0];
+  EXPECT_EQ(a.name, "a");
+  EXPECT_EQ(a.spec, 0);
+  EXPECT_EQ(a.radius, 0.023295089006376789);
+  EXPECT_EQ(a.height, 0.051593803779761215);
+  EXPECT_EQ(a.mass, 0.24863198623522256);
+  EXPECT_EQ(a.friction, 1.0576370207361085);
+  EXPECT_EQ(a.X_WO.translation(),
+            Eigen::Vector3d(0.22348008749057899, -0.0025941709498332743, 0.22579690188988061));
+  EXPECT_NEAR(yawDeg(a.X_WO), 17.717030574113231, 1e-9);
+  EXPECT_EQ(inst.objects[1].X_WO.translation().head<2>(),
+            Eigen::Vector2d(0.39380181361272254, 0.053135491455439249));
+  EXPECT_EQ(inst.objects[2].radius, 0.028718045272345765);
+  EXPECT_EQ(inst.objects[2].X_WO.translation().head<2>(),
+            Eigen::Vector2d(0.81746434378538158, -0.19584080133988102));
+  const ObjectInstance& d = inst.objects[3];
+  EXPECT_EQ(d.size.head<2>(), Eigen::Vector2d(0.045305534099624817, 0.050606348546609475));
+  EXPECT_EQ(d.X_WO.translation().head<2>(),
+            Eigen::Vector2d(0.86343202477681913, -0.0067606988032183901));
+  EXPECT_NEAR(yawDeg(d.X_WO), 60.929182228880194, 1e-9);
+  const ObjectInstance& e = inst.objects[4];
+  EXPECT_EQ(e.height, 0.059910254394209425);
+  EXPECT_EQ(e.X_WO.translation().head<2>(),
+            Eigen::Vector2d(0.23845926406974802, -0.34657908255589415));
+  EXPECT_EQ(e.spec, 4);
+  EXPECT_EQ(inst.cameras[0].X_WC.translation(),
+            Eigen::Vector3d(1.1869639616753902, -0.018518685296805896, 0.65));
+}
+
+TEST_F(ScenarioFileTest, BundledScenariosSampleAsBeforeCounts) {
+  write("models/ur5e_gripper.xml", "<mujoco/>\n");
+  const auto load = [&](const std::string& name) {
+    const std::string rel = "scenarios/" + name + ".yaml";
+    return loadScenario(write(rel, readFile(rel)));
+  };
+  const Scenario pick = load("pick_cylinder");
+  const SceneInstance p = sample(pick, 7);
+  ASSERT_EQ(p.objects.size(), 1u);
+  EXPECT_EQ(p.objects[0].radius, 0.031283623800695541);
+  EXPECT_EQ(p.objects[0].height, 0.091532811522318763);
+  EXPECT_EQ(p.objects[0].mass, 0.20318760755952245);
+  EXPECT_EQ(p.objects[0].friction, 0.85141375742542036);
+  EXPECT_EQ(p.objects[0].X_WO.translation().head<2>(),
+            Eigen::Vector2d(0.51113101559763185, -0.14586771301830959));
+  EXPECT_NEAR(yawDeg(p.objects[0].X_WO), 44.003949585936994, 1e-9);
+  const Scenario three = load("three_cylinders");
+  const SceneInstance t = sample(three, 7);
+  ASSERT_EQ(t.objects.size(), 3u);
+  EXPECT_EQ(t.objects[1].name, "middle");
+  EXPECT_EQ(t.objects[1].radius, 0.03333482616982239);
+  EXPECT_EQ(t.objects[2].X_WO.translation().head<2>(),
+            Eigen::Vector2d(0.5402075237379439, 0.24505045719998786));
+  EXPECT_NEAR(yawDeg(t.objects[2].X_WO), 108.2734322698214, 1e-9);
+}
+
+constexpr const char* kCounted = R"(robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}
+table: {size: [1.0, 1.0], center: [0.5, 0.0]}
+objects:
+  - {name: t, shape: cylinder, radius: 0.03, height: 0.1, mass: 0.2,
+     position: [{uniform: [0.4, 0.6]}, {uniform: [-0.1, 0.1]}]}
+  - {name: o, count: [2, 4], shape: cylinder, radius: {uniform: [0.02, 0.03]}, height: 0.1,
+     mass: 0.2, position: [{uniform: [0.1, 0.9]}, {uniform: [-0.4, 0.4]}],
+     yaw_deg: {uniform: [0, 90]}}
+  - {name: b, count: [1, 1], shape: box, size: [0.04, 0.04, 0.04], mass: 0.1,
+     position: [{uniform: [0.1, 0.9]}, {uniform: [-0.4, 0.4]}]}
+task: {type: pick, target: t}
+)";
+
+TEST_F(ScenarioFileTest, CountedObjectsAreNamedCopiesInTheirRange) {
+  const Scenario s = parseScenario(kCounted, file());
+  std::set<size_t> seen;
+  for (uint64_t seed = 0; seed < 300; ++seed) {
+    const SceneInstance inst = sample(s, seed);
+    ASSERT_GE(inst.objects.size(), 4u);
+    ASSERT_LE(inst.objects.size(), 6u);
+    const size_t n = inst.objects.size() - 2;  // copies of o
+    seen.insert(n);
+    EXPECT_EQ(inst.objects[0].name, "t");
+    EXPECT_EQ(inst.objects[0].spec, 0);
+    for (size_t k = 1; k <= n; ++k) {
+      const ObjectInstance& o = inst.objects[k];
+      EXPECT_EQ(o.name, "o_" + std::to_string(k));
+      EXPECT_EQ(o.spec, 1);
+      EXPECT_GE(o.radius, 0.02);
+      EXPECT_LE(o.radius, 0.03);
+    }
+    EXPECT_EQ(inst.objects.back().name, "b_1");  // a count [1, 1] still names the copy
+    EXPECT_EQ(inst.objects.back().spec, 2);
+    EXPECT_EQ(inst.targetIndex(), 0);
+    expectSameInstance(inst, sample(s, seed));  // deterministic
+  }
+  EXPECT_EQ(seen, (std::set<size_t>{2, 3, 4}));
+}
+
+// The count is the object's first draw, from std::uniform_int_distribution on the engine; a
+// placement try then draws y before x.
+TEST_F(ScenarioFileTest, CountIsTheFirstDrawOfItsObject) {
+  const Scenario s = parseScenario(
+      "robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}\n"
+      "table: {size: [1.0, 1.0], center: [0.5, 0.0]}\n"
+      "objects:\n"
+      "  - {name: o, count: [1, 5], shape: cylinder, radius: 0.02, height: 0.1, mass: 0.2,\n"
+      "     position: [{uniform: [0.1, 0.5]}, {uniform: [-0.4, 0.4]}]}\n"
+      "  - {name: t, shape: cylinder, radius: 0.03, height: 0.1, mass: 0.2, position: [0.8, 0]}\n"
+      "task: {type: pick, target: t}\n",
+      file());
+  for (uint64_t seed : {1ull, 2ull, 3ull, 99ull, 1ull << 40}) {
+    std::seed_seq seq{static_cast<uint32_t>(seed & 0xffffffffu), static_cast<uint32_t>(seed >> 32)};
+    std::mt19937_64 rng(seq);  // the table friction is fixed: the count is the first draw
+    const int n = std::uniform_int_distribution<int>(1, 5)(rng);
+    const double y = std::uniform_real_distribution<double>(-0.4, 0.4)(rng);
+    const double x = std::uniform_real_distribution<double>(0.1, 0.5)(rng);
+    const SceneInstance inst = sample(s, seed);
+    ASSERT_EQ(inst.objects.size(), static_cast<size_t>(n) + 1) << seed;
+    // The first copy's first try (the table is empty).
+    EXPECT_EQ(inst.objects[0].X_WO.translation().head<2>(), Eigen::Vector2d(x, y)) << seed;
+  }
+}
+
+// A fixed count draws nothing: count [3, 3] samples like three plain entries of the same spec.
+TEST_F(ScenarioFileTest, FixedCountSamplesLikeRepeatedEntries) {
+  const std::string entry =
+      "shape: cylinder, radius: {uniform: [0.02, 0.03]}, height: 0.1, mass: 0.2, "
+      "position: [{uniform: [0.1, 0.9]}, {uniform: [-0.4, 0.4]}], yaw_deg: {uniform: [0, 90]}}\n";
+  const std::string head =
+      "robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}\n"
+      "table: {size: [1.0, 1.0], center: [0.5, 0.0], friction: {uniform: [0.5, 1]}}\n"
+      "objects:\n"
+      "  - {name: t, " + entry;
+  const std::string tail = "task: {type: pick, target: t}\n";
+  const Scenario counted = parseScenario(head + "  - {name: o, count: [3, 3], " + entry + tail, file());
+  const Scenario plain = parseScenario(head + "  - {name: o_1, " + entry + "  - {name: o_2, " +
+                                           entry + "  - {name: o_3, " + entry + tail,
+                                       file());
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const SceneInstance a = sample(counted, seed);
+    ASSERT_EQ(a.objects.size(), 4u);
+    expectSameInstance(a, sample(plain, seed));
+  }
+}
+
+// ---- the bundled scenarios -----------------------------------------------------------------
+
+bool haveModel() { return fs::exists("models/ur5e_gripper.xml"); }
+
+TEST(BundledScenarioTest, AllLoadWithoutError) {
+  if (!haveModel()) GTEST_SKIP() << "models/ur5e_gripper.xml is not in this tree";
+  for (const char* name : {"pick_cylinder", "pick_place_cylinder", "clutter", "custom_pick",
+                           "three_cylinders", "three_cylinders_noisy"}) {
+    const std::string path = std::string("scenarios/") + name + ".yaml";
+    try {
+      const Scenario s = loadScenario(path);
+      EXPECT_EQ(s.name, name);
+      EXPECT_NO_THROW(sample(s, s.seed)) << path;
+    } catch (const ScenarioError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+}
+
+TEST(BundledScenarioTest, PickPlaceCylinder) {
+  if (!haveModel()) GTEST_SKIP() << "models/ur5e_gripper.xml is not in this tree";
+  const Scenario s = loadScenario("scenarios/pick_place_cylinder.yaml");
+  EXPECT_EQ(s.task.type, TaskType::kPickPlace);
+  EXPECT_EQ(s.task.target, "can");
+  EXPECT_EQ(s.task.retreat, 0.10);
+  EXPECT_EQ(s.task.approach_min, 0.10);
+  EXPECT_EQ(s.task.approach_max, 0.15);
+  ASSERT_TRUE(s.task.place.has_value());
+  EXPECT_EQ(s.task.place->region_x, (std::array<double, 2>{0.40, 0.55}));
+  EXPECT_EQ(s.task.place->region_y, (std::array<double, 2>{-0.25, -0.10}));
+  ASSERT_EQ(s.objects.size(), 1u);
+  expectUniform(s.objects[0].xy[0], 0.40, 0.60);
+  expectUniform(s.objects[0].xy[1], 0.05, 0.20);
+  for (uint64_t seed = 1; seed <= 50; ++seed) {
+    const Eigen::Vector3d p = sample(s, seed).objects[0].X_WO.translation();
+    EXPECT_GT(p.y(), s.task.place->region_y[1]);  // starts clear of the place region
+  }
+}
+
+TEST(BundledScenarioTest, ClutterSamplesForTwoHundredSeeds) {
+  if (!haveModel()) GTEST_SKIP() << "models/ur5e_gripper.xml is not in this tree";
+  const Scenario s = loadScenario("scenarios/clutter.yaml");
+  EXPECT_EQ(s.task.type, TaskType::kPick);
+  EXPECT_EQ(s.task.target, "can");
+  std::set<size_t> obstacle_counts;
+  for (uint64_t seed = 1; seed <= 200; ++seed) {
+    SceneInstance inst;
+    ASSERT_NO_THROW(inst = sample(s, seed)) << seed;
+    const size_t obstacles = inst.objects.size() - 1;
+    EXPECT_GE(obstacles, 2u) << seed;
+    EXPECT_LE(obstacles, 4u) << seed;
+    obstacle_counts.insert(obstacles);
+    ASSERT_EQ(inst.targetIndex(), 0) << seed;
+    const Eigen::Vector3d p = inst.objects[0].X_WO.translation();
+    EXPECT_GE(p.x(), 0.45);
+    EXPECT_LE(p.x(), 0.60);
+    EXPECT_LE(std::abs(p.y()), 0.10);
+    for (size_t i = 1; i < inst.objects.size(); ++i) {
+      const ObjectInstance& o = inst.objects[i];
+      EXPECT_TRUE(o.name.rfind("cylinder_obstacle_", 0) == 0 || o.name.rfind("box_obstacle_", 0) == 0)
+          << o.name;
+      EXPECT_GE(o.X_WO.translation().x(), 0.30);
+      EXPECT_LE(o.X_WO.translation().x(), 0.70);
+      EXPECT_LE(std::abs(o.X_WO.translation().y()), 0.30);
+    }
+  }
+  EXPECT_EQ(obstacle_counts, (std::set<size_t>{2, 3, 4}));
+}
+
+TEST(BundledScenarioTest, CustomPickSpellsOutAPick) {
+  if (!haveModel()) GTEST_SKIP() << "models/ur5e_gripper.xml is not in this tree";
+  const Scenario s = loadScenario("scenarios/custom_pick.yaml");
+  EXPECT_EQ(s.task.type, TaskType::kCustom);
+  const std::vector<StageSpec>& st = s.task.stages;
+  ASSERT_EQ(st.size(), 4u);
+  EXPECT_EQ(st[0].type, "current_state");
+  EXPECT_EQ(st[1].type, "gripper");
+  EXPECT_EQ(st[1].text("width"), "open");
+  EXPECT_EQ(st[2].type, "connect");
+  const StageSpec& grasp = st[3];
+  EXPECT_EQ(grasp.type, "serial");
+  EXPECT_EQ(grasp.name, "grasp");
+  std::vector<std::string> types;
+  for (const StageSpec& c : grasp.children) types.push_back(c.type);
+  EXPECT_EQ(types, (std::vector<std::string>{"move_relative", "compute_ik", "modify_planning_scene",
+                                             "gripper", "modify_planning_scene", "move_relative"}));
+  const StageSpec& approach = grasp.children[0];
+  EXPECT_EQ(approach.vec("direction"), (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(approach.text("frame", "world"), "tcp");
+  EXPECT_EQ(approach.number("min_distance"), 0.10);
+  EXPECT_EQ(approach.number("max_distance"), 0.15);
+  ASSERT_EQ(grasp.children[1].children.size(), 1u);
+  EXPECT_EQ(grasp.children[1].children[0].type, "generate_grasps");
+  EXPECT_EQ(grasp.children[2].texts("allow"), (std::vector<std::string>{"fingers", "target"}));
+  EXPECT_EQ(grasp.children[3].text("width"), "close");
+  EXPECT_EQ(grasp.children[4].text("attach"), "target");
+  const StageSpec& lift = grasp.children[5];
+  EXPECT_EQ(lift.text("frame", "world"), "world");
+  EXPECT_EQ(lift.number("min_distance"), 0.10);
+  EXPECT_EQ(lift.number("max_distance"), 0.15);
 }
 
 // ---- cameras -------------------------------------------------------------------------------
