@@ -30,14 +30,17 @@ bool Executor::follow(const sim::JointTrajectory& traj, const std::string& stage
   }
   if (holding()) {
     const sim::PadContacts pads = sim::padContacts(world_, target_);
-    if (!pads.both()) return fail(EpisodeOutcome::kDropped, "'" + sc_.objects[target_].name + "' is no longer between both pads");
+    if (!pads.both()) return fail(EpisodeOutcome::kDropped, "'" + targetName() + "' is no longer between both pads");
     if (max_slip_ > sc_.success.max_slip) {
-      return fail(EpisodeOutcome::kSlipped, "'" + sc_.objects[target_].name + "' moved " + mm(max_slip_) +
+      return fail(EpisodeOutcome::kSlipped, "'" + targetName() + "' moved " + mm(max_slip_) +
                                                 " in the gripper (limit " + mm(sc_.success.max_slip) + ")");
     }
   }
   return finish(true, "");
 }
+
+// The scenario's object specs are not indexed like the instance's objects (counted copies).
+std::string Executor::targetName() const { return world_.scene().instance().objects[target_].name; }
 
 bool Executor::settleGripper(double max_s) {
   constexpr double kStillFor = 0.1, kStillSpeed = 1e-3;  // s, m/s
@@ -60,7 +63,7 @@ bool Executor::close(const std::string& stage) {
   const sim::PadContacts pads = sim::padContacts(world_, target_);
   if (!pads.both() || world_.gripperWidth() < 0.002) {
     std::string which = !pads.left && !pads.right ? "neither pad touches" : pads.left ? "the right pad does not touch" : "the left pad does not touch";
-    return fail(EpisodeOutcome::kMissedGrasp, "after closing, " + which + " '" + sc_.objects[target_].name +
+    return fail(EpisodeOutcome::kMissedGrasp, "after closing, " + which + " '" + targetName() +
                                                   "' (width " + mm(world_.gripperWidth()) + ")");
   }
   // From here on the target is tracked relative to the TCP.
@@ -98,7 +101,7 @@ bool Executor::checkPlaced(const Eigen::Isometry3d& X_W_place, double tolerance,
   const double tilt = std::acos(std::clamp(X_WO.linear().col(2).z(), -1.0, 1.0)) * 180 / M_PI;
   result_.metrics["place_error_m"] = error;
   result_.metrics["place_tilt_deg"] = tilt;
-  const std::string name = "'" + sc_.objects[target_].name + "'";
+  const std::string name = "'" + targetName() + "'";
   if (sim::padContacts(world_, target_).left || sim::padContacts(world_, target_).right) {
     return fail(EpisodeOutcome::kPlaceFailed, name + " still touches a pad after release");
   }

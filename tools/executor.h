@@ -47,6 +47,7 @@ class Executor {
   bool fail(EpisodeOutcome outcome, const std::string& comment);
   // Steps until the fingers stop moving (or max_s passes).
   bool settleGripper(double max_s);
+  std::string targetName() const;
   // One control step and the checks that apply at every step.
   bool step();
 
