@@ -92,31 +92,7 @@ void CollisionChecker::listPairs() {
   }
 }
 
-sim::World* CollisionChecker::acquire() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  ++checks_;
-  if (free_.empty()) {
-    all_.push_back(std::make_unique<sim::World>(planning_scene_.modelPtr()));
-    sim::World& w = *all_.back();
-    const sim::SceneIds& ids = scene().ids();
-    w.data()->qpos[ids.finger_left_qpos] = 0.5 * planning_scene_.gripperWidth();
-    w.data()->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
-    return &w;
-  }
-  sim::World* w = free_.back();
-  free_.pop_back();
-  return w;
-}
-
-void CollisionChecker::release(sim::World* world) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  free_.push_back(world);
-}
-
-long CollisionChecker::checks() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return checks_;
-}
+long CollisionChecker::checks() const { return checks_.load(); }
 
 void CollisionChecker::placeObjects(mjData* d) const {
   const sim::SceneIds& ids = scene().ids();
@@ -135,11 +111,14 @@ bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
       return false;
     }
   }
-  sim::World* w = acquire();
+  ++checks_;
+  WorldPool& pool = planning_scene_.worlds();
+  sim::World* w = pool.acquire();
   const mjModel* m = scene().model();
   mjData* d = w->data();
   const sim::SceneIds& ids = scene().ids();
   for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
+  d->qpos[ids.finger_left_qpos] = d->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
   mj_kinematics(m, d);  // positions only: places the geoms
   placeObjects(d);
   mjContact contacts[mjMAXCONPAIR];
@@ -153,7 +132,7 @@ bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
       hit = static_cast<int>(k);
     }
   }
-  release(w);
+  pool.release(w);
   if (hit < 0) return true;
   if (why != nullptr) {
     // Built by appending: GCC 12 -O3 warns falsely (-Wrestrict) on a chain of '+'.

@@ -4,7 +4,7 @@
 #pragma once
 
 #include <memory>
-#include <mutex>
+#include <atomic>
 #include <random>
 #include <string>
 #include <vector>
@@ -52,8 +52,6 @@ class CollisionChecker : public ValidityChecker {
   struct GeomPair {
     int geom1, geom2;  // the robot's (or the held object's) first, as `why` names them
   };
-  sim::World* acquire() const;
-  void release(sim::World* world) const;
   void listPairs();
   // Writes the object geoms' poses (moved and attached objects) after mj_kinematics.
   void placeObjects(mjData* d) const;
@@ -61,10 +59,7 @@ class CollisionChecker : public ValidityChecker {
   PlanningScene planning_scene_;
   ArmVector lower_, upper_;
   std::vector<GeomPair> pairs_;
-  mutable std::mutex mutex_;
-  mutable std::vector<std::unique_ptr<sim::World>> all_;
-  mutable std::vector<sim::World*> free_;
-  mutable long checks_ = 0;
+  mutable std::atomic<long> checks_{0};
 };
 
 // n uniformly random valid configurations of a table-mounted arm: joints in [-pi, pi], the upper

@@ -49,7 +49,24 @@ PlanningScene::PlanningScene(const sim::Scenario& scenario, std::vector<sim::Obj
   inst.floor = false;
   inst.objects = std::move(objects);
   model_ = sim::Scene::compile(inst);
+  worlds_ = std::make_shared<WorldPool>(model_);
   gripper_width_ = model_->maxGripperWidth();
+}
+
+sim::World* WorldPool::acquire() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (free_.empty()) {
+    all_.push_back(std::make_unique<sim::World>(model_));
+    return all_.back().get();
+  }
+  sim::World* w = free_.back();
+  free_.pop_back();
+  return w;
+}
+
+void WorldPool::release(sim::World* world) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  free_.push_back(world);
 }
 
 int PlanningScene::objectIndex(const std::string& name) const {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -33,6 +34,22 @@ class AllowedCollisions {
   std::set<std::pair<int, int>> pairs_;  // (smaller id, larger id)
 };
 
+// Planner-owned mjData over one planning model, lent to one check at a time (thread-safe). All
+// scenes copied from one PlanningScene share it: making an mjData costs about a millisecond
+// (MuJoCo clears its whole arena), more than a hundred checks.
+class WorldPool {
+ public:
+  explicit WorldPool(std::shared_ptr<const sim::Scene> model) : model_(std::move(model)) {}
+  sim::World* acquire();
+  void release(sim::World* world);
+
+ private:
+  std::shared_ptr<const sim::Scene> model_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<sim::World>> all_;
+  std::vector<sim::World*> free_;
+};
+
 // An object held by the gripper: it moves with the TCP.
 struct AttachedObject {
   int object = -1;                                          // index into the scene's objects
@@ -49,6 +66,7 @@ class PlanningScene {
 
   const sim::Scene& model() const { return *model_; }
   const std::shared_ptr<const sim::Scene>& modelPtr() const { return model_; }
+  WorldPool& worlds() const { return *worlds_; }
   int objectCount() const { return static_cast<int>(X_WO_.size()); }
   // Index of the object named `name`, -1 if there is none.
   int objectIndex(const std::string& name) const;
@@ -79,6 +97,7 @@ class PlanningScene {
 
  private:
   std::shared_ptr<const sim::Scene> model_;
+  std::shared_ptr<WorldPool> worlds_;
   std::vector<Eigen::Isometry3d> X_WO_;
   std::optional<AttachedObject> attached_;
   double gripper_width_ = 0.0;

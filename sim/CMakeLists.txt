@@ -7,6 +7,7 @@ add_library(graspsim_sim
   mujoco_setup.cc
   scenario.cc
   scene.cc
+  self_filter.cc
   trajectory.cc
 )
 target_include_directories(graspsim_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "sim/checks.h"
 #include "sim/mujoco_setup.h"
@@ -10,11 +11,7 @@
 namespace graspsim::runner {
 
 namespace {
-std::string mm(double m) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f mm", m * 1000);
-  return text;
-}
+std::string mm(double m) { return fmt::format("{:.1f} mm", m * 1000); }
 }  // namespace
 
 Executor::Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
@@ -30,10 +27,10 @@ bool Executor::follow(const sim::JointTrajectory& traj, const std::string& stage
   }
   if (holding()) {
     const sim::PadContacts pads = sim::padContacts(world_, target_);
-    if (!pads.both()) return fail(EpisodeOutcome::kDropped, "'" + targetName() + "' is no longer between both pads");
+    if (!pads.both()) return fail(EpisodeOutcome::kDropped, fmt::format("'{}' is no longer between both pads", targetName()));
     if (max_slip_ > sc_.success.max_slip) {
-      return fail(EpisodeOutcome::kSlipped, "'" + targetName() + "' moved " + mm(max_slip_) +
-                                                " in the gripper (limit " + mm(sc_.success.max_slip) + ")");
+      return fail(EpisodeOutcome::kSlipped, fmt::format("'{}' moved {} in the gripper (limit {})", targetName(),
+                                                        mm(max_slip_), mm(sc_.success.max_slip)));
     }
   }
   return finish(true, "");
@@ -62,9 +59,11 @@ bool Executor::close(const std::string& stage) {
   result_.metrics["grip_width_m"] = world_.gripperWidth();
   const sim::PadContacts pads = sim::padContacts(world_, target_);
   if (!pads.both() || world_.gripperWidth() < 0.002) {
-    std::string which = !pads.left && !pads.right ? "neither pad touches" : pads.left ? "the right pad does not touch" : "the left pad does not touch";
-    return fail(EpisodeOutcome::kMissedGrasp, "after closing, " + which + " '" + targetName() +
-                                                  "' (width " + mm(world_.gripperWidth()) + ")");
+    const char* which = !pads.left && !pads.right ? "neither pad touches"
+                        : pads.left                ? "the right pad does not touch"
+                                                   : "the left pad does not touch";
+    return fail(EpisodeOutcome::kMissedGrasp,
+                fmt::format("after closing, {} '{}' (width {})", which, targetName(), mm(world_.gripperWidth())));
   }
   // From here on the target is tracked relative to the TCP.
   X_TCP_O_ = world_.tcpPose().inverse() * world_.objectPose(target_);
@@ -101,15 +100,17 @@ bool Executor::checkPlaced(const Eigen::Isometry3d& X_W_place, double tolerance,
   const double tilt = std::acos(std::clamp(X_WO.linear().col(2).z(), -1.0, 1.0)) * 180 / M_PI;
   result_.metrics["place_error_m"] = error;
   result_.metrics["place_tilt_deg"] = tilt;
-  const std::string name = "'" + targetName() + "'";
-  if (sim::padContacts(world_, target_).left || sim::padContacts(world_, target_).right) {
-    return fail(EpisodeOutcome::kPlaceFailed, name + " still touches a pad after release");
+  const sim::PadContacts pads = sim::padContacts(world_, target_);
+  if (pads.left || pads.right) {
+    return fail(EpisodeOutcome::kPlaceFailed, fmt::format("'{}' still touches a pad after release", targetName()));
   }
   if (error > tolerance) {
-    return fail(EpisodeOutcome::kPlaceFailed, name + " is " + mm(error) + " from the place pose (tolerance " + mm(tolerance) + ")");
+    return fail(EpisodeOutcome::kPlaceFailed, fmt::format("'{}' is {} from the place pose (tolerance {})",
+                                                          targetName(), mm(error), mm(tolerance)));
   }
   if (tilt > max_tilt_deg) {
-    return fail(EpisodeOutcome::kPlaceFailed, name + " is tilted " + std::to_string(tilt) + " deg (limit " + std::to_string(max_tilt_deg) + ")");
+    return fail(EpisodeOutcome::kPlaceFailed,
+                fmt::format("'{}' is tilted {:.1f} deg (limit {:.1f})", targetName(), tilt, max_tilt_deg));
   }
   return finish(true, "");
 }
@@ -145,18 +146,18 @@ bool Executor::step() {
   }
   const std::string contact = sim::unexpectedRobotContact(world_, target_);
   if (!contact.empty()) {
-    return fail(EpisodeOutcome::kCollision, "unplanned contact " + contact + " at t = " + std::to_string(now()) + " s");
+    return fail(EpisodeOutcome::kCollision, fmt::format("unplanned contact {} at t = {:.3f} s", contact, now()));
   }
   if (X_TCP_O_) {
     const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
     max_slip_ = std::max(max_slip_, (p - X_TCP_O_->translation()).norm());
   }
   if (now() > sc_.budgets.sim_time_s) {
-    return fail(EpisodeOutcome::kTimeout, "simulated time budget of " + std::to_string(sc_.budgets.sim_time_s) + " s exceeded");
+    return fail(EpisodeOutcome::kTimeout, fmt::format("simulated time budget of {} s exceeded", sc_.budgets.sim_time_s));
   }
   // The wall clock is read every 100 steps: cheap, and precise enough for a budget.
   if (++steps_ % 100 == 0 && std::chrono::duration<double>(Clock::now() - wall_start_).count() > sc_.budgets.wall_time_s) {
-    return fail(EpisodeOutcome::kTimeout, "wall-clock budget of " + std::to_string(sc_.budgets.wall_time_s) + " s exceeded");
+    return fail(EpisodeOutcome::kTimeout, fmt::format("wall-clock budget of {} s exceeded", sc_.budgets.wall_time_s));
   }
   return true;
 }

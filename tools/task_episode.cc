@@ -10,6 +10,7 @@
 #include "planner/stages/robot_stages.h"
 #include "sim/camera.h"
 #include "sim/controller.h"
+#include "sim/self_filter.h"
 #include "tools/executor.h"
 #include "tools/perceive.h"
 #include "tools/task_builder.h"
@@ -180,7 +181,8 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
       result.frame = frame;
       result.has_frame = options.capture;
     }
-    const perception::PointCloud cloud = cloudOf(frame);
+    perception::PointCloud cloud = cloudOf(frame);
+    const int self_points = sim::removeRobotPoints(world, cloud.points);
     std::mt19937_64 rng(seed + static_cast<uint64_t>(attempt));
     const perception::PerceptionResult seen =
         perception::runPipeline(cloud, worldFrameOptions(sc.table, frame.X_WC), rng);
@@ -190,7 +192,8 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     double colour_distance = 0;
     const int detected = matchTarget(cloud, seen.cylinders, target_spec->rgba, colour_distance);
     const std::vector<st::GraspOption> grasps = detected >= 0 ? graspsFor(seen.grasps, detected) : std::vector<st::GraspOption>{};
-    nlohmann::json perceived = {{"cylinders", seen.cylinders.size()},
+    nlohmann::json perceived = {{"robot_points_removed", self_points},
+                                {"cylinders", seen.cylinders.size()},
                                 {"clusters", seen.clusters.size()},
                                 {"target_detection", detected},
                                 {"target_colour_distance", colour_distance},
