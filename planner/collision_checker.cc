@@ -63,12 +63,12 @@ void CollisionChecker::listPairs() {
     if (g == held) continue;
     (scene().isRobotBody(m->geom_bodyid[g]) ? robot : world).push_back(g);
   }
-  auto add = [&](int g1, int g2) {
+  auto add = [&](int g1, int g2, double allowed_depth = 0.0) {
     const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
     if (!compatible(m, g1, g2) || acm.allowed(b1, b2)) return;
     const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
     if (mjCOLLISIONFUNC[std::min(t1, t2)][std::max(t1, t2)] == nullptr) return;
-    pairs_.push_back({g1, g2});
+    pairs_.push_back({g1, g2, allowed_depth});
   };
   // Most invalid states touch the table or an object: those pairs first, so checks stop early.
   for (int w : world) {
@@ -77,7 +77,7 @@ void CollisionChecker::listPairs() {
     }
   }
   if (held >= 0) {
-    for (int w : world) add(held, w);
+    for (int w : world) add(held, w, w == ids.table_geom ? 0.0 : 2 * ps.padding());
     for (int r : robot) {
       const int b = m->geom_bodyid[r];
       if (m->body_weldid[b] == 0) continue;
@@ -128,8 +128,9 @@ bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
     const Eigen::Map<const Eigen::Vector3d> p1(d->geom_xpos + 3 * g1), p2(d->geom_xpos + 3 * g2);
     if ((p1 - p2).norm() > m->geom_rbound[g1] + m->geom_rbound[g2]) continue;
     if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
-    if (mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]](m, d, contacts, g1, g2, 0.0) > 0) {
-      hit = static_cast<int>(k);
+    const int n = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]](m, d, contacts, g1, g2, 0.0);
+    for (int c = 0; c < n && hit < 0; ++c) {
+      if (contacts[c].dist < -pairs_[k].allowed_depth) hit = static_cast<int>(k);
     }
   }
   pool.release(w);

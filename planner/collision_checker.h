@@ -51,6 +51,7 @@ class CollisionChecker : public ValidityChecker {
  private:
   struct GeomPair {
     int geom1, geom2;  // the robot's (or the held object's) first, as `why` names them
+    double allowed_depth = 0.0;  // m of penetration that is not a collision (padded vs padded)
   };
   void listPairs();
   // Writes the object geoms' poses (moved and attached objects) after mj_kinematics.

@@ -31,7 +31,8 @@ bool AllowedCollisions::allowed(int body_a, int body_b) const {
 }
 
 PlanningScene::PlanningScene(const sim::Scenario& scenario, std::vector<sim::ObjectInstance> objects,
-                             double padding) {
+                             double padding)
+    : padding_(padding) {
   sim::SceneInstance inst;
   inst.scenario = &scenario;
   for (sim::ObjectInstance& o : objects) {

@@ -68,6 +68,7 @@ class PlanningScene {
   const std::shared_ptr<const sim::Scene>& modelPtr() const { return model_; }
   WorldPool& worlds() const { return *worlds_; }
   int objectCount() const { return static_cast<int>(X_WO_.size()); }
+  double padding() const { return padding_; }  // m, added to every object's size
   // Index of the object named `name`, -1 if there is none.
   int objectIndex(const std::string& name) const;
 
@@ -75,7 +76,10 @@ class PlanningScene {
   const Eigen::Isometry3d& objectPose(int i) const { return X_WO_.at(i); }
   void setObjectPose(int i, const Eigen::Isometry3d& X_WO);
 
-  // The held object moves with the TCP; touching the gripper's bodies is allowed for it.
+  // The held object moves with the TCP; touching the gripper's bodies is allowed for it. Against
+  // other objects, both padded, it collides only when the unpadded shapes would overlap: its
+  // pose in the gripper is known, and neighbours a grasp was squeezed between must not make
+  // the lift's start invalid (MoveIt pads attached objects by nothing either).
   void attach(int object, const Eigen::Isometry3d& X_TCP_O);
   // Releases the held object where the TCP (at X_W_TCP) has put it.
   void detach(const Eigen::Isometry3d& X_W_TCP);
@@ -101,6 +105,7 @@ class PlanningScene {
   std::vector<Eigen::Isometry3d> X_WO_;
   std::optional<AttachedObject> attached_;
   double gripper_width_ = 0.0;
+  double padding_ = 0.0;
   AllowedCollisions acm_;
 };
 
