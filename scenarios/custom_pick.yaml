@@ -86,6 +86,9 @@ task:
         - type: modify_planning_scene
           name: attach target
           attach: target              # the target moves with the gripper from here on
+        - type: modify_planning_scene
+          name: allow lifting off the table
+          allow: [target, table]      # the padded target reaches into the table it stands on
         - type: move_relative
           name: lift
           direction: [0, 0, 1]

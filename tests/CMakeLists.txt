@@ -43,6 +43,7 @@ graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS gr
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception)
 graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
 graspsim_add_test(tools_episode_test SOURCES tools/episode_test.cc LIBS graspsim_runner)
+graspsim_add_test(tools_task_episode_test SOURCES tools/task_episode_test.cc LIBS graspsim_runner)
 graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 graspsim_runs_cli(tools_cli_test)

@@ -5,7 +5,10 @@
 #include <random>
 
 #include "perception/pipeline.h"
+#include "planner/cartesian_path.h"
+#include "planner/motion_planner.h"
 #include "planner/planning_scene.h"
+#include "planner/time_parameterization.h"
 #include "planner/robot_model.h"
 #include "planner/stages/robot_stages.h"
 #include "sim/camera.h"
@@ -129,6 +132,29 @@ void collectFailures(const planner::task::StageReport& r, std::vector<std::strin
   if (r.children.empty() && r.failures > 0 && !r.comments.empty()) out.push_back(r.comments.front());
 }
 
+// After a failed execution: open the gripper, rise 10 cm and go home, ignoring the target
+// (wherever it went) but not the other obstacles. False, with the outcome set, when that fails.
+bool backOff(Executor& exec, sim::World& world, const planner::RobotModel& robot,
+             planner::PlanningScene scene, int target, const sim::ArmVector& home) {
+  if (!exec.open("back off: open gripper")) return false;
+  scene.allowedCollisions().allow(scene.robotBodies(), {scene.objectBody(target)});
+  const planner::CollisionChecker checker(scene);
+  const planner::CartesianPlanner lines(robot);
+  planner::CartesianPathOptions up_options;
+  up_options.checker = &checker;
+  Eigen::Isometry3d up = world.tcpPose();
+  up.translation().z() += 0.10;
+  const planner::CartesianPathResult rise = lines.plan(world.armQ(), up, up_options);
+  if (rise.path.size() >= 2) {
+    const auto t = planner::timeParameterize(rise.path, robot, {.velocity_scale = 0.2, .acceleration_scale = 0.2});
+    if (!exec.follow(t, "back off: rise")) return false;
+  }
+  const planner::PlanResult r = planner::MotionPlanner(checker).plan(world.armQ(), home, {});
+  if (!r.ok()) return true;  // look from where the arm is
+  const auto t = planner::timeParameterize(r.path, robot, {.velocity_scale = 0.5, .acceleration_scale = 0.5});
+  return exec.follow(t, "back off: home");
+}
+
 bool retryable(EpisodeOutcome o) {
   return o == EpisodeOutcome::kMissedGrasp || o == EpisodeOutcome::kSlipped || o == EpisodeOutcome::kDropped ||
          o == EpisodeOutcome::kPlaceFailed;
@@ -157,6 +183,7 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     if (o.name == sc.task.target) target_spec = &o;
   }
   const double initial_z = world.objectPose(target).translation().z();
+  const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
   Executor exec(world, controller, sc, target, result, wall_start);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
@@ -210,12 +237,16 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
       result.outcome = EpisodeOutcome::kPerceptionMiss;
       result.message = seen.cylinders.empty() ? "perception: no cylinder detected"
                                               : "perception: no detected cylinder has the colour of '" + sc.task.target + "'";
+      record["outcome"] = outcomeName(result.outcome);
+      result.attempts.push_back(record);
       break;
     }
     if (grasps.empty()) {
       result.outcome = EpisodeOutcome::kNoGrasp;
       result.message = "perception: every grasp candidate of the target was rejected";
       for (const std::string& r : seen.grasps.rejections) result.message += "; " + r;
+      record["outcome"] = outcomeName(result.outcome);
+      result.attempts.push_back(record);
       break;
     }
 
@@ -290,8 +321,10 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     if (!ok) record["message"] = result.message;
     result.attempts.push_back(record);
     if (ok || !retryable(result.outcome) || attempt == sc.task.retries) break;
-    result.outcome = EpisodeOutcome::kSuccess;  // try again from where the robot is
+    // Try again: back off so that the arm does not hide the scene, then look and plan anew.
+    result.outcome = EpisodeOutcome::kSuccess;
     result.message.clear();
+    if (!backOff(exec, world, robot, planning, detected, home)) break;
   }
   return finish();
 }

@@ -1,0 +1,183 @@
+#include "tools/task_episode.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "sim/scenario.h"
+#include "tools/task_builder.h"
+
+namespace graspsim::runner {
+namespace {
+
+const sim::Scenario& scenario(const std::string& name) {
+  static std::map<std::string, sim::Scenario> loaded;
+  auto it = loaded.find(name);
+  if (it == loaded.end()) it = loaded.emplace(name, sim::loadScenario("scenarios/" + name + ".yaml")).first;
+  return it->second;
+}
+
+// Runs seeds 1..n with perception in the loop; returns the number of successes and reports
+// every failure.
+int successes(const sim::Scenario& s, int n) {
+  int ok = 0;
+  for (uint64_t seed = 1; seed <= static_cast<uint64_t>(n); ++seed) {
+    const EpisodeResult r = runTaskEpisode(s, seed, {.capture = false});
+    if (r.success()) {
+      ++ok;
+    } else {
+      std::printf("%s seed %llu: %s: %s\n", s.name.c_str(), static_cast<unsigned long long>(seed),
+                  outcomeName(r.outcome), r.message.c_str());
+    }
+  }
+  std::printf("%s: %d of %d\n", s.name.c_str(), ok, n);
+  return ok;
+}
+
+const nlohmann::json* findStage(const nlohmann::json& node, const std::string& name) {
+  if (node.value("name", "") == name) return &node;
+  for (const nlohmann::json& child : node["children"]) {
+    if (const nlohmann::json* found = findStage(child, name)) return found;
+  }
+  return nullptr;
+}
+
+TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
+  const sim::Scenario& s = scenario("pick_cylinder");
+  EXPECT_GE(successes(s, 20), 19);
+  const EpisodeResult r = runTaskEpisode(s, 3, {.capture = false});
+  ASSERT_TRUE(r.success()) << r.message;
+  EXPECT_GE(r.metrics.at("lift_height_m"), s.success.min_lift);
+  EXPECT_LE(r.metrics.at("max_slip_m"), s.success.max_slip);
+  // The grasp was planned from what the camera saw: perception's error is recorded.
+  const nlohmann::json& gt = r.perception.at("gt_errors").at(0);
+  EXPECT_TRUE(gt.at("detected").get<bool>());
+  EXPECT_LT(std::abs(gt.at("radius_err_m").get<double>()), 0.002);
+  EXPECT_GT(r.perception.at("robot_points_removed").get<int>(), 0);
+  EXPECT_GT(r.perception.at("grasp_scores").at("count").get<int>(), 0);
+  // The task tree: every stage of the pick ran and the grasp IK found solutions.
+  const nlohmann::json* ik = findStage(r.task, "grasp pose IK");
+  ASSERT_NE(ik, nullptr);
+  EXPECT_EQ(ik->at("status"), "succeeded");
+  EXPECT_GT(ik->at("solutions").get<int>(), 0);
+  EXPECT_EQ(r.attempts.size(), 1u);
+}
+
+TEST(TaskEpisodeTest, PickAndPlaceWithPerceptionInTheLoop) {
+  const sim::Scenario& s = scenario("pick_place_cylinder");
+  EXPECT_GE(successes(s, 20), 18);
+  const EpisodeResult r = runTaskEpisode(s, 2, {.capture = false});
+  ASSERT_TRUE(r.success()) << r.message;
+  EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
+  EXPECT_LE(r.metrics.at("place_tilt_deg"), s.task.place->max_tilt_deg);
+  const nlohmann::json* release = findStage(r.task, "release");
+  ASSERT_NE(release, nullptr);
+  EXPECT_EQ(release->at("status"), "succeeded");
+}
+
+TEST(TaskEpisodeTest, ClutterWithObstaclesKnownOnlyFromPerception) {
+  EXPECT_GE(successes(scenario("clutter"), 20), 17);
+}
+
+TEST(TaskEpisodeTest, UnreachableTargetFailsAtTheGraspIkStageWithItsReason) {
+  sim::Scenario s = scenario("pick_cylinder");
+  // Table, can and camera moved 2 m away: the camera sees the can, the arm cannot reach it.
+  s.table.center_xy = {2.0, 0.0};
+  s.objects[0].xy = {sim::Distribution::fixed(2.0), sim::Distribution::fixed(0.0)};
+  s.cameras[0].position[0] = sim::Distribution::fixed(2.65);
+  (*s.cameras[0].look_at)[0] = sim::Distribution::fixed(2.0);
+  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  ASSERT_EQ(r.outcome, EpisodeOutcome::kIkFailed) << outcomeName(r.outcome) << ": " << r.message;
+  EXPECT_NE(r.message.find("grasp pose IK: no IK solution for grasp 1 of"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
+  EXPECT_EQ(r.sim_time_s, 0.0);  // nothing was executed
+  const nlohmann::json* ik = findStage(r.task, "grasp pose IK");
+  ASSERT_NE(ik, nullptr);
+  EXPECT_EQ(ik->at("status"), "failed");
+  EXPECT_EQ(ik->at("solutions").get<int>(), 0);
+  EXPECT_FALSE(ik->at("comments").empty());
+  EXPECT_NE(r.task_text.find("grasp pose IK (Generator) failed"), std::string::npos) << r.task_text;
+}
+
+TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
+  sim::Scenario s = scenario("pick_cylinder");
+  // The camera looks away from the table.
+  (*s.cameras[0].look_at)[1] = sim::Distribution::fixed(3.0);
+  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  EXPECT_EQ(r.outcome, EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome) << ": " << r.message;
+  EXPECT_EQ(r.sim_time_s, 0.0);
+}
+
+TEST(TaskEpisodeTest, SameSeedSameResult) {
+  const sim::Scenario& s = scenario("clutter");
+  const EpisodeResult a = runTaskEpisode(s, 5, {.capture = false});
+  const EpisodeResult b = runTaskEpisode(s, 5, {.capture = false});
+  ASSERT_FALSE(a.final_qpos.empty());
+  EXPECT_EQ(a.final_qpos, b.final_qpos);  // exact
+  EXPECT_EQ(toJson(a, false).dump(), toJson(b, false).dump());
+}
+
+TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
+  sim::Scenario s = scenario("pick_cylinder");
+  s.gripper.grip_force = 0.5;  // N per finger: too weak even to close the fingers on the can
+  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  ASSERT_FALSE(r.success());
+  // Every attempt failed in execution; after each the robot backed off, looked again and
+  // planned again: the scenario's two retries.
+  ASSERT_EQ(r.attempts.size(), 3u) << r.attempts.dump();
+  for (const nlohmann::json& a : r.attempts) {
+    EXPECT_EQ(a.at("plan"), "success") << r.attempts.dump();
+    EXPECT_EQ(a.at("outcome"), "missed_grasp") << r.attempts.dump();
+  }
+  s.task.retries = 0;
+  const EpisodeResult once = runTaskEpisode(s, 1, {.capture = false});
+  EXPECT_EQ(once.attempts.size(), 1u);
+  EXPECT_FALSE(once.success());
+}
+
+TEST(TaskEpisodeTest, CustomStageTreeFromTheScenario) {
+  const sim::Scenario& s = scenario("custom_pick");
+  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  ASSERT_TRUE(r.success()) << outcomeName(r.outcome) << ": " << r.message;
+  // The tree is the YAML's: its names, in its order.
+  std::vector<std::string> names;
+  for (const nlohmann::json& child : r.task.at("children")) names.push_back(child.at("name"));
+  EXPECT_EQ(names, (std::vector<std::string>{"current", "open gripper", "move to grasp", "grasp"}));
+  const nlohmann::json* approach = findStage(r.task, "approach");
+  ASSERT_NE(approach, nullptr);
+  EXPECT_EQ(approach->at("type"), "PropagatingBackward");
+}
+
+TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsAnErrorNamingItsLine) {
+  const std::string yaml = R"(
+name: custom_place
+robot: {model: ../models/ur5e_gripper.xml, base: {position: [0, 0, 0], yaw_deg: 180}, home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]}
+table: {size: [1.1, 1.2], center: [0.35, 0.0]}
+objects:
+  - {name: can, shape: cylinder, radius: 0.03, height: 0.1, mass: 0.3, position: [0.5, 0.0]}
+cameras:
+  - {name: front, resolution: [640, 480], fovy_deg: 58, position: [1.1, 0.0, 0.65], look_at: [0.45, 0.0, 0.0]}
+task:
+  type: custom
+  target: can
+  place: {region: {x: [0.4, 0.5], y: [-0.2, -0.1]}}
+  stages:
+    - {type: current_state}
+    - type: compute_ik
+      children:
+        - {type: generate_place_pose}
+)";
+  const sim::Scenario s = sim::parseScenario(yaml, "scenarios/custom_place.yaml");
+  try {
+    runTaskEpisode(s, 1, {.capture = false});
+    FAIL() << "expected a TaskBuildError";
+  } catch (const TaskBuildError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenarios/custom_place.yaml:17:11:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("generate_place_pose"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace graspsim::runner
