@@ -96,11 +96,15 @@ int run(const RunArgs& args) {
   writeJson(runner::toJson(result), dir / "result.json");
   if (result.has_frame) writeFrame(result.frame, dir);
   if (args.explain && !result.task_text.empty()) std::cout << result.task_text;
-  std::cout << fmt::format("{} seed {}: {}{}{} (sim {:.2f} s, wall {:.2f} s, lift {:.1f} mm, slip {:.2f} mm) -> {}\n",
-                           scenario.name, seed, runner::outcomeName(result.outcome),
-                           result.message.empty() ? "" : ": ", result.message, result.sim_time_s,
-                           result.wall_time_s, result.metrics.count("lift_height_m") ? result.metrics.at("lift_height_m") * 1000 : 0.0,
-                           result.metrics.count("max_slip_m") ? result.metrics.at("max_slip_m") * 1000 : 0.0,
+  std::string figures = fmt::format("sim {:.2f} s, wall {:.2f} s", result.sim_time_s, result.wall_time_s);
+  const auto mm = [&](const char* metric, const char* label) {
+    if (result.metrics.count(metric)) figures += fmt::format(", {} {:.1f} mm", label, result.metrics.at(metric) * 1000);
+  };
+  mm("lift_height_m", "lift");
+  mm("max_slip_m", "slip");
+  mm("place_error_m", "place error");
+  std::cout << fmt::format("{} seed {}: {}{}{} ({}) -> {}\n", scenario.name, seed, runner::outcomeName(result.outcome),
+                           result.message.empty() ? "" : ": ", result.message, figures,
                            (dir / "result.json").string());
   return result.success() ? kExitSuccess : kExitEpisodeFailed;
 }

@@ -126,8 +126,11 @@ TEST_F(CollisionCheckerTest, HeldObjectMovesWithTheTcp) {
   Eigen::Isometry3d X_W_lifted = X_W_grasp;
   X_W_lifted.translation().z() += 0.10;
   EXPECT_TRUE(held.isValid(solve(X_W_lifted), &why)) << why;
-  // Carried up to the post, the can hits it while the gripper itself stays clear.
-  const ArmVector q_at_post = solve(sideGrasp(0.37, 0.25, 0.20));
+  // Carried up to the post, the can hits it while the gripper itself stays clear. The padded
+  // shapes already overlap 1 cm away; the held can collides only where the true shapes do.
+  const ArmVector q_near_post = solve(sideGrasp(0.37, 0.25, 0.20));  // 1 cm between the true shapes
+  EXPECT_TRUE(held.isValid(q_near_post, &why)) << why;
+  const ArmVector q_at_post = solve(sideGrasp(0.39, 0.25, 0.20));    // 1 cm into the post
   EXPECT_TRUE(CollisionChecker(scene_).isValid(q_at_post, &why)) << why;
   EXPECT_FALSE(held.isValid(q_at_post, &why));
   EXPECT_EQ(why, "'can' vs 'post'");

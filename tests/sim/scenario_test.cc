@@ -1468,8 +1468,8 @@ TEST(BundledScenarioTest, CustomPickSpellsOutAPick) {
   EXPECT_EQ(grasp.name, "grasp");
   std::vector<std::string> types;
   for (const StageSpec& c : grasp.children) types.push_back(c.type);
-  EXPECT_EQ(types, (std::vector<std::string>{"move_relative", "compute_ik", "modify_planning_scene",
-                                             "gripper", "modify_planning_scene", "move_relative"}));
+  EXPECT_EQ(types, (std::vector<std::string>{"move_relative", "compute_ik", "modify_planning_scene", "gripper",
+                                             "modify_planning_scene", "modify_planning_scene", "move_relative"}));
   const StageSpec& approach = grasp.children[0];
   EXPECT_EQ(approach.vec("direction"), (std::vector<double>{0, 0, 1}));
   EXPECT_EQ(approach.text("frame", "world"), "tcp");
@@ -1480,7 +1480,8 @@ TEST(BundledScenarioTest, CustomPickSpellsOutAPick) {
   EXPECT_EQ(grasp.children[2].texts("allow"), (std::vector<std::string>{"fingers", "target"}));
   EXPECT_EQ(grasp.children[3].text("width"), "close");
   EXPECT_EQ(grasp.children[4].text("attach"), "target");
-  const StageSpec& lift = grasp.children[5];
+  EXPECT_EQ(grasp.children[5].texts("allow"), (std::vector<std::string>{"target", "table"}));
+  const StageSpec& lift = grasp.children[6];
   EXPECT_EQ(lift.text("frame", "world"), "world");
   EXPECT_EQ(lift.number("min_distance"), 0.10);
   EXPECT_EQ(lift.number("max_distance"), 0.15);

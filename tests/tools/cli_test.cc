@@ -124,6 +124,27 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   EXPECT_EQ(readText(out / "cloud.ply").rfind("ply\n", 0), 0u);
 }
 
+TEST_F(CliTest, RunPlansWithPerceptionAndExplainsTheTaskTree) {
+  const fs::path out = dir_ / "task";
+  const CliRun r = runCli("run scenarios/pick_cylinder.yaml --seed 4 --explain --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // --explain prints the stage tree, indented, with each stage's counts.
+  EXPECT_NE(r.output.find("pick (SerialContainer) succeeded"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n    grasp pose IK (Generator) succeeded"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readText(out / "result.json"));
+  EXPECT_EQ(j["outcome"], "success");
+  EXPECT_EQ(j["task"]["name"], "pick");
+  EXPECT_EQ(j["task"]["status"], "succeeded");
+  EXPECT_FALSE(j["task"]["children"].empty());
+  for (const char* key : {"name", "type", "status", "solutions", "failures", "time_ms", "min_cost", "max_cost", "comments"}) {
+    EXPECT_TRUE(j["task"].contains(key)) << key;
+  }
+  EXPECT_TRUE(j["perception"]["gt_errors"][0]["detected"].get<bool>());
+  EXPECT_GT(j["perception"]["grasp_scores"]["count"].get<int>(), 0);
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_EQ(j["attempts"].size(), 1u);
+}
+
 TEST_F(CliTest, PlanWritesPlanningStatistics) {
   const fs::path out = dir_ / "plan";
   const CliRun r = runCli("plan scenarios/pick_cylinder.yaml --queries 4 --seed 2 --out " + out.string());
