@@ -35,3 +35,9 @@ endif()
 add_executable(planning_bench planning_bench.cc)
 target_compile_options(planning_bench PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(planning_bench PRIVATE graspsim_planner benchmark::benchmark)
+
+# Not a Google Benchmark: grasp success and episode wall time over many seeds, perception and
+# the stage machine against the oracle (bench/RESULTS.md).
+add_executable(episode_suite episode_suite.cc)
+target_compile_options(episode_suite PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(episode_suite PRIVATE graspsim_runner)

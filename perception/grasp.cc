@@ -62,8 +62,9 @@ float fingerClearance(const GraspCandidate& grasp, const GripperSpec& gripper,
 
 std::string describeStrokeRejection(int index, float width, float max_stroke) {
   char text[160];
-  std::snprintf(text, sizeof(text), "cylinder %d: width %.1f mm (2 r + clearance) exceeds the gripper stroke %.1f mm",
-                index, 1000 * width, 1000 * max_stroke);
+  std::snprintf(text, sizeof(text),
+                "cylinder %d: width %.1f mm (2 r + minimum clearance) exceeds the gripper stroke %.1f mm", index,
+                1000 * width, 1000 * max_stroke);
   return text;
 }
 
@@ -79,9 +80,10 @@ std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperS
 void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int index, const std::vector<int>& target,
                        const Eigen::Vector3f& viewpoint, const GraspOptions& options, GraspPlan& plan) {
   const GripperSpec& gripper = options.gripper;
-  const float width = 2 * cylinder.radius + gripper.clearance;
-  if (width > gripper.max_stroke || width < gripper.min_stroke) {
-    plan.rejections.push_back(describeStrokeRejection(index, width, gripper.max_stroke));
+  const float tightest = 2 * cylinder.radius + gripper.min_clearance;
+  const float width = std::min(2 * cylinder.radius + gripper.clearance, gripper.max_stroke);
+  if (tightest > gripper.max_stroke || width < gripper.min_stroke) {
+    plan.rejections.push_back(describeStrokeRejection(index, tightest, gripper.max_stroke));
     return;
   }
   const Eigen::Vector3f& axis = cylinder.axis;

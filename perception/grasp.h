@@ -14,6 +14,10 @@ namespace graspsim::perception {
 struct GripperSpec {
   float max_stroke = 0.085f, min_stroke = 0.0f;  // m, opening between the finger pads
   float clearance = 0.006f;  // m added to the diameter for the approach (a 77.5 mm mug still fits)
+  // Objects within the stroke but closer to it than `clearance` are approached fully open as
+  // long as this much is left; wider ones are rejected. (pick_cylinder's cans reach 80 mm: with
+  // 6 mm required, 2 of 100 seeds had no grasp, the oracle picked them fully open.)
+  float min_clearance = 0.003f;
   float finger_length = 0.045f;    // m, along the approach, from the palm to the tip
   float finger_tip_beyond_tcp = 0.01f;  // m the tips reach past the TCP along the approach
   float finger_width = 0.02f;      // m, along the TCP x axis

@@ -22,9 +22,10 @@ bool excludedByModel(const mjModel* m, int body1, int body2) {
       (weld1 == parent2 || weld2 == parent1)) {
     return true;
   }
+  // MuJoCo 2.2 encodes an <exclude> as ((body1 + 1) << 16) + body2 + 1, body1 < body2.
   const int lo = std::min(body1, body2), hi = std::max(body1, body2);
   for (int i = 0; i < m->nexclude; ++i) {
-    if (m->exclude_signature[i] == (lo << 16) + hi) return true;
+    if (m->exclude_signature[i] == ((lo + 1) << 16) + hi + 1) return true;
   }
   return false;
 }
@@ -77,7 +78,10 @@ void CollisionChecker::listPairs() {
     }
   }
   if (held >= 0) {
-    for (int w : world) add(held, w, w == ids.table_geom ? 0.0 : 2 * ps.padding());
+    for (int w : world) {
+      const bool object = std::find(ids.object_geom.begin(), ids.object_geom.end(), w) != ids.object_geom.end();
+      add(held, w, object ? 2 * ps.padding() : 0.0);
+    }
     for (int r : robot) {
       const int b = m->geom_bodyid[r];
       if (m->body_weldid[b] == 0) continue;
@@ -112,8 +116,8 @@ bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
     }
   }
   ++checks_;
-  WorldPool& pool = planning_scene_.worlds();
-  sim::World* w = pool.acquire();
+  const WorldPool::Lease lease(planning_scene_.worlds());
+  sim::World* w = lease.world();
   const mjModel* m = scene().model();
   mjData* d = w->data();
   const sim::SceneIds& ids = scene().ids();
@@ -126,14 +130,16 @@ bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
   for (std::size_t k = 0; k < pairs_.size() && hit < 0; ++k) {
     int g1 = pairs_[k].geom1, g2 = pairs_[k].geom2;
     const Eigen::Map<const Eigen::Vector3d> p1(d->geom_xpos + 3 * g1), p2(d->geom_xpos + 3 * g2);
-    if ((p1 - p2).norm() > m->geom_rbound[g1] + m->geom_rbound[g2]) continue;
+    // MuJoCo's own prefilter; a plane's bound is 0 (unbounded) and always passes.
+    const double r1 = m->geom_rbound[g1], r2 = m->geom_rbound[g2];
+    if (r1 > 0 && r2 > 0 && (p1 - p2).norm() > r1 + r2) continue;
     if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
+    // Margin 0: the planning model's geoms have none; padding is in their sizes.
     const int n = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]](m, d, contacts, g1, g2, 0.0);
     for (int c = 0; c < n && hit < 0; ++c) {
       if (contacts[c].dist < -pairs_[k].allowed_depth) hit = static_cast<int>(k);
     }
   }
-  pool.release(w);
   if (hit < 0) return true;
   if (why != nullptr) {
     // Built by appending: GCC 12 -O3 warns falsely (-Wrestrict) on a chain of '+'.

@@ -43,16 +43,18 @@ class CollisionChecker : public ValidityChecker {
 
   const PlanningScene& planningScene() const { return planning_scene_; }
   const sim::Scene& scene() const { return planning_scene_.model(); }
-  // Geom pairs tested per check (at most).
-  int pairCount() const { return static_cast<int>(pairs_.size()); }
-  // Number of isValid calls so far (all threads).
-  long checks() const;
-
- private:
   struct GeomPair {
     int geom1, geom2;  // the robot's (or the held object's) first, as `why` names them
     double allowed_depth = 0.0;  // m of penetration that is not a collision (padded vs padded)
   };
+  // The geom pairs a check tests, in order.
+  const std::vector<GeomPair>& pairs() const { return pairs_; }
+  int pairCount() const { return static_cast<int>(pairs_.size()); }
+  // Number of collision tests so far (all threads; configurations outside the joint limits
+  // are rejected before and not counted).
+  long checks() const;
+
+ private:
   void listPairs();
   // Writes the object geoms' poses (moved and attached objects) after mj_kinematics.
   void placeObjects(mjData* d) const;

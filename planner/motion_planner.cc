@@ -297,20 +297,34 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
 PlanResult MotionPlanner::planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP,
                                      const UrIk& ik, const PlannerOptions& options) const {
   const auto t0 = std::chrono::steady_clock::now();
-  const ValidIkResult goals = validIkSolutions(ik, checker_, X_W_TCP, start);
   PlanResult result;
+  if (!(options.time_budget_s > 0)) {
+    result.status = PlanStatus::kInvalidRequest;
+    result.message = "time budget must be positive";
+    return result;
+  }
+  const ValidIkResult goals = validIkSolutions(ik, checker_, X_W_TCP, start);
   if (!goals.ok()) {
     result.status = goals.kinematic_solutions == 0 ? PlanStatus::kNoIk : PlanStatus::kGoalInCollision;
     result.message = "goal pose: " + goals.comment;
     result.planning_time_s = secondsSince(t0);
     return result;
   }
-  for (const ArmVector& goal : goals.solutions) {
-    PlannerOptions remaining = options;
-    remaining.time_budget_s = options.time_budget_s - secondsSince(t0);
-    if (remaining.time_budget_s <= 0) break;
-    result = plan(start, goal, remaining);
-    if (result.ok() || result.status == PlanStatus::kStartInCollision) break;
+  // An equal share of the budget per goal, nearest first: a timed-out search must not leave the
+  // other IK branches untried.
+  const std::size_t n = goals.solutions.size();
+  result.status = PlanStatus::kTimeout;
+  result.message = "no path to any of " + std::to_string(n) + " IK solutions within " +
+                   std::to_string(options.time_budget_s) + " s";
+  for (std::size_t k = 0; k < n; ++k) {
+    PlannerOptions share = options;
+    share.time_budget_s = (options.time_budget_s - secondsSince(t0)) / static_cast<double>(n - k);
+    if (share.time_budget_s <= 0) break;
+    const PlanResult r = plan(start, goals.solutions[k], share);
+    if (r.ok() || r.status == PlanStatus::kStartInCollision) {
+      result = r;
+      break;
+    }
   }
   result.planning_time_s = secondsSince(t0);
   return result;

@@ -62,9 +62,9 @@ class MotionPlanner {
   explicit MotionPlanner(const CollisionChecker& checker) : MotionPlanner(checker.scene(), checker) {}
 
   PlanResult plan(const ArmVector& start, const ArmVector& goal, const PlannerOptions& options) const;
-  // To a TCP pose: plans to the collision-free IK solutions nearest the start first, within one
-  // time budget. kNoIk when no configuration reaches the pose, kGoalInCollision when all do
-  // collide.
+  // To a TCP pose: plans to the collision-free IK solutions nearest the start first, each with
+  // an equal share of what is left of one time budget. kNoIk when no configuration reaches the
+  // pose, kGoalInCollision when all that do collide.
   PlanResult planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP, const UrIk& ik,
                         const PlannerOptions& options) const;
   // Joint interpolation (MTC's JointInterpolationPlanner) for short moves in free space: the

@@ -35,11 +35,25 @@ class AllowedCollisions {
 };
 
 // Planner-owned mjData over one planning model, lent to one check at a time (thread-safe). All
-// scenes copied from one PlanningScene share it: making an mjData costs about a millisecond
-// (MuJoCo clears its whole arena), more than a hundred checks.
+// scenes copied from one PlanningScene share it: with a pool per checker, the stage machine's
+// checkers (one per scene change and solution) each made their own, and the pick of
+// pick_cylinder seed 1 took 1.79 s wall instead of 0.53 s.
 class WorldPool {
  public:
   explicit WorldPool(std::shared_ptr<const sim::Scene> model) : model_(std::move(model)) {}
+  // Borrows a World for its lifetime, and returns it also when the borrower throws.
+  class Lease {
+   public:
+    explicit Lease(WorldPool& pool) : pool_(pool), world_(pool.acquire()) {}
+    ~Lease() { pool_.release(world_); }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    sim::World* world() const { return world_; }
+
+   private:
+    WorldPool& pool_;
+    sim::World* world_;
+  };
   sim::World* acquire();
   void release(sim::World* world);
 

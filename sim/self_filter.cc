@@ -1,5 +1,6 @@
 #include "sim/self_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,7 +25,7 @@ double distanceToGeom(int type, const mjtNum* size, const Eigen::Vector3d& p) {
       const Eigen::Vector3d q = p.cwiseAbs() - Eigen::Vector3d(size[0], size[1], size[2]);
       return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
     }
-    default: return std::numeric_limits<double>::infinity();  // the robot has no other shapes
+    default: return p.norm();  // other shapes (meshes): their bounding sphere, checked by the caller
   }
 }
 

@@ -41,12 +41,13 @@ std::string Executor::targetName() const { return world_.scene().instance().obje
 
 bool Executor::settleGripper(double max_s) {
   constexpr double kStillFor = 0.1, kStillSpeed = 1e-3;  // s, m/s
+  const double dt = world_.model()->opt.timestep;
   double still = 0, prev = world_.gripperWidth();
   const double start = now();
   while (now() - start < max_s && still < kStillFor) {
     if (!step()) return false;
     const double w = world_.gripperWidth();
-    still = std::abs(w - prev) / 0.001 < kStillSpeed ? still + 0.001 : 0.0;
+    still = std::abs(w - prev) / dt < kStillSpeed ? still + dt : 0.0;
     prev = w;
   }
   return true;
@@ -59,14 +60,17 @@ bool Executor::close(const std::string& stage) {
   result_.metrics["grip_width_m"] = world_.gripperWidth();
   const sim::PadContacts pads = sim::padContacts(world_, target_);
   if (!pads.both() || world_.gripperWidth() < 0.002) {
-    const char* which = !pads.left && !pads.right ? "neither pad touches"
-                        : pads.left                ? "the right pad does not touch"
-                                                   : "the left pad does not touch";
+    const char* which = pads.both()                 ? "the fingers closed completely on"
+                        : !pads.left && !pads.right ? "neither pad touches"
+                        : pads.left                 ? "the right pad does not touch"
+                                                    : "the left pad does not touch";
     return fail(EpisodeOutcome::kMissedGrasp,
                 fmt::format("after closing, {} '{}' (width {})", which, targetName(), mm(world_.gripperWidth())));
   }
-  // From here on the target is tracked relative to the TCP.
+  // From here on the target is tracked relative to the TCP; slip counts from this grasp.
   X_TCP_O_ = world_.tcpPose().inverse() * world_.objectPose(target_);
+  max_slip_ = 0.0;
+  grasp_height_ = world_.objectPose(target_).translation().z();
   return finish(true, "");
 }
 

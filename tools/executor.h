@@ -38,7 +38,8 @@ class Executor {
 
   double now() const { return world_.data()->time; }
   bool holding() const { return X_TCP_O_.has_value(); }
-  double maxSlip() const { return max_slip_; }
+  double maxSlip() const { return max_slip_; }             // since the last grasp
+  double graspHeight() const { return grasp_height_; }     // target's z when last grasped, m
   double controlMs() const { return control_ms_; }
 
  private:
@@ -58,7 +59,7 @@ class Executor {
   EpisodeResult& result_;
   Clock::time_point wall_start_, stage_clock_;
   std::optional<Eigen::Isometry3d> X_TCP_O_;  // the target in the TCP frame while held
-  double max_slip_ = 0.0, control_ms_ = 0.0;
+  double max_slip_ = 0.0, control_ms_ = 0.0, grasp_height_ = 0.0;
   long steps_ = 0;
 };
 

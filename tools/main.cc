@@ -5,7 +5,7 @@
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
-// 2 bad input or usage.
+// 2 bad input or usage, 3 an internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -33,7 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace graspsim;
 
-constexpr int kExitSuccess = 0, kExitEpisodeFailed = 1, kExitBadInput = 2;
+constexpr int kExitSuccess = 0, kExitEpisodeFailed = 1, kExitBadInput = 2, kExitInternalError = 3;
 
 // Writes rgb.png, depth.png (16-bit, millimetres, 0 = no return) and cloud.ply (world frame).
 void writeFrame(const sim::RgbdFrame& f, const fs::path& dir) {
@@ -176,8 +176,9 @@ int main(int argc, char** argv) {
     if (perceive_cmd->parsed()) return runner::perceiveCommand(perceive_args);
     if (plan_cmd->parsed()) return runner::planCommand(plan_args);
   } catch (const std::exception& e) {
-    std::cerr << "graspsim: error: " << e.what() << "\n";
-    return kExitBadInput;
+    // Bad input is reported where it is read; anything else reaching here is our bug.
+    std::cerr << "graspsim: internal error: " << e.what() << "\n";
+    return kExitInternalError;
   }
   return kExitSuccess;
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <vector>
@@ -97,8 +98,17 @@ int planCommand(const PlanArgs& args) {
     return 2;
   }
   const uint64_t seed = args.seed.value_or(scenario.seed);
-  const sim::SceneInstance instance = sim::sample(scenario, seed);
-  planner::CollisionChecker checker(planner::PlanningScene(scenario, instance.objects));
+  std::optional<planner::PlanningScene> planning;
+  try {
+    planning.emplace(scenario, sim::sample(scenario, seed).objects);
+  } catch (const sim::SampleError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const sim::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  planner::CollisionChecker checker(std::move(*planning));
   const std::shared_ptr<const sim::Scene>& scene = checker.planningScene().modelPtr();
   planner::MotionPlanner motion_planner(checker);
   std::mt19937_64 rng(seed);

@@ -102,7 +102,13 @@ class CustomBuilder {
 
   static bool generatesStart(const sim::StageSpec& s) {
     if (s.type == "compute_ik" || s.type == "current_state" || s.type == "fixed_state") return true;
-    if (s.type == "serial" || s.type == "alternatives" || s.type == "fallbacks") {
+    if (s.type == "serial") {  // leading backward stages take their start from what follows
+      for (const sim::StageSpec& c : s.children) {
+        if (c.type != "move_relative") return generatesStart(c);
+      }
+      return false;
+    }
+    if (s.type == "alternatives" || s.type == "fallbacks") {
       return !s.children.empty() && generatesStart(s.children.front());
     }
     return false;

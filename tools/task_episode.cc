@@ -92,7 +92,10 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
   return objects;
 }
 
-std::vector<st::GraspOption> graspsFor(const perception::GraspPlan& plan, int cylinder) {
+// The target's candidates, best first; the width between the pads once closed is the
+// detected diameter.
+std::vector<st::GraspOption> graspsFor(const perception::PerceptionResult& seen, int cylinder) {
+  const perception::GraspPlan& plan = seen.grasps;
   std::vector<st::GraspOption> out;
   for (const perception::GraspCandidate& g : plan.candidates) {
     if (g.cylinder != cylinder || out.size() >= kMaxGrasps) continue;
@@ -100,7 +103,7 @@ std::vector<st::GraspOption> graspsFor(const perception::GraspPlan& plan, int cy
     o.X_W_TCP.translation() = g.position.cast<double>();
     o.X_W_TCP.linear() = g.orientation.cast<double>().toRotationMatrix();
     o.score = g.score;
-    o.width = g.width;
+    o.width = 2.0 * seen.cylinders[static_cast<std::size_t>(cylinder)].radius;
     out.push_back(o);
   }
   return out;
@@ -175,14 +178,15 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
   sim::World world(scene);
   sim::Renderer renderer(scene);
   result.timings_ms["build"] = msSince(t);
-  if (instance.cameras.empty()) throw std::invalid_argument(sc.file + ": error: the stage machine perceives; the scenario has no camera");
+  if (instance.cameras.empty()) {
+    throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: the stage machine perceives through the first camera");
+  }
 
   const int target = instance.targetIndex();
   const sim::ObjectSpec* target_spec = nullptr;
   for (const sim::ObjectSpec& o : sc.objects) {
     if (o.name == sc.task.target) target_spec = &o;
   }
-  const double initial_z = world.objectPose(target).translation().z();
   const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
   Executor exec(world, controller, sc, target, result, wall_start);
@@ -218,7 +222,7 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     for (std::size_t i = 0; i < now_true.objects.size(); ++i) now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
     double colour_distance = 0;
     const int detected = matchTarget(cloud, seen.cylinders, target_spec->rgba, colour_distance);
-    const std::vector<st::GraspOption> grasps = detected >= 0 ? graspsFor(seen.grasps, detected) : std::vector<st::GraspOption>{};
+    const std::vector<st::GraspOption> grasps = detected >= 0 ? graspsFor(seen, detected) : std::vector<st::GraspOption>{};
     nlohmann::json perceived = {{"robot_points_removed", self_points},
                                 {"cylinders", seen.cylinders.size()},
                                 {"clusters", seen.clusters.size()},
@@ -306,7 +310,7 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     } else if (ok && exec.holding()) {
       ok = exec.hold(sc.task.hold, "hold");
       if (ok) {
-        const double lift = world.objectPose(target).translation().z() - initial_z;
+        const double lift = world.objectPose(target).translation().z() - exec.graspHeight();
         result.metrics["lift_height_m"] = lift;
         result.metrics["max_slip_m"] = exec.maxSlip();
         if (exec.maxSlip() > sc.success.max_slip || lift < sc.success.min_lift) {

@@ -88,6 +88,19 @@ TEST(Grasp, WideCylinderIsRejectedForTheStroke) {
       << r.grasps.rejections[0];
 }
 
+TEST(Grasp, CylinderNearTheStrokeIsApproachedFullyOpen) {
+  testing::SceneSpec spec;
+  spec.radius = 0.0405;  // 81 mm: less than the 6 mm clearance left, more than the 3 mm minimum
+  spec.height = 0.12;
+  const PerceptionResult r = perceive(spec);
+  ASSERT_EQ(r.cylinders.size(), 1u);
+  ASSERT_FALSE(r.grasps.candidates.empty()) << (r.grasps.rejections.empty() ? "" : r.grasps.rejections[0]);
+  for (const GraspCandidate& g : r.grasps.candidates) EXPECT_FLOAT_EQ(g.width, GripperSpec{}.max_stroke);
+  spec.radius = 0.042;  // 84 mm + 3 mm > 85 mm
+  const PerceptionResult wide = perceive(spec);
+  EXPECT_TRUE(wide.grasps.candidates.empty());
+}
+
 TEST(Grasp, TemporalFilterBlendsMatchingCandidates) {
   GraspCandidate previous;
   previous.cylinder = 0;

@@ -86,6 +86,27 @@ TEST_F(CollisionCheckerTest, AgreesWithMujocoCollisionOnRandomConfigurations) {
   EXPECT_GT(checker.pairCount(), 0);
 }
 
+// The model's <exclude> pairs (wrist 1 vs wrist 3, finger vs finger) and parent-child pairs are
+// not tested; non-adjacent links are.
+TEST_F(CollisionCheckerTest, ListsThePairsMujocoWouldTestAndNoOthers) {
+  const CollisionChecker checker(scene_);
+  const mjModel* m = scene_.model().model();
+  auto body = [&](const char* name) { return mj_name2id(m, mjOBJ_BODY, name); };
+  auto listed = [&](int b1, int b2) {
+    for (const auto& p : checker.pairs()) {
+      const int a = m->geom_bodyid[p.geom1], b = m->geom_bodyid[p.geom2];
+      if ((a == b1 && b == b2) || (a == b2 && b == b1)) return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(listed(body("wrist_1_link"), body("wrist_3_link")));
+  EXPECT_FALSE(listed(body("finger_left"), body("finger_right")));
+  EXPECT_FALSE(listed(body("forearm_link"), body("wrist_1_link")));  // parent and child
+  EXPECT_TRUE(listed(body("upper_arm_link"), body("wrist_2_link")));
+  EXPECT_TRUE(listed(body("finger_left"), body("base_link")) || listed(body("finger_left"), body("shoulder_link")));
+  EXPECT_TRUE(listed(body("wrist_3_link"), 0));  // the table
+}
+
 TEST_F(CollisionCheckerTest, FingersTouchOnlyWhatTheyAreAllowedTo) {
   const ArmVector q_can = solve(sideGrasp(0.5, 0.03, 0.06));  // the right finger inside the can
   std::string why;
