@@ -1,5 +1,6 @@
 #include "tools/task_episode.h"
 
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -78,15 +79,30 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
     if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) != p.cylinder_cluster.end()) {
       continue;
     }
-    Eigen::AlignedBox3d box;
-    for (int i : p.clusters[k]) box.extend(cloud.points[static_cast<std::size_t>(i)].cast<double>());
+    // The box is aligned with the cluster's principal axes in the table plane: a yawed box's
+    // world-aligned bound would reach up to 41% further out and block grasps next to it.
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (int i : p.clusters[k]) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
+    mean /= static_cast<double>(p.clusters[k].size());
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (int i : p.clusters[k]) {
+      const Eigen::Vector2d d = cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>() - mean;
+      cov += d * d.transpose();
+    }
+    const Eigen::Matrix2d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    R.topLeftCorner<2, 2>() = axes;
+    if (R.determinant() < 0) R.col(1) = -R.col(1);
+    Eigen::AlignedBox3d box;  // in the box frame
+    for (int i : p.clusters[k]) box.extend(R.transpose() * cloud.points[static_cast<std::size_t>(i)].cast<double>());
     box.min().z() = table_height;
     sim::ObjectInstance o;
     o.name = "cluster_" + std::to_string(k);
     o.shape = sim::ShapeKind::kBox;
     o.size = box.sizes().cwiseMax(0.01);
     o.height = o.size.z();
-    o.X_WO.translation() = box.center();
+    o.X_WO.linear() = R;
+    o.X_WO.translation() = R * box.center();
     objects.push_back(o);
   }
   return objects;
