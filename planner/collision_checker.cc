@@ -64,12 +64,12 @@ void CollisionChecker::listPairs() {
     if (g == held) continue;
     (scene().isRobotBody(m->geom_bodyid[g]) ? robot : world).push_back(g);
   }
-  auto add = [&](int g1, int g2, double allowed_depth = 0.0) {
+  auto add = [&](int g1, int g2, double allowed_depth = 0.0, bool self = false) {
     const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
     if (!compatible(m, g1, g2) || acm.allowed(b1, b2)) return;
     const int t1 = m->geom_type[g1], t2 = m->geom_type[g2];
     if (mjCOLLISIONFUNC[std::min(t1, t2)][std::max(t1, t2)] == nullptr) return;
-    pairs_.push_back({g1, g2, allowed_depth});
+    pairs_.push_back({g1, g2, allowed_depth, self});
   };
   // Most invalid states touch the table or an object: those pairs first, so checks stop early.
   for (int w : world) {
@@ -91,7 +91,7 @@ void CollisionChecker::listPairs() {
   for (std::size_t i = 0; i < robot.size(); ++i) {
     for (std::size_t j = i + 1; j < robot.size(); ++j) {
       const int b1 = m->geom_bodyid[robot[i]], b2 = m->geom_bodyid[robot[j]];
-      if (b1 != b2 && !excludedByModel(m, b1, b2)) add(robot[i], robot[j]);
+      if (b1 != b2 && !excludedByModel(m, b1, b2)) add(robot[i], robot[j], 0.0, true);
     }
   }
 }
@@ -106,6 +106,30 @@ void CollisionChecker::placeObjects(mjData* d) const {
   if (const auto& held = planning_scene_.attached()) {
     setPose(d, ids.object_geom[held->object], sim::sitePose(scene().model(), d, ids.tcp_site) * held->X_TCP_O);
   }
+}
+
+double CollisionChecker::clearance(const ArmVector& q, double max_distance) const {
+  const WorldPool::Lease lease(planning_scene_.worlds());
+  const mjModel* m = scene().model();
+  mjData* d = lease.world()->data();
+  const sim::SceneIds& ids = scene().ids();
+  for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
+  d->qpos[ids.finger_left_qpos] = d->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
+  mj_kinematics(m, d);
+  placeObjects(d);
+  mjContact contacts[mjMAXCONPAIR];
+  double nearest = max_distance;
+  for (const GeomPair& pair : pairs_) {
+    if (pair.self) continue;
+    int g1 = pair.geom1, g2 = pair.geom2;
+    const Eigen::Map<const Eigen::Vector3d> p1(d->geom_xpos + 3 * g1), p2(d->geom_xpos + 3 * g2);
+    const double r1 = m->geom_rbound[g1], r2 = m->geom_rbound[g2];
+    if (r1 > 0 && r2 > 0 && (p1 - p2).norm() > r1 + r2 + nearest) continue;
+    if (m->geom_type[g1] > m->geom_type[g2]) std::swap(g1, g2);
+    const int n = mjCOLLISIONFUNC[m->geom_type[g1]][m->geom_type[g2]](m, d, contacts, g1, g2, nearest);
+    for (int c = 0; c < n; ++c) nearest = std::min(nearest, contacts[c].dist + pair.allowed_depth);
+  }
+  return nearest;
 }
 
 bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {

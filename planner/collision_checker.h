@@ -41,11 +41,19 @@ class CollisionChecker : public ValidityChecker {
   // given) says what is wrong, e.g. "'wrist_3_link' vs 'table'".
   bool isValid(const ArmVector& q, std::string* why = nullptr) const override;
 
+  // Distance (m) from the robot (and what it holds) to the nearest obstacle at q, up to
+  // `max_distance` (returned when nothing is nearer); negative when they penetrate. Self pairs
+  // do not count: some links always sit a few millimetres apart. Uses MuJoCo's collision functions with
+  // max_distance as the margin, so it is exact for primitive pairs and as good as MPR for the
+  // others.
+  double clearance(const ArmVector& q, double max_distance) const;
+
   const PlanningScene& planningScene() const { return planning_scene_; }
   const sim::Scene& scene() const { return planning_scene_.model(); }
   struct GeomPair {
     int geom1, geom2;  // the robot's (or the held object's) first, as `why` names them
     double allowed_depth = 0.0;  // m of penetration that is not a collision (padded vs padded)
+    bool self = false;           // both on the robot
   };
   // The geom pairs a check tests, in order.
   const std::vector<GeomPair>& pairs() const { return pairs_; }

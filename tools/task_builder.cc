@@ -13,6 +13,11 @@ namespace {
 
 constexpr double kTransitBudgetS = 1.0;  // OMPL budget of one free-space query
 constexpr int kIkSolutionsPerGrasp = 4;
+// Complete grasps (approach to lift) the pipelines keep, in the order of the perception scores.
+// The goal side of a Connect is enumerated in full, and each of its solutions is carried through
+// the rest of the task: without a limit pick_place_cylinder seed 3 planned all 46 grasps through
+// its transport (235 of 310 ms).
+constexpr std::size_t kGraspSolutions = 10;
 
 planner::PlannerOptions transitOptions(double budget = kTransitBudgetS, const std::string& planner = "RRTConnect") {
   planner::PlannerOptions o;
@@ -41,6 +46,7 @@ void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& s
   t.emplace<st::Gripper>("open gripper", ctx, false);
   t.emplace<st::Connect>("move to pre-grasp", ctx, transitOptions());
   auto& grasp = t.emplace<task::SerialContainer>("grasp");
+  grasp.setMaxSolutions(kGraspSolutions);
   grasp.emplace<st::MoveRelativeBackward>(
       "approach", ctx, st::RelativeMotion{Eigen::Vector3d::UnitZ(), true, spec.approach_min, spec.approach_max});
   grasp.emplace<st::GraspIk>("grasp pose IK", ctx, now(in).scene, now(in).q, in.grasps, kIkSolutionsPerGrasp);

@@ -72,6 +72,18 @@ double StageContext::timeParameterizedCost(const std::vector<ArmVector>& path, d
   return out.duration();
 }
 
+double StageContext::clearanceCost(const CollisionChecker& checker, const std::vector<ArmVector>& path) {
+  double least = kWantedClearance;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).cwiseAbs().maxCoeff() / 0.05)));
+    for (int k = 0; k < n; ++k) {
+      least = std::min(least, checker.clearance(path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n), least));
+    }
+  }
+  if (!path.empty()) least = std::min(least, checker.clearance(path.back(), least));
+  return kClearanceCost * (1.0 - std::max(least, 0.0) / kWantedClearance);
+}
+
 // --- FixedState ------------------------------------------------------------------------------
 
 std::optional<task::SubTrajectory> FixedState::spawn() {
@@ -185,7 +197,8 @@ task::SubTrajectory Connect::connect(const task::InterfaceState& from, const tas
   segment.kind = Segment::Kind::kArm;
   segment.path = r.path;
   task::SubTrajectory out;
-  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory);
+  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory) +
+             StageContext::clearanceCost(*a.checker, segment.path);
   out.trajectory = std::move(segment);
   return out;
 }
@@ -251,7 +264,8 @@ task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints,
   segment.path = r.path;
   task::SubTrajectory out;
   out.end = withQ(s, r.path.back());
-  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory);
+  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory) +
+             StageContext::clearanceCost(*s.checker, segment.path);
   out.trajectory = std::move(segment);
   return out;
 }
