@@ -149,38 +149,37 @@ std::vector<task::SubTrajectory> ModifyPlanningScene::propagate(const task::Inte
 
 // --- MoveRelative ----------------------------------------------------------------------------
 
-std::vector<task::SubTrajectory> MoveRelative::propagate(const task::InterfaceState& start) {
-  const RobotState& s = robotState(start);
-  const CartesianPathResult r = line(ctx_, s, worldDirection(ctx_, s, motion_) * motion_.max_distance);
-  const double achieved = r.fraction * motion_.max_distance;
-  if (r.path.size() < 2 || achieved < motion_.min_distance - 1e-9) {
-    return {task::SubTrajectory::failure(shortfall(motion_, achieved, r.comment))};
+namespace {
+
+// The line from `s` along the motion (backward: against it, then reversed so that it ends in
+// `s`), as the stage's one solution or a failure saying how far it got.
+task::SubTrajectory relativeMotion(const StageContext& ctx, const RobotState& s, const RelativeMotion& motion,
+                                   bool backward) {
+  const Eigen::Vector3d direction = worldDirection(ctx, s, motion) * (backward ? -1.0 : 1.0);
+  const CartesianPathResult r = line(ctx, s, direction * motion.max_distance);
+  const double achieved = r.fraction * motion.max_distance;
+  if (r.path.size() < 2 || achieved < motion.min_distance - 1e-9) {
+    return task::SubTrajectory::failure(shortfall(motion, achieved, r.comment));
   }
   Segment segment;
   segment.kind = Segment::Kind::kArm;
   segment.path = r.path;
+  if (backward) std::reverse(segment.path.begin(), segment.path.end());
   task::SubTrajectory out;
-  out.end = withQ(s, r.path.back());
-  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.contact_speed, segment.trajectory);
+  (backward ? out.start : out.end) = withQ(s, backward ? segment.path.front() : segment.path.back());
+  out.cost = ctx.timeParameterizedCost(segment.path, ctx.contact_speed, segment.trajectory);
   out.trajectory = std::move(segment);
-  return {std::move(out)};
+  return out;
+}
+
+}  // namespace
+
+std::vector<task::SubTrajectory> MoveRelative::propagate(const task::InterfaceState& start) {
+  return {relativeMotion(ctx_, robotState(start), motion_, false)};
 }
 
 std::vector<task::SubTrajectory> MoveRelativeBackward::propagate(const task::InterfaceState& end) {
-  const RobotState& s = robotState(end);
-  const CartesianPathResult r = line(ctx_, s, -worldDirection(ctx_, s, motion_) * motion_.max_distance);
-  const double achieved = r.fraction * motion_.max_distance;
-  if (r.path.size() < 2 || achieved < motion_.min_distance - 1e-9) {
-    return {task::SubTrajectory::failure(shortfall(motion_, achieved, r.comment))};
-  }
-  Segment segment;
-  segment.kind = Segment::Kind::kArm;
-  segment.path.assign(r.path.rbegin(), r.path.rend());
-  task::SubTrajectory out;
-  out.start = withQ(s, segment.path.front());
-  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.contact_speed, segment.trajectory);
-  out.trajectory = std::move(segment);
-  return {std::move(out)};
+  return {relativeMotion(ctx_, robotState(end), motion_, true)};
 }
 
 // --- Connect ---------------------------------------------------------------------------------
