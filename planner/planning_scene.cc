@@ -47,6 +47,7 @@ PlanningScene::PlanningScene(const sim::Scenario& scenario, std::vector<sim::Obj
   // down to the floor, or paths (and IK solutions) would pass the arm underneath it. Then the
   // floor is redundant.
   inst.table_thickness = kSolidTableDepth;
+  inst.table_top_padding = kTablePadding;
   inst.floor = false;
   inst.objects = std::move(objects);
   model_ = sim::Scene::compile(inst);

@@ -72,6 +72,11 @@ struct AttachedObject {
 
 class PlanningScene {
  public:
+  // m the table top is raised by. Without it OMPL paths may graze the top, and PD tracking error
+  // put the wrist on it in execution (pick_place_cylinder seed 6); perception keeps the finger
+  // tips of a grasp 5 mm above the table, so grasps are unaffected.
+  static constexpr double kTablePadding = 0.003;
+
   // `objects` are what the planner knows (shape, size, pose; mass and friction are ignored);
   // sizes grow by `padding` (m) on every side. The table is solid from its top to the floor,
   // and every object is welded to the world in the model (poses are overridden per check).

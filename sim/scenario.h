@@ -262,6 +262,7 @@ struct SceneInstance {
   uint64_t seed = 0;
   double table_friction = 1.0;
   double table_thickness = 0.05;  // m, below the top; a planner makes it solid to the floor
+  double table_top_padding = 0.0; // m the top is raised by (a planner's margin above it)
   bool floor = true;              // a planner whose table reaches the floor needs no floor
   std::vector<ObjectInstance> objects;
   std::vector<CameraInstance> cameras;

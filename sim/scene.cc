@@ -33,9 +33,9 @@ std::string composeXml(const SceneInstance& inst) {
     off_w = std::max(off_w, c.width);
     off_h = std::max(off_h, c.height);
   }
-  const double table_thickness = inst.table_thickness;
+  const double table_thickness = inst.table_thickness + inst.table_top_padding;
   const Eigen::Vector3d table_pos(sc.table.center_xy[0], sc.table.center_xy[1],
-                                  sc.table.height - table_thickness / 2);
+                                  sc.table.height + inst.table_top_padding - table_thickness / 2);
 
   std::ostringstream x;
   x << "<mujoco model=\"graspsim_" << sc.name << "\">\n"

@@ -18,6 +18,9 @@ constexpr int kIkSolutionsPerGrasp = 4;
 // the rest of the task: without a limit pick_place_cylinder seed 3 planned all 46 grasps through
 // its transport (235 of 310 ms).
 constexpr std::size_t kGraspSolutions = 10;
+// Transports (OMPL queries from a lift to a compatible place) the pick_place pipeline plans: all
+// of them (10 lifts x 3 places) took 405 of 503 ms on pick_place_cylinder seed 3.
+constexpr std::size_t kTransports = 6;
 
 planner::PlannerOptions transitOptions(double budget = kTransitBudgetS, const std::string& planner = "RRTConnect") {
   planner::PlannerOptions o;
@@ -59,21 +62,20 @@ void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& s
                                          std::vector<st::SceneChange>{targetTable(in, false)});
 }
 
-// pick_place: the pick, then transport, lower, release, detach and retreat.
+// pick_place: the pick, then connect, [lower <- place pose IK, release, detach, retreat].
 void addPlace(task::Task& t, const sim::TaskSpec& spec, const TaskInputs& in) {
   st::StageContext& ctx = *in.context;
-  st::MoveGoal goal;
-  goal.object_poses = in.place_poses;
-  t.emplace<st::MoveTo>("transport", ctx, goal, transitOptions());
-  t.emplace<st::ModifyPlanningScene>("allow target vs table", ctx, std::vector<st::SceneChange>{targetTable(in, true)});
-  t.emplace<st::MoveRelative>("lower", ctx,
-                              st::RelativeMotion{-Eigen::Vector3d::UnitZ(), false, spec.lift, spec.lift});
-  t.emplace<st::Gripper>("release", ctx, false);
-  t.emplace<st::ModifyPlanningScene>(
+  t.emplace<st::Connect>("transport", ctx, transitOptions()).setMaxSolutions(kTransports);
+  auto& place = t.emplace<task::SerialContainer>("place");
+  place.emplace<st::MoveRelativeBackward>(
+      "lower", ctx, st::RelativeMotion{-Eigen::Vector3d::UnitZ(), false, spec.lift, spec.lift});
+  place.emplace<st::PlaceIk>("place pose IK", ctx, now(in).scene, now(in).q, in.grasps, in.place_poses);
+  place.emplace<st::Gripper>("release", ctx, false);
+  place.emplace<st::ModifyPlanningScene>(
       "detach target", ctx,
       std::vector<st::SceneChange>{{st::SceneChange::Kind::kDetach, ctx.target, {}, {}, "detach target"}});
-  t.emplace<st::MoveRelative>("retreat", ctx,
-                              st::RelativeMotion{-Eigen::Vector3d::UnitZ(), true, 0.5 * spec.retreat, spec.retreat});
+  place.emplace<st::MoveRelative>(
+      "retreat", ctx, st::RelativeMotion{-Eigen::Vector3d::UnitZ(), true, 0.5 * spec.retreat, spec.retreat});
 }
 
 // --- custom trees ----------------------------------------------------------------------------
@@ -95,8 +97,10 @@ class CustomBuilder {
   }
 
  private:
-  [[noreturn]] void fail(const sim::StageSpec& s, const std::string& what) const {
-    std::string text = s.loc.str();
+  // Names the key's value when `key` is given, the stage otherwise.
+  [[noreturn]] void fail(const sim::StageSpec& s, const std::string& what, const char* key = nullptr) const {
+    const sim::StageProperty* p = key != nullptr ? s.find(key) : nullptr;
+    std::string text = p != nullptr ? p->loc.str() : s.loc.str();
     text += ": error: stage '";
     text += s.name;
     text += "' (";
@@ -167,7 +171,7 @@ class CustomBuilder {
     }
     if (type == "gripper") {
       const auto width = s.text("width");
-      if (!width) fail(s, "the gripper is force-controlled: width must be open or close");
+      if (!width) fail(s, "the gripper is force-controlled: width must be open or close", "width");
       return std::make_unique<st::Gripper>(s.name, ctx, *width == "close");
     }
     if (type == "connect") {
@@ -195,9 +199,10 @@ class CustomBuilder {
     }
     if (type == "compute_ik") {
       const sim::StageSpec& child = s.children.at(0);
-      if (child.type != "generate_grasps") {
-        fail(child, "a generator cannot see how the held object is held; pick_place puts objects down with a "
-                    "place goal of its transport stage");
+      const int max_ik = static_cast<int>(s.number("max_ik_solutions", 8));
+      if (child.type == "generate_place_pose") {
+        return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses,
+                                             max_ik);
       }
       std::vector<st::GraspOption> grasps;
       const double min_score = child.number("min_score", 0.0);
@@ -205,16 +210,15 @@ class CustomBuilder {
       for (const st::GraspOption& g : in_.grasps) {
         if (g.score >= min_score && grasps.size() < max_candidates) grasps.push_back(g);
       }
-      return std::make_unique<st::GraspIk>(s.name, ctx, now(in_).scene, now(in_).q, std::move(grasps),
-                                           static_cast<int>(s.number("max_ik_solutions", 8)));
+      return std::make_unique<st::GraspIk>(s.name, ctx, now(in_).scene, now(in_).q, std::move(grasps), max_ik);
     }
     if (type == "modify_planning_scene") {
       st::SceneChange c;
       if (const auto a = s.text("attach")) {
-        if (*a != "target") fail(s, "only the target can be attached");
+        if (*a != "target") fail(s, "only the target can be attached", "attach");
         c = attachTarget(in_);
       } else if (const auto d = s.text("detach")) {
-        if (*d != "target") fail(s, "only the target can be detached");
+        if (*d != "target") fail(s, "only the target can be detached", "detach");
         c = {st::SceneChange::Kind::kDetach, ctx.target, {}, {}, "detach target"};
       } else {
         const bool allow = s.has("allow");
@@ -258,7 +262,7 @@ std::unique_ptr<task::Task> buildTask(const sim::Scenario& sc, const TaskInputs&
 }
 
 std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height, double object_height,
-                                          const Eigen::Matrix3d& R_WO, double yaw, double lift, double clearance) {
+                                          const Eigen::Matrix3d& R_WO, double yaw, int count, double clearance) {
   constexpr int kGrid = 3;
   std::vector<std::pair<double, Eigen::Isometry3d>> poses;
   const double cx = 0.5 * (place.region_x[0] + place.region_x[1]);
@@ -269,13 +273,13 @@ std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double ta
       X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_WO;
       const double x = place.region_x[0] + (place.region_x[1] - place.region_x[0]) * (i + 0.5) / kGrid;
       const double y = place.region_y[0] + (place.region_y[1] - place.region_y[0]) * (j + 0.5) / kGrid;
-      X.translation() << x, y, table_height + 0.5 * object_height + clearance + lift;
+      X.translation() << x, y, table_height + 0.5 * object_height + clearance;
       poses.emplace_back(std::hypot(x - cx, y - cy), X);
     }
   }
   std::stable_sort(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Eigen::Isometry3d> out;
-  for (auto& p : poses) out.push_back(p.second);
+  for (std::size_t i = 0; i < poses.size() && static_cast<int>(i) < count; ++i) out.push_back(poses[i].second);
   return out;
 }
 

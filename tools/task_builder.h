@@ -19,7 +19,7 @@ struct TaskInputs {
   planner::stages::StageContext* context = nullptr;  // outlives the task
   planner::task::InterfaceState current;             // RobotState: configuration and scene now
   std::vector<planner::stages::GraspOption> grasps;  // for the target, best first
-  std::vector<Eigen::Isometry3d> place_poses;        // of the target, lifted, in order of preference
+  std::vector<Eigen::Isometry3d> place_poses;        // of the target on the table, best first
   sim::SourceLoc where;                              // of the task section, for errors
 };
 
@@ -32,11 +32,11 @@ class TaskBuildError : public std::runtime_error {
 
 std::unique_ptr<planner::task::Task> buildTask(const sim::Scenario& scenario, const TaskInputs& inputs);
 
-// Candidate places for the target: a grid over the place region, the centre first, with the
-// target's base `clearance` above the table and lifted by `lift`; the held orientation turned
-// by `yaw` (rad) about the vertical.
+// Candidate places for the target: the `count` points of a 3 x 3 grid over the place region
+// nearest its centre, with the target's base `clearance` above the table, its perceived
+// orientation turned by `yaw` (rad) about the vertical.
 std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height,
                                           double object_height, const Eigen::Matrix3d& R_WO,
-                                          double yaw, double lift, double clearance = 0.005);
+                                          double yaw, int count = 3, double clearance = 0.005);
 
 }  // namespace graspsim::runner

@@ -281,7 +281,7 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     in.grasps = grasps;
     if (sc.task.place) {
       in.place_poses = placePoses(*sc.task.place, sc.table.height, objects[detected].height,
-                                  objects[detected].X_WO.linear(), place_yaw, sc.task.lift);
+                                  objects[detected].X_WO.linear(), place_yaw);
     }
     std::unique_ptr<planner::task::Task> task = buildTask(sc, in);
     const planner::task::PlanResult plan = task->plan(kMaxSolutions);

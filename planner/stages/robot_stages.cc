@@ -202,6 +202,15 @@ task::SubTrajectory Connect::connect(const task::InterfaceState& from, const tas
   return out;
 }
 
+bool Connect::compatible(const task::InterfaceState& from, const task::InterfaceState& to) const {
+  const auto& a = robotState(from).scene.attached();
+  const auto& b = robotState(to).scene.attached();
+  if (!a || !b) return !a && !b;
+  constexpr double kSameHold = 1e-6;  // m and rad: the same grasp, up to IK's round-off
+  return a->object == b->object && (a->X_TCP_O.translation() - b->X_TCP_O.translation()).norm() < kSameHold &&
+         Eigen::AngleAxisd(a->X_TCP_O.linear().transpose() * b->X_TCP_O.linear()).angle() < kSameHold;
+}
+
 // --- GraspIk ---------------------------------------------------------------------------------
 
 GraspIk::GraspIk(std::string name, const StageContext& ctx, PlanningScene scene, ArmVector seed,
@@ -273,22 +282,56 @@ std::vector<task::SubTrajectory> MoveTo::propagate(const task::InterfaceState& s
   const RobotState& s = robotState(start);
   if (goal_.joints) return {moveTo(s, &*goal_.joints, nullptr)};
   if (goal_.X_W_TCP) return {moveTo(s, nullptr, &*goal_.X_W_TCP)};
-  const auto& held = s.scene.attached();
-  if (!held) return {task::SubTrajectory::failure("a place goal needs a held object")};
-  std::vector<task::SubTrajectory> out;
-  for (std::size_t i = 0; i < goal_.object_poses.size(); ++i) {
-    const Eigen::Isometry3d X_W_TCP = goal_.object_poses[i] * held->X_TCP_O.inverse();
-    task::SubTrajectory t = moveTo(s, nullptr, &X_W_TCP);
+  return {task::SubTrajectory::failure("no goal")};
+}
+
+// --- PlaceIk ---------------------------------------------------------------------------------
+
+PlaceIk::PlaceIk(std::string name, const StageContext& ctx, PlanningScene scene, ArmVector seed,
+                 std::vector<GraspOption> grasps, std::vector<Eigen::Isometry3d> object_poses, int max_ik_solutions)
+    : Generator(std::move(name)), ctx_(ctx), scene_(std::move(scene)), seed_(std::move(seed)),
+      grasps_(std::move(grasps)), object_poses_(std::move(object_poses)), max_ik_solutions_(max_ik_solutions) {
+  const int target = ctx_.target;
+  scene_.allowedCollisions().allow(scene_.fingerBodies(), {scene_.objectBody(target)});
+  scene_.allowedCollisions().allow(scene_.objectBody(target), scene_.tableBody());
+}
+
+void PlaceIk::restart() {
+  next_ = 0;
+  pending_.clear();
+}
+
+std::optional<task::SubTrajectory> PlaceIk::spawn() {
+  while (pending_.empty()) {
+    if (object_poses_.empty() || next_ >= grasps_.size() * object_poses_.size()) return std::nullopt;
+    const std::size_t index = next_++;
+    const GraspOption& g = grasps_[index / object_poses_.size()];
+    const std::size_t pose = index % object_poses_.size();
+    PlanningScene held = scene_;
+    const Eigen::Isometry3d X_TCP_O = g.X_W_TCP.inverse() * scene_.objectPose(ctx_.target);
+    held.attach(ctx_.target, X_TCP_O);
+    held.setGripperWidth(g.width);
+    const auto checker = std::make_shared<const CollisionChecker>(held);
+    const ValidIkResult ik = validIkSolutions(ctx_.ik, *checker, object_poses_[pose] * X_TCP_O.inverse(), seed_);
     std::string label = "place pose ";
-    label += std::to_string(i + 1);
+    label += std::to_string(pose + 1);
     label += " of ";
-    label += std::to_string(goal_.object_poses.size());
-    t.comment = t.failed() ? label + ": " + t.comment : label;
-    const bool ok = !t.failed();
-    out.push_back(std::move(t));
-    if (ok) break;  // the first reachable place, in the order given
+    label += std::to_string(object_poses_.size());
+    label += " holding grasp ";
+    label += std::to_string(index / object_poses_.size() + 1);
+    if (!ik.ok()) return task::SubTrajectory::failure("no IK solution for " + label + ": " + ik.comment);
+    const int n = std::min<int>(max_ik_solutions_, static_cast<int>(ik.solutions.size()));
+    for (int k = n - 1; k >= 0; --k) {  // popped from the back: nearest first
+      task::SubTrajectory s;
+      s.end = task::InterfaceState(std::make_shared<const RobotState>(RobotState{ik.solutions[k], held, checker, g.width}));
+      s.comment = label;
+      s.trajectory = Segment{};
+      pending_.push_back(std::move(s));
+    }
   }
-  return out;
+  task::SubTrajectory next = std::move(pending_.back());
+  pending_.pop_back();
+  return next;
 }
 
 }  // namespace graspsim::planner::stages

@@ -165,7 +165,8 @@ class MoveRelativeBackward : public task::PropagatingBackward {
   RelativeMotion motion_;
 };
 
-// Free-space motion between two states with OMPL, in the scene of the `from` state.
+// Free-space motion between two states with OMPL, in the scene of the `from` state. States are
+// compatible when they hold the same object the same way (or nothing).
 class Connect : public task::Connecting {
  public:
   Connect(std::string name, StageContext& ctx, PlannerOptions options)
@@ -173,6 +174,7 @@ class Connect : public task::Connecting {
 
  protected:
   task::SubTrajectory connect(const task::InterfaceState& from, const task::InterfaceState& to) override;
+  bool compatible(const task::InterfaceState& from, const task::InterfaceState& to) const override;
 
  private:
   StageContext& ctx_;
@@ -209,14 +211,37 @@ class GraspIk : public task::Generator {
   std::vector<task::SubTrajectory> pending_;  // solutions of the current grasp not yet spawned
 };
 
+// MTC's ComputeIK over GeneratePlacePose. A generator cannot see how the object arriving from
+// the pick is held, so it spawns states for every way it may be held: for each grasp (the
+// object's pose in the TCP frame follows from the grasp pose and the perceived object) and
+// each place pose of the object (best first), the collision-free IK solutions of the TCP pose
+// that puts it there, in a scene where it is held that way and may touch the table. Connect
+// joins only the states holding it the same way as the lift that ends the pick.
+class PlaceIk : public task::Generator {
+ public:
+  PlaceIk(std::string name, const StageContext& ctx, PlanningScene scene, ArmVector seed,
+          std::vector<GraspOption> grasps, std::vector<Eigen::Isometry3d> object_poses, int max_ik_solutions = 1);
+
+ protected:
+  std::optional<task::SubTrajectory> spawn() override;
+  void restart() override;
+
+ private:
+  const StageContext& ctx_;
+  PlanningScene scene_;
+  ArmVector seed_;
+  std::vector<GraspOption> grasps_;
+  std::vector<Eigen::Isometry3d> object_poses_;
+  int max_ik_solutions_;
+  std::size_t next_ = 0;  // grasp * poses + pose
+  std::vector<task::SubTrajectory> pending_;
+};
+
 // Moves to a goal with OMPL (joint interpolation first when it is free): a joint goal, or a TCP
 // pose goal solved with the collision-free IK solutions nearest the start.
 struct MoveGoal {
   std::optional<ArmVector> joints;
   std::optional<Eigen::Isometry3d> X_W_TCP;
-  // Place goals: poses of the held object (world); the TCP goal follows from how it is held.
-  // Each is tried in order; every one reached is a solution.
-  std::vector<Eigen::Isometry3d> object_poses;
 };
 
 class MoveTo : public task::PropagatingForward {

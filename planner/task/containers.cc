@@ -196,7 +196,10 @@ bool SerialContainer::connect(std::size_t index, const SolutionSequence& prefix,
     goal_side = goal_sides_.emplace(index, std::move(goals)).first;
   }
   auto& connector = static_cast<Connecting&>(*children_[index]);
+  bool any_compatible = false;
   for (const SolutionSequence& goal : goal_side->second) {
+    if (!connector.compatible(from, goal.start())) continue;
+    any_compatible = true;
     if (!mayCompute(ctx)) return false;
     bool more = true;
     connector.connectStates(from, goal.start(), ctx, [&](SolutionSequence bridge) {
@@ -205,6 +208,9 @@ bool SerialContainer::connect(std::size_t index, const SolutionSequence& prefix,
       return more;
     });
     if (!more) return false;
+  }
+  if (!any_compatible && !goal_side->second.empty()) {
+    return connector.noCompatibleGoal(from, [&](SolutionSequence bridge) { return out.push(prefix + bridge); });
   }
   return true;
 }

@@ -198,4 +198,13 @@ bool Connecting::connectStates(const InterfaceState& from, const InterfaceState&
   return !out.consumerStopped();
 }
 
+bool Connecting::noCompatibleGoal(const InterfaceState& from, const Sink& sink) {
+  Output out(*this, sink);
+  SubTrajectory failure = SubTrajectory::failure("no goal state is compatible with this start");
+  failure.start = from;
+  failure.end = from;
+  out.push(wrap(std::move(failure)));
+  return !out.consumerStopped();
+}
+
 }  // namespace graspsim::planner::task

@@ -202,6 +202,15 @@ class Connecting : public Stage {
 
  protected:
   virtual SubTrajectory connect(const InterfaceState& from, const InterfaceState& to) = 0;
+  // Whether the two states can be bridged at all (MTC's Connecting::compatible), e.g. both hold
+  // the object the same way. Incompatible pairs are skipped, not failed: when goal states of
+  // several grasps meet starts of several grasps, most pairs are simply not meant for each
+  // other.
+  virtual bool compatible(const InterfaceState& from, const InterfaceState& to) const {
+    (void)from;
+    (void)to;
+    return true;
+  }
 
  private:
   friend class SerialContainer;
@@ -210,6 +219,8 @@ class Connecting : public Stage {
   bool run(const InterfaceState* start, RunContext& ctx, const Sink& sink) final;
   bool connectStates(const InterfaceState& from, const InterfaceState& to, RunContext& ctx,
                      const Sink& sink);
+  // A start that no goal state is compatible with: one failure saying so.
+  bool noCompatibleGoal(const InterfaceState& from, const Sink& sink);
 };
 
 }  // namespace graspsim::planner::task

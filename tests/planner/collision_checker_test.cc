@@ -108,19 +108,20 @@ TEST_F(CollisionCheckerTest, ListsThePairsMujocoWouldTestAndNoOthers) {
 }
 
 // Pointing straight down over an empty part of the table, the finger tips (25 mm beyond the
-// TCP) are the robot's lowest points: the clearance is the TCP height less 25 mm, up to the
-// shoulder link's 9 cm above the table, which no configuration changes.
+// TCP) are the robot's lowest points: the clearance is the TCP height less 25 mm (and the table's
+// padding), up to the shoulder link's 9 cm above the table, which no configuration changes.
 TEST_F(CollisionCheckerTest, ClearanceIsTheDistanceToTheNearestObstacle) {
   const CollisionChecker checker(scene_);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
   for (const double h : {0.04, 0.07, 0.10}) {
     X.translation() << 0.45, -0.25, h;
-    EXPECT_NEAR(checker.clearance(solve(X), 0.085), h - 0.025, 1e-3) << "TCP at " << h << " m";
+    EXPECT_NEAR(checker.clearance(solve(X), 0.085), h - 0.025 - PlanningScene::kTablePadding, 1e-3)
+        << "TCP at " << h << " m";
   }
   X.translation() << 0.45, -0.25, 0.5;
   EXPECT_DOUBLE_EQ(checker.clearance(solve(X), 0.085), 0.085);  // nothing nearer than the cap
-  EXPECT_NEAR(checker.clearance(solve(X), 0.2), 0.09, 1e-3);     // the shoulder over the table
+  EXPECT_NEAR(checker.clearance(solve(X), 0.2), 0.09 - PlanningScene::kTablePadding, 1e-3);  // the shoulder
   X.translation() << 0.45, -0.25, 0.015;                         // tips 1 cm into the table
   EXPECT_LT(checker.clearance(solve(X), 0.085), -0.004);
 }

@@ -359,6 +359,33 @@ TEST(TaskTest, ConnectingReusesTheGoalSideForEveryStart) {
   EXPECT_EQ(goals.calls, 2);
 }
 
+// Connects only states whose labels end in the same digit ("held the same way").
+class SameDigitConnector : public MockConnector {
+ public:
+  using MockConnector::MockConnector;
+
+ protected:
+  bool compatible(const InterfaceState& from, const InterfaceState& to) const override {
+    return label(from).back() == label(to).back();
+  }
+};
+
+TEST(TaskTest, IncompatibleStatesAreNotConnectedNorCountedAsFailures) {
+  Task task("pick_place");
+  task.emplace<MockGenerator>("grasp", std::vector<double>{0, 1, 2});
+  auto& transport = task.emplace<SameDigitConnector>("transport", 10);
+  task.emplace<MockGenerator>("place", std::vector<double>{0, 100});  // place0, place1: no place2
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{10, 111}));
+  // Only the compatible pairs were planned.
+  EXPECT_EQ(transport.calls, (std::vector<std::pair<std::string, std::string>>{{"grasp0", "place0"}, {"grasp1", "place1"}}));
+  // grasp2 had no compatible goal: one failure says so; the four incompatible pairs are silent.
+  const StageReport r = task.report();
+  EXPECT_EQ(r.children[1].failures, 1u);
+  ASSERT_EQ(r.children[1].comments.size(), 1u);
+  EXPECT_NE(r.children[1].comments[0].find("no goal state is compatible"), std::string::npos) << r.children[1].comments[0];
+}
+
 TEST(TaskTest, AFailedConnectionIsExplainedAndOthersAreKept) {
   Task task("pick");
   task.emplace<MockGenerator>("current", std::vector<double>{0});

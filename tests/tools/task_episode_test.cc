@@ -150,32 +150,74 @@ TEST(TaskEpisodeTest, CustomStageTreeFromTheScenario) {
   EXPECT_EQ(approach->at("type"), "PropagatingBackward");
 }
 
-TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsAnErrorNamingItsLine) {
-  const std::string yaml = R"(
-name: custom_place
+// pick_place_cylinder's scene with its task written as a custom tree: the place side is its own
+// generator-rooted container, joined to the pick by a Connect that only bridges states holding
+// the can the same way.
+std::string customPickPlace(const std::string& gripper_width) {
+  std::string yaml = R"(
+name: custom_pick_place
 robot: {model: ../models/ur5e_gripper.xml, base: {position: [0, 0, 0], yaw_deg: 180}, home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]}
 table: {size: [1.1, 1.2], center: [0.35, 0.0]}
 objects:
-  - {name: can, shape: cylinder, radius: 0.03, height: 0.1, mass: 0.3, position: [0.5, 0.0]}
+  - {name: can, shape: cylinder, radius: 0.03, height: 0.12, mass: 0.3, position: [0.5, 0.12], color: [0.85, 0.25, 0.2, 1]}
 cameras:
   - {name: front, resolution: [640, 480], fovy_deg: 58, position: [1.1, 0.0, 0.65], look_at: [0.45, 0.0, 0.0]}
 task:
   type: custom
   target: can
-  place: {region: {x: [0.4, 0.5], y: [-0.2, -0.1]}}
+  place: {region: {x: [0.40, 0.55], y: [-0.25, -0.10]}}
   stages:
     - {type: current_state}
-    - type: compute_ik
+    - {type: gripper, name: open, width: open}
+    - {type: connect, name: to grasp}
+    - type: serial
+      name: pick
       children:
-        - {type: generate_place_pose}
+        - {type: move_relative, name: approach, direction: [0, 0, 1], frame: tcp, min_distance: 0.1, max_distance: 0.15}
+        - {type: compute_ik, name: grasp IK, max_ik_solutions: 2, children: [{type: generate_grasps, max_candidates: 8}]}
+        - {type: gripper, name: close, width: WIDTH}
+        - {type: modify_planning_scene, name: attach, attach: target}
+        - {type: modify_planning_scene, name: lift off, allow: [target, table]}
+        - {type: move_relative, name: lift, direction: [0, 0, 1], min_distance: 0.1, max_distance: 0.15}
+        - {type: modify_planning_scene, name: carry, forbid: [target, table]}
+    - {type: connect, name: transport, max_solutions: 4}
+    - type: serial
+      name: place
+      children:
+        - {type: move_relative, name: lower, direction: [0, 0, -1], min_distance: 0.15, max_distance: 0.15}
+        - {type: compute_ik, name: place IK, max_ik_solutions: 1, children: [{type: generate_place_pose}]}
+        - {type: gripper, name: release, width: open}
+        - {type: modify_planning_scene, name: detach, detach: target}
+        - {type: move_relative, name: retreat, direction: [0, 0, -1], frame: tcp, min_distance: 0.05, max_distance: 0.1}
 )";
-  const sim::Scenario s = sim::parseScenario(yaml, "scenarios/custom_place.yaml");
+  yaml.replace(yaml.find("WIDTH"), 5, gripper_width);
+  return yaml;
+}
+
+TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
+  const sim::Scenario s = sim::parseScenario(customPickPlace("close"), "scenarios/custom_pick_place.yaml");
+  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  ASSERT_TRUE(r.success()) << outcomeName(r.outcome) << ": " << r.message << "\n" << r.task_text;
+  EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
+  const nlohmann::json* place_ik = findStage(r.task, "place IK");
+  ASSERT_NE(place_ik, nullptr);
+  EXPECT_GT(place_ik->at("solutions").get<int>(), 0);
+  const nlohmann::json* lower = findStage(r.task, "lower");
+  ASSERT_NE(lower, nullptr);
+  EXPECT_EQ(lower->at("type"), "PropagatingBackward");
+  const nlohmann::json* transport = findStage(r.task, "transport");
+  ASSERT_NE(transport, nullptr);
+  EXPECT_LE(transport->at("solutions").get<int>(), 4);
+}
+
+TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsAnErrorNamingItsLine) {
+  const sim::Scenario s = sim::parseScenario(customPickPlace("0.05"), "scenarios/custom_pick_place.yaml");
   try {
     runTaskEpisode(s, 1, {.capture = false});
     FAIL() << "expected a TaskBuildError";
   } catch (const TaskBuildError& e) {
-    EXPECT_NE(std::string(e.what()).find("scenarios/custom_place.yaml:17:11:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("generate_place_pose"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scenarios/custom_pick_place.yaml:22:47:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("force-controlled"), std::string::npos) << e.what();
   }
 }
 
