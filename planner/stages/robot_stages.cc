@@ -66,10 +66,11 @@ const RobotState& robotState(const task::InterfaceState& s) {
 StageContext::StageContext(RobotModel robot_model, int target_object, uint64_t plan_seed)
     : robot(std::move(robot_model)), ik(robot), cartesian(robot), target(target_object), seed(plan_seed) {}
 
-double StageContext::timeParameterizedCost(const std::vector<ArmVector>& path, double speed,
-                                           sim::JointTrajectory& out) const {
+double StageContext::motionCost(const std::vector<ArmVector>& path, double speed, sim::JointTrajectory& out) const {
   out = timeParameterize(path, robot, {.velocity_scale = speed, .acceleration_scale = speed});
-  return out.duration();
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) length += (path[i + 1] - path[i]).norm();
+  return out.duration() + kPathLengthCost * length;
 }
 
 double StageContext::clearanceCost(const CollisionChecker& checker, const std::vector<ArmVector>& path) {
@@ -167,7 +168,7 @@ task::SubTrajectory relativeMotion(const StageContext& ctx, const RobotState& s,
   if (backward) std::reverse(segment.path.begin(), segment.path.end());
   task::SubTrajectory out;
   (backward ? out.start : out.end) = withQ(s, backward ? segment.path.front() : segment.path.back());
-  out.cost = ctx.timeParameterizedCost(segment.path, ctx.contact_speed, segment.trajectory);
+  out.cost = ctx.motionCost(segment.path, ctx.contact_speed, segment.trajectory);
   out.trajectory = std::move(segment);
   return out;
 }
@@ -196,7 +197,7 @@ task::SubTrajectory Connect::connect(const task::InterfaceState& from, const tas
   segment.kind = Segment::Kind::kArm;
   segment.path = r.path;
   task::SubTrajectory out;
-  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory) +
+  out.cost = ctx_.motionCost(segment.path, ctx_.transit_speed, segment.trajectory) +
              StageContext::clearanceCost(*a.checker, segment.path);
   out.trajectory = std::move(segment);
   return out;
@@ -272,7 +273,7 @@ task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints,
   segment.path = r.path;
   task::SubTrajectory out;
   out.end = withQ(s, r.path.back());
-  out.cost = ctx_.timeParameterizedCost(segment.path, ctx_.transit_speed, segment.trajectory) +
+  out.cost = ctx_.motionCost(segment.path, ctx_.transit_speed, segment.trajectory) +
              StageContext::clearanceCost(*s.checker, segment.path);
   out.trajectory = std::move(segment);
   return out;

@@ -5,10 +5,11 @@
 //   CurrentState -> Gripper(open) -> Connect -> [MoveRelativeBackward(approach) <- GraspIk
 //     -> ModifyPlanningScene(attach, allow) -> Gripper(close) -> MoveRelative(lift)]
 //
-// Costs are seconds of motion (each arm segment's time-parameterized duration); a free-space
-// motion (Connect, MoveTo) adds kClearanceCost * the fraction of kWantedClearance it lacks at its
-// closest approach to an obstacle; a grasp adds kGraspScoreCost * (1 - score): a grasp scored
-// 0.5 lower is worth one second more motion.
+// Costs are in seconds of motion: each arm segment's time-parameterized duration plus
+// kPathLengthCost per radian of joint-space path length (of two paths that take as long, the
+// one that moves the joints less); a free-space motion (Connect, MoveTo) adds kClearanceCost *
+// the fraction of kWantedClearance it lacks at its closest approach to an obstacle; a grasp
+// adds kGraspScoreCost * (1 - score): a grasp scored 0.5 lower is worth one second more motion.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -29,6 +30,7 @@
 namespace graspsim::planner::stages {
 
 inline constexpr double kGraspScoreCost = 2.0;  // s of motion per unit of grasp score
+inline constexpr double kPathLengthCost = 0.1;  // s per rad of joint-space path length
 inline constexpr double kWantedClearance = 0.05;  // m from obstacles along free-space motion
 inline constexpr double kClearanceCost = 1.0;     // s of motion for touching one
 
@@ -73,7 +75,8 @@ struct StageContext {
   uint64_t queries = 0;
   // Fractions of the velocity and acceleration limits: free motion, and near the object.
   double transit_speed = 0.5, contact_speed = 0.1;
-  double timeParameterizedCost(const std::vector<ArmVector>& path, double speed, sim::JointTrajectory& out) const;
+  // Time-parameterizes `path` into `out` at `speed`; returns its duration and length cost.
+  double motionCost(const std::vector<ArmVector>& path, double speed, sim::JointTrajectory& out) const;
   // kClearanceCost * (1 - the path's least clearance / kWantedClearance), at least 0; the
   // path is sampled every 0.05 rad of the largest joint motion.
   static double clearanceCost(const CollisionChecker& checker, const std::vector<ArmVector>& path);
