@@ -44,6 +44,7 @@ int matchTarget(const perception::PointCloud& cloud, const std::vector<perceptio
   const Eigen::Vector3d want = chromaticity(rgba[0], rgba[1], rgba[2]);
   int best = -1;
   distance = INFINITY;
+  if (cloud.colors.size() != cloud.points.size()) return -1;  // a depth-only cloud
   for (std::size_t c = 0; c < cylinders.size(); ++c) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int i : cylinders[c].inliers) {
@@ -133,12 +134,10 @@ nlohmann::json scoreSummary(const std::vector<st::GraspOption>& grasps) {
   return {{"count", s.size()}, {"min", s.front()}, {"median", s[s.size() / 2]}, {"max", s.back()}};
 }
 
-// The stage whose failures killed the plan: the first generator-side stage without solutions
-// names IK; anything else is planning.
+// Whether the plan died for want of IK: a generator (the grasp or place pose IK; the current
+// state never fails) that failed every time. Anything else is planning.
 bool ikWasTheProblem(const planner::task::StageReport& r) {
-  if (r.name == "grasp pose IK" || r.type == "Generator") {
-    if (r.solutions == 0 && r.failures > 0) return true;
-  }
+  if (r.type == "Generator" && r.solutions == 0 && r.failures > 0) return true;
   for (const auto& c : r.children) {
     if (ikWasTheProblem(c)) return true;
   }
@@ -188,15 +187,15 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
   result.seed = seed;
   result.attempts = nlohmann::json::array();
 
+  if (sc.cameras.empty()) {
+    throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: the stage machine perceives through the first camera");
+  }
   Clock::time_point t = Clock::now();
   const sim::SceneInstance instance = sim::sample(sc, seed);
   const auto scene = sim::Scene::compile(instance);
   sim::World world(scene);
   sim::Renderer renderer(scene);
   result.timings_ms["build"] = msSince(t);
-  if (instance.cameras.empty()) {
-    throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: the stage machine perceives through the first camera");
-  }
 
   const int target = instance.targetIndex();
   const sim::ObjectSpec* target_spec = nullptr;
