@@ -60,10 +60,56 @@ int matchTarget(const perception::PointCloud& cloud, const std::vector<perceptio
   return distance <= kMaxTargetColourDistance ? best : -1;
 }
 
-// What the planner knows: each detected cylinder, and every other cluster as the box that
-// bounds it from the table up. Names are the detections', never the scenario's.
+// The box from the table up around some cloud points, aligned with their principal axes in the
+// table plane: a yawed box's world-aligned bound would reach up to 41% further out and block
+// grasps next to it.
+sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points,
+                              double table_height, std::string name) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int i : points) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (int i : points) {
+    const Eigen::Vector2d d = cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  R.topLeftCorner<2, 2>() = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors();
+  if (R.determinant() < 0) R.col(1) = -R.col(1);
+  Eigen::AlignedBox3d box;  // in the box frame
+  for (int i : points) box.extend(R.transpose() * cloud.points[static_cast<std::size_t>(i)].cast<double>());
+  box.min().z() = table_height;
+  sim::ObjectInstance o;
+  o.name = std::move(name);
+  o.shape = sim::ShapeKind::kBox;
+  o.size = box.sizes().cwiseMax(0.01);
+  o.height = o.size.z();
+  o.X_WO.linear() = R;
+  o.X_WO.translation() = R * box.center();
+  return o;
+}
+
+// Points of a cylinder's cluster that the cylinder does not explain: a neighbour that touched
+// it in the image and was clustered with it.
+std::vector<int> unexplained(const perception::PointCloud& cloud, const std::vector<int>& cluster,
+                             const perception::Cylinder& c) {
+  constexpr float kSurfaceBand = 0.015f;  // m beyond the radius and the extent
+  std::vector<int> rest;
+  for (int i : cluster) {
+    const Eigen::Vector3f d = cloud.points[static_cast<std::size_t>(i)] - c.center;
+    const float along = d.dot(c.axis);
+    const float radial = (d - along * c.axis).norm();
+    if (radial > c.radius + kSurfaceBand || std::abs(along) > 0.5f * c.height + kSurfaceBand) rest.push_back(i);
+  }
+  return rest;
+}
+
+// What the planner knows: each detected cylinder, every other cluster as the box that bounds
+// it, and what a cylinder's cluster holds beside the cylinder as a box too. Names are the
+// detections', never the scenario's.
 std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
                                                   const perception::PerceptionResult& p, double table_height) {
+  constexpr std::size_t kMinObstaclePoints = 50;
   std::vector<sim::ObjectInstance> objects;
   for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
     const perception::Cylinder& cyl = p.cylinders[c];
@@ -76,35 +122,17 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
     o.X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
     objects.push_back(o);
   }
+  for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
+    const std::vector<int> rest =
+        unexplained(cloud, p.clusters[static_cast<std::size_t>(p.cylinder_cluster[c])], p.cylinders[c]);
+    if (rest.size() >= kMinObstaclePoints) {
+      objects.push_back(boxAround(cloud, rest, table_height, "beside_cylinder_" + std::to_string(c)));
+    }
+  }
   for (std::size_t k = 0; k < p.clusters.size(); ++k) {
-    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) != p.cylinder_cluster.end()) {
-      continue;
+    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) == p.cylinder_cluster.end()) {
+      objects.push_back(boxAround(cloud, p.clusters[k], table_height, "cluster_" + std::to_string(k)));
     }
-    // The box is aligned with the cluster's principal axes in the table plane: a yawed box's
-    // world-aligned bound would reach up to 41% further out and block grasps next to it.
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (int i : p.clusters[k]) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
-    mean /= static_cast<double>(p.clusters[k].size());
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (int i : p.clusters[k]) {
-      const Eigen::Vector2d d = cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>() - mean;
-      cov += d * d.transpose();
-    }
-    const Eigen::Matrix2d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors();
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    R.topLeftCorner<2, 2>() = axes;
-    if (R.determinant() < 0) R.col(1) = -R.col(1);
-    Eigen::AlignedBox3d box;  // in the box frame
-    for (int i : p.clusters[k]) box.extend(R.transpose() * cloud.points[static_cast<std::size_t>(i)].cast<double>());
-    box.min().z() = table_height;
-    sim::ObjectInstance o;
-    o.name = "cluster_" + std::to_string(k);
-    o.shape = sim::ShapeKind::kBox;
-    o.size = box.sizes().cwiseMax(0.01);
-    o.height = o.size.z();
-    o.X_WO.linear() = R;
-    o.X_WO.translation() = R * box.center();
-    objects.push_back(o);
   }
   return objects;
 }
@@ -258,7 +286,11 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
                                               : "perception: no detected cylinder has the colour of '" + sc.task.target + "'";
       record["outcome"] = outcomeName(result.outcome);
       result.attempts.push_back(record);
-      break;
+      if (attempt == sc.task.retries) break;
+      // Look again: a new capture (new sensor noise) and a new RANSAC seed may find it.
+      result.outcome = EpisodeOutcome::kSuccess;
+      result.message.clear();
+      continue;
     }
     if (grasps.empty()) {
       result.outcome = EpisodeOutcome::kNoGrasp;

@@ -108,6 +108,9 @@ TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
   const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
   EXPECT_EQ(r.outcome, EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome) << ": " << r.message;
   EXPECT_EQ(r.sim_time_s, 0.0);
+  // It looked again as often as the scenario allows, then gave up.
+  ASSERT_EQ(r.attempts.size(), 3u) << r.attempts.dump();
+  for (const nlohmann::json& a : r.attempts) EXPECT_EQ(a.at("outcome"), "perception_miss");
 }
 
 TEST(TaskEpisodeTest, SameSeedSameResult) {
