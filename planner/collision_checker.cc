@@ -85,7 +85,8 @@ void CollisionChecker::listPairs() {
     for (int r : robot) {
       const int b = m->geom_bodyid[r];
       if (m->body_weldid[b] == 0) continue;
-      if (std::find(gripper.begin(), gripper.end(), b) == gripper.end()) add(held, r);
+      // Self pairs for clearance: the held object always sits near the wrist.
+      if (std::find(gripper.begin(), gripper.end(), b) == gripper.end()) add(held, r, 0.0, true);
     }
   }
   for (std::size_t i = 0; i < robot.size(); ++i) {

@@ -53,7 +53,7 @@ class CollisionChecker : public ValidityChecker {
   struct GeomPair {
     int geom1, geom2;  // the robot's (or the held object's) first, as `why` names them
     double allowed_depth = 0.0;  // m of penetration that is not a collision (padded vs padded)
-    bool self = false;           // both on the robot
+    bool self = false;           // both on the robot (the held object counts as the robot's)
   };
   // The geom pairs a check tests, in order.
   const std::vector<GeomPair>& pairs() const { return pairs_; }

@@ -73,8 +73,8 @@ struct AttachedObject {
 class PlanningScene {
  public:
   // m the table top is raised by. Without it OMPL paths may graze the top, and PD tracking error
-  // put the wrist on it in execution (pick_place_cylinder seed 6); perception keeps the finger
-  // tips of a grasp 5 mm above the table, so grasps are unaffected.
+  // put the wrist on it in execution (pick_place_cylinder seed 6). Side grasps keep the fingers
+  // well above it (the TCP 5 cm below the object's top); low top grasps may be rejected.
   static constexpr double kTablePadding = 0.003;
 
   // `objects` are what the planner knows (shape, size, pose; mass and friction are ignored);

@@ -18,9 +18,10 @@ constexpr int kIkSolutionsPerGrasp = 4;
 // the rest of the task: without a limit pick_place_cylinder seed 3 planned all 46 grasps through
 // its transport (235 of 310 ms).
 constexpr std::size_t kGraspSolutions = 10;
-// Transports (OMPL queries from a lift to a compatible place) the pick_place pipeline plans: all
-// of them (10 lifts x 3 places) took 405 of 503 ms on pick_place_cylinder seed 3.
-constexpr std::size_t kTransports = 6;
+// Transports (OMPL queries from a lift to a compatible place) per lift: the cheapest place that
+// can be reached. All of them (10 lifts x 3 places) took 405 of 503 ms on pick_place_cylinder
+// seed 3.
+constexpr std::size_t kTransportsPerLift = 1;
 
 planner::PlannerOptions transitOptions(double budget = kTransitBudgetS, const std::string& planner = "RRTConnect") {
   planner::PlannerOptions o;
@@ -65,7 +66,7 @@ void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& s
 // pick_place: the pick, then connect, [lower <- place pose IK, release, detach, retreat].
 void addPlace(task::Task& t, const sim::TaskSpec& spec, const TaskInputs& in) {
   st::StageContext& ctx = *in.context;
-  t.emplace<st::Connect>("transport", ctx, transitOptions()).setMaxSolutions(kTransports);
+  t.emplace<st::Connect>("transport", ctx, transitOptions()).setMaxSolutionsPerStart(kTransportsPerLift);
   auto& place = t.emplace<task::SerialContainer>("place");
   place.emplace<st::MoveRelativeBackward>(
       "lower", ctx, st::RelativeMotion{-Eigen::Vector3d::UnitZ(), false, spec.lift, spec.lift});

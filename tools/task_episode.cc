@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "perception/clustering.h"
 #include "perception/pipeline.h"
 #include "planner/cartesian_path.h"
 #include "planner/motion_planner.h"
@@ -109,7 +110,7 @@ std::vector<int> unexplained(const perception::PointCloud& cloud, const std::vec
 // detections', never the scenario's.
 std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
                                                   const perception::PerceptionResult& p, double table_height) {
-  constexpr std::size_t kMinObstaclePoints = 50;
+  constexpr int kMinObstaclePoints = 50;
   std::vector<sim::ObjectInstance> objects;
   for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
     const perception::Cylinder& cyl = p.cylinders[c];
@@ -123,10 +124,13 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
     objects.push_back(o);
   }
   for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
-    const std::vector<int> rest =
-        unexplained(cloud, p.clusters[static_cast<std::size_t>(p.cylinder_cluster[c])], p.cylinders[c]);
-    if (rest.size() >= kMinObstaclePoints) {
-      objects.push_back(boxAround(cloud, rest, table_height, "beside_cylinder_" + std::to_string(c)));
+    // Each group of them apart: one box around points on both sides would cover the cylinder.
+    perception::ClusterOptions groups;
+    groups.min_size = kMinObstaclePoints;
+    const std::vector<std::vector<int>> rest = perception::euclideanClusters(
+        cloud, unexplained(cloud, p.clusters[static_cast<std::size_t>(p.cylinder_cluster[c])], p.cylinders[c]), groups);
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      objects.push_back(boxAround(cloud, rest[k], table_height, "beside_cylinder_" + std::to_string(c) + "_" + std::to_string(k)));
     }
   }
   for (std::size_t k = 0; k < p.clusters.size(); ++k) {
@@ -257,7 +261,9 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
     }
     perception::PointCloud cloud = cloudOf(frame);
     const int self_points = sim::removeRobotPoints(world, cloud.points);
-    std::mt19937_64 rng(seed + static_cast<uint64_t>(attempt));
+    // Attempt 0 draws like `graspsim perceive` with the same seed; later looks mix in the attempt,
+    // so that they do not repeat another seed's first look.
+    std::mt19937_64 rng(attempt == 0 ? seed : seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(attempt));
     const perception::PerceptionResult seen =
         perception::runPipeline(cloud, worldFrameOptions(sc.table, frame.X_WC), rng);
     result.timings_ms["perceive"] += msSince(t);

@@ -74,15 +74,21 @@ double StageContext::motionCost(const std::vector<ArmVector>& path, double speed
 }
 
 double StageContext::clearanceCost(const CollisionChecker& checker, const std::vector<ArmVector>& path) {
-  double least = kWantedClearance;
+  if (path.size() < 2) return 0.0;
+  // The ends are given (a pre-grasp is near its object whatever the path): only what the path
+  // adds counts, measured against the nearer end.
+  const double wanted =
+      std::min({kWantedClearance, checker.clearance(path.front(), kWantedClearance),
+                checker.clearance(path.back(), kWantedClearance)});
+  if (wanted <= 0) return 0.0;
+  double least = wanted;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const int n = std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).cwiseAbs().maxCoeff() / 0.05)));
     for (int k = 0; k < n; ++k) {
       least = std::min(least, checker.clearance(path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n), least));
     }
   }
-  if (!path.empty()) least = std::min(least, checker.clearance(path.back(), least));
-  return kClearanceCost * (1.0 - std::max(least, 0.0) / kWantedClearance);
+  return kClearanceCost * (1.0 - std::max(least, 0.0) / wanted);
 }
 
 // --- FixedState ------------------------------------------------------------------------------
@@ -207,7 +213,9 @@ bool Connect::compatible(const task::InterfaceState& from, const task::Interface
   const auto& a = robotState(from).scene.attached();
   const auto& b = robotState(to).scene.attached();
   if (!a || !b) return !a && !b;
-  constexpr double kSameHold = 1e-6;  // m and rad: the same grasp, up to IK's round-off
+  // m and rad: the same grasp. The pick's hold comes from the FK of an IK solution (accepted
+  // within 1e-6), PlaceIk's from the grasp pose; distinct grasps differ by millimetres.
+  constexpr double kSameHold = 1e-4;
   return a->object == b->object && (a->X_TCP_O.translation() - b->X_TCP_O.translation()).norm() < kSameHold &&
          Eigen::AngleAxisd(a->X_TCP_O.linear().transpose() * b->X_TCP_O.linear()).angle() < kSameHold;
 }

@@ -197,13 +197,21 @@ bool SerialContainer::connect(std::size_t index, const SolutionSequence& prefix,
   }
   auto& connector = static_cast<Connecting&>(*children_[index]);
   bool any_compatible = false;
+  std::size_t connected = 0;  // from this start
   for (const SolutionSequence& goal : goal_side->second) {
-    if (!connector.compatible(from, goal.start())) continue;
+    if (connected >= connector.maxSolutionsPerStart()) break;
+    bool compatible = false;
+    try {
+      compatible = connector.compatible(from, goal.start());
+    } catch (const std::exception&) {  // a stage's bug: this pair is not connected
+    }
+    if (!compatible) continue;
     any_compatible = true;
     if (!mayCompute(ctx)) return false;
     bool more = true;
     connector.connectStates(from, goal.start(), ctx, [&](SolutionSequence bridge) {
       SolutionSequence joined = prefix + bridge;
+      connected += !joined.failed();
       more = joined.failed() ? out.push(std::move(joined)) : done(joined + goal);
       return more;
     });

@@ -199,6 +199,7 @@ bool Connecting::connectStates(const InterfaceState& from, const InterfaceState&
 }
 
 bool Connecting::noCompatibleGoal(const InterfaceState& from, const Sink& sink) {
+  ++calls_;
   Output out(*this, sink);
   SubTrajectory failure = SubTrajectory::failure("no goal state is compatible with this start");
   failure.start = from;

@@ -199,6 +199,10 @@ class Connecting : public Stage {
  public:
   using Stage::Stage;
   StageKind kind() const final { return StageKind::Connecting; }
+  // At most n connections from each start, tried in the goals' cost order (the overall limit is
+  // setMaxSolutions): with 1, each start gets the cheapest goal that can be reached.
+  void setMaxSolutionsPerStart(std::size_t n) { max_per_start_ = n; }
+  std::size_t maxSolutionsPerStart() const { return max_per_start_; }
 
  protected:
   virtual SubTrajectory connect(const InterfaceState& from, const InterfaceState& to) = 0;
@@ -221,6 +225,7 @@ class Connecting : public Stage {
                      const Sink& sink);
   // A start that no goal state is compatible with: one failure saying so.
   bool noCompatibleGoal(const InterfaceState& from, const Sink& sink);
+  std::size_t max_per_start_ = kUnlimited;
 };
 
 }  // namespace graspsim::planner::task

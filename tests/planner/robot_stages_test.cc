@@ -141,8 +141,8 @@ TEST_F(RobotStagesTest, AttachKeepsTheObjectWhereItIsAndConnectOnlyJoinsTheSameH
   ASSERT_TRUE(held.attached().has_value());
   EXPECT_TRUE((X_grasp * held.attached()->X_TCP_O).isApprox(scene_.objectPose(0), 1e-9));
 
-  // A Connect between a state holding the can this way and one holding it 2 cm lower is
-  // not attempted.
+  // A Connect between a state holding the can this way and one holding it 2 cm further up the
+  // fingers (the TCP's x points down) is not attempted.
   class Probe : public Connect {
    public:
     using Connect::Connect;
@@ -157,6 +157,25 @@ TEST_F(RobotStagesTest, AttachKeepsTheObjectWhereItIsAndConnectOnlyJoinsTheSameH
   EXPECT_TRUE(probe.compatibleFor(a, b));
   EXPECT_FALSE(probe.compatibleFor(a, c));
   EXPECT_FALSE(probe.compatibleFor(a, makeState(q, scene_)));  // holding against empty-handed
+
+  // The pick's hold (FK of the grasp IK, then attach) matches PlaceIk's hold of the same grasp
+  // (from the grasp pose), and not that of another grasp.
+  const std::vector<GraspOption> grasps{{X_grasp, 0.8, 0.06}, {sideGrasp(0.5, 0.0, 0.08), 0.7, 0.06}};
+  task::Task pick("pick");
+  pick.emplace<GraspIk>("grasp IK", ctx_, scene_, home_, std::vector<GraspOption>{grasps[0]}, 1);
+  pick.emplace<ModifyPlanningScene>("attach", ctx_, std::vector<SceneChange>{{SceneChange::Kind::kAttach, 0, {}, {}, "attach target"}});
+  const task::PlanResult picked = pick.plan();
+  ASSERT_EQ(picked.solutions.size(), 1u) << pick.report().toText();
+  Eigen::Isometry3d X_place = scene_.objectPose(0);
+  X_place.translation().y() -= 0.2;
+  task::Task place("place");
+  place.emplace<PlaceIk>("place IK", ctx_, scene_, home_, grasps, std::vector<Eigen::Isometry3d>{X_place}, 1);
+  const task::PlanResult placed = place.plan();
+  ASSERT_EQ(placed.solutions.size(), 2u) << place.report().toText();
+  const task::InterfaceState& lifted = picked.solutions[0].end();
+  // Solutions are ranked by cost (0 for both): generation order, grasp 1 first.
+  EXPECT_TRUE(probe.compatibleFor(lifted, placed.solutions[0].end()));
+  EXPECT_FALSE(probe.compatibleFor(lifted, placed.solutions[1].end()));
 }
 
 }  // namespace

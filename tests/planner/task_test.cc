@@ -386,6 +386,19 @@ TEST(TaskTest, IncompatibleStatesAreNotConnectedNorCountedAsFailures) {
   EXPECT_NE(r.children[1].comments[0].find("no goal state is compatible"), std::string::npos) << r.children[1].comments[0];
 }
 
+TEST(TaskTest, ConnectionsPerStartAreLimitedToTheCheapestReachableGoals) {
+  Task task("pick");
+  task.emplace<MockGenerator>("current", std::vector<double>{0, 1});
+  // place0 is cheapest but unreachable: each start falls through to place1 and stops there.
+  auto& move = task.emplace<MockConnector>("move", 1, std::set<std::string>{"place0"});
+  move.setMaxSolutionsPerStart(1);
+  task.emplace<MockGenerator>("place", std::vector<double>{0, 10, 20});
+  const PlanResult result = task.plan();
+  EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{11, 12}));
+  EXPECT_EQ(move.calls, (std::vector<std::pair<std::string, std::string>>{
+                            {"current0", "place0"}, {"current0", "place1"}, {"current1", "place0"}, {"current1", "place1"}}));
+}
+
 TEST(TaskTest, AFailedConnectionIsExplainedAndOthersAreKept) {
   Task task("pick");
   task.emplace<MockGenerator>("current", std::vector<double>{0});

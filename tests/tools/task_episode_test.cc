@@ -109,7 +109,7 @@ TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
   EXPECT_EQ(r.outcome, EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome) << ": " << r.message;
   EXPECT_EQ(r.sim_time_s, 0.0);
   // It looked again as often as the scenario allows, then gave up.
-  ASSERT_EQ(r.attempts.size(), 3u) << r.attempts.dump();
+  ASSERT_EQ(r.attempts.size(), static_cast<std::size_t>(s.task.retries + 1)) << r.attempts.dump();
   for (const nlohmann::json& a : r.attempts) EXPECT_EQ(a.at("outcome"), "perception_miss");
 }
 
@@ -210,7 +210,8 @@ TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
   EXPECT_EQ(lower->at("type"), "PropagatingBackward");
   const nlohmann::json* transport = findStage(r.task, "transport");
   ASSERT_NE(transport, nullptr);
-  EXPECT_LE(transport->at("solutions").get<int>(), 4);
+  EXPECT_GT(transport->at("solutions").get<int>(), 0);
+  EXPECT_LE(transport->at("solutions").get<int>(), 4);  // its max_solutions
 }
 
 TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsAnErrorNamingItsLine) {
