@@ -99,6 +99,14 @@ void CollisionChecker::listPairs() {
 
 long CollisionChecker::checks() const { return checks_.load(); }
 
+void CollisionChecker::placeGeoms(const ArmVector& q, mjData* d) const {
+  const sim::SceneIds& ids = scene().ids();
+  for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
+  d->qpos[ids.finger_left_qpos] = d->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
+  mj_kinematics(scene().model(), d);  // positions only: places the geoms
+  placeObjects(d);
+}
+
 void CollisionChecker::placeObjects(mjData* d) const {
   const sim::SceneIds& ids = scene().ids();
   for (int i = 0; i < planning_scene_.objectCount(); ++i) {
@@ -113,11 +121,7 @@ double CollisionChecker::clearance(const ArmVector& q, double max_distance) cons
   const WorldPool::Lease lease(planning_scene_.worlds());
   const mjModel* m = scene().model();
   mjData* d = lease.world()->data();
-  const sim::SceneIds& ids = scene().ids();
-  for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
-  d->qpos[ids.finger_left_qpos] = d->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
-  mj_kinematics(m, d);
-  placeObjects(d);
+  placeGeoms(q, d);
   mjContact contacts[mjMAXCONPAIR];
   double nearest = max_distance;
   for (const GeomPair& pair : pairs_) {
@@ -142,14 +146,9 @@ bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
   }
   ++checks_;
   const WorldPool::Lease lease(planning_scene_.worlds());
-  sim::World* w = lease.world();
   const mjModel* m = scene().model();
-  mjData* d = w->data();
-  const sim::SceneIds& ids = scene().ids();
-  for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
-  d->qpos[ids.finger_left_qpos] = d->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
-  mj_kinematics(m, d);  // positions only: places the geoms
-  placeObjects(d);
+  mjData* d = lease.world()->data();
+  placeGeoms(q, d);
   mjContact contacts[mjMAXCONPAIR];
   int hit = -1;
   for (std::size_t k = 0; k < pairs_.size() && hit < 0; ++k) {

@@ -64,6 +64,8 @@ class CollisionChecker : public ValidityChecker {
 
  private:
   void listPairs();
+  // Arm at q, fingers at the scene's width, every geom placed (objects as the scene has them).
+  void placeGeoms(const ArmVector& q, mjData* d) const;
   // Writes the object geoms' poses (moved and attached objects) after mj_kinematics.
   void placeObjects(mjData* d) const;
 

@@ -86,6 +86,8 @@ nlohmann::json timingsJson(const perception::PipelineTimings& t, std::optional<d
   return j;
 }
 
+}  // namespace
+
 nlohmann::json gtErrorJson(const GroundTruthError& e) {
   nlohmann::json j = {{"object", e.object}, {"detected", e.detected}};
   if (!e.detected) return j;
@@ -95,6 +97,8 @@ nlohmann::json gtErrorJson(const GroundTruthError& e) {
   j["center_err_m"] = e.center_err_m;
   return j;
 }
+
+namespace {
 
 // ---- overlay ------------------------------------------------------------------------------
 

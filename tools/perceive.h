@@ -62,6 +62,9 @@ PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed);
 std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
                                                 const std::vector<perception::Cylinder>& cylinders);
 
+// One error as JSON: object, detected, and when detected the cylinder and the errors.
+nlohmann::json gtErrorJson(const GroundTruthError& error);
+
 // perception.json content: cylinders, grasps (best first), timings_ms, and gt_errors for a
 // scenario.
 nlohmann::json toJson(const PerceiveRun& run);

@@ -280,10 +280,7 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
                                 {"grasp_scores", scoreSummary(grasps)},
                                 {"notes", seen.notes}};
     nlohmann::json errors = nlohmann::json::array();
-    for (const GroundTruthError& e : groundTruthErrors(now_true, seen.cylinders)) {
-      errors.push_back({{"object", e.object}, {"detected", e.detected}, {"radius_err_m", e.radius_err_m},
-                        {"axis_err_deg", e.axis_err_deg}, {"center_err_m", e.center_err_m}});
-    }
+    for (const GroundTruthError& e : groundTruthErrors(now_true, seen.cylinders)) errors.push_back(gtErrorJson(e));
     perceived["gt_errors"] = errors;
     result.perception = perceived;
     if (detected < 0) {

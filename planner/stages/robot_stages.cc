@@ -113,11 +113,9 @@ std::vector<task::SubTrajectory> Gripper::propagate(const task::InterfaceState& 
   if (close_) {
     if (s.grasp_width <= 0) return {task::SubTrajectory::failure("closing without a grasp to close on")};
     scene.setGripperWidth(s.grasp_width);
-    segment.object = ctx_.target;
   } else {
     scene.setGripperWidth(scene.model().maxGripperWidth());
     if (const auto& held = s.scene.attached()) {
-      segment.object = held->object;
       segment.place_pose = tcpPose(ctx_.robot, s.q) * held->X_TCP_O;
     }
   }

@@ -61,7 +61,6 @@ struct Segment {
   bool close = false;             // kGripper
   // kGripper opening on a held object: where the planner put it (checked after release).
   std::optional<Eigen::Isometry3d> place_pose;
-  int object = -1;                // kGripper: the object grasped or released (planning index)
 };
 
 // Shared by the stages of one task: the planning robot and its solvers, the target object.
