@@ -38,6 +38,7 @@ set(GRASPSIM_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(planner)
+add_subdirectory(runner)
 add_subdirectory(tools)
 
 if(GRASPSIM_BUILD_TESTS)

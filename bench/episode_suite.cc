@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "sim/scenario.h"
-#include "tools/episode.h"
-#include "tools/task_episode.h"
+#include "runner/episode.h"
+#include "runner/task_episode.h"
 
 namespace {
 
@@ -37,7 +37,7 @@ struct Tally {
   void add(const runner::EpisodeResult& r) {
     ++runs;
     successes += r.success();
-    ++outcomes[runner::outcomeName(r.outcome)];
+    ++outcomes[runner::outcomeName(r.outcome())];
     wall_s.push_back(r.wall_time_s);
     sim_s.push_back(r.sim_time_s);
     for (const auto& [phase, ms] : r.timings_ms) phase_ms[phase].push_back(ms);

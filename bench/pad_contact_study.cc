@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "sim/scenario.h"
-#include "tools/episode.h"
+#include "runner/episode.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include "perception/pcd_io.h"
 #include "perception/pipeline.h"
 #include "sim/scenario.h"
-#include "tools/perceive.h"
+#include "runner/perceived_world.h"
 
 namespace graspsim::perception {
 namespace {

@@ -14,6 +14,7 @@
 #include <ompl/util/Console.h>
 
 #include "planner/valid_ik.h"
+#include "sim/seeds.h"
 
 #include <chrono>
 #include <cmath>
@@ -40,12 +41,9 @@ const char* planStatusName(PlanStatus status) {
 
 namespace {
 
-// A distinct, reproducible 32-bit seed per (query seed, stream).
-uint32_t streamSeed(uint64_t seed, uint64_t stream) {
-  uint64_t x = seed * 0x9e3779b97f4a7c15ULL + stream * 0xbf58476d1ce4e5b9ULL + 1;
-  x ^= x >> 31;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 29;
+// A distinct, reproducible 32-bit seed per (query seed, generator).
+uint32_t streamSeed(uint64_t seed, uint64_t generator) {
+  const uint64_t x = sim::deriveSeed(seed, sim::SeedStream::kOmplGenerator, generator);
   return static_cast<uint32_t>(x) | 1u;  // OMPL treats seed 0 as "not set"
 }
 

@@ -18,7 +18,6 @@ table:
   size: [1.1, 1.2]    # x, y extent, m
   center: [0.35, 0.0] # world x, y of the top's centre, m
   height: 0.0         # world z of the top, m
-  friction: 1.0
 
 objects:
   - name: can

@@ -17,7 +17,6 @@ table:
   size: [1.1, 1.2]    # x, y extent, m
   center: [0.35, 0.0] # world x, y of the top's centre, m
   height: 0.0         # world z of the top, m
-  friction: 1.0
 
 objects:
   - name: can
@@ -25,7 +24,7 @@ objects:
     radius: {uniform: [0.025, 0.040]}
     height: {uniform: [0.08, 0.15]}
     mass: {uniform: [0.2, 0.4]}
-    friction: {uniform: [0.8, 1.2]}
+    friction: {uniform: [0.8, 1.2]}   # sliding, of its contacts with the pads and the table
     position: [{uniform: [0.40, 0.60]}, {uniform: [-0.20, 0.20]}]   # base centre on the table
     yaw_deg: {uniform: [0, 360]}
     color: [0.85, 0.25, 0.20, 1.0]

@@ -1,5 +1,7 @@
 #include "sim/scenario.h"
 
+#include "sim/seeds.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -554,12 +556,13 @@ bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table) {
   const size_t errors_before = p.errorCount();
   Fields f(p, n, "table");
   if (!f.isMap()) return false;
-  f.allowOnly({"size", "center", "height", "friction"});
+  f.allowOnly({"size", "center", "height"},
+              {{"friction", "is not a table setting: an object's 'friction' is the friction of its contacts with "
+                            "the table and the pads"}});
   table.loc = p.loc(n.Mark());
   assign(table.size, f.numbers<2>("size", kPositive));
   assign(table.center_xy, f.numbers<2>("center"));
   assign(table.height, f.number("height"));
-  assign(table.friction, f.distribution("friction", kPositive));
   return p.errorCount() == errors_before;
 }
 
@@ -1487,10 +1490,7 @@ namespace {
 constexpr int kPlacementTries = 1000;
 constexpr double kMinGap = 0.005;  // between footprints, m: objects must not touch at start
 
-std::mt19937_64 seededRng(uint64_t seed) {
-  std::seed_seq seq{static_cast<uint32_t>(seed & 0xffffffffu), static_cast<uint32_t>(seed >> 32)};
-  return std::mt19937_64(seq);
-}
+std::mt19937_64 seededRng(uint64_t seed) { return std::mt19937_64(deriveSeed(seed, SeedStream::kSceneSample, 0)); }
 
 // Draws within the support validated at load: a normal is truncated to mean +- 3 sigma by
 // redrawing. A degenerate distribution consumes no random numbers.
@@ -1627,7 +1627,7 @@ int drawCount(const ObjectSpec& spec, std::mt19937_64& rng) {
 
 }  // namespace
 
-// Draw order (documented at sample() in the header): table friction; each object in file order
+// Draw order (documented at sample() in the header): each object in file order
 // (its count, then per copy see drawObjectShape, y, x per try, yaw); each camera in file order
 // (position x, y, z, then look_at x, y, z).
 SceneInstance sample(const Scenario& scenario, uint64_t seed) {
@@ -1635,7 +1635,6 @@ SceneInstance sample(const Scenario& scenario, uint64_t seed) {
   SceneInstance inst;
   inst.scenario = &scenario;
   inst.seed = seed;
-  inst.table_friction = draw(scenario.table.friction, rng);
   std::vector<Footprint> placed;
   for (size_t i = 0; i < scenario.objects.size(); ++i) {
     const ObjectSpec& spec = scenario.objects[i];

@@ -59,7 +59,7 @@ struct ObjectSpec {
   Distribution height;                 // cylinder and box (z extent), m
   std::array<Distribution, 2> size_xy; // box x and y extent, m
   Distribution mass;                   // kg
-  Distribution friction;               // sliding friction coefficient
+  Distribution friction;               // sliding friction of its contacts with the pads and the table
   std::array<Distribution, 2> xy;      // position of the base centre on the table top, world m
   Distribution yaw_deg;                // rotation about world z
   std::array<float, 4> rgba{0.8f, 0.2f, 0.2f, 1.0f};
@@ -102,7 +102,6 @@ struct TableSpec {
   std::array<double, 2> size{0.8, 1.2};        // x and y extent, m
   std::array<double, 2> center_xy{0.45, 0.0};  // world, m
   double height = 0.0;                          // z of the table top, m
-  Distribution friction = Distribution::fixed(1.0);
   SourceLoc loc;
 };
 
@@ -239,7 +238,8 @@ struct ObjectInstance {
   double radius = 0.0;                                     // cylinder, m
   Eigen::Vector3d size = Eigen::Vector3d::Zero();          // box full extents x, y, z, m
   double height = 0.0;                                     // z extent, m
-  double mass = 0.0, friction = 1.0;
+  double mass = 0.0;
+  double friction = 1.0;  // sliding, of its contacts with the pads and the table (sim::Scene)
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // body frame at the geometric centre
   std::array<float, 4> rgba{};
   // Welded to the world (no free joint). A planner's static obstacles are fixed: MuJoCo never
@@ -260,7 +260,6 @@ struct CameraInstance {
 struct SceneInstance {
   const Scenario* scenario = nullptr;  // what it was drawn from (outlives the instance)
   uint64_t seed = 0;
-  double table_friction = 1.0;
   double table_thickness = 0.05;  // m, below the top; a planner makes it solid to the floor
   double table_top_padding = 0.0; // m the top is raised by (a planner's margin above it)
   bool floor = true;              // a planner whose table reaches the floor needs no floor
@@ -278,14 +277,14 @@ class SampleError : public std::runtime_error {
 // bounded rejection sampling so that their footprints do not overlap and lie on the table;
 // throws SampleError naming the object when that fails.
 //
-// The engine is std::mt19937_64 seeded with std::seed_seq{low 32 bits, high 32 bits}. Draw
-// order: table friction; then each object in file order: first, for an object with a count
+// The engine is std::mt19937_64 seeded with deriveSeed(seed, SeedStream::kSceneSample, 0)
+// (sim/seeds.h). Draw order: each object in file order: first, for an object with a count
 // [lo, hi], the number of copies n (std::uniform_int_distribution<int>(lo, hi); nothing when
 // lo == hi); then for each of its n copies (the one object when it has no count): radius and
 // height (cylinder) or size x, y, z (box), mass, friction, then y, x (in this order) per
 // placement try, then yaw; then each camera in file order: position x, y, z, then look_at x,
 // y, z. A normal is truncated to its validated support (mean +- 3 sigma) by redrawing; fixed
-// values draw nothing. A scenario without counts draws exactly as before counts existed.
+// values draw nothing.
 SceneInstance sample(const Scenario& scenario, uint64_t seed);
 
 // Orientation of a camera's optical frame (x right, y down, z forward) at `eye` looking at

@@ -9,6 +9,10 @@
 namespace graspsim::sim {
 namespace {
 
+constexpr const char* kPadLeftGeom = "finger_left_pad";
+constexpr const char* kPadRightGeom = "finger_right_pad";
+constexpr const char* kTableGeom = "table";
+
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -58,8 +62,7 @@ std::string composeXml(const SceneInstance& inst) {
   }
   x << "    <geom name=\"table\" type=\"box\" pos=\"" << vec(table_pos) << "\" size=\""
     << num(sc.table.size[0] / 2) << " " << num(sc.table.size[1] / 2) << " "
-    << num(table_thickness / 2) << "\" friction=\"" << num(inst.table_friction)
-    << " 0.005 0.0001\" rgba=\"0.78 0.72 0.62 1\"/>\n";
+    << num(table_thickness / 2) << "\" rgba=\"0.78 0.72 0.62 1\"/>\n";
 
   for (const ObjectInstance& o : inst.objects) {
     const Eigen::Quaterniond q(o.X_WO.rotation());
@@ -86,8 +89,44 @@ std::string composeXml(const SceneInstance& inst) {
       << "\" xyaxes=\"" << vec(x_axis) << " " << vec(y_axis) << "\" fovy=\"" << num(c.fovy_deg)
       << "\"/>\n";
   }
-  x << "  </worldbody>\n</mujoco>\n";
+  x << "  </worldbody>\n";
+  // An object's friction is the friction of its contacts with the pads and the table: explicit
+  // pairs, whose parameters Scene::compile fills in (see objectContactPairs). Without them MuJoCo
+  // takes the higher-priority pads' friction (or the larger of two equal priorities) and the
+  // object's setting changes nothing.
+  bool any = false;
+  for (const ObjectInstance& o : inst.objects) {
+    if (o.fixed) continue;
+    if (!any) x << "  <contact>\n";
+    any = true;
+    for (const char* other : {kPadLeftGeom, kPadRightGeom, kTableGeom}) {
+      x << "    <pair geom1=\"" << other << "\" geom2=\"" << o.name << "\"/>\n";
+    }
+  }
+  if (any) x << "  </contact>\n";
+  x << "</mujoco>\n";
   return x.str();
+}
+
+// The parameters of the explicit object pairs: sliding friction from the object (both tangent
+// directions), everything else from the other geom, which is the pad (the gripper's material:
+// stiffness, condim, torsional and rolling friction) or the table. An explicit pair replaces
+// MuJoCo's dynamic contact of the same two geoms (no duplicate contacts).
+void setObjectContactPairs(mjModel* m, const SceneInstance& inst, const SceneIds& ids) {
+  for (int p = 0; p < m->npair; ++p) {
+    const int other = m->pair_geom1[p], object_geom = m->pair_geom2[p];
+    const auto it = std::find(ids.object_geom.begin(), ids.object_geom.end(), object_geom);
+    if (it == ids.object_geom.end()) continue;  // a pair of the robot model's own
+    const double mu = inst.objects[static_cast<std::size_t>(it - ids.object_geom.begin())].friction;
+    m->pair_dim[p] = std::max(m->geom_condim[other], m->geom_condim[object_geom]);
+    for (int k = 0; k < mjNREF; ++k) m->pair_solref[mjNREF * p + k] = m->geom_solref[mjNREF * other + k];
+    for (int k = 0; k < mjNIMP; ++k) m->pair_solimp[mjNIMP * p + k] = m->geom_solimp[mjNIMP * other + k];
+    m->pair_margin[p] = std::max(m->geom_margin[other], m->geom_margin[object_geom]);
+    m->pair_gap[p] = std::max(m->geom_gap[other], m->geom_gap[object_geom]);
+    const mjtNum* f = m->geom_friction + 3 * other;  // slide, spin, roll
+    const mjtNum friction[5] = {mu, mu, f[1], f[2], f[2]};
+    std::copy(friction, friction + 5, m->pair_friction + 5 * p);
+  }
 }
 
 int requireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& model_file) {
@@ -126,9 +165,9 @@ SceneIds resolveIds(const mjModel* m, const SceneInstance& inst) {
   ids.gripper_body = requireId(m, mjOBJ_BODY, "gripper_base", file);
   ids.finger_left_body = requireId(m, mjOBJ_BODY, "finger_left", file);
   ids.finger_right_body = requireId(m, mjOBJ_BODY, "finger_right", file);
-  ids.pad_left_geom = requireId(m, mjOBJ_GEOM, "finger_left_pad", file);
-  ids.pad_right_geom = requireId(m, mjOBJ_GEOM, "finger_right_pad", file);
-  ids.table_geom = requireId(m, mjOBJ_GEOM, "table", file);
+  ids.pad_left_geom = requireId(m, mjOBJ_GEOM, kPadLeftGeom, file);
+  ids.pad_right_geom = requireId(m, mjOBJ_GEOM, kPadRightGeom, file);
+  ids.table_geom = requireId(m, mjOBJ_GEOM, kTableGeom, file);
 
   // The robot is included first, so its bodies are ids 1 .. (first object or end) - 1.
   ids.first_robot_body = ids.base_body;
@@ -178,6 +217,7 @@ std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   }
   mjModel* m = scene->model_;
   scene->ids_ = resolveIds(m, instance);
+  setObjectContactPairs(m, instance, scene->ids_);
 
   // Base pose from the scenario; then recompute the constants that depend on it.
   const RobotSpec& robot = instance.scenario->robot;

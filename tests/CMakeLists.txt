@@ -42,8 +42,9 @@ graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc L
 graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception)
 graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
-graspsim_add_test(tools_episode_test SOURCES tools/episode_test.cc LIBS graspsim_runner)
-graspsim_add_test(tools_task_episode_test SOURCES tools/task_episode_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_episode_test SOURCES runner/episode_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_friction_test SOURCES runner/friction_test.cc LIBS graspsim_runner)
 graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 graspsim_runs_cli(tools_cli_test)
@@ -64,6 +65,6 @@ graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_tes
 graspsim_add_test(planner_cartesian_path_test SOURCES planner/cartesian_path_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_time_parameterization_test SOURCES planner/time_parameterization_test.cc LIBS graspsim_planner)
 
-graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_runner)
+graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_cli)
 graspsim_runs_cli(tools_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)

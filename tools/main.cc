@@ -21,12 +21,12 @@
 #include "sim/mujoco_setup.h"
 #include "sim/scenario.h"
 #include "sim/scene.h"
-#include "tools/episode.h"
+#include "runner/episode.h"
 #include "tools/cli_support.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
-#include "tools/task_builder.h"
-#include "tools/task_episode.h"
+#include "runner/task_builder.h"
+#include "runner/task_episode.h"
 
 namespace {
 
@@ -95,7 +95,15 @@ int run(const RunArgs& args) {
   fs::create_directories(dir);
   writeJson(runner::toJson(result), dir / "result.json");
   if (result.has_frame) writeFrame(result.frame, dir);
-  if (args.explain && !result.task_text.empty()) std::cout << result.task_text;
+  if (args.explain) {
+    if (!result.task_text.empty()) {
+      std::cout << result.task_text;
+    } else if (result.failure) {
+      const runner::FailureCause& f = *result.failure;
+      std::cout << fmt::format("no task was planned: {} failure ({}) at '{}': {}\n", runner::layerName(f.layer()),
+                               runner::reasonName(f.reason), f.stage, f.message);
+    }
+  }
   std::string figures = fmt::format("sim {:.2f} s, wall {:.2f} s", result.sim_time_s, result.wall_time_s);
   const auto mm = [&](const char* metric, const char* label) {
     if (result.metrics.count(metric)) figures += fmt::format(", {} {:.1f} mm", label, result.metrics.at(metric) * 1000);
@@ -103,8 +111,8 @@ int run(const RunArgs& args) {
   mm("lift_height_m", "lift");
   mm("max_slip_m", "slip");
   mm("place_error_m", "place error");
-  std::cout << fmt::format("{} seed {}: {}{}{} ({}) -> {}\n", scenario.name, seed, runner::outcomeName(result.outcome),
-                           result.message.empty() ? "" : ": ", result.message, figures,
+  std::cout << fmt::format("{} seed {}: {}{}{} ({}) -> {}\n", scenario.name, seed, runner::outcomeName(result.outcome()),
+                           result.message().empty() ? "" : ": ", result.message(), figures,
                            (dir / "result.json").string());
   return result.success() ? kExitSuccess : kExitEpisodeFailed;
 }

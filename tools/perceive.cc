@@ -16,8 +16,9 @@
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
 #include "sim/scene.h"
+#include "sim/seeds.h"
 #include "tools/cli_support.h"
-#include "tools/episode.h"
+#include "runner/perceived_world.h"
 
 namespace graspsim::runner {
 namespace {
@@ -27,78 +28,6 @@ using perception::Cylinder;
 using perception::GraspCandidate;
 
 constexpr int kExitRan = 0, kExitBadInput = 2;
-
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
-}
-
-
-GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cylinder>& cylinders) {
-  GroundTruthError e;
-  e.object = truth.name;
-  const Eigen::Vector3d true_center = truth.X_WO.translation();
-  double nearest = INFINITY;
-  for (size_t c = 0; c < cylinders.size(); ++c) {
-    const double distance = (cylinders[c].center.cast<double>() - true_center).norm();
-    if (distance < nearest) {
-      nearest = distance;
-      e.cylinder = int(c);
-    }
-  }
-  // A nearest detection whose centre is outside the true body belongs to something else.
-  e.detected = nearest < truth.radius;
-  if (!e.detected) {
-    e.cylinder = -1;
-    return e;
-  }
-  const Cylinder& found = cylinders[size_t(e.cylinder)];
-  e.radius_err_m = found.radius - truth.radius;
-  e.axis_err_deg = angleDeg(found.axis.cast<double>(), truth.X_WO.linear().col(2));
-  e.center_err_m = nearest;
-  return e;
-}
-
-nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
-
-nlohmann::json cylinderJson(const Cylinder& c) {
-  return {{"center", vec(c.center)}, {"axis", vec(c.axis)},         {"radius", c.radius},
-          {"height", c.height},      {"inliers", c.inliers.size()}, {"confidence", c.confidence}};
-}
-
-nlohmann::json graspJson(const GraspCandidate& g) {
-  return {{"kind", g.kind == GraspCandidate::Kind::kSide ? "side" : "top"},
-          {"position", vec(g.position)},
-          {"quaternion", g.quaternionWxyz()},
-          {"approach", vec(g.approach())},
-          {"width", g.width},
-          {"score", g.score},
-          {"object", g.cylinder}};
-}
-
-nlohmann::json timingsJson(const perception::PipelineTimings& t, std::optional<double> render_ms) {
-  nlohmann::json j = {{"crop", t.crop},           {"normals", t.normals}, {"plane", t.plane}, {"clusters", t.clusters},
-                      {"cylinders", t.cylinders}, {"grasps", t.grasps},   {"total", t.total}};
-  if (render_ms) j["render"] = *render_ms;  // not part of total
-  return j;
-}
-
-}  // namespace
-
-nlohmann::json gtErrorJson(const GroundTruthError& e) {
-  nlohmann::json j = {{"object", e.object}, {"detected", e.detected}};
-  if (!e.detected) return j;
-  j["cylinder"] = e.cylinder;
-  j["radius_err_m"] = e.radius_err_m;
-  j["axis_err_deg"] = e.axis_err_deg;
-  j["center_err_m"] = e.center_err_m;
-  return j;
-}
-
-namespace {
 
 // ---- overlay ------------------------------------------------------------------------------
 
@@ -206,83 +135,6 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
 }
 
 }  // namespace
-
-perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
-  const sim::PinholeIntrinsics& k = f.intrinsics;
-  const perception::Intrinsics K{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC);
-}
-
-perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const Eigen::Isometry3d& X_WC) {
-  perception::PipelineOptions options;
-  options.viewpoint = X_WC.translation().cast<float>();
-  const Eigen::Vector2d half_size(0.5 * table.size[0], 0.5 * table.size[1]);
-  const Eigen::Vector2d lo = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]) - half_size;
-  const Eigen::Vector2d hi = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]) + half_size;
-  options.crop = Eigen::AlignedBox3f(Eigen::Vector3f(float(lo.x()), float(lo.y()), float(table.height - 0.05)),
-                                     Eigen::Vector3f(float(hi.x()), float(hi.y()), float(table.height + 0.5)));
-  return options;
-}
-
-PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input, uint64_t seed) {
-  PerceiveRun run;
-  run.input = input;
-  run.seed = seed;
-  run.cloud = std::move(cloud);
-  std::mt19937_64 rng(seed);
-  run.result = perception::runPipeline(run.cloud, run.options, rng);
-  return run;
-}
-
-PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
-  if (scenario.cameras.empty()) {
-    throw std::invalid_argument(scenario.file + ": error: perceive needs a camera; the scenario has none");
-  }
-  PerceiveRun run;
-  run.input = scenario.file;
-  run.seed = seed;
-  const sim::SceneInstance instance = sim::sample(scenario, seed);
-  const auto scene = sim::Scene::compile(instance);
-  const sim::World world(scene);
-  const auto start = std::chrono::steady_clock::now();
-  sim::Renderer renderer(scene);
-  std::mt19937_64 noise_rng(cameraNoiseSeed(seed));
-  run.frame = renderer.capture(world, 0, &noise_rng);
-  run.cloud = cloudOf(*run.frame);
-  run.render_ms = msSince(start);
-  run.options = worldFrameOptions(scenario.table, run.frame->X_WC);
-  std::mt19937_64 rng(seed);
-  run.result = perception::runPipeline(run.cloud, run.options, rng);
-  run.gt_errors = groundTruthErrors(instance, run.result.cylinders);
-  return run;
-}
-
-std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
-                                                const std::vector<Cylinder>& cylinders) {
-  std::vector<GroundTruthError> errors;
-  for (const sim::ObjectInstance& object : instance.objects) {
-    if (object.shape == sim::ShapeKind::kCylinder) errors.push_back(errorOf(object, cylinders));
-  }
-  return errors;
-}
-
-nlohmann::json toJson(const PerceiveRun& run) {
-  nlohmann::json j;
-  j["input"] = run.input;
-  j["seed"] = run.seed;
-  j["frame"] = run.frame ? "world" : "camera";
-  j["cylinders"] = nlohmann::json::array();
-  for (const Cylinder& c : run.result.cylinders) j["cylinders"].push_back(cylinderJson(c));
-  j["grasps"] = nlohmann::json::array();
-  for (const GraspCandidate& g : run.result.grasps.candidates) j["grasps"].push_back(graspJson(g));
-  j["notes"] = run.result.notes;
-  j["timings_ms"] = timingsJson(run.result.timings, run.render_ms);
-  if (run.frame) {
-    j["gt_errors"] = nlohmann::json::array();
-    for (const GroundTruthError& e : run.gt_errors) j["gt_errors"].push_back(gtErrorJson(e));
-  }
-  return j;
-}
 
 void writeOverlayPng(const PerceiveRun& run, const std::string& path, int max_grasps) {
   if (!run.frame) throw std::invalid_argument("writeOverlayPng: the run has no rendered image");

@@ -21,6 +21,7 @@
 #include "planner/robot_model.h"
 #include "planner/ur_ik.h"
 #include "sim/scenario.h"
+#include "sim/seeds.h"
 #include "tools/cli_support.h"
 
 namespace graspsim::runner {
@@ -111,7 +112,7 @@ int planCommand(const PlanArgs& args) {
   planner::CollisionChecker checker(std::move(*planning));
   const std::shared_ptr<const sim::Scene>& scene = checker.planningScene().modelPtr();
   planner::MotionPlanner motion_planner(checker);
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPlanQueries, 0));
   const std::vector<ArmVector> q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);
 
   std::vector<double> ms;
@@ -121,7 +122,7 @@ int planCommand(const PlanArgs& args) {
     planner::PlannerOptions opt;
     opt.planner = args.planner;
     opt.time_budget_s = args.time_budget_s;
-    opt.seed = seed * 1000003 + k;
+    opt.seed = sim::deriveSeed(seed, sim::SeedStream::kMotionQuery, static_cast<uint64_t>(k));
     const planner::PlanResult r = motion_planner.plan(q[2 * k], q[2 * k + 1], opt);
     if (r.status == planner::PlanStatus::kInvalidRequest) {
       std::cerr << "graspsim plan: error: " << r.message << "\n";

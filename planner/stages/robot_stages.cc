@@ -7,6 +7,7 @@
 #include "planner/kinematics.h"
 #include "planner/time_parameterization.h"
 #include "planner/valid_ik.h"
+#include "sim/seeds.h"
 
 namespace graspsim::planner::stages {
 
@@ -194,7 +195,7 @@ task::SubTrajectory Connect::connect(const task::InterfaceState& from, const tas
   const RobotState& b = robotState(to);
   const MotionPlanner planner(*a.checker);
   PlannerOptions options = options_;
-  options.seed = ctx_.seed * 1000003 + ++ctx_.queries;
+  options.seed = sim::deriveSeed(ctx_.seed, sim::SeedStream::kMotionQuery, ++ctx_.queries);
   const PlanResult r = planner.plan(a.q, b.q, options);
   if (!r.ok()) return task::SubTrajectory::failure(std::string(planStatusName(r.status)) + ": " + r.message);
   Segment segment;
@@ -265,7 +266,7 @@ std::optional<task::SubTrajectory> GraspIk::spawn() {
 task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_W_TCP) {
   const MotionPlanner planner(*s.checker);
   PlannerOptions options = options_;
-  options.seed = ctx_.seed * 1000003 + ++ctx_.queries;
+  options.seed = sim::deriveSeed(ctx_.seed, sim::SeedStream::kMotionQuery, ++ctx_.queries);
   PlanResult r;
   if (joints != nullptr) {
     r = planner.interpolate(s.q, *joints);  // short free moves need no search

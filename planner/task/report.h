@@ -10,9 +10,21 @@
 
 namespace graspsim::planner::task {
 
+enum class StageKind {
+  Generator,
+  PropagatingForward,
+  PropagatingBackward,
+  Connecting,
+  SerialContainer,
+  Alternatives,
+  Fallbacks
+};
+const char* toString(StageKind kind);
+
 struct StageReport {
   std::string name;
-  std::string type;    // "Generator", "SerialContainer", ...
+  StageKind kind = StageKind::SerialContainer;
+  std::string type;    // toString(kind): "Generator", "SerialContainer", ...
   std::string status;  // "not_run", "succeeded", "failed", "timed_out"
   std::size_t solutions = 0;
   std::size_t failures = 0;

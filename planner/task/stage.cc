@@ -40,6 +40,7 @@ StageStatus Stage::status() const {
 StageReport Stage::report() const {
   StageReport r;
   r.name = name_;
+  r.kind = kind();
   r.type = toString(kind());
   r.status = toString(status());
   r.solutions = solutions_;

@@ -24,16 +24,6 @@ namespace graspsim::planner::task {
 
 using Clock = std::chrono::steady_clock;
 
-enum class StageKind {
-  Generator,
-  PropagatingForward,
-  PropagatingBackward,
-  Connecting,
-  SerialContainer,
-  Alternatives,
-  Fallbacks
-};
-const char* toString(StageKind kind);
 
 enum class StageStatus { not_run, succeeded, failed, timed_out };
 const char* toString(StageStatus status);

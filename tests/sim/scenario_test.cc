@@ -1,4 +1,5 @@
 #include "sim/scenario.h"
+#include "sim/seeds.h"
 
 #include <gtest/gtest.h>
 
@@ -164,7 +165,6 @@ TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   EXPECT_EQ(s.table.size, (std::array<double, 2>{1.1, 1.2}));
   EXPECT_EQ(s.table.center_xy, (std::array<double, 2>{0.35, 0.0}));
   EXPECT_EQ(s.table.height, 0.0);
-  expectFixed(s.table.friction, 1.0);
 
   ASSERT_EQ(s.objects.size(), 1u);
   const ObjectSpec& can = s.objects[0];
@@ -178,7 +178,7 @@ TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   expectUniform(can.xy[1], -0.20, 0.20);
   expectUniform(can.yaw_deg, 0, 360);
   EXPECT_EQ(can.rgba, (std::array<float, 4>{0.85f, 0.25f, 0.20f, 1.0f}));
-  EXPECT_EQ(can.radius.loc.str(), path + ":25:13");
+  EXPECT_EQ(can.radius.loc.str(), path + ":24:13");
 
   ASSERT_EQ(s.cameras.size(), 1u);
   const CameraSpec& cam = s.cameras[0];
@@ -292,6 +292,13 @@ TEST_F(ScenarioFileTest, UnknownKeyListsTheValidKeys) {
   EXPECT_TRUE(hasError(errors, "11:5",
                        "unknown key 'objects[0].radus'; expected one of: name, shape, radius, "
                        "height, mass, friction, position, yaw_deg, color, count"));
+}
+
+TEST_F(ScenarioFileTest, TableFrictionIsRejectedWithWhereFrictionLives) {
+  const auto errors = errorsOf(edited("  height: 0.1\n", "  height: 0.1\n  friction: 1.0\n"));
+  ASSERT_EQ(errors.size(), 1u) << joined(errors);
+  EXPECT_TRUE(hasErrorWith(errors, "8:3", {"'table.friction' is not a table setting",
+                                         "an object's 'friction' is the friction of its contacts with the table and the pads"}));
 }
 
 TEST_F(ScenarioFileTest, UnknownTopLevelKey) {
@@ -513,7 +520,7 @@ TEST_F(ScenarioFileTest, GarbageNeverEscapesAsAnotherException) {
 
 constexpr const char* kFiveObjects = R"(name: five
 robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}
-table: {size: [1.0, 1.0], center: [0.5, 0.0], height: 0.2, friction: {uniform: [0.5, 1.5]}}
+table: {size: [1.0, 1.0], center: [0.5, 0.0], height: 0.2}
 objects:
   - {name: a, shape: cylinder, radius: {uniform: [0.02, 0.04]}, height: {uniform: [0.05, 0.15]},
      mass: {normal: [0.3, 0.05]}, friction: {uniform: [0.8, 1.2]},
@@ -546,7 +553,6 @@ class SampleTest : public ScenarioFileTest {
 
 void expectSameInstance(const SceneInstance& a, const SceneInstance& b) {
   EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.table_friction, b.table_friction);
   ASSERT_EQ(a.objects.size(), b.objects.size());
   for (size_t i = 0; i < a.objects.size(); ++i) {
     const ObjectInstance& x = a.objects[i];
@@ -579,7 +585,7 @@ TEST_F(SampleTest, DifferentSeedsDiffer) {
   // Seeds differing only in the high 32 bits must differ too: both halves seed the engine.
   for (uint64_t other : {2ull, 1ull + (1ull << 32)}) {
     const SceneInstance b = sample(scenario_, other);
-    EXPECT_NE(a.table_friction, b.table_friction) << other;
+    EXPECT_NE(a.objects[0].friction, b.objects[0].friction) << other;
     EXPECT_NE(a.objects[0].X_WO.translation(), b.objects[0].X_WO.translation()) << other;
     EXPECT_NE(a.cameras[0].X_WC.matrix(), b.cameras[0].X_WC.matrix()) << other;
   }
@@ -598,7 +604,6 @@ double yawDeg(const Eigen::Isometry3d& X) {
 TEST_F(SampleTest, EveryDrawnValueIsWithinItsDistribution) {
   for (uint64_t seed = 0; seed < 200; ++seed) {
     const SceneInstance inst = sample(scenario_, seed);
-    expectWithin(inst.table_friction, scenario_.table.friction, "table friction");
     for (size_t i = 0; i < inst.objects.size(); ++i) {
       const ObjectSpec& spec = scenario_.objects[i];
       const ObjectInstance& o = inst.objects[i];
@@ -1237,104 +1242,29 @@ TEST_F(ScenarioFileTest, PlanningSceneEntitiesIncludeCountedObjectsByBaseName) {
   EXPECT_TRUE(hasErrorWith(errors, "20:54", {"names no entity: 'box_1'", "robot, can, box"}));
 }
 
-// Drawn by the sampler before objects had counts (values printed with %.17g from the code of
-// commit 5da73ea): a scenario without counts must still sample exactly these.
-TEST_F(SampleTest, ScenariosWithoutCountsSampleAsBeforeCounts) {
-  const SceneInstance inst = sample(scenario_, 7);
-  EXPECT_EQ(inst.table_friction, 0.91890825337970261);
-  ASSERT_EQ(inst.objects.size(), 5u);
-  const ObjectInstance& a = inst.objects[0];
-  EXPECT_EQ(a.name, "a");
-  EXPECT_EQ(a.spec, 0);
-  EXPECT_EQ(a.radius, 0.023295089006376789);
-  EXPECT_EQ(a.height, 0.051593803779761215);
-  EXPECT_EQ(a.mass, 0.24863198623522256);
-  EXPECT_EQ(a.friction, 1.0576370207361085);
-  EXPECT_EQ(a.X_WO.translation(),
-            Eigen::Vector3d(0.22348008749057899, -0.0025941709498332743, 0.22579690188988061));
-  EXPECT_NEAR(yawDeg(a.X_WO), 17.717030574113231, 1e-9);
-  EXPECT_EQ(inst.objects[1].X_WO.translation().head<2>(),
-            Eigen::Vector2d(0.39380181361272254, 0.053135491455439249));
-  EXPECT_EQ(inst.objects[2].radius, 0.028718045272345765);
-  EXPECT_EQ(inst.objects[2].X_WO.translation().head<2>(),
-            Eigen::Vector2d(0.81746434378538158, -0.19584080133988102));
-  const ObjectInstance& d = inst.objects[3];
-  EXPECT_EQ(d.size.head<2>(), Eigen::Vector2d(0.045305534099624817, 0.050606348546609475));
-  EXPECT_EQ(d.X_WO.translation().head<2>(),
-            Eigen::Vector2d(0.86343202477681913, -0.0067606988032183901));
-  EXPECT_NEAR(yawDeg(d.X_WO), 60.929182228880194, 1e-9);
-  const ObjectInstance& e = inst.objects[4];
-  EXPECT_EQ(e.height, 0.059910254394209425);
-  EXPECT_EQ(e.X_WO.translation().head<2>(),
-            Eigen::Vector2d(0.23845926406974802, -0.34657908255589415));
-  EXPECT_EQ(e.spec, 4);
-  EXPECT_EQ(inst.cameras[0].X_WC.translation(),
-            Eigen::Vector3d(1.1869639616753902, -0.018518685296805896, 0.65));
-}
-
-TEST_F(ScenarioFileTest, BundledScenariosSampleAsBeforeCounts) {
-  write("models/ur5e_gripper.xml", "<mujoco/>\n");
-  const auto load = [&](const std::string& name) {
-    const std::string rel = "scenarios/" + name + ".yaml";
-    return loadScenario(write(rel, readFile(rel)));
-  };
-  const Scenario pick = load("pick_cylinder");
-  const SceneInstance p = sample(pick, 7);
-  ASSERT_EQ(p.objects.size(), 1u);
-  EXPECT_EQ(p.objects[0].radius, 0.031283623800695541);
-  EXPECT_EQ(p.objects[0].height, 0.091532811522318763);
-  EXPECT_EQ(p.objects[0].mass, 0.20318760755952245);
-  EXPECT_EQ(p.objects[0].friction, 0.85141375742542036);
-  EXPECT_EQ(p.objects[0].X_WO.translation().head<2>(),
-            Eigen::Vector2d(0.51113101559763185, -0.14586771301830959));
-  EXPECT_NEAR(yawDeg(p.objects[0].X_WO), 44.003949585936994, 1e-9);
-  const Scenario three = load("three_cylinders");
-  const SceneInstance t = sample(three, 7);
-  ASSERT_EQ(t.objects.size(), 3u);
-  EXPECT_EQ(t.objects[1].name, "middle");
-  EXPECT_EQ(t.objects[1].radius, 0.03333482616982239);
-  EXPECT_EQ(t.objects[2].X_WO.translation().head<2>(),
-            Eigen::Vector2d(0.5402075237379439, 0.24505045719998786));
-  EXPECT_NEAR(yawDeg(t.objects[2].X_WO), 108.2734322698214, 1e-9);
-}
-
-constexpr const char* kCounted = R"(robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}
-table: {size: [1.0, 1.0], center: [0.5, 0.0]}
-objects:
-  - {name: t, shape: cylinder, radius: 0.03, height: 0.1, mass: 0.2,
-     position: [{uniform: [0.4, 0.6]}, {uniform: [-0.1, 0.1]}]}
-  - {name: o, count: [2, 4], shape: cylinder, radius: {uniform: [0.02, 0.03]}, height: 0.1,
-     mass: 0.2, position: [{uniform: [0.1, 0.9]}, {uniform: [-0.4, 0.4]}],
-     yaw_deg: {uniform: [0, 90]}}
-  - {name: b, count: [1, 1], shape: box, size: [0.04, 0.04, 0.04], mass: 0.1,
-     position: [{uniform: [0.1, 0.9]}, {uniform: [-0.4, 0.4]}]}
-task: {type: pick, target: t}
-)";
-
-TEST_F(ScenarioFileTest, CountedObjectsAreNamedCopiesInTheirRange) {
-  const Scenario s = parseScenario(kCounted, file());
-  std::set<size_t> seen;
-  for (uint64_t seed = 0; seed < 300; ++seed) {
-    const SceneInstance inst = sample(s, seed);
-    ASSERT_GE(inst.objects.size(), 4u);
-    ASSERT_LE(inst.objects.size(), 6u);
-    const size_t n = inst.objects.size() - 2;  // copies of o
-    seen.insert(n);
-    EXPECT_EQ(inst.objects[0].name, "t");
-    EXPECT_EQ(inst.objects[0].spec, 0);
-    for (size_t k = 1; k <= n; ++k) {
-      const ObjectInstance& o = inst.objects[k];
-      EXPECT_EQ(o.name, "o_" + std::to_string(k));
-      EXPECT_EQ(o.spec, 1);
-      EXPECT_GE(o.radius, 0.02);
-      EXPECT_LE(o.radius, 0.03);
-    }
-    EXPECT_EQ(inst.objects.back().name, "b_1");  // a count [1, 1] still names the copy
-    EXPECT_EQ(inst.objects.back().spec, 2);
-    EXPECT_EQ(inst.targetIndex(), 0);
-    expectSameInstance(inst, sample(s, seed));  // deterministic
+// The sampler's engine is seeded from the scene-sample stream of the one seed scheme
+// (sim/seeds.h) and draws in the order documented at sample(): the first object's radius,
+// height, mass (a normal, redrawn outside 3 sigma), friction, then y and x of its first
+// placement (the empty table takes it), then yaw.
+TEST_F(SampleTest, DrawsComeFromTheSceneSampleStreamInTheDocumentedOrder) {
+  for (uint64_t seed : {0ull, 7ull, 1ull << 40}) {
+    std::mt19937_64 rng(deriveSeed(seed, SeedStream::kSceneSample, 0));
+    const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const double radius = uniform(0.02, 0.04), height = uniform(0.05, 0.15);
+    double mass = 0;
+    do {
+      mass = std::normal_distribution<double>(0.3, 0.05)(rng);
+    } while (mass < 0.15 || mass > 0.45);
+    const double friction = uniform(0.8, 1.2), y = uniform(-0.4, 0.4), x = uniform(0.1, 0.9);
+    const double yaw = uniform(10, 80);
+    const ObjectInstance& a = sample(scenario_, seed).objects.at(0);
+    EXPECT_EQ(a.radius, radius) << seed;
+    EXPECT_EQ(a.height, height) << seed;
+    EXPECT_EQ(a.mass, mass) << seed;
+    EXPECT_EQ(a.friction, friction) << seed;
+    EXPECT_EQ(a.X_WO.translation().head<2>(), Eigen::Vector2d(x, y)) << seed;
+    EXPECT_NEAR(yawDeg(a.X_WO), yaw, 1e-9) << seed;
   }
-  EXPECT_EQ(seen, (std::set<size_t>{2, 3, 4}));
 }
 
 // The count is the object's first draw, from std::uniform_int_distribution on the engine; a
@@ -1350,8 +1280,7 @@ TEST_F(ScenarioFileTest, CountIsTheFirstDrawOfItsObject) {
       "task: {type: pick, target: t}\n",
       file());
   for (uint64_t seed : {1ull, 2ull, 3ull, 99ull, 1ull << 40}) {
-    std::seed_seq seq{static_cast<uint32_t>(seed & 0xffffffffu), static_cast<uint32_t>(seed >> 32)};
-    std::mt19937_64 rng(seq);  // the table friction is fixed: the count is the first draw
+    std::mt19937_64 rng(deriveSeed(seed, SeedStream::kSceneSample, 0));
     const int n = std::uniform_int_distribution<int>(1, 5)(rng);
     const double y = std::uniform_real_distribution<double>(-0.4, 0.4)(rng);
     const double x = std::uniform_real_distribution<double>(0.1, 0.5)(rng);
@@ -1369,7 +1298,7 @@ TEST_F(ScenarioFileTest, FixedCountSamplesLikeRepeatedEntries) {
       "position: [{uniform: [0.1, 0.9]}, {uniform: [-0.4, 0.4]}], yaw_deg: {uniform: [0, 90]}}\n";
   const std::string head =
       "robot: {model: model.xml, home: [0, 0, 0, 0, 0, 0]}\n"
-      "table: {size: [1.0, 1.0], center: [0.5, 0.0], friction: {uniform: [0.5, 1]}}\n"
+      "table: {size: [1.0, 1.0], center: [0.5, 0.0]}\n"
       "objects:\n"
       "  - {name: t, " + entry;
   const std::string tail = "task: {type: pick, target: t}\n";

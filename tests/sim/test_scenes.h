@@ -45,8 +45,8 @@ inline ObjectInstance cylinder(const std::string& name, double x, double y, doub
   return o;
 }
 
-// An instance of a scenario whose objects are given here instead of drawn (its cameras and
-// table friction are sampled as usual).
+// An instance of a scenario whose objects are given here instead of drawn (its cameras are
+// sampled as usual).
 inline SceneInstance instanceOf(const Scenario& s, std::vector<ObjectInstance> objects) {
   SceneInstance inst = sample(s, 0);
   inst.objects = std::move(objects);

@@ -1,13 +1,14 @@
-#include "tools/task_episode.h"
+#include "runner/task_episode.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <map>
 #include <string>
+#include <thread>
 
 #include "sim/scenario.h"
-#include "tools/task_builder.h"
+#include "runner/task_builder.h"
 
 namespace graspsim::runner {
 namespace {
@@ -29,7 +30,7 @@ int successes(const sim::Scenario& s, int n) {
       ++ok;
     } else {
       std::printf("%s seed %llu: %s: %s\n", s.name.c_str(), static_cast<unsigned long long>(seed),
-                  outcomeName(r.outcome), r.message.c_str());
+                  outcomeName(r.outcome()), r.message().c_str());
     }
   }
   std::printf("%s: %d of %d\n", s.name.c_str(), ok, n);
@@ -48,7 +49,7 @@ TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
   const sim::Scenario& s = scenario("pick_cylinder");
   EXPECT_GE(successes(s, 20), 19);
   const EpisodeResult r = runTaskEpisode(s, 3, {.capture = false});
-  ASSERT_TRUE(r.success()) << r.message;
+  ASSERT_TRUE(r.success()) << r.message();
   EXPECT_GE(r.metrics.at("lift_height_m"), s.success.min_lift);
   EXPECT_LE(r.metrics.at("max_slip_m"), s.success.max_slip);
   // The grasp was planned from what the camera saw: perception's error is recorded.
@@ -69,7 +70,7 @@ TEST(TaskEpisodeTest, PickAndPlaceWithPerceptionInTheLoop) {
   const sim::Scenario& s = scenario("pick_place_cylinder");
   EXPECT_GE(successes(s, 20), 18);
   const EpisodeResult r = runTaskEpisode(s, 2, {.capture = false});
-  ASSERT_TRUE(r.success()) << r.message;
+  ASSERT_TRUE(r.success()) << r.message();
   EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
   EXPECT_LE(r.metrics.at("place_tilt_deg"), s.task.place->max_tilt_deg);
   const nlohmann::json* release = findStage(r.task, "release");
@@ -89,9 +90,9 @@ TEST(TaskEpisodeTest, UnreachableTargetFailsAtTheGraspIkStageWithItsReason) {
   s.cameras[0].position[0] = sim::Distribution::fixed(2.65);
   (*s.cameras[0].look_at)[0] = sim::Distribution::fixed(2.0);
   const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
-  ASSERT_EQ(r.outcome, EpisodeOutcome::kIkFailed) << outcomeName(r.outcome) << ": " << r.message;
-  EXPECT_NE(r.message.find("grasp pose IK: no IK solution for grasp 1 of"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
+  ASSERT_EQ(r.outcome(), EpisodeOutcome::kIkFailed) << outcomeName(r.outcome()) << ": " << r.message();
+  EXPECT_NE(r.message().find("grasp pose IK: no IK solution for grasp 1 of"), std::string::npos) << r.message();
+  EXPECT_NE(r.message().find("out of reach"), std::string::npos) << r.message();
   EXPECT_EQ(r.sim_time_s, 0.0);  // nothing was executed
   const nlohmann::json* ik = findStage(r.task, "grasp pose IK");
   ASSERT_NE(ik, nullptr);
@@ -106,7 +107,7 @@ TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
   // The camera looks away from the table.
   (*s.cameras[0].look_at)[1] = sim::Distribution::fixed(3.0);
   const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
-  EXPECT_EQ(r.outcome, EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome) << ": " << r.message;
+  EXPECT_EQ(r.outcome(), EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome()) << ": " << r.message();
   EXPECT_EQ(r.sim_time_s, 0.0);
   // It looked again as often as the scenario allows, then gave up.
   ASSERT_EQ(r.attempts.size(), static_cast<std::size_t>(s.task.retries + 1)) << r.attempts.dump();
@@ -120,6 +121,24 @@ TEST(TaskEpisodeTest, SameSeedSameResult) {
   ASSERT_FALSE(a.final_qpos.empty());
   EXPECT_EQ(a.final_qpos, b.final_qpos);  // exact
   EXPECT_EQ(toJson(a, false).dump(), toJson(b, false).dump());
+}
+
+// Reentrant: two episodes in two threads at once give what they give one after the other.
+TEST(TaskEpisodeTest, EpisodesInTwoThreadsMatchTheSameEpisodesInSequence) {
+  const sim::Scenario& s = scenario("clutter");
+  const EpisodeResult a = runTaskEpisode(s, 3, {.capture = false});
+  const EpisodeResult b = runTaskEpisode(s, 4, {.capture = false});
+  EpisodeResult a2, b2;
+  std::thread ta([&] { a2 = runTaskEpisode(s, 3, {.capture = false}); });
+  std::thread tb([&] { b2 = runTaskEpisode(s, 4, {.capture = false}); });
+  ta.join();
+  tb.join();
+  ASSERT_FALSE(a.final_qpos.empty());
+  EXPECT_EQ(a.final_qpos, a2.final_qpos);
+  EXPECT_EQ(b.final_qpos, b2.final_qpos);
+  EXPECT_NE(a.final_qpos, b.final_qpos);
+  EXPECT_EQ(toJson(a, false).dump(), toJson(a2, false).dump());
+  EXPECT_EQ(toJson(b, false).dump(), toJson(b2, false).dump());
 }
 
 TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
@@ -143,7 +162,7 @@ TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
 TEST(TaskEpisodeTest, CustomStageTreeFromTheScenario) {
   const sim::Scenario& s = scenario("custom_pick");
   const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
-  ASSERT_TRUE(r.success()) << outcomeName(r.outcome) << ": " << r.message;
+  ASSERT_TRUE(r.success()) << outcomeName(r.outcome()) << ": " << r.message();
   // The tree is the YAML's: its names, in its order.
   std::vector<std::string> names;
   for (const nlohmann::json& child : r.task.at("children")) names.push_back(child.at("name"));
@@ -200,7 +219,7 @@ task:
 TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
   const sim::Scenario s = sim::parseScenario(customPickPlace("close"), "scenarios/custom_pick_place.yaml");
   const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
-  ASSERT_TRUE(r.success()) << outcomeName(r.outcome) << ": " << r.message << "\n" << r.task_text;
+  ASSERT_TRUE(r.success()) << outcomeName(r.outcome()) << ": " << r.message() << "\n" << r.task_text;
   EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
   const nlohmann::json* place_ik = findStage(r.task, "place IK");
   ASSERT_NE(place_ik, nullptr);

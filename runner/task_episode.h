@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "sim/scenario.h"
-#include "tools/episode.h"
+#include "runner/episode.h"
 
 namespace graspsim::runner {
 

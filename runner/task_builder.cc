@@ -1,4 +1,4 @@
-#include "tools/task_builder.h"
+#include "runner/task_builder.h"
 
 #include <cmath>
 

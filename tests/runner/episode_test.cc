@@ -1,4 +1,4 @@
-#include "tools/episode.h"
+#include "runner/episode.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ TEST(OraclePickTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
   int successes = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const EpisodeResult r = runOraclePick(s, seed, {.capture = false});
-    EXPECT_TRUE(r.success()) << "seed " << seed << ": " << outcomeName(r.outcome) << ": " << r.message;
+    EXPECT_TRUE(r.success()) << "seed " << seed << ": " << outcomeName(r.outcome()) << ": " << r.message();
     if (!r.success()) continue;
     ++successes;
     EXPECT_LE(r.metrics.at("hold_slip_m"), 0.005) << "seed " << seed;
@@ -49,8 +49,8 @@ TEST(OraclePickTest, UnreachableTargetIsIkFailedNamingThePlan) {
   s.table.center_xy = {2.0, 0.0};
   s.objects[0].xy = {sim::Distribution::fixed(2.0), sim::Distribution::fixed(0.0)};
   const EpisodeResult r = runOraclePick(s, 1, {.capture = false});
-  EXPECT_EQ(r.outcome, EpisodeOutcome::kIkFailed);
-  EXPECT_EQ(r.message.rfind("plan: ", 0), 0u) << r.message;
+  EXPECT_EQ(r.outcome(), EpisodeOutcome::kIkFailed);
+  EXPECT_EQ(r.message().rfind("plan: ", 0), 0u) << r.message();
   EXPECT_EQ(r.sim_time_s, 0.0);
 }
 
@@ -58,8 +58,8 @@ TEST(OraclePickTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunningStage
   sim::Scenario s = bundledScenario();
   s.budgets.sim_time_s = 1.0;  // the move to the pre-grasp alone takes longer
   const EpisodeResult r = runOraclePick(s, 2, {.capture = false});
-  EXPECT_EQ(r.outcome, EpisodeOutcome::kTimeout);
-  EXPECT_EQ(r.message.rfind("move_to_above_pregrasp: simulated time budget", 0), 0u) << r.message;
+  EXPECT_EQ(r.outcome(), EpisodeOutcome::kTimeout);
+  EXPECT_EQ(r.message().rfind("move_to_above_pregrasp: simulated time budget", 0), 0u) << r.message();
   EXPECT_NEAR(r.sim_time_s, 1.0, 0.002);
   ASSERT_FALSE(r.stages.empty());
   EXPECT_FALSE(r.stages.back().ok);

@@ -1,4 +1,4 @@
-#include "tools/episode.h"
+#include "runner/episode.h"
 
 #include <chrono>
 #include <cmath>
@@ -14,7 +14,8 @@
 #include "sim/checks.h"
 #include "sim/controller.h"
 #include "sim/mujoco_setup.h"
-#include "tools/executor.h"
+#include "sim/seeds.h"
+#include "runner/executor.h"
 
 namespace graspsim::runner {
 
@@ -37,6 +38,55 @@ const char* outcomeName(EpisodeOutcome outcome) {
     case EpisodeOutcome::kPlaceFailed: return "place_failed";
   }
   return "unknown";
+}
+
+const char* layerName(FailureLayer layer) {
+  switch (layer) {
+    case FailureLayer::kPerception: return "perception";
+    case FailureLayer::kGrasp: return "grasp";
+    case FailureLayer::kIk: return "ik";
+    case FailureLayer::kPlanning: return "planning";
+    case FailureLayer::kControl: return "control";
+    case FailureLayer::kPhysics: return "physics";
+    case FailureLayer::kBudget: return "budget";
+  }
+  return "unknown";
+}
+
+namespace {
+struct ReasonInfo {
+  const char* name;
+  FailureLayer layer;
+  EpisodeOutcome outcome;
+};
+ReasonInfo infoOf(FailureReason reason) {
+  using L = FailureLayer;
+  using O = EpisodeOutcome;
+  switch (reason) {
+    case FailureReason::kNoTargetDetected: return {"no_target_detected", L::kPerception, O::kPerceptionMiss};
+    case FailureReason::kNoGraspCandidate: return {"no_grasp_candidate", L::kGrasp, O::kNoGrasp};
+    case FailureReason::kNoIkSolution: return {"no_ik_solution", L::kIk, O::kIkFailed};
+    case FailureReason::kNoMotionPlan: return {"no_motion_plan", L::kPlanning, O::kPlanningFailed};
+    case FailureReason::kPlanningTimeout: return {"planning_timeout", L::kPlanning, O::kPlanningFailed};
+    case FailureReason::kUnplannedContact: return {"unplanned_contact", L::kControl, O::kCollision};
+    case FailureReason::kPadsMissed: return {"pads_missed", L::kPhysics, O::kMissedGrasp};
+    case FailureReason::kSlipped: return {"slipped", L::kPhysics, O::kSlipped};
+    case FailureReason::kDropped: return {"dropped", L::kPhysics, O::kDropped};
+    case FailureReason::kNotPlaced: return {"not_placed", L::kPhysics, O::kPlaceFailed};
+    case FailureReason::kDiverged: return {"diverged", L::kPhysics, O::kDiverged};
+    case FailureReason::kSimTimeBudget: return {"sim_time_budget", L::kBudget, O::kTimeout};
+    case FailureReason::kWallTimeBudget: return {"wall_time_budget", L::kBudget, O::kTimeout};
+  }
+  return {"unknown", L::kPhysics, O::kDiverged};
+}
+}  // namespace
+
+const char* reasonName(FailureReason reason) { return infoOf(reason).name; }
+FailureLayer layerOf(FailureReason reason) { return infoOf(reason).layer; }
+EpisodeOutcome outcomeOf(FailureReason reason) { return infoOf(reason).outcome; }
+
+nlohmann::json FailureCause::toJson() const {
+  return {{"layer", layerName(layer())}, {"reason", reasonName(reason)}, {"stage", stage}, {"message", message}};
 }
 
 GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
@@ -166,7 +216,7 @@ std::optional<PickPlan> planOraclePick(const planner::MotionPlanner& free_space,
                    [](const PickPlan& a, const PickPlan& b) { return a.travel < b.travel; });
   for (PickPlan& c : candidates) {
     planner::PlannerOptions opt;
-    opt.seed = seed;
+    opt.seed = sim::deriveSeed(seed, sim::SeedStream::kMotionQuery, 0);
     opt.time_budget_s = 1.0;
     const planner::PlanResult r = free_space.plan(home, c.above, opt);
     if (r.ok()) {
@@ -199,7 +249,7 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   if (options.capture && !instance.cameras.empty()) {
     t = Clock::now();
     sim::Renderer renderer(scene);
-    std::mt19937_64 noise_rng(cameraNoiseSeed(seed));
+    std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, 0));
     result.frame = renderer.capture(world, 0, &noise_rng);
     result.has_frame = true;
     result.timings_ms["render"] = msSince(t);
@@ -207,9 +257,8 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
 
   const int target = instance.targetIndex();
   const sim::ObjectInstance& object = instance.objects[target];
-  const Eigen::Vector3d initial_object = world.objectPose(target).translation();
   sim::Controller controller(*scene);
-  Executor exec(world, controller, sc, target, result, wall_start);
+  Executor exec(world, controller, sc, target, wall_start);
 
   // Plan from the true pose.
   t = Clock::now();
@@ -242,48 +291,25 @@ EpisodeResult runOraclePick(const sim::Scenario& sc, uint64_t seed, const Episod
   result.timings_ms["plan"] = msSince(t);
   result.stages.push_back({"plan", plan.has_value(), 0.0, 0.0, plan ? "" : why});
 
-  auto done = [&](bool ok) {
-    if (ok) {
-      const double lift = world.objectPose(target).translation().z() - initial_object.z();
-      const double slip = exec.maxSlip();
-      const sim::PadContacts pads = sim::padContacts(world, target);
-      result.metrics["lift_height_m"] = lift;
-      result.metrics["max_slip_m"] = slip;
-      if (!pads.both()) {
-        result.outcome = EpisodeOutcome::kDropped;
-        result.message = "hold: '" + object.name + "' is no longer between both pads";
-      } else if (slip > sc.success.max_slip || lift < sc.success.min_lift) {
-        result.outcome = EpisodeOutcome::kSlipped;
-        result.message = "hold: '" + object.name + "' moved " + std::to_string(slip * 1000) +
-                         " mm in the gripper (limit " + std::to_string(sc.success.max_slip * 1000) +
-                         " mm), lifted " + std::to_string(lift * 1000) + " mm";
-      }
-    }
-    result.sim_time_s = world.data()->time;
-    result.timings_ms["control"] = exec.controlMs();
-    const mjModel* m = world.model();
-    result.final_qpos.assign(world.data()->qpos, world.data()->qpos + m->nq);
-    result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    result.timings_ms["total"] = result.wall_time_s * 1000;
-    return result;
-  };
-
   if (!plan) {
-    result.outcome = kinematically_feasible ? EpisodeOutcome::kPlanningFailed : EpisodeOutcome::kIkFailed;
-    result.message = "plan: " + why;
-    return done(false);
+    result.failure = FailureCause{kinematically_feasible ? FailureReason::kNoMotionPlan : FailureReason::kNoIkSolution,
+                                  "plan", why};
+    finishEpisode(exec, world, wall_start, result);
+    return result;
   }
   // Free motion at half the limits, the moves near the object slower still.
   auto timed = [&](const std::vector<ArmVector>& path, double scale) {
     return planner::timeParameterize(path, robot, {.velocity_scale = scale, .acceleration_scale = scale});
   };
-  const bool ok = exec.follow(timed(plan->transit, 0.5), "move_to_above_pregrasp") &&
-                  exec.follow(timed(plan->descend, 0.3), "descend_to_pregrasp") &&
-                  exec.follow(timed(plan->approach, 0.1), "approach") &&
-                  exec.close("close") &&
-                  exec.follow(timed(plan->lift, 0.1), "lift") &&
-                  exec.hold(sc.task.hold, "hold");
-  return done(ok);
+  SegmentResult f = exec.follow(timed(plan->transit, 0.5), "move_to_above_pregrasp");
+  if (!f) f = exec.follow(timed(plan->descend, 0.3), "descend_to_pregrasp");
+  if (!f) f = exec.follow(timed(plan->approach, 0.1), "approach");
+  if (!f) f = exec.close("close");
+  if (!f) f = exec.follow(timed(plan->lift, 0.1), "lift");
+  if (!f) f = exec.holdAndJudge(sc.task.hold, "hold");
+  result.failure = std::move(f);
+  finishEpisode(exec, world, wall_start, result);
+  return result;
 }
 
 namespace {
@@ -298,9 +324,10 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
   nlohmann::json j;
   j["scenario"] = r.scenario;
   j["seed"] = r.seed;
-  j["outcome"] = outcomeName(r.outcome);
+  j["outcome"] = outcomeName(r.outcome());
   j["success"] = r.success();
-  j["message"] = r.message;
+  j["message"] = r.message();
+  j["failure"] = r.failure ? r.failure->toJson() : nlohmann::json();
   j["sim_time_s"] = r.sim_time_s;
   j["metrics"] = r.metrics;
   nlohmann::json stages = nlohmann::json::array();

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,54 @@ enum class EpisodeOutcome {
 };
 const char* outcomeName(EpisodeOutcome outcome);
 
+// The layer of the pipeline a failure belongs to.
+enum class FailureLayer {
+  kPerception,  // the camera and the perception pipeline
+  kGrasp,       // grasp candidates for the detected target
+  kIk,          // inverse kinematics of a required pose
+  kPlanning,    // motion planning and the task stage machine
+  kControl,     // executing a plan: the robot touched what the plan did not allow
+  kPhysics,     // the physical checks: grasp, hold, place; or the simulation itself
+  kBudget,      // the simulated or wall-clock time budget of the episode
+};
+const char* layerName(FailureLayer layer);  // "perception", "grasp", ...
+
+// Why an episode failed, as a code. Each reason belongs to one layer and gives one outcome.
+enum class FailureReason {
+  kNoTargetDetected,  // perception: no detection is the target          -> perception_miss
+  kNoGraspCandidate,  // grasp: every candidate of the target rejected   -> no_grasp
+  kNoIkSolution,      // ik: a pose generator found no solution at all   -> ik_failed
+  kNoMotionPlan,      // planning: no collision-free motion was found    -> planning_failed
+  kPlanningTimeout,   // planning: the planning budget ran out first     -> planning_failed
+  kUnplannedContact,  // control: a contact the plan did not allow       -> collision
+  kPadsMissed,        // physics: after closing, not both pads on it     -> missed_grasp
+  kSlipped,           // physics: moved in the gripper, or not lifted    -> slipped
+  kDropped,           // physics: no longer between both pads            -> dropped
+  kNotPlaced,         // physics: not at the place pose, upright, free   -> place_failed
+  kDiverged,          // physics: NaN/Inf or a MuJoCo instability        -> diverged
+  kSimTimeBudget,     // budget: the simulated time ran out              -> timeout
+  kWallTimeBudget,    // budget: the wall-clock time ran out             -> timeout
+};
+const char* reasonName(FailureReason reason);  // "no_target_detected", ...
+FailureLayer layerOf(FailureReason reason);
+EpisodeOutcome outcomeOf(FailureReason reason);
+
+struct FailureCause {
+  FailureReason reason = FailureReason::kDiverged;
+  std::string stage;    // path of the stage that failed ("pick/grasp pose IK", "approach", "hold")
+  std::string message;  // what happened, for a person
+
+  FailureLayer layer() const { return layerOf(reason); }
+  EpisodeOutcome outcome() const { return outcomeOf(reason); }
+  std::string text() const { return stage.empty() ? message : stage + ": " + message; }
+  nlohmann::json toJson() const;  // layer, reason, stage, message
+};
+
+// One executed stage (simulated time).
 struct StageReport {
   std::string name;
   bool ok = true;
-  double start_s = 0.0, end_s = 0.0;  // simulated time
+  double start_s = 0.0, end_s = 0.0;
   std::string comment;
 };
 
@@ -50,10 +95,6 @@ struct GraspPose {
 GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
                           double table_height, double yaw_offset = 0.0);
 
-// Seed of the camera-noise generator of an episode (kept apart from the episode's other draws,
-// so that `graspsim run` and `graspsim perceive` see the same frame for the same seed).
-inline uint64_t cameraNoiseSeed(uint64_t episode_seed) { return episode_seed ^ 0x9e3779b97f4a7c15ULL; }
-
 struct EpisodeOptions {
   bool capture = true;  // render the scenario's first camera at the start
 };
@@ -61,10 +102,9 @@ struct EpisodeOptions {
 struct EpisodeResult {
   std::string scenario;  // path
   uint64_t seed = 0;
-  EpisodeOutcome outcome = EpisodeOutcome::kSuccess;
-  std::string message;   // what went wrong, naming the stage; empty on success
+  std::optional<FailureCause> failure;  // none: success
   double sim_time_s = 0.0, wall_time_s = 0.0;
-  std::map<std::string, double> timings_ms;  // per activity
+  std::map<std::string, double> timings_ms;  // per activity, and "total"
   std::map<std::string, double> metrics;     // lift height, slip, ...
   std::vector<StageReport> stages;
   std::vector<double> final_qpos;
@@ -75,7 +115,9 @@ struct EpisodeResult {
   nlohmann::json task, perception, attempts;
   std::string task_text;
 
-  bool success() const { return outcome == EpisodeOutcome::kSuccess; }
+  bool success() const { return !failure; }
+  EpisodeOutcome outcome() const { return failure ? failure->outcome() : EpisodeOutcome::kSuccess; }
+  std::string message() const { return failure ? failure->text() : ""; }  // empty on success
 };
 
 // Runs one oracle pick episode. Bad scenario data was rejected at load; a scene that cannot be

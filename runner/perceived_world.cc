@@ -1,0 +1,305 @@
+#include "runner/perceived_world.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "perception/clustering.h"
+#include "sim/scene.h"
+#include "sim/seeds.h"
+#include "sim/self_filter.h"
+
+namespace graspsim::runner {
+namespace {
+
+using perception::Cylinder;
+using perception::GraspCandidate;
+
+constexpr std::size_t kMaxGrasps = 24;             // best perception candidates handed to the planner
+constexpr double kMaxTargetColourDistance = 0.12;  // chromaticity, see matchTarget
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
+}
+
+
+GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cylinder>& cylinders) {
+  GroundTruthError e;
+  e.object = truth.name;
+  const Eigen::Vector3d true_center = truth.X_WO.translation();
+  double nearest = INFINITY;
+  for (size_t c = 0; c < cylinders.size(); ++c) {
+    const double distance = (cylinders[c].center.cast<double>() - true_center).norm();
+    if (distance < nearest) {
+      nearest = distance;
+      e.cylinder = int(c);
+    }
+  }
+  // A nearest detection whose centre is outside the true body belongs to something else.
+  e.detected = nearest < truth.radius;
+  if (!e.detected) {
+    e.cylinder = -1;
+    return e;
+  }
+  const Cylinder& found = cylinders[size_t(e.cylinder)];
+  e.radius_err_m = found.radius - truth.radius;
+  e.axis_err_deg = angleDeg(found.axis.cast<double>(), truth.X_WO.linear().col(2));
+  e.center_err_m = nearest;
+  return e;
+}
+
+nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json cylinderJson(const Cylinder& c) {
+  return {{"center", vec(c.center)}, {"axis", vec(c.axis)},         {"radius", c.radius},
+          {"height", c.height},      {"inliers", c.inliers.size()}, {"confidence", c.confidence}};
+}
+
+nlohmann::json graspJson(const GraspCandidate& g) {
+  return {{"kind", g.kind == GraspCandidate::Kind::kSide ? "side" : "top"},
+          {"position", vec(g.position)},
+          {"quaternion", g.quaternionWxyz()},
+          {"approach", vec(g.approach())},
+          {"width", g.width},
+          {"score", g.score},
+          {"object", g.cylinder}};
+}
+
+nlohmann::json timingsJson(const perception::PipelineTimings& t, std::optional<double> render_ms) {
+  nlohmann::json j = {{"crop", t.crop},           {"normals", t.normals}, {"plane", t.plane}, {"clusters", t.clusters},
+                      {"cylinders", t.cylinders}, {"grasps", t.grasps},   {"total", t.total}};
+  if (render_ms) j["render"] = *render_ms;  // not part of total
+  return j;
+}
+
+Eigen::Vector3d chromaticity(double r, double g, double b) {
+  const double sum = std::max(r + g + b, 1e-9);
+  return Eigen::Vector3d(r, g, b) / sum;
+}
+
+}  // namespace
+
+int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Cylinder>& cylinders,
+                const std::array<float, 4>& rgba, double& distance) {
+  const Eigen::Vector3d want = chromaticity(rgba[0], rgba[1], rgba[2]);
+  int best = -1;
+  distance = INFINITY;
+  if (cloud.colors.size() != cloud.points.size()) return -1;  // a depth-only cloud
+  for (std::size_t c = 0; c < cylinders.size(); ++c) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int i : cylinders[c].inliers) {
+      const auto& rgb = cloud.colors[static_cast<std::size_t>(i)];
+      sum += Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+    }
+    const double d = (chromaticity(sum.x(), sum.y(), sum.z()) - want).norm();
+    if (d < distance) {
+      distance = d;
+      best = static_cast<int>(c);
+    }
+  }
+  return distance <= kMaxTargetColourDistance ? best : -1;
+}
+
+namespace {
+
+// The box from the table up around some cloud points, aligned with their principal axes in the
+// table plane: a yawed box's world-aligned bound would reach up to 41% further out and block
+// grasps next to it.
+sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points,
+                              double table_height, std::string name) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int i : points) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (int i : points) {
+    const Eigen::Vector2d d = cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  R.topLeftCorner<2, 2>() = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvectors();
+  if (R.determinant() < 0) R.col(1) = -R.col(1);
+  Eigen::AlignedBox3d box;  // in the box frame
+  for (int i : points) box.extend(R.transpose() * cloud.points[static_cast<std::size_t>(i)].cast<double>());
+  box.min().z() = table_height;
+  sim::ObjectInstance o;
+  o.name = std::move(name);
+  o.shape = sim::ShapeKind::kBox;
+  o.size = box.sizes().cwiseMax(0.01);
+  o.height = o.size.z();
+  o.X_WO.linear() = R;
+  o.X_WO.translation() = R * box.center();
+  return o;
+}
+
+// Points of a cylinder's cluster that the cylinder does not explain: a neighbour that touched
+// it in the image and was clustered with it.
+std::vector<int> unexplained(const perception::PointCloud& cloud, const std::vector<int>& cluster,
+                             const perception::Cylinder& c) {
+  constexpr float kSurfaceBand = 0.015f;  // m beyond the radius and the extent
+  std::vector<int> rest;
+  for (int i : cluster) {
+    const Eigen::Vector3f d = cloud.points[static_cast<std::size_t>(i)] - c.center;
+    const float along = d.dot(c.axis);
+    const float radial = (d - along * c.axis).norm();
+    if (radial > c.radius + kSurfaceBand || std::abs(along) > 0.5f * c.height + kSurfaceBand) rest.push_back(i);
+  }
+  return rest;
+}
+
+}  // namespace
+
+std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
+                                                  const perception::PerceptionResult& p, double table_height) {
+  constexpr int kMinObstaclePoints = 50;
+  std::vector<sim::ObjectInstance> objects;
+  for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
+    const perception::Cylinder& cyl = p.cylinders[c];
+    sim::ObjectInstance o;
+    o.name = "cylinder_" + std::to_string(c);
+    o.shape = sim::ShapeKind::kCylinder;
+    o.radius = cyl.radius;
+    o.height = cyl.height;
+    o.X_WO.translation() = cyl.center.cast<double>();
+    o.X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
+    objects.push_back(o);
+  }
+  for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
+    // Each group of them apart: one box around points on both sides would cover the cylinder.
+    perception::ClusterOptions groups;
+    groups.min_size = kMinObstaclePoints;
+    const std::vector<std::vector<int>> rest = perception::euclideanClusters(
+        cloud, unexplained(cloud, p.clusters[static_cast<std::size_t>(p.cylinder_cluster[c])], p.cylinders[c]), groups);
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      objects.push_back(boxAround(cloud, rest[k], table_height, "beside_cylinder_" + std::to_string(c) + "_" + std::to_string(k)));
+    }
+  }
+  for (std::size_t k = 0; k < p.clusters.size(); ++k) {
+    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) == p.cylinder_cluster.end()) {
+      objects.push_back(boxAround(cloud, p.clusters[k], table_height, "cluster_" + std::to_string(k)));
+    }
+  }
+  return objects;
+}
+
+std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int cylinder) {
+  const perception::GraspPlan& plan = seen.grasps;
+  std::vector<planner::stages::GraspOption> out;
+  for (const perception::GraspCandidate& g : plan.candidates) {
+    if (g.cylinder != cylinder || out.size() >= kMaxGrasps) continue;
+    planner::stages::GraspOption o;
+    o.X_W_TCP.translation() = g.position.cast<double>();
+    o.X_W_TCP.linear() = g.orientation.cast<double>().toRotationMatrix();
+    o.score = g.score;
+    o.width = 2.0 * seen.cylinders[static_cast<std::size_t>(cylinder)].radius;
+    out.push_back(o);
+  }
+  return out;
+}
+
+
+nlohmann::json gtErrorJson(const GroundTruthError& e) {
+  nlohmann::json j = {{"object", e.object}, {"detected", e.detected}};
+  if (!e.detected) return j;
+  j["cylinder"] = e.cylinder;
+  j["radius_err_m"] = e.radius_err_m;
+  j["axis_err_deg"] = e.axis_err_deg;
+  j["center_err_m"] = e.center_err_m;
+  return j;
+}
+
+perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
+  const sim::PinholeIntrinsics& k = f.intrinsics;
+  const perception::Intrinsics K{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
+  return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC);
+}
+
+perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const Eigen::Isometry3d& X_WC) {
+  perception::PipelineOptions options;
+  options.viewpoint = X_WC.translation().cast<float>();
+  const Eigen::Vector2d half_size(0.5 * table.size[0], 0.5 * table.size[1]);
+  const Eigen::Vector2d lo = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]) - half_size;
+  const Eigen::Vector2d hi = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]) + half_size;
+  options.crop = Eigen::AlignedBox3f(Eigen::Vector3f(float(lo.x()), float(lo.y()), float(table.height - 0.05)),
+                                     Eigen::Vector3f(float(hi.x()), float(hi.y()), float(table.height + 0.5)));
+  return options;
+}
+
+PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input, uint64_t seed) {
+  PerceiveRun run;
+  run.input = input;
+  run.seed = seed;
+  run.cloud = std::move(cloud);
+  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, 0));
+  run.result = perception::runPipeline(run.cloud, run.options, rng);
+  return run;
+}
+
+Look look(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed,
+          int look_index) {
+  Look l;
+  l.cloud = cloudOf(frame);
+  l.robot_points_removed = sim::removeRobotPoints(world, l.cloud.points);
+  l.options = worldFrameOptions(table, frame.X_WC);
+  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
+  l.seen = perception::runPipeline(l.cloud, l.options, rng);
+  return l;
+}
+
+PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
+  if (scenario.cameras.empty()) {
+    throw std::invalid_argument(scenario.file + ": error: perceive needs a camera; the scenario has none");
+  }
+  PerceiveRun run;
+  run.input = scenario.file;
+  run.seed = seed;
+  const sim::SceneInstance instance = sim::sample(scenario, seed);
+  const auto scene = sim::Scene::compile(instance);
+  const sim::World world(scene);
+  const auto start = std::chrono::steady_clock::now();
+  sim::Renderer renderer(scene);
+  std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, 0));
+  run.frame = renderer.capture(world, 0, &noise_rng);
+  run.render_ms = msSince(start);
+  Look first = look(world, *run.frame, scenario.table, seed, 0);
+  run.cloud = std::move(first.cloud);
+  run.options = first.options;
+  run.result = std::move(first.seen);
+  run.gt_errors = groundTruthErrors(instance, run.result.cylinders);
+  return run;
+}
+
+std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
+                                                const std::vector<Cylinder>& cylinders) {
+  std::vector<GroundTruthError> errors;
+  for (const sim::ObjectInstance& object : instance.objects) {
+    if (object.shape == sim::ShapeKind::kCylinder) errors.push_back(errorOf(object, cylinders));
+  }
+  return errors;
+}
+
+nlohmann::json toJson(const PerceiveRun& run) {
+  nlohmann::json j;
+  j["input"] = run.input;
+  j["seed"] = run.seed;
+  j["frame"] = run.frame ? "world" : "camera";
+  j["cylinders"] = nlohmann::json::array();
+  for (const Cylinder& c : run.result.cylinders) j["cylinders"].push_back(cylinderJson(c));
+  j["grasps"] = nlohmann::json::array();
+  for (const GraspCandidate& g : run.result.grasps.candidates) j["grasps"].push_back(graspJson(g));
+  j["notes"] = run.result.notes;
+  j["timings_ms"] = timingsJson(run.result.timings, run.render_ms);
+  if (run.frame) {
+    j["gt_errors"] = nlohmann::json::array();
+    for (const GroundTruthError& e : run.gt_errors) j["gt_errors"].push_back(gtErrorJson(e));
+  }
+  return j;
+}
+
+
+}  // namespace graspsim::runner

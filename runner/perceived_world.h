@@ -1,0 +1,101 @@
+// The perceived world, shared by `graspsim run` and `graspsim perceive`: the cloud of a frame,
+// the robot's self filter, the pipeline, which detection is the target, the obstacles the
+// planner is told about, the target's grasp options, and perception scored against the truth.
+// Nothing here hands the planner the simulator's truth: the truth only scores.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/cloud.h"
+#include "perception/pipeline.h"
+#include "planner/stages/robot_stages.h"
+#include "sim/camera.h"
+#include "sim/scenario.h"
+#include "sim/scene.h"
+
+namespace graspsim::runner {
+
+// How well one true cylinder object was found: errors against the nearest detected cylinder.
+struct GroundTruthError {
+  std::string object;       // the scenario object's name
+  bool detected = false;    // a detected centre lies within the true radius of the true centre
+  int cylinder = -1;        // index of the matched detection, when detected
+  double radius_err_m = 0;  // detected - true
+  double axis_err_deg = 0;  // angle between the axes, sign ignored
+  double center_err_m = 0;  // distance between the centres (middle of the height)
+};
+
+struct PerceiveRun {
+  std::string input;  // file the cloud or the scenario came from
+  uint64_t seed = 0;  // of the sample, the camera noise and the pipeline's RANSAC
+  perception::PointCloud cloud;
+  perception::PipelineOptions options;  // what the pipeline ran with
+  perception::PerceptionResult result;
+  std::optional<sim::RgbdFrame> frame;      // scenario input: the rendered image
+  std::optional<double> render_ms;          // scenario input: rendering
+  std::vector<GroundTruthError> gt_errors;  // scenario input: one per true cylinder object
+};
+
+// The organized, coloured cloud of a frame, in the world frame.
+perception::PointCloud cloudOf(const sim::RgbdFrame& frame);
+
+// Pipeline options for a cloud in the world frame seen from X_WC: the camera position as the
+// viewpoint, the working volume over the table's x/y extent from 5 cm below its top to 50 cm
+// above (robot links inside it stand on nothing and are dropped by the pipeline's upright_only).
+perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const Eigen::Isometry3d& X_WC);
+
+// Runs the pipeline on a sensor cloud in the camera frame (viewpoint at the origin, default
+// working volume z in [0, 1.5] m).
+PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input, uint64_t seed);
+
+// Samples the scenario with `seed`, renders its first camera (with its noise model, noise drawn
+// from the seed), runs the pipeline in the world frame and scores it against the true objects.
+// Throws sim::SampleError / sim::SceneError as the episode runner does, std::invalid_argument
+// when the scenario has no camera.
+PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed);
+
+// Each true cylinder of the instance matched to its nearest detected cylinder.
+std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
+                                                const std::vector<perception::Cylinder>& cylinders);
+
+// One error as JSON: object, detected, and when detected the cylinder and the errors.
+nlohmann::json gtErrorJson(const GroundTruthError& error);
+
+// perception.json content: cylinders, grasps (best first), timings_ms, and gt_errors for a
+// scenario.
+nlohmann::json toJson(const PerceiveRun& run);
+
+// One look at the scene: a frame's cloud without the robot's own points (at the world's joint
+// state) and what the pipeline found in it, with RANSAC seeded for look number `look` of the
+// episode seeded with `seed` (sim/seeds.h).
+struct Look {
+  perception::PointCloud cloud;  // world frame; robot points are NaN
+  perception::PipelineOptions options;
+  perception::PerceptionResult seen;
+  int robot_points_removed = 0;
+};
+Look look(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed,
+          int look);
+
+// The detected cylinder that is the target: the one whose points have the target's colour
+// (chromaticity, which shading scales away), with its colour distance; -1 when none is within
+// 0.12 or the cloud has no colour.
+int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Cylinder>& cylinders,
+                const std::array<float, 4>& rgba, double& distance);
+
+// What the planner knows: each detected cylinder, every other cluster as the box that bounds
+// it, and what a cylinder's cluster holds beside the cylinder as a box too. Names are the
+// detections', never the scenario's; object i < cylinders.size() is cylinder i.
+std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
+                                                  const perception::PerceptionResult& seen, double table_height);
+
+// The target's grasp candidates (at most 24), best first; the width between the pads once
+// closed is the detected diameter.
+std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int cylinder);
+
+}  // namespace graspsim::runner

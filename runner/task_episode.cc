@@ -1,0 +1,244 @@
+#include "runner/task_episode.h"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "perception/pipeline.h"
+#include "planner/cartesian_path.h"
+#include "planner/motion_planner.h"
+#include "planner/planning_scene.h"
+#include "planner/time_parameterization.h"
+#include "planner/robot_model.h"
+#include "planner/stages/robot_stages.h"
+#include "sim/camera.h"
+#include "sim/controller.h"
+#include "sim/seeds.h"
+#include "runner/executor.h"
+#include "runner/perceived_world.h"
+#include "runner/task_builder.h"
+
+namespace graspsim::runner {
+
+namespace st = planner::stages;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr std::size_t kMaxSolutions = 3;  // complete plans ranked before executing the best
+
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+nlohmann::json scoreSummary(const std::vector<st::GraspOption>& grasps) {
+  std::vector<double> s;
+  for (const auto& g : grasps) s.push_back(g.score);
+  std::sort(s.begin(), s.end());
+  if (s.empty()) return {{"count", 0}};
+  return {{"count", s.size()}, {"min", s.front()}, {"median", s[s.size() / 2]}, {"max", s.back()}};
+}
+
+// The path ("pick/grasp pose IK") of the first generator (the grasp or place pose IK; the
+// current state never fails) that failed every time: the plan died for want of IK there. Empty
+// when there is none: then it is planning.
+std::string ikFailurePath(const planner::task::StageReport& r, const std::string& prefix = "") {
+  const std::string path = prefix.empty() ? r.name : prefix + "/" + r.name;
+  if (r.kind == planner::task::StageKind::Generator && r.solutions == 0 && r.failures > 0) return path;
+  for (const auto& c : r.children) {
+    if (std::string p = ikFailurePath(c, path); !p.empty()) return p;
+  }
+  return "";
+}
+
+// Where every branch died: (path, first comment) of the leaf stages that failed, in tree order.
+void collectFailures(const planner::task::StageReport& r, std::vector<std::pair<std::string, std::string>>& out,
+                     const std::string& prefix = "") {
+  const std::string path = prefix.empty() ? r.name : prefix + "/" + r.name;
+  for (const auto& c : r.children) collectFailures(c, out, path);
+  if (r.children.empty() && r.failures > 0 && !r.comments.empty()) out.emplace_back(path, r.comments.front());
+}
+
+// After a failed execution: open the gripper, rise 10 cm and go home, ignoring the target
+// (wherever it went) but not the other obstacles. The failure of a segment that failed.
+SegmentResult backOff(Executor& exec, sim::World& world, const planner::RobotModel& robot,
+             planner::PlanningScene scene, int target, const sim::ArmVector& home) {
+  if (SegmentResult f = exec.open("back off: open gripper")) return f;
+  scene.allowedCollisions().allow(scene.robotBodies(), {scene.objectBody(target)});
+  const planner::CollisionChecker checker(scene);
+  const planner::CartesianPlanner lines(robot);
+  planner::CartesianPathOptions up_options;
+  up_options.checker = &checker;
+  Eigen::Isometry3d up = world.tcpPose();
+  up.translation().z() += 0.10;
+  const planner::CartesianPathResult rise = lines.plan(world.armQ(), up, up_options);
+  if (rise.path.size() >= 2) {
+    const auto t = planner::timeParameterize(rise.path, robot, {.velocity_scale = 0.2, .acceleration_scale = 0.2});
+    if (SegmentResult f = exec.follow(t, "back off: rise")) return f;
+  }
+  const planner::PlanResult r = planner::MotionPlanner(checker).plan(world.armQ(), home, {});
+  if (!r.ok()) return std::nullopt;  // look from where the arm is
+  const auto t = planner::timeParameterize(r.path, robot, {.velocity_scale = 0.5, .acceleration_scale = 0.5});
+  return exec.follow(t, "back off: home");
+}
+
+// Failures of the grasp itself, which another look and plan may avoid.
+bool retryable(FailureReason r) {
+  return r == FailureReason::kPadsMissed || r == FailureReason::kSlipped || r == FailureReason::kDropped ||
+         r == FailureReason::kNotPlaced;
+}
+
+}  // namespace
+
+EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
+  const Clock::time_point wall_start = Clock::now();
+  EpisodeResult result;
+  result.scenario = sc.file;
+  result.seed = seed;
+  result.attempts = nlohmann::json::array();
+
+  if (sc.cameras.empty()) {
+    throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: the stage machine perceives through the first camera");
+  }
+  Clock::time_point t = Clock::now();
+  const sim::SceneInstance instance = sim::sample(sc, seed);
+  const auto scene = sim::Scene::compile(instance);
+  sim::World world(scene);
+  sim::Renderer renderer(scene);
+  result.timings_ms["build"] = msSince(t);
+
+  const int target = instance.targetIndex();
+  const sim::ObjectSpec* target_spec = nullptr;
+  for (const sim::ObjectSpec& o : sc.objects) {
+    if (o.name == sc.task.target) target_spec = &o;
+  }
+  const sim::ArmVector home = world.armQ();
+  sim::Controller controller(*scene);
+  Executor exec(world, controller, sc, target, wall_start);
+  const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
+  std::mt19937_64 place_rng(sim::deriveSeed(seed, sim::SeedStream::kPlaceYaw, 0));
+  const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * M_PI / 180 : 0.0;
+
+  for (int attempt = 0; attempt <= sc.task.retries; ++attempt) {
+    nlohmann::json record = {{"attempt", attempt}};
+    const auto endAttempt = [&](std::optional<FailureCause> failure) {
+      result.failure = std::move(failure);
+      record["outcome"] = outcomeName(result.outcome());
+      if (result.failure) record["failure"] = result.failure->toJson();
+      result.attempts.push_back(record);
+    };
+    // --- perceive: capture and look number `attempt` (the first is `graspsim perceive`'s)
+    t = Clock::now();
+    std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
+    const sim::RgbdFrame frame = renderer.capture(world, 0, &noise_rng);
+    if (attempt == 0) {
+      result.frame = frame;
+      result.has_frame = options.capture;
+    }
+    const Look looked = look(world, frame, sc.table, seed, attempt);
+    const perception::PointCloud& cloud = looked.cloud;
+    const perception::PerceptionResult& seen = looked.seen;
+    result.timings_ms["perceive"] += msSince(t);
+    sim::SceneInstance now_true = instance;  // the truth now, to score perception
+    for (std::size_t i = 0; i < now_true.objects.size(); ++i) now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
+    double colour_distance = 0;
+    const int detected = matchTarget(cloud, seen.cylinders, target_spec->rgba, colour_distance);
+    const std::vector<st::GraspOption> grasps = detected >= 0 ? graspsFor(seen, detected) : std::vector<st::GraspOption>{};
+    nlohmann::json perceived = {{"robot_points_removed", looked.robot_points_removed},
+                                {"cylinders", seen.cylinders.size()},
+                                {"clusters", seen.clusters.size()},
+                                {"target_detection", detected},
+                                {"target_colour_distance", colour_distance},
+                                {"grasp_scores", scoreSummary(grasps)},
+                                {"notes", seen.notes}};
+    nlohmann::json errors = nlohmann::json::array();
+    for (const GroundTruthError& e : groundTruthErrors(now_true, seen.cylinders)) errors.push_back(gtErrorJson(e));
+    perceived["gt_errors"] = errors;
+    result.perception = perceived;
+    if (detected < 0) {
+      endAttempt(FailureCause{FailureReason::kNoTargetDetected, "perceive",
+                              seen.cylinders.empty() ? "no cylinder detected"
+                                                     : "no detected cylinder has the colour of '" + sc.task.target + "'"});
+      if (attempt == sc.task.retries) break;
+      continue;  // look again: a new capture (new sensor noise) and a new RANSAC seed may find it
+    }
+    if (grasps.empty()) {
+      std::string why = "every grasp candidate of the target was rejected";
+      for (const std::string& r : seen.grasps.rejections) why += "; " + r;
+      endAttempt(FailureCause{FailureReason::kNoGraspCandidate, "perceive", why});
+      break;
+    }
+
+    // --- plan
+    t = Clock::now();
+    const std::vector<sim::ObjectInstance> objects = perceivedObjects(cloud, seen, sc.table.height);
+    planner::PlanningScene planning(sc, objects);
+    st::StageContext ctx(robot, detected,
+                         sim::deriveSeed(seed, sim::SeedStream::kTaskPlan, static_cast<uint64_t>(attempt)));
+    TaskInputs in;
+    in.context = &ctx;
+    in.current = st::makeState(world.armQ(), planning);
+    in.grasps = grasps;
+    if (sc.task.place) {
+      in.place_poses = placePoses(*sc.task.place, sc.table.height, objects[detected].height,
+                                  objects[detected].X_WO.linear(), place_yaw);
+    }
+    std::unique_ptr<planner::task::Task> task = buildTask(sc, in);
+    const planner::task::PlanResult plan = task->plan(kMaxSolutions);
+    const planner::task::StageReport report = task->report();
+    result.task = report.toJson();
+    result.task_text = report.toText();
+    result.timings_ms["plan"] += msSince(t);
+    record["plan"] = planner::task::toString(plan.status);
+    if (plan.solutions.empty()) {
+      std::vector<std::pair<std::string, std::string>> why;
+      collectFailures(report, why);
+      FailureCause f;
+      const std::string ik_path = ikFailurePath(report);
+      if (plan.status == planner::task::PlanStatus::timed_out) {
+        f.reason = FailureReason::kPlanningTimeout;
+      } else {
+        f.reason = ik_path.empty() ? FailureReason::kNoMotionPlan : FailureReason::kNoIkSolution;
+      }
+      f.stage = !ik_path.empty() ? ik_path : why.empty() ? report.name : why.front().first;
+      f.message = "task " + std::string(planner::task::toString(plan.status));
+      for (std::size_t i = 0; i < why.size() && i < 3; ++i) f.message += (i == 0 ? ": " : "; ") + why[i].second;
+      endAttempt(std::move(f));
+      break;
+    }
+
+    // --- execute the best solution, segment by segment
+    const planner::task::SolutionSequence& best = plan.solutions.front();
+    record["cost"] = best.cost;
+    std::optional<Eigen::Isometry3d> place;
+    SegmentResult failure;
+    for (const planner::task::SubTrajectory& step : best.steps) {
+      const auto* segment = std::any_cast<st::Segment>(&step.trajectory);
+      if (segment == nullptr || segment->kind == st::Segment::Kind::kScene) continue;
+      if (segment->kind == st::Segment::Kind::kArm) {
+        failure = exec.follow(segment->trajectory, step.stage);
+      } else if (segment->close) {
+        failure = exec.close(step.stage);
+      } else {
+        if (segment->place_pose) place = segment->place_pose;
+        failure = exec.open(step.stage);
+      }
+      if (failure) break;
+    }
+    if (!failure && place && sc.task.place) {
+      failure = exec.checkPlaced(*place, sc.task.place->tolerance, sc.task.place->max_tilt_deg, "place check");
+    } else if (!failure && exec.holding()) {
+      failure = exec.holdAndJudge(sc.task.hold, "hold");
+    }
+    const bool retry = failure && retryable(failure->reason) && attempt < sc.task.retries;
+    endAttempt(std::move(failure));
+    if (!retry) break;
+    // Try again: back off so that the arm does not hide the scene, then look and plan anew.
+    if (SegmentResult f = backOff(exec, world, robot, planning, detected, home)) {
+      result.failure = std::move(f);
+      break;
+    }
+  }
+  finishEpisode(exec, world, wall_start, result);
+  return result;
+}
+
+}  // namespace graspsim::runner
