@@ -1,11 +1,11 @@
-// Grasp success and wall time over many seeds: perception and the stage machine (the default
-// `graspsim run`) against the oracle pick from the true pose, side by side, one episode at a
-// time on one core.
+// Grasp success and wall time over many seeds: the episode with perception's world model (the
+// default `graspsim run`) against the same episode told the truth (`--oracle`: true objects,
+// grasps generated on the true target), side by side, one episode at a time on one core. The
+// planner, executor and judge are the same: the difference is what perception costs.
 //
 //   build/bin/episode_suite [N=100] [scenario.yaml ...]
 //
-// Default scenarios: pick_cylinder, pick_place_cylinder, clutter. The oracle only picks (it has
-// no place), so pick_place_cylinder has no oracle column. Prints one markdown table of outcomes
+// Default scenarios: pick_cylinder, pick_place_cylinder, clutter. Prints one markdown table of outcomes
 // and timings, and one of the stage machine's per-stage compute time.
 #include <algorithm>
 #include <cstdio>
@@ -15,7 +15,7 @@
 
 #include "sim/scenario.h"
 #include "runner/episode.h"
-#include "runner/task_episode.h"
+#include "runner/episode.h"
 
 namespace {
 
@@ -82,11 +82,11 @@ int main(int argc, char** argv) {
       const sim::Scenario s = sim::loadScenario(file);
       Tally perceived, oracle;
       for (uint64_t seed = 1; seed <= static_cast<uint64_t>(n); ++seed) {
-        perceived.add(runner::runTaskEpisode(s, seed, {.capture = false}));
-        if (s.task.type == sim::TaskType::kPick) oracle.add(runner::runOraclePick(s, seed, {.capture = false}));
+        perceived.add(runner::runEpisode(s, seed, {.capture = false}));
+        oracle.add(runner::runEpisode(s, seed, {.capture = false, .world = runner::WorldSource::kGroundTruth}));
       }
-      printRow(s.name, "perception + stage machine", perceived);
-      if (oracle.runs > 0) printRow(s.name, "oracle (true pose)", oracle);
+      printRow(s.name, "perception", perceived);
+      if (oracle.runs > 0) printRow(s.name, "ground truth (--oracle)", oracle);
       stage_tallies.emplace_back(file, perceived);
     } catch (const std::exception& e) {  // bad scenario, unsampleable seed, unbuildable task
       std::fprintf(stderr, "episode_suite: %s\n", e.what());

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     std::vector<double> slips;
     double hold_max = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const runner::EpisodeResult r = runner::runOraclePick(sc, seed, {.capture = false});
+      const runner::EpisodeResult r = runner::runEpisode(sc, seed, {.capture = false, .world = runner::WorldSource::kGroundTruth});
       ok += r.success();
       if (r.metrics.count("max_slip_m")) slips.push_back(r.metrics.at("max_slip_m"));
       if (r.metrics.count("hold_slip_m")) hold_max = std::max(hold_max, r.metrics.at("hold_slip_m"));

@@ -1,5 +1,6 @@
-// The episode runner: one scenario + seed -> sample, compile, capture, plan the pick, execute
-// it at 1 kHz with a physical check after each stage, and judge the outcome.
+// An episode: one scenario and seed in, its verdict out. The outcomes, the typed failure causes,
+// the result and runEpisode, the one entry point of `graspsim run`, the batch runner and the
+// tests.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -83,20 +84,15 @@ struct StageReport {
   std::string comment;
 };
 
-// A grasp as the executor needs it: the TCP pose at the grasp (z = approach direction,
-// y = finger closing direction); the gripper approaches fully open.
-struct GraspPose {
-  Eigen::Isometry3d X_W_TCP = Eigen::Isometry3d::Identity();
+// Where the planner's world model comes from.
+enum class WorldSource {
+  kPerception,   // the camera and the perception pipeline (runner/perceived_world)
+  kGroundTruth,  // the true objects and grasps generated on the true target ("oracle")
 };
 
-// Side grasp of an upright cylinder from its true pose ("oracle"): approach horizontally toward
-// the axis, from the robot's base turned by yaw_offset (rad) about the vertical, TCP 5 cm below the top (kept inside the body, and high
-// enough that the wrist, level with the TCP, clears the table).
-GraspPose oracleSideGrasp(const sim::ObjectInstance& object, const Eigen::Vector3d& p_W_base,
-                          double table_height, double yaw_offset = 0.0);
-
 struct EpisodeOptions {
-  bool capture = true;  // render the scenario's first camera at the start
+  bool capture = true;  // keep the first capture in the result (frame, has_frame)
+  WorldSource world = WorldSource::kPerception;
 };
 
 struct EpisodeResult {
@@ -120,10 +116,16 @@ struct EpisodeResult {
   std::string message() const { return failure ? failure->text() : ""; }  // empty on success
 };
 
-// Runs one oracle pick episode. Bad scenario data was rejected at load; a scene that cannot be
-// sampled or compiled throws (sim::SampleError, sim::SceneError).
-EpisodeResult runOraclePick(const sim::Scenario& scenario, uint64_t seed,
-                            const EpisodeOptions& options = {});
+// The one episode: sample the scenario with `seed`, compile the scene, look (render the first
+// camera, perceive; or read the truth), build the planning scene and the scenario's task as a
+// stage tree, plan, execute the best solution at 1 kHz segment by segment with the judge after
+// each, and on a failed grasp back off, look and plan again (task.retries). Reentrant: no
+// globals, no static mutable state; episodes may run in parallel threads.
+//
+// Bad input found while building the task (a custom stage the simulated robot cannot do) throws
+// TaskBuildError (runner/task_builder.h); a scene that cannot be sampled or compiled throws
+// sim::SampleError or sim::SceneError; a scenario without a camera std::invalid_argument.
+EpisodeResult runEpisode(const sim::Scenario& scenario, uint64_t seed, const EpisodeOptions& options = {});
 
 // result.json content; with_timings = false drops the wall-clock figures (for comparisons).
 nlohmann::json toJson(const EpisodeResult& result, bool with_timings = true);

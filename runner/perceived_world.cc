@@ -7,6 +7,7 @@
 #include <random>
 
 #include "perception/clustering.h"
+#include "perception/grasp.h"
 #include "sim/scene.h"
 #include "sim/seeds.h"
 #include "sim/self_filter.h"
@@ -202,6 +203,53 @@ std::vector<planner::stages::GraspOption> graspsFor(const perception::Perception
   return out;
 }
 
+
+WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_rgba, double table_height,
+                          double& colour_distance) {
+  WorldModel m;
+  m.objects = perceivedObjects(look.cloud, look.seen, table_height);
+  m.target = matchTarget(look.cloud, look.seen.cylinders, target_rgba, colour_distance);
+  if (m.target >= 0) m.grasps = graspsFor(look.seen, m.target);
+  return m;
+}
+
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, int target) {
+  constexpr float kSurfaceBand = 0.01f;  // m: the target's own points, which the fingers may touch
+  const sim::SceneInstance& instance = world.scene().instance();
+  WorldModel m;
+  for (std::size_t i = 0; i < instance.objects.size(); ++i) {
+    sim::ObjectInstance o = instance.objects[i];
+    o.X_WO = world.objectPose(static_cast<int>(i));
+    m.objects.push_back(std::move(o));
+  }
+  m.target = target;
+  const sim::ObjectInstance& truth = m.objects[static_cast<std::size_t>(target)];
+  if (truth.shape != sim::ShapeKind::kCylinder) return m;  // no grasp generator for boxes yet
+  perception::Cylinder c;
+  c.center = truth.X_WO.translation().cast<float>();
+  c.axis = truth.X_WO.linear().col(2).cast<float>();
+  c.radius = static_cast<float>(truth.radius);
+  c.height = static_cast<float>(truth.height);
+  c.confidence = 1.0f;
+  c.coverage = 1.0f;
+  perception::PointCloud cloud = cloudOf(frame);
+  sim::removeRobotPoints(world, cloud.points);
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3f d = cloud.points[i] - c.center;
+    if (!d.allFinite()) continue;
+    const float along = d.dot(c.axis);
+    if ((d - along * c.axis).norm() <= c.radius + kSurfaceBand && std::abs(along) <= 0.5f * c.height + kSurfaceBand) {
+      c.inliers.push_back(static_cast<int>(i));
+    }
+  }
+  const perception::PipelineOptions options = worldFrameOptions(table, frame.X_WC);
+  perception::PerceptionResult seen;
+  perception::addCylinderGrasps(cloud, c, 0, c.inliers, options.viewpoint, options.grasps, seen.grasps);
+  perception::sortCandidates(seen.grasps);
+  seen.cylinders.push_back(std::move(c));
+  m.grasps = graspsFor(seen, 0);
+  return m;
+}
 
 nlohmann::json gtErrorJson(const GroundTruthError& e) {
   nlohmann::json j = {{"object", e.object}, {"detected", e.detected}};

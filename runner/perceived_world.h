@@ -98,4 +98,24 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
 // closed is the detected diameter.
 std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int cylinder);
 
+// What the planner is told about the world, by perception or by the truth: the objects
+// (obstacles and the target), which one is the target, and the target's grasp options.
+struct WorldModel {
+  std::vector<sim::ObjectInstance> objects;
+  int target = -1;  // index into objects; -1 when no object can be the target
+  std::vector<planner::stages::GraspOption> grasps;  // best first
+};
+
+// Perception's world model from a look: perceivedObjects, the target by colour (matchTarget,
+// its colour distance in `colour_distance`) and its grasps.
+WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_rgba, double table_height,
+                          double& colour_distance);
+
+// The oracle's world model: the true objects where they are now and the true target, with grasp
+// candidates generated on the true cylinder exactly as perception generates them on a detected
+// one (same candidates, clearance test and score; the cloud of `frame` without the robot's
+// points gives the neighbours the fingers must miss). The same stage machine then plans and
+// executes: the oracle differs from perception only in what it is told.
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, int target);
+
 }  // namespace graspsim::runner

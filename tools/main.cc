@@ -26,7 +26,7 @@
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
 #include "runner/task_builder.h"
-#include "runner/task_episode.h"
+#include "runner/episode.h"
 
 namespace {
 
@@ -77,7 +77,8 @@ int run(const RunArgs& args) {
   const uint64_t seed = args.seed.value_or(scenario.seed);
   runner::EpisodeResult result;
   try {
-    result = args.oracle ? runner::runOraclePick(scenario, seed) : runner::runTaskEpisode(scenario, seed);
+    const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
+    result = runner::runEpisode(scenario, seed, {.world = world});
   } catch (const runner::TaskBuildError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run_args.out, "Output directory (created if missing)")
       ->capture_default_str();
   run_cmd->add_flag("--oracle", run_args.oracle,
-                    "Grasp from the true object pose instead of perception and the stage machine");
+                    "Tell the planner the truth (true objects, grasps on the true target) instead of what perception found");
   run_cmd->add_flag("--explain", run_args.explain,
                     "Print the planned task tree: every stage's solutions, failures and comments");
 

@@ -12,11 +12,11 @@ const sim::Scenario& bundledScenario() {
   return s;
 }
 
-TEST(OraclePickTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
+TEST(GroundTruthEpisodeTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
   const sim::Scenario& s = bundledScenario();
   int successes = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const EpisodeResult r = runOraclePick(s, seed, {.capture = false});
+    const EpisodeResult r = runEpisode(s, seed, {.capture = false, .world = WorldSource::kGroundTruth});
     EXPECT_TRUE(r.success()) << "seed " << seed << ": " << outcomeName(r.outcome()) << ": " << r.message();
     if (!r.success()) continue;
     ++successes;
@@ -30,43 +30,52 @@ TEST(OraclePickTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
   EXPECT_EQ(successes, 20);
 }
 
-TEST(OraclePickTest, SameSeedGivesBitIdenticalStateAndResult) {
+TEST(GroundTruthEpisodeTest, SameSeedGivesBitIdenticalStateAndResult) {
   const sim::Scenario& s = bundledScenario();
-  const EpisodeResult a = runOraclePick(s, 7);
-  const EpisodeResult b = runOraclePick(s, 7);
+  const EpisodeResult a = runEpisode(s, 7, {.world = WorldSource::kGroundTruth});
+  const EpisodeResult b = runEpisode(s, 7, {.world = WorldSource::kGroundTruth});
   ASSERT_FALSE(a.final_qpos.empty());
   EXPECT_EQ(a.final_qpos, b.final_qpos);  // exact, not approximate
   EXPECT_EQ(toJson(a, false).dump(), toJson(b, false).dump());
   EXPECT_EQ(a.frame.depth, b.frame.depth);
   EXPECT_EQ(a.frame.rgb, b.frame.rgb);
-  const EpisodeResult c = runOraclePick(s, 8);
+  const EpisodeResult c = runEpisode(s, 8, {.world = WorldSource::kGroundTruth});
   EXPECT_NE(a.final_qpos, c.final_qpos);
 }
 
-TEST(OraclePickTest, UnreachableTargetIsIkFailedNamingThePlan) {
+TEST(GroundTruthEpisodeTest, UnreachableTargetIsIkFailedNamingThePlan) {
   sim::Scenario s = bundledScenario();
   // Move the table and the can 1.5 m away from the robot: out of the UR5e's 0.85 m reach.
   s.table.center_xy = {2.0, 0.0};
   s.objects[0].xy = {sim::Distribution::fixed(2.0), sim::Distribution::fixed(0.0)};
-  const EpisodeResult r = runOraclePick(s, 1, {.capture = false});
-  EXPECT_EQ(r.outcome(), EpisodeOutcome::kIkFailed);
-  EXPECT_EQ(r.message().rfind("plan: ", 0), 0u) << r.message();
+  const EpisodeResult r = runEpisode(s, 1, {.capture = false, .world = WorldSource::kGroundTruth});
+  EXPECT_EQ(r.outcome(), EpisodeOutcome::kIkFailed) << r.message();
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_EQ(r.failure->layer(), FailureLayer::kIk);
+  EXPECT_EQ(r.failure->reason, FailureReason::kNoIkSolution);
+  EXPECT_NE(r.failure->stage.find("grasp pose IK"), std::string::npos) << r.failure->stage;
+  EXPECT_NE(r.failure->message.find("out of reach"), std::string::npos) << r.failure->message;
+  EXPECT_EQ(toJson(r)["failure"]["layer"], "ik");
   EXPECT_EQ(r.sim_time_s, 0.0);
 }
 
-TEST(OraclePickTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunningStage) {
+TEST(GroundTruthEpisodeTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunningStage) {
   sim::Scenario s = bundledScenario();
   s.budgets.sim_time_s = 1.0;  // the move to the pre-grasp alone takes longer
-  const EpisodeResult r = runOraclePick(s, 2, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 2, {.capture = false, .world = WorldSource::kGroundTruth});
   EXPECT_EQ(r.outcome(), EpisodeOutcome::kTimeout);
-  EXPECT_EQ(r.message().rfind("move_to_above_pregrasp: simulated time budget", 0), 0u) << r.message();
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_EQ(r.failure->reason, FailureReason::kSimTimeBudget);
+  EXPECT_EQ(r.failure->layer(), FailureLayer::kBudget);
   EXPECT_NEAR(r.sim_time_s, 1.0, 0.002);
   ASSERT_FALSE(r.stages.empty());
   EXPECT_FALSE(r.stages.back().ok);
+  EXPECT_EQ(r.failure->stage, r.stages.back().name);
+  EXPECT_EQ(r.message().rfind(r.stages.back().name + ": simulated time budget", 0), 0u) << r.message();
 }
 
-TEST(OraclePickTest, ResultJsonHasTheDocumentedFields) {
-  const EpisodeResult r = runOraclePick(bundledScenario(), 3, {.capture = false});
+TEST(GroundTruthEpisodeTest, ResultJsonHasTheDocumentedFields) {
+  const EpisodeResult r = runEpisode(bundledScenario(), 3, {.capture = false, .world = WorldSource::kGroundTruth});
   const nlohmann::json j = toJson(r);
   for (const char* key : {"scenario", "seed", "outcome", "success", "sim_time_s", "wall_time_s",
                           "timings_ms", "metrics", "stages"}) {
@@ -74,6 +83,8 @@ TEST(OraclePickTest, ResultJsonHasTheDocumentedFields) {
   }
   EXPECT_EQ(j["seed"], 3);
   EXPECT_TRUE(j["timings_ms"].contains("control"));
+  EXPECT_GT(j["timings_ms"]["total"].get<double>(), 0.0);
+  EXPECT_TRUE(j["failure"].is_null());
   EXPECT_TRUE(j["metrics"].contains("lift_height_m"));
   EXPECT_FALSE(toJson(r, false).contains("wall_time_s"));
 }

@@ -27,7 +27,7 @@ EpisodeResult pick(const Grip& g, uint64_t seed) {
   can.mass = sim::Distribution::fixed(kMass);
   can.friction = sim::Distribution::fixed(g.mu);
   s.gripper.grip_force = g.force;
-  return runOraclePick(s, seed, {.capture = false});
+  return runEpisode(s, seed, {.capture = false, .world = WorldSource::kGroundTruth});
 }
 
 std::string describe(const Grip& g, const EpisodeResult& r) {
@@ -48,9 +48,10 @@ TEST(FrictionTest, HoldsWhenFrictionCarriesTheWeight) {
   }
 }
 
-// 2 mu F <= 0.5 m g: the same cans, forces and frictions, paired the other way, cannot be held.
+// 2 mu F <= 0.5 m g: friction cannot carry the can. (Weaker still, the can slides out of the
+// closing pads or into the palm: missed_grasp or collision, which is not what this tests.)
 TEST(FrictionTest, SlipsOrDropsWhenFrictionCannotCarryTheWeight) {
-  for (const Grip& g : {Grip{0.2, 5}, Grip{0.1, 10}, Grip{0.1, 12}}) {
+  for (const Grip& g : {Grip{0.12, 10}, Grip{0.1, 10}, Grip{0.1, 12}}) {
     ASSERT_LE(2 * g.mu * g.force, 0.5 * kMass * kGravity);
     for (uint64_t seed : {1, 2}) {
       const EpisodeResult r = pick(g, seed);

@@ -1,4 +1,4 @@
-#include "runner/task_episode.h"
+#include "runner/episode.h"
 
 #include <gtest/gtest.h>
 
@@ -25,7 +25,7 @@ const sim::Scenario& scenario(const std::string& name) {
 int successes(const sim::Scenario& s, int n) {
   int ok = 0;
   for (uint64_t seed = 1; seed <= static_cast<uint64_t>(n); ++seed) {
-    const EpisodeResult r = runTaskEpisode(s, seed, {.capture = false});
+    const EpisodeResult r = runEpisode(s, seed, {.capture = false});
     if (r.success()) {
       ++ok;
     } else {
@@ -48,7 +48,7 @@ const nlohmann::json* findStage(const nlohmann::json& node, const std::string& n
 TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
   const sim::Scenario& s = scenario("pick_cylinder");
   EXPECT_GE(successes(s, 20), 19);
-  const EpisodeResult r = runTaskEpisode(s, 3, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 3, {.capture = false});
   ASSERT_TRUE(r.success()) << r.message();
   EXPECT_GE(r.metrics.at("lift_height_m"), s.success.min_lift);
   EXPECT_LE(r.metrics.at("max_slip_m"), s.success.max_slip);
@@ -69,7 +69,7 @@ TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
 TEST(TaskEpisodeTest, PickAndPlaceWithPerceptionInTheLoop) {
   const sim::Scenario& s = scenario("pick_place_cylinder");
   EXPECT_GE(successes(s, 20), 18);
-  const EpisodeResult r = runTaskEpisode(s, 2, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 2, {.capture = false});
   ASSERT_TRUE(r.success()) << r.message();
   EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
   EXPECT_LE(r.metrics.at("place_tilt_deg"), s.task.place->max_tilt_deg);
@@ -89,7 +89,7 @@ TEST(TaskEpisodeTest, UnreachableTargetFailsAtTheGraspIkStageWithItsReason) {
   s.objects[0].xy = {sim::Distribution::fixed(2.0), sim::Distribution::fixed(0.0)};
   s.cameras[0].position[0] = sim::Distribution::fixed(2.65);
   (*s.cameras[0].look_at)[0] = sim::Distribution::fixed(2.0);
-  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_EQ(r.outcome(), EpisodeOutcome::kIkFailed) << outcomeName(r.outcome()) << ": " << r.message();
   EXPECT_NE(r.message().find("grasp pose IK: no IK solution for grasp 1 of"), std::string::npos) << r.message();
   EXPECT_NE(r.message().find("out of reach"), std::string::npos) << r.message();
@@ -106,7 +106,7 @@ TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
   sim::Scenario s = scenario("pick_cylinder");
   // The camera looks away from the table.
   (*s.cameras[0].look_at)[1] = sim::Distribution::fixed(3.0);
-  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   EXPECT_EQ(r.outcome(), EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome()) << ": " << r.message();
   EXPECT_EQ(r.sim_time_s, 0.0);
   // It looked again as often as the scenario allows, then gave up.
@@ -116,8 +116,8 @@ TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
 
 TEST(TaskEpisodeTest, SameSeedSameResult) {
   const sim::Scenario& s = scenario("clutter");
-  const EpisodeResult a = runTaskEpisode(s, 5, {.capture = false});
-  const EpisodeResult b = runTaskEpisode(s, 5, {.capture = false});
+  const EpisodeResult a = runEpisode(s, 5, {.capture = false});
+  const EpisodeResult b = runEpisode(s, 5, {.capture = false});
   ASSERT_FALSE(a.final_qpos.empty());
   EXPECT_EQ(a.final_qpos, b.final_qpos);  // exact
   EXPECT_EQ(toJson(a, false).dump(), toJson(b, false).dump());
@@ -126,11 +126,11 @@ TEST(TaskEpisodeTest, SameSeedSameResult) {
 // Reentrant: two episodes in two threads at once give what they give one after the other.
 TEST(TaskEpisodeTest, EpisodesInTwoThreadsMatchTheSameEpisodesInSequence) {
   const sim::Scenario& s = scenario("clutter");
-  const EpisodeResult a = runTaskEpisode(s, 3, {.capture = false});
-  const EpisodeResult b = runTaskEpisode(s, 4, {.capture = false});
+  const EpisodeResult a = runEpisode(s, 3, {.capture = false});
+  const EpisodeResult b = runEpisode(s, 4, {.capture = false});
   EpisodeResult a2, b2;
-  std::thread ta([&] { a2 = runTaskEpisode(s, 3, {.capture = false}); });
-  std::thread tb([&] { b2 = runTaskEpisode(s, 4, {.capture = false}); });
+  std::thread ta([&] { a2 = runEpisode(s, 3, {.capture = false}); });
+  std::thread tb([&] { b2 = runEpisode(s, 4, {.capture = false}); });
   ta.join();
   tb.join();
   ASSERT_FALSE(a.final_qpos.empty());
@@ -144,7 +144,7 @@ TEST(TaskEpisodeTest, EpisodesInTwoThreadsMatchTheSameEpisodesInSequence) {
 TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
   sim::Scenario s = scenario("pick_cylinder");
   s.gripper.grip_force = 0.5;  // N per finger: too weak even to close the fingers on the can
-  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_FALSE(r.success());
   // Every attempt failed in execution; after each the robot backed off, looked again and
   // planned again: the scenario's two retries.
@@ -154,14 +154,14 @@ TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
     EXPECT_EQ(a.at("outcome"), "missed_grasp") << r.attempts.dump();
   }
   s.task.retries = 0;
-  const EpisodeResult once = runTaskEpisode(s, 1, {.capture = false});
+  const EpisodeResult once = runEpisode(s, 1, {.capture = false});
   EXPECT_EQ(once.attempts.size(), 1u);
   EXPECT_FALSE(once.success());
 }
 
 TEST(TaskEpisodeTest, CustomStageTreeFromTheScenario) {
   const sim::Scenario& s = scenario("custom_pick");
-  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_TRUE(r.success()) << outcomeName(r.outcome()) << ": " << r.message();
   // The tree is the YAML's: its names, in its order.
   std::vector<std::string> names;
@@ -218,7 +218,7 @@ task:
 
 TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
   const sim::Scenario s = sim::parseScenario(customPickPlace("close"), "scenarios/custom_pick_place.yaml");
-  const EpisodeResult r = runTaskEpisode(s, 1, {.capture = false});
+  const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_TRUE(r.success()) << outcomeName(r.outcome()) << ": " << r.message() << "\n" << r.task_text;
   EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
   const nlohmann::json* place_ik = findStage(r.task, "place IK");
@@ -236,7 +236,7 @@ TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
 TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsAnErrorNamingItsLine) {
   const sim::Scenario s = sim::parseScenario(customPickPlace("0.05"), "scenarios/custom_pick_place.yaml");
   try {
-    runTaskEpisode(s, 1, {.capture = false});
+    runEpisode(s, 1, {.capture = false});
     FAIL() << "expected a TaskBuildError";
   } catch (const TaskBuildError& e) {
     EXPECT_NE(std::string(e.what()).find("scenarios/custom_pick_place.yaml:22:47:"), std::string::npos) << e.what();

@@ -108,7 +108,8 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   EXPECT_EQ(j["success"], true);
   EXPECT_EQ(j["seed"], 4);
   EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
-  EXPECT_GT(j["timings_ms"]["render"].get<double>(), 0.0);
+  EXPECT_GT(j["timings_ms"]["perceive"].get<double>(), 0.0);  // the capture and the truth
+  EXPECT_GE(j["timings_ms"]["total"].get<double>(), 1000 * j["wall_time_s"].get<double>() - 1e-9);
   const cv::Mat rgb = cv::imread((out / "rgb.png").string(), cv::IMREAD_UNCHANGED);
   const cv::Mat depth = cv::imread((out / "depth.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(rgb.empty());

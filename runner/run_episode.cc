@@ -1,4 +1,4 @@
-#include "runner/task_episode.h"
+#include "runner/episode.h"
 
 #include <chrono>
 #include <cmath>
@@ -88,7 +88,7 @@ bool retryable(FailureReason r) {
 
 }  // namespace
 
-EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
+EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
   const Clock::time_point wall_start = Clock::now();
   EpisodeResult result;
   result.scenario = sc.file;
@@ -96,7 +96,7 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
   result.attempts = nlohmann::json::array();
 
   if (sc.cameras.empty()) {
-    throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: the stage machine perceives through the first camera");
+    throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: an episode looks through the first camera");
   }
   Clock::time_point t = Clock::now();
   const sim::SceneInstance instance = sim::sample(sc, seed);
@@ -125,58 +125,70 @@ EpisodeResult runTaskEpisode(const sim::Scenario& sc, uint64_t seed, const Episo
       if (result.failure) record["failure"] = result.failure->toJson();
       result.attempts.push_back(record);
     };
-    // --- perceive: capture and look number `attempt` (the first is `graspsim perceive`'s)
+    // --- look: capture number `attempt` (the first is `graspsim perceive`'s), then perceive it
+    // or read the truth
     t = Clock::now();
+    const bool truth = options.world == WorldSource::kGroundTruth;
     std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
-    const sim::RgbdFrame frame = renderer.capture(world, 0, &noise_rng);
+    const sim::RgbdFrame frame = renderer.capture(world, 0, truth ? nullptr : &noise_rng);
     if (attempt == 0) {
       result.frame = frame;
       result.has_frame = options.capture;
     }
-    const Look looked = look(world, frame, sc.table, seed, attempt);
-    const perception::PointCloud& cloud = looked.cloud;
-    const perception::PerceptionResult& seen = looked.seen;
-    result.timings_ms["perceive"] += msSince(t);
-    sim::SceneInstance now_true = instance;  // the truth now, to score perception
-    for (std::size_t i = 0; i < now_true.objects.size(); ++i) now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
-    double colour_distance = 0;
-    const int detected = matchTarget(cloud, seen.cylinders, target_spec->rgba, colour_distance);
-    const std::vector<st::GraspOption> grasps = detected >= 0 ? graspsFor(seen, detected) : std::vector<st::GraspOption>{};
-    nlohmann::json perceived = {{"robot_points_removed", looked.robot_points_removed},
-                                {"cylinders", seen.cylinders.size()},
-                                {"clusters", seen.clusters.size()},
-                                {"target_detection", detected},
-                                {"target_colour_distance", colour_distance},
-                                {"grasp_scores", scoreSummary(grasps)},
-                                {"notes", seen.notes}};
-    nlohmann::json errors = nlohmann::json::array();
-    for (const GroundTruthError& e : groundTruthErrors(now_true, seen.cylinders)) errors.push_back(gtErrorJson(e));
-    perceived["gt_errors"] = errors;
-    result.perception = perceived;
-    if (detected < 0) {
-      endAttempt(FailureCause{FailureReason::kNoTargetDetected, "perceive",
-                              seen.cylinders.empty() ? "no cylinder detected"
-                                                     : "no detected cylinder has the colour of '" + sc.task.target + "'"});
-      if (attempt == sc.task.retries) break;
-      continue;  // look again: a new capture (new sensor noise) and a new RANSAC seed may find it
+    WorldModel model;
+    std::vector<std::string> rejections;  // perception's, of the target's grasp candidates
+    if (truth) {
+      model = trueWorld(world, frame, sc.table, target);
+      result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(model.grasps)}};
+    } else {
+      const Look looked = look(world, frame, sc.table, seed, attempt);
+      double colour_distance = 0;
+      model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);
+      sim::SceneInstance now_true = instance;  // the truth now, to score perception
+      for (std::size_t i = 0; i < now_true.objects.size(); ++i) {
+        now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
+      }
+      nlohmann::json errors = nlohmann::json::array();
+      for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.cylinders)) errors.push_back(gtErrorJson(e));
+      result.perception = {{"world_model", "perception"},
+                           {"robot_points_removed", looked.robot_points_removed},
+                           {"cylinders", looked.seen.cylinders.size()},
+                           {"clusters", looked.seen.clusters.size()},
+                           {"target_detection", model.target},
+                           {"target_colour_distance", colour_distance},
+                           {"grasp_scores", scoreSummary(model.grasps)},
+                           {"notes", looked.seen.notes},
+                           {"gt_errors", errors}};
+      if (model.target < 0) {
+        endAttempt(FailureCause{FailureReason::kNoTargetDetected, "perceive",
+                                looked.seen.cylinders.empty()
+                                    ? "no cylinder detected"
+                                    : "no detected cylinder has the colour of '" + sc.task.target + "'"});
+        result.timings_ms["perceive"] += msSince(t);
+        if (attempt == sc.task.retries) break;
+        continue;  // look again: a new capture (new sensor noise) and a new RANSAC seed may find it
+      }
+      rejections = looked.seen.grasps.rejections;
     }
-    if (grasps.empty()) {
+    result.timings_ms["perceive"] += msSince(t);
+    if (model.grasps.empty()) {
       std::string why = "every grasp candidate of the target was rejected";
-      for (const std::string& r : seen.grasps.rejections) why += "; " + r;
-      endAttempt(FailureCause{FailureReason::kNoGraspCandidate, "perceive", why});
+      for (const std::string& r : rejections) why += "; " + r;
+      endAttempt(FailureCause{FailureReason::kNoGraspCandidate, truth ? "ground truth" : "perceive", why});
       break;
     }
 
     // --- plan
     t = Clock::now();
-    const std::vector<sim::ObjectInstance> objects = perceivedObjects(cloud, seen, sc.table.height);
+    const std::vector<sim::ObjectInstance>& objects = model.objects;
+    const int detected = model.target;
     planner::PlanningScene planning(sc, objects);
     st::StageContext ctx(robot, detected,
                          sim::deriveSeed(seed, sim::SeedStream::kTaskPlan, static_cast<uint64_t>(attempt)));
     TaskInputs in;
     in.context = &ctx;
     in.current = st::makeState(world.armQ(), planning);
-    in.grasps = grasps;
+    in.grasps = model.grasps;
     if (sc.task.place) {
       in.place_poses = placePoses(*sc.task.place, sc.table.height, objects[detected].height,
                                   objects[detected].X_WO.linear(), place_yaw);
