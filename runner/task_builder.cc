@@ -1,6 +1,9 @@
 #include "runner/task_builder.h"
 
 #include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string_view>
 
 #include "planner/kinematics.h"
 
@@ -136,14 +139,15 @@ class CustomBuilder {
     return false;
   }
 
-  std::vector<int> entity(const sim::StageSpec& s, const std::string& name) const {
+  // The bodies of a catalogue entity (sim::planningEntities).
+  std::vector<int> entity(const std::string& name) const {
     const planner::PlanningScene& scene = now(in_).scene;
     if (name == "target") return {scene.objectBody(in_.context->target)};
     if (name == "table") return {scene.tableBody()};
     if (name == "fingers") return scene.fingerBodies();
     if (name == "gripper") return scene.gripperBodies();
     if (name == "robot") return scene.robotBodies();
-    fail(s, "'" + name + "': the planner knows objects only as perception found them and can name only the target");
+    throw std::logic_error("task builder: the catalogue entity '" + name + "' has no bodies");
   }
 
   sim::ArmVector joints(const sim::StageSpec& s) const {
@@ -154,83 +158,113 @@ class CustomBuilder {
     return Eigen::Map<const sim::ArmVector>(v.data());
   }
 
+  using Factory = std::unique_ptr<task::Stage> (CustomBuilder::*)(const sim::StageSpec&, bool backward);
+
+ public:
+  // One factory per type of the stage catalogue (sim/stage_catalogue.h); a test checks that the
+  // two list the same types and that every value the catalogue allows builds.
+  static const std::map<std::string_view, Factory>& factories() {
+    static const std::map<std::string_view, Factory> table = {
+        {"serial", &CustomBuilder::container},
+        {"alternatives", &CustomBuilder::container},
+        {"fallbacks", &CustomBuilder::container},
+        {"current_state", &CustomBuilder::currentState},
+        {"fixed_state", &CustomBuilder::fixedState},
+        {"gripper", &CustomBuilder::gripper},
+        {"connect", &CustomBuilder::connect},
+        {"move_to", &CustomBuilder::moveTo},
+        {"move_relative", &CustomBuilder::moveRelative},
+        {"compute_ik", &CustomBuilder::computeIk},
+        {"modify_planning_scene", &CustomBuilder::modifyPlanningScene},
+    };
+    return table;
+  }
+
+ private:
   std::unique_ptr<task::Stage> build(const sim::StageSpec& s, bool backward) {
+    const auto it = factories().find(s.type);
+    if (it == factories().end()) fail(s, "this stage type cannot stand here");  // generate_* outside compute_ik
+    return (this->*(it->second))(s, backward);
+  }
+
+  std::unique_ptr<task::Stage> container(const sim::StageSpec& s, bool) {
+    std::unique_ptr<task::Container> c;
+    if (s.type == "serial") c = std::make_unique<task::SerialContainer>(s.name);
+    if (s.type == "alternatives") c = std::make_unique<task::Alternatives>(s.name);
+    if (s.type == "fallbacks") c = std::make_unique<task::Fallbacks>(s.name);
+    addChildren(*c, s.children);
+    return c;
+  }
+
+  std::unique_ptr<task::Stage> currentState(const sim::StageSpec& s, bool) {
+    return std::make_unique<st::FixedState>(s.name, in_.current);
+  }
+
+  std::unique_ptr<task::Stage> fixedState(const sim::StageSpec& s, bool) {
+    return std::make_unique<st::FixedState>(s.name, st::withQ(now(in_), joints(s)));
+  }
+
+  std::unique_ptr<task::Stage> gripper(const sim::StageSpec& s, bool) {
+    return std::make_unique<st::Gripper>(s.name, *in_.context, s.text("width", "open") == "close");
+  }
+
+  std::unique_ptr<task::Stage> connect(const sim::StageSpec& s, bool) {
+    return std::make_unique<st::Connect>(
+        s.name, *in_.context, transitOptions(s.number("time_budget_s", kTransitBudgetS), s.text("planner", "RRTConnect")));
+  }
+
+  std::unique_ptr<task::Stage> moveTo(const sim::StageSpec& s, bool) {
     st::StageContext& ctx = *in_.context;
-    const std::string& type = s.type;
-    if (type == "serial" || type == "alternatives" || type == "fallbacks") {
-      std::unique_ptr<task::Container> c;
-      if (type == "serial") c = std::make_unique<task::SerialContainer>(s.name);
-      if (type == "alternatives") c = std::make_unique<task::Alternatives>(s.name);
-      if (type == "fallbacks") c = std::make_unique<task::Fallbacks>(s.name);
-      addChildren(*c, s.children);
-      return c;
+    st::MoveGoal goal;
+    if (s.has("position")) {
+      const std::vector<double> p = s.vec("position");
+      Eigen::Isometry3d X = planner::tcpPose(ctx.robot, now(in_).q);
+      X.translation() << p[0], p[1], p[2];
+      goal.X_W_TCP = X;
+    } else {
+      goal.joints = joints(s);
     }
-    if (type == "current_state") return std::make_unique<st::FixedState>(s.name, in_.current);
-    if (type == "fixed_state") {
-      const st::RobotState& cur = now(in_);
-      return std::make_unique<st::FixedState>(s.name, st::withQ(cur, joints(s)));
+    return std::make_unique<st::MoveTo>(s.name, ctx, goal, transitOptions());
+  }
+
+  std::unique_ptr<task::Stage> moveRelative(const sim::StageSpec& s, bool backward) {
+    const std::vector<double> d = s.vec("direction");
+    const st::RelativeMotion m{Eigen::Vector3d(d[0], d[1], d[2]), s.text("frame", "world") == "tcp",
+                               s.number("min_distance", 0.0), s.number("max_distance", 0.0)};
+    if (backward) return std::make_unique<st::MoveRelativeBackward>(s.name, *in_.context, m);
+    return std::make_unique<st::MoveRelative>(s.name, *in_.context, m);
+  }
+
+  std::unique_ptr<task::Stage> computeIk(const sim::StageSpec& s, bool) {
+    st::StageContext& ctx = *in_.context;
+    const sim::StageSpec& child = s.children.at(0);
+    const int max_ik = static_cast<int>(s.number("max_ik_solutions", 8));
+    if (child.type == "generate_place_pose") {
+      return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses, max_ik);
     }
-    if (type == "gripper") {
-      const auto width = s.text("width");
-      if (!width) fail(s, "the gripper is force-controlled: width must be open or close", "width");
-      return std::make_unique<st::Gripper>(s.name, ctx, *width == "close");
+    std::vector<st::GraspOption> grasps;
+    const double min_score = child.number("min_score", 0.0);
+    const auto max_candidates = static_cast<std::size_t>(child.number("max_candidates", 1e9));
+    for (const st::GraspOption& g : in_.grasps) {
+      if (g.score >= min_score && grasps.size() < max_candidates) grasps.push_back(g);
     }
-    if (type == "connect") {
-      return std::make_unique<st::Connect>(
-          s.name, ctx, transitOptions(s.number("time_budget_s", kTransitBudgetS), s.text("planner", "RRTConnect")));
+    return std::make_unique<st::GraspIk>(s.name, ctx, now(in_).scene, now(in_).q, std::move(grasps), max_ik);
+  }
+
+  std::unique_ptr<task::Stage> modifyPlanningScene(const sim::StageSpec& s, bool) {
+    st::StageContext& ctx = *in_.context;
+    st::SceneChange c;
+    if (s.has("attach")) {  // the catalogue allows only the target
+      c = attachTarget(in_);
+    } else if (s.has("detach")) {
+      c = {st::SceneChange::Kind::kDetach, ctx.target, {}, {}, "detach target"};
+    } else {
+      const bool allow = s.has("allow");
+      const std::vector<std::string> pair = s.texts(allow ? "allow" : "forbid");
+      c = {allow ? st::SceneChange::Kind::kAllow : st::SceneChange::Kind::kForbid, -1, entity(pair.at(0)),
+           entity(pair.at(1)), std::string(allow ? "allow " : "forbid ") + pair.at(0) + " vs " + pair.at(1)};
     }
-    if (type == "move_to") {
-      st::MoveGoal goal;
-      if (s.has("position")) {
-        const std::vector<double> p = s.vec("position");
-        Eigen::Isometry3d X = planner::tcpPose(ctx.robot, now(in_).q);
-        X.translation() << p[0], p[1], p[2];
-        goal.X_W_TCP = X;
-      } else {
-        goal.joints = joints(s);
-      }
-      return std::make_unique<st::MoveTo>(s.name, ctx, goal, transitOptions());
-    }
-    if (type == "move_relative") {
-      const std::vector<double> d = s.vec("direction");
-      const st::RelativeMotion m{Eigen::Vector3d(d[0], d[1], d[2]), s.text("frame", "world") == "tcp",
-                                 s.number("min_distance", 0.0), s.number("max_distance", 0.0)};
-      if (backward) return std::make_unique<st::MoveRelativeBackward>(s.name, ctx, m);
-      return std::make_unique<st::MoveRelative>(s.name, ctx, m);
-    }
-    if (type == "compute_ik") {
-      const sim::StageSpec& child = s.children.at(0);
-      const int max_ik = static_cast<int>(s.number("max_ik_solutions", 8));
-      if (child.type == "generate_place_pose") {
-        return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses,
-                                             max_ik);
-      }
-      std::vector<st::GraspOption> grasps;
-      const double min_score = child.number("min_score", 0.0);
-      const auto max_candidates = static_cast<std::size_t>(child.number("max_candidates", 1e9));
-      for (const st::GraspOption& g : in_.grasps) {
-        if (g.score >= min_score && grasps.size() < max_candidates) grasps.push_back(g);
-      }
-      return std::make_unique<st::GraspIk>(s.name, ctx, now(in_).scene, now(in_).q, std::move(grasps), max_ik);
-    }
-    if (type == "modify_planning_scene") {
-      st::SceneChange c;
-      if (const auto a = s.text("attach")) {
-        if (*a != "target") fail(s, "only the target can be attached", "attach");
-        c = attachTarget(in_);
-      } else if (const auto d = s.text("detach")) {
-        if (*d != "target") fail(s, "only the target can be detached", "detach");
-        c = {st::SceneChange::Kind::kDetach, ctx.target, {}, {}, "detach target"};
-      } else {
-        const bool allow = s.has("allow");
-        const std::vector<std::string> pair = s.texts(allow ? "allow" : "forbid");
-        c = {allow ? st::SceneChange::Kind::kAllow : st::SceneChange::Kind::kForbid, -1,
-             entity(s, pair.at(0)), entity(s, pair.at(1)),
-             std::string(allow ? "allow " : "forbid ") + pair.at(0) + " vs " + pair.at(1)};
-      }
-      return std::make_unique<st::ModifyPlanningScene>(s.name, ctx, std::vector<st::SceneChange>{c});
-    }
-    fail(s, "no such stage type");
+    return std::make_unique<st::ModifyPlanningScene>(s.name, ctx, std::vector<st::SceneChange>{c});
   }
 
   const sim::Scenario& sc_;
@@ -238,6 +272,15 @@ class CustomBuilder {
 };
 
 }  // namespace
+
+std::vector<std::string_view> buildableStageTypes() {
+  std::vector<std::string_view> types;
+  for (const auto& [type, factory] : CustomBuilder::factories()) types.push_back(type);
+  // Built inside compute_ik, which reads them: not stages of their own.
+  types.push_back("generate_grasps");
+  types.push_back("generate_place_pose");
+  return types;
+}
 
 std::unique_ptr<task::Task> buildTask(const sim::Scenario& sc, const TaskInputs& in) {
   const sim::TaskSpec& spec = sc.task;

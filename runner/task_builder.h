@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/stages/robot_stages.h"
@@ -31,6 +32,10 @@ class TaskBuildError : public std::runtime_error {
 };
 
 std::unique_ptr<planner::task::Task> buildTask(const sim::Scenario& scenario, const TaskInputs& inputs);
+
+// The custom stage types the builder can build, for the test that holds them
+// to the stage catalogue.
+std::vector<std::string_view> buildableStageTypes();
 
 // Candidate places for the target: the `count` points of a 3 x 3 grid over the place region
 // nearest its centre, with the target's base `clearance` above the table, its perceived

@@ -5,10 +5,13 @@ add_library(graspsim_sim
   checks.cc
   controller.cc
   mujoco_setup.cc
+  sample.cc
   scenario.cc
   scene.cc
   self_filter.cc
+  stage_catalogue.cc
   trajectory.cc
+  yaml_diagnostics.cc
 )
 target_include_directories(graspsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_sim PRIVATE ${GRASPSIM_WARNINGS})

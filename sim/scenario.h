@@ -130,7 +130,8 @@ struct StageProperty {
   SourceLoc loc;  // of the value
 };
 
-// One node of a custom stage tree (task.stages), validated against the schema in scenario.cc:
+// One node of a custom stage tree (task.stages), validated against the stage catalogue
+// (sim/stage_catalogue.cc, which runner/task_builder builds from):
 //
 //   every stage      name (string, default: the type), max_solutions (integer >= 1),
 //                    timeout_s (> 0)
@@ -138,7 +139,8 @@ struct StageProperty {
 //                    children (list of stages, at least one)
 //   current_state    -
 //   fixed_state      exactly one of joints (6 numbers, rad) | named (home)
-//   gripper          width: open | close | a number in [0, 0.085] m (required)
+//   gripper          width: open | close (required; force-controlled: close grips with
+//                    gripper.grip_force)
 //   connect          planner (RRTConnect | RRTstar | PRM | BiTRRT | KPIECE1; default
 //                    RRTConnect), time_budget_s (> 0)
 //   move_to          exactly one of joints (6 numbers, rad) | named (home) | position (3 numbers,
@@ -150,14 +152,14 @@ struct StageProperty {
 //                    generate_grasps or generate_place_pose
 //   generate_grasps  max_candidates (integer >= 1), min_score (in [0, 1])
 //   generate_place_pose  -  (uses task.place, which must be given)
-//   modify_planning_scene  exactly one of attach (entity) | detach (entity) |
+//   modify_planning_scene  exactly one of attach (target) | detach (target) |
 //                    allow (2 entities) | forbid (2 entities)
 //
-// Entities are target, table, fingers, gripper, robot or an object's name; the base name of an
-// object with a count means all of its copies.
+// Entities are target, table, fingers, gripper and robot: the planner knows the objects only as
+// perception found them, so the target is the only object it can name.
 //
 // The accessors read a property of the expected alternative; an absent property, or one of
-// another alternative (gripper width is a number or a string), reads as absent / the fallback.
+// another alternative, reads as absent / the fallback.
 struct StageSpec {
   std::string type;   // from the schema above
   std::string name;   // `name:` or, when absent, the type

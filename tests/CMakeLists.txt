@@ -45,6 +45,7 @@ graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
 graspsim_add_test(runner_episode_test SOURCES runner/episode_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_friction_test SOURCES runner/friction_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_task_builder_test SOURCES runner/task_builder_test.cc LIBS graspsim_runner)
 graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 graspsim_runs_cli(tools_cli_test)

@@ -233,12 +233,13 @@ TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
   EXPECT_LE(transport->at("solutions").get<int>(), 4);  // its max_solutions
 }
 
-TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsAnErrorNamingItsLine) {
-  const sim::Scenario s = sim::parseScenario(customPickPlace("0.05"), "scenarios/custom_pick_place.yaml");
+// A stage the robot cannot do (a commanded width of a force-controlled gripper) is refused when
+// the file is loaded, by the stage catalogue, naming its line; it never reaches the builder.
+TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsRejectedAtLoadNamingItsLine) {
   try {
-    runEpisode(s, 1, {.capture = false});
-    FAIL() << "expected a TaskBuildError";
-  } catch (const TaskBuildError& e) {
+    sim::parseScenario(customPickPlace("0.05"), "scenarios/custom_pick_place.yaml");
+    FAIL() << "expected a ScenarioError";
+  } catch (const sim::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("scenarios/custom_pick_place.yaml:22:47:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("force-controlled"), std::string::npos) << e.what();
   }

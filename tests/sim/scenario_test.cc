@@ -872,7 +872,7 @@ constexpr const char* kTree =
     "    - type: current_state\n"                                               // 19
     "    - {type: fixed_state, name: start, named: home}\n"                     // 20
     "    - {type: gripper, width: open}\n"                                      // 21
-    "    - {type: gripper, name: half, width: 0.04}\n"                          // 22
+    "    - {type: gripper, name: shut, width: close}\n"                        // 22
     "    - type: connect\n"                                                     // 23
     "      planner: RRTstar\n"                                                  // 24
     "      time_budget_s: 2\n"                                                  // 25
@@ -897,7 +897,7 @@ constexpr const char* kTree =
     "    - type: fallbacks\n"                                                   // 44
     "      children:\n"                                                         // 45
     "        - {type: fixed_state, joints: [0, 0, 0, 0, 0, 0.5]}\n"             // 46
-    "        - {type: modify_planning_scene, detach: can}\n"                    // 47
+    "        - {type: modify_planning_scene, detach: target}\n"                 // 47
     "        - {type: modify_planning_scene, forbid: [robot, table]}\n";        // 48
 
 TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
@@ -916,8 +916,7 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
 
   EXPECT_EQ(st[2].text("width"), "open");
   EXPECT_FALSE(st[2].number("width").has_value());  // of another alternative: absent
-  EXPECT_EQ(st[3].number("width"), 0.04);
-  EXPECT_EQ(st[3].text("width", "none"), "none");
+  EXPECT_EQ(st[3].text("width", "none"), "close");
 
   const StageSpec& connect = st[4];
   EXPECT_EQ(connect.text("planner", "RRTConnect"), "RRTstar");
@@ -964,7 +963,7 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   EXPECT_EQ(fallbacks.type, "fallbacks");
   ASSERT_EQ(fallbacks.children.size(), 3u);
   EXPECT_EQ(fallbacks.children[0].vec("joints"), (std::vector<double>{0, 0, 0, 0, 0, 0.5}));
-  EXPECT_EQ(fallbacks.children[1].text("detach"), "can");  // an object's name is an entity
+  EXPECT_EQ(fallbacks.children[1].text("detach"), "target");
   EXPECT_EQ(fallbacks.children[2].texts("forbid"), (std::vector<std::string>{"robot", "table"}));
 }
 
@@ -1018,12 +1017,12 @@ TEST_F(ScenarioFileTest, UnknownStageTypeNamesItsPathAndListsTheTypes) {
 TEST_F(ScenarioFileTest, StagePropertyErrors) {
   const auto one = [&](const std::string& stage) { return errorsOf(customWith(stage)); };
   // Line 19 is the stage; in "    - {type: gripper, width: 0.2}" the map starts at column 7.
-  EXPECT_TRUE(hasError(one("    - {type: gripper, width: 0.2}\n"), "19:30",
-                       "'task.stages[0].width': expected open, close or a width in [0, 0.085] m, "
-                       "got the scalar '0.2'"));
-  EXPECT_TRUE(hasError(one("    - {type: gripper, width: wide}\n"), "19:30",
-                       "'task.stages[0].width': expected open, close or a width in [0, 0.085] m, "
-                       "got the scalar 'wide'"));
+  // A width cannot be commanded: the gripper closes with a force (the builder has no width).
+  EXPECT_TRUE(hasError(one("    - {type: gripper, width: 0.04}\n"), "19:30",
+                       "'task.stages[0].width' must be one of: open, close; got '0.04' (the gripper is "
+                       "force-controlled: close grips with gripper.grip_force)"));
+  EXPECT_TRUE(hasErrorWith(one("    - {type: gripper, width: wide}\n"), "19:30",
+                           {"'task.stages[0].width' must be one of: open, close; got 'wide'"}));
   EXPECT_TRUE(hasError(one("    - {type: gripper}\n"), "19:7",
                        "missing required key 'task.stages[0].width' of gripper stage 'gripper'"));
   EXPECT_TRUE(hasError(one("    - {type: connect, name: plan, planer: PRM}\n"), "19:35",
@@ -1137,13 +1136,15 @@ TEST_F(ScenarioFileTest, StageChildrenErrors) {
 
 TEST_F(ScenarioFileTest, PlanningSceneEntityErrors) {
   const auto one = [&](const std::string& stage) { return errorsOf(customWith(stage)); };
-  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, attach: cup}\n"), "19:45",
-                       "'task.stages[0].attach' names no entity: 'cup'; expected one of: target, "
-                       "table, fingers, gripper, robot, can"));
-  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, allow: [fingers, cups]}\n"),
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, attach: table}\n"), "19:45",
+                       "'task.stages[0].attach' must be one of: target; got 'table' (the planner knows "
+                       "the objects only as perception found them)"));
+  // An object's name is no entity, even the target's: the planner names detections.
+  EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, allow: [fingers, can]}\n"),
                        "19:54",
-                       "'task.stages[0].allow[1]' names no entity: 'cups'; expected one of: "
-                       "target, table, fingers, gripper, robot, can"));
+                       "'task.stages[0].allow[1]' names no entity: 'can'; expected one of: "
+                       "target, table, fingers, gripper, robot (the planner knows the objects only as "
+                       "perception found them)"));
   EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, allow: [fingers]}\n"), "19:44",
                        "'task.stages[0].allow' must be a list of 2 entities, got 1 elements"));
   EXPECT_TRUE(hasError(one("    - {type: modify_planning_scene, forbid: [robot, robot]}\n"),
@@ -1227,19 +1228,6 @@ TEST_F(ScenarioFileTest, CountErrors) {
                        "with a count)"));
   clash.replace(clash.find("box_3"), 5, "box_4");  // beyond the count: no copy has that name
   EXPECT_TRUE(errorsOf(clash).empty()) << joined(errorsOf(clash));
-}
-
-TEST_F(ScenarioFileTest, PlanningSceneEntitiesIncludeCountedObjectsByBaseName) {
-  const std::string text =
-      edited("task:", "  - {name: box, shape: box, size: [0.05, 0.05, 0.05], mass: 0.2, "
-                      "position: [0.2, 0.2], count: [1, 3]}\ntask:");
-  const std::string custom = text.substr(0, text.find("  type: pick")) + "  type: custom\n" +
-                             "  target: can\n  stages:\n"
-                             "    - {type: modify_planning_scene, allow: [fingers, box]}\n";
-  const Scenario s = parseScenario(custom, file());
-  EXPECT_EQ(s.task.stages.at(0).texts("allow"), (std::vector<std::string>{"fingers", "box"}));
-  const auto errors = errorsOf(custom.substr(0, custom.find("box]}")) + "box_1]}\n");
-  EXPECT_TRUE(hasErrorWith(errors, "20:54", {"names no entity: 'box_1'", "robot, can, box"}));
 }
 
 // The sampler's engine is seeded from the scene-sample stream of the one seed scheme

@@ -1,0 +1,18 @@
+// Parsing of a custom stage tree against the stage catalogue (private to sim/: the scenario
+// parser's task section calls it).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+#include "sim/yaml_diagnostics.h"
+
+namespace graspsim::sim {
+
+// Parses the non-empty list of stages at `path` ("task.stages") into `out`, reporting every
+// error to `p`. `has_place`: whether task.place is given (generate_place_pose needs it).
+void parseStageTree(yaml::Parser& p, const YAML::Node& n, const std::string& path, bool has_place,
+                    std::vector<StageSpec>& out);
+
+}  // namespace graspsim::sim
