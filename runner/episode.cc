@@ -90,7 +90,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
   j["sim_time_s"] = r.sim_time_s;
   j["metrics"] = r.metrics;
   nlohmann::json stages = nlohmann::json::array();
-  for (const StageReport& s : r.stages) {
+  for (const ExecutedStage& s : r.stages) {
     stages.push_back({{"name", s.name}, {"ok", s.ok}, {"start_s", s.start_s}, {"end_s", s.end_s},
                       {"comment", s.comment}});
   }

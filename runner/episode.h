@@ -77,7 +77,7 @@ struct FailureCause {
 };
 
 // One executed stage (simulated time).
-struct StageReport {
+struct ExecutedStage {
   std::string name;
   bool ok = true;
   double start_s = 0.0, end_s = 0.0;
@@ -102,12 +102,13 @@ struct EpisodeResult {
   double sim_time_s = 0.0, wall_time_s = 0.0;
   std::map<std::string, double> timings_ms;  // per activity, and "total"
   std::map<std::string, double> metrics;     // lift height, slip, ...
-  std::vector<StageReport> stages;
+  std::vector<ExecutedStage> stages;
   std::vector<double> final_qpos;
   bool has_frame = false;
   sim::RgbdFrame frame;  // the start-of-episode capture, when has_frame
-  // Stage-machine episodes: the task tree of the last plan (StageReport::toJson) and its
-  // indented text, what perception found and how far off it was, and each attempt's outcome.
+  // The task tree of the last plan (planner::task::StageReport::toJson) and its indented text,
+  // the last look's world model (perception's findings and their error against the truth), and
+  // each attempt's outcome and failure.
   nlohmann::json task, perception, attempts;
   std::string task_text;
 

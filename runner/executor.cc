@@ -102,7 +102,7 @@ void Executor::begin(const std::string& stage) {
 }
 
 SegmentResult Executor::finish(SegmentResult failure) {
-  StageReport& s = stages_.back();
+  ExecutedStage& s = stages_.back();
   s.ok = !failure;
   s.end_s = now();
   s.comment = failure ? failure->message : "";

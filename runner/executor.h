@@ -46,7 +46,7 @@ class Executor {
   bool holding() const { return X_TCP_O_.has_value(); }
   double maxSlip() const { return max_slip_; }  // since the last grasp
   double controlMs() const { return control_ms_; }
-  const std::vector<StageReport>& stages() const { return stages_; }
+  const std::vector<ExecutedStage>& stages() const { return stages_; }
   const std::map<std::string, double>& metrics() const { return metrics_; }
 
  private:
@@ -64,7 +64,7 @@ class Executor {
   const sim::Scenario& sc_;
   int target_;
   Clock::time_point wall_start_, stage_clock_;
-  std::vector<StageReport> stages_;
+  std::vector<ExecutedStage> stages_;
   std::map<std::string, double> metrics_;
   std::optional<Eigen::Isometry3d> X_TCP_O_;  // the target in the TCP frame while held
   double max_slip_ = 0.0, control_ms_ = 0.0, grasp_height_ = 0.0;

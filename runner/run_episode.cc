@@ -42,7 +42,7 @@ nlohmann::json scoreSummary(const std::vector<st::GraspOption>& grasps) {
 // when there is none: then it is planning.
 std::string ikFailurePath(const planner::task::StageReport& r, const std::string& prefix = "") {
   const std::string path = prefix.empty() ? r.name : prefix + "/" + r.name;
-  if (r.kind == planner::task::StageKind::Generator && r.solutions == 0 && r.failures > 0) return path;
+  if (r.kind == planner::task::StageKind::kGenerator && r.solutions == 0 && r.failures > 0) return path;
   for (const auto& c : r.children) {
     if (std::string p = ikFailurePath(c, path); !p.empty()) return p;
   }
@@ -194,7 +194,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
                                   objects[detected].X_WO.linear(), place_yaw);
     }
     std::unique_ptr<planner::task::Task> task = buildTask(sc, in);
-    const planner::task::PlanResult plan = task->plan(kMaxSolutions);
+    const planner::task::TaskResult plan = task->plan(kMaxSolutions);
     const planner::task::StageReport report = task->report();
     result.task = report.toJson();
     result.task_text = report.toText();
@@ -205,7 +205,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       collectFailures(report, why);
       FailureCause f;
       const std::string ik_path = ikFailurePath(report);
-      if (plan.status == planner::task::PlanStatus::timed_out) {
+      if (plan.status == planner::task::TaskStatus::kTimedOut) {
         f.reason = FailureReason::kPlanningTimeout;
       } else {
         f.reason = ik_path.empty() ? FailureReason::kNoMotionPlan : FailureReason::kNoIkSolution;

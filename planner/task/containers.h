@@ -52,7 +52,7 @@ class Container : public Stage {
 class SerialContainer : public Container {
  public:
   using Container::Container;
-  StageKind kind() const final { return StageKind::SerialContainer; }
+  StageKind kind() const final { return StageKind::kSerialContainer; }
 
  protected:
   // As the first child that is not backward: backward children take no start, only an end.
@@ -84,7 +84,7 @@ class SerialContainer : public Container {
 class Alternatives : public Container {
  public:
   using Container::Container;
-  StageKind kind() const final { return StageKind::Alternatives; }
+  StageKind kind() const final { return StageKind::kAlternatives; }
 
  protected:
   void validate(std::vector<std::string>& errors) const override;
@@ -96,7 +96,7 @@ class Alternatives : public Container {
 class Fallbacks : public Container {
  public:
   using Container::Container;
-  StageKind kind() const final { return StageKind::Fallbacks; }
+  StageKind kind() const final { return StageKind::kFallbacks; }
 
  protected:
   void validate(std::vector<std::string>& errors) const override;

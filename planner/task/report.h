@@ -11,19 +11,19 @@
 namespace graspsim::planner::task {
 
 enum class StageKind {
-  Generator,
-  PropagatingForward,
-  PropagatingBackward,
-  Connecting,
-  SerialContainer,
-  Alternatives,
-  Fallbacks
+  kGenerator,
+  kPropagatingForward,
+  kPropagatingBackward,
+  kConnecting,
+  kSerialContainer,
+  kAlternatives,
+  kFallbacks
 };
 const char* toString(StageKind kind);
 
 struct StageReport {
   std::string name;
-  StageKind kind = StageKind::SerialContainer;
+  StageKind kind = StageKind::kSerialContainer;
   std::string type;    // toString(kind): "Generator", "SerialContainer", ...
   std::string status;  // "not_run", "succeeded", "failed", "timed_out"
   std::size_t solutions = 0;

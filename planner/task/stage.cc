@@ -9,32 +9,32 @@ namespace graspsim::planner::task {
 
 const char* toString(StageKind kind) {
   switch (kind) {
-    case StageKind::Generator: return "Generator";
-    case StageKind::PropagatingForward: return "PropagatingForward";
-    case StageKind::PropagatingBackward: return "PropagatingBackward";
-    case StageKind::Connecting: return "Connecting";
-    case StageKind::SerialContainer: return "SerialContainer";
-    case StageKind::Alternatives: return "Alternatives";
-    case StageKind::Fallbacks: return "Fallbacks";
+    case StageKind::kGenerator: return "Generator";
+    case StageKind::kPropagatingForward: return "PropagatingForward";
+    case StageKind::kPropagatingBackward: return "PropagatingBackward";
+    case StageKind::kConnecting: return "Connecting";
+    case StageKind::kSerialContainer: return "SerialContainer";
+    case StageKind::kAlternatives: return "Alternatives";
+    case StageKind::kFallbacks: return "Fallbacks";
   }
   return "unknown";
 }
 
 const char* toString(StageStatus status) {
   switch (status) {
-    case StageStatus::not_run: return "not_run";
-    case StageStatus::succeeded: return "succeeded";
-    case StageStatus::failed: return "failed";
-    case StageStatus::timed_out: return "timed_out";
+    case StageStatus::kNotRun: return "not_run";
+    case StageStatus::kSucceeded: return "succeeded";
+    case StageStatus::kFailed: return "failed";
+    case StageStatus::kTimedOut: return "timed_out";
   }
   return "unknown";
 }
 
 StageStatus Stage::status() const {
-  if (timed_out_) return StageStatus::timed_out;
-  if (solutions_ > 0) return StageStatus::succeeded;
-  if (calls_ == 0) return StageStatus::not_run;
-  return StageStatus::failed;
+  if (timed_out_) return StageStatus::kTimedOut;
+  if (solutions_ > 0) return StageStatus::kSucceeded;
+  if (calls_ == 0) return StageStatus::kNotRun;
+  return StageStatus::kFailed;
 }
 
 StageReport Stage::report() const {

@@ -25,7 +25,7 @@ namespace graspsim::planner::task {
 using Clock = std::chrono::steady_clock;
 
 
-enum class StageStatus { not_run, succeeded, failed, timed_out };
+enum class StageStatus { kNotRun, kSucceeded, kFailed, kTimedOut };
 const char* toString(StageStatus status);
 
 inline constexpr std::size_t kUnlimited = std::numeric_limits<std::size_t>::max();
@@ -133,7 +133,7 @@ class Stage {
 class Generator : public Stage {
  public:
   using Stage::Stage;
-  StageKind kind() const final { return StageKind::Generator; }
+  StageKind kind() const final { return StageKind::kGenerator; }
 
  protected:
   virtual std::optional<SubTrajectory> spawn() = 0;
@@ -151,7 +151,7 @@ class Generator : public Stage {
 class PropagatingForward : public Stage {
  public:
   using Stage::Stage;
-  StageKind kind() const final { return StageKind::PropagatingForward; }
+  StageKind kind() const final { return StageKind::kPropagatingForward; }
 
  protected:
   virtual std::vector<SubTrajectory> propagate(const InterfaceState& start) = 0;
@@ -168,7 +168,7 @@ class PropagatingForward : public Stage {
 class PropagatingBackward : public Stage {
  public:
   using Stage::Stage;
-  StageKind kind() const final { return StageKind::PropagatingBackward; }
+  StageKind kind() const final { return StageKind::kPropagatingBackward; }
 
  protected:
   // The base sets each result's `end` to `end` (overwriting it): the stage fills in `start`.
@@ -188,7 +188,7 @@ class PropagatingBackward : public Stage {
 class Connecting : public Stage {
  public:
   using Stage::Stage;
-  StageKind kind() const final { return StageKind::Connecting; }
+  StageKind kind() const final { return StageKind::kConnecting; }
   // At most n connections from each start, tried in the goals' cost order (the overall limit is
   // setMaxSolutions): with 1, each start gets the cheapest goal that can be reached.
   void setMaxSolutionsPerStart(std::size_t n) { max_per_start_ = n; }

@@ -6,21 +6,21 @@
 
 namespace graspsim::planner::task {
 
-const char* toString(PlanStatus status) {
+const char* toString(TaskStatus status) {
   switch (status) {
-    case PlanStatus::success: return "success";
-    case PlanStatus::failed: return "failed";
-    case PlanStatus::timed_out: return "timed_out";
+    case TaskStatus::kSuccess: return "success";
+    case TaskStatus::kFailed: return "failed";
+    case TaskStatus::kTimedOut: return "timed_out";
   }
   return "unknown";
 }
 
-PlanResult Task::plan(std::size_t max_solutions) {
+TaskResult Task::plan(std::size_t max_solutions) {
   const Clock::time_point begin = Clock::now();
   // Through the Stage interface, which Task is a friend of.
   Stage& root = root_;
   root.reset();
-  PlanResult result;
+  TaskResult result;
 
   std::vector<std::string> errors;
   root.validate(errors);
@@ -59,10 +59,10 @@ PlanResult Task::plan(std::size_t max_solutions) {
                 std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
   result.comment = summary;
   if (!result.solutions.empty()) {
-    result.status = PlanStatus::success;
+    result.status = TaskStatus::kSuccess;
     if (ctx.timed_out) result.comment += "; search cut short by a timeout";
   } else {
-    result.status = ctx.timed_out ? PlanStatus::timed_out : PlanStatus::failed;
+    result.status = ctx.timed_out ? TaskStatus::kTimedOut : TaskStatus::kFailed;
     if (ctx.timed_out) result.comment += "; timed out";
     if (!failures.empty()) {
       result.comment += "; first failure: ";

@@ -11,15 +11,15 @@
 
 namespace graspsim::planner::task {
 
-enum class PlanStatus {
-  success,    // at least one complete solution (the search may have been cut short)
-  failed,     // the search was exhaustive and found none
-  timed_out,  // none found before the task deadline or a stage's budget cut the search
+enum class TaskStatus {
+  kSuccess,   // at least one complete solution (the search may have been cut short)
+  kFailed,    // the search was exhaustive and found none
+  kTimedOut,  // none found before the task deadline or a stage's budget cut the search
 };
-const char* toString(PlanStatus status);
+const char* toString(TaskStatus status);
 
-struct PlanResult {
-  PlanStatus status = PlanStatus::failed;
+struct TaskResult {
+  TaskStatus status = TaskStatus::kFailed;
   std::string comment;
   std::vector<SolutionSequence> solutions;  // complete, cheapest first
 };
@@ -42,7 +42,7 @@ class Task {
 
   // Forgets any previous plan and searches until `max_solutions` complete solutions are found,
   // the stages are exhausted or the timeout passes.
-  PlanResult plan(std::size_t max_solutions = kUnlimited);
+  TaskResult plan(std::size_t max_solutions = kUnlimited);
 
   // The stage tree with the statistics of the last plan.
   StageReport report() const { return root_.report(); }

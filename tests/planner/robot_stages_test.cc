@@ -58,8 +58,8 @@ TEST_F(RobotStagesTest, LiftMovesTheTcpStraightUpAndCostsItsDurationAndLength) {
   const ArmVector q = solve(sideGrasp(0.4, -0.2, 0.1));
   t.emplace<FixedState>("start", makeState(q, scene_));
   t.emplace<MoveRelative>("lift", ctx_, RelativeMotion{Eigen::Vector3d::UnitZ(), false, 0.1, 0.15});
-  const task::PlanResult r = t.plan();
-  ASSERT_EQ(r.status, task::PlanStatus::success) << t.report().toText();
+  const task::TaskResult r = t.plan();
+  ASSERT_EQ(r.status, task::TaskStatus::kSuccess) << t.report().toText();
   const task::SubTrajectory& lift = r.solutions[0].steps.back();
   const Eigen::Vector3d rise = tcpPose(ctx_.robot, endOf(r.solutions[0]).q).translation() -
                                tcpPose(ctx_.robot, q).translation();
@@ -78,8 +78,8 @@ TEST_F(RobotStagesTest, AMotionShortOfItsMinimumFailsSayingHowFarItGot) {
   t.emplace<FixedState>("start", makeState(solve(sideGrasp(0.4, -0.2, 0.1)), scene_));
   // Straight down into the table: the fingers meet it after a few centimetres.
   t.emplace<MoveRelative>("down", ctx_, RelativeMotion{-Eigen::Vector3d::UnitZ(), false, 0.1, 0.1});
-  const task::PlanResult r = t.plan();
-  EXPECT_EQ(r.status, task::PlanStatus::failed);
+  const task::TaskResult r = t.plan();
+  EXPECT_EQ(r.status, task::TaskStatus::kFailed);
   const task::StageReport report = t.report();
   ASSERT_FALSE(report.children[1].comments.empty());
   const std::string& why = report.children[1].comments[0];
@@ -96,8 +96,8 @@ TEST_F(RobotStagesTest, ApproachIsComputedBackwardFromTheGraspIk) {
   grasp.emplace<MoveRelativeBackward>("approach", ctx_, RelativeMotion{Eigen::Vector3d::UnitZ(), true, 0.10, 0.12});
   const Eigen::Isometry3d X_grasp = sideGrasp(0.5, 0.0, 0.07);
   grasp.emplace<GraspIk>("grasp IK", ctx_, scene_, home_, std::vector<GraspOption>{{X_grasp, 0.8, 0.06}}, 2);
-  const task::PlanResult r = t.plan(1);
-  ASSERT_EQ(r.status, task::PlanStatus::success) << t.report().toText();
+  const task::TaskResult r = t.plan(1);
+  ASSERT_EQ(r.status, task::TaskStatus::kSuccess) << t.report().toText();
   const task::SolutionSequence& s = r.solutions[0];
   ASSERT_EQ(s.steps.size(), 4u);  // current, connect, approach, grasp IK
   const auto& approach = std::any_cast<const Segment&>(s.steps[2].trajectory);
@@ -120,7 +120,7 @@ TEST_F(RobotStagesTest, UnreachableGraspIsAFailureNamingIt) {
   task::Task t("grasp");
   t.emplace<GraspIk>("grasp IK", ctx_, scene_, home_,
                      std::vector<GraspOption>{{sideGrasp(1.5, 0.0, 0.07), 0.9, 0.06}, {sideGrasp(0.5, 0.0, 0.07), 0.5, 0.06}}, 1);
-  const task::PlanResult r = t.plan();
+  const task::TaskResult r = t.plan();
   ASSERT_EQ(r.solutions.size(), 1u);  // the second grasp
   const task::StageReport report = t.report();
   ASSERT_FALSE(report.children[0].comments.empty());
@@ -135,8 +135,8 @@ TEST_F(RobotStagesTest, AttachKeepsTheObjectWhereItIsAndConnectOnlyJoinsTheSameH
   task::Task t("attach");
   t.emplace<FixedState>("start", makeState(q, scene_));
   t.emplace<ModifyPlanningScene>("attach", ctx_, std::vector<SceneChange>{{SceneChange::Kind::kAttach, 0, {}, {}, "attach target"}});
-  const task::PlanResult r = t.plan();
-  ASSERT_EQ(r.status, task::PlanStatus::success);
+  const task::TaskResult r = t.plan();
+  ASSERT_EQ(r.status, task::TaskStatus::kSuccess);
   const PlanningScene& held = endOf(r.solutions[0]).scene;
   ASSERT_TRUE(held.attached().has_value());
   EXPECT_TRUE((X_grasp * held.attached()->X_TCP_O).isApprox(scene_.objectPose(0), 1e-9));
@@ -164,13 +164,13 @@ TEST_F(RobotStagesTest, AttachKeepsTheObjectWhereItIsAndConnectOnlyJoinsTheSameH
   task::Task pick("pick");
   pick.emplace<GraspIk>("grasp IK", ctx_, scene_, home_, std::vector<GraspOption>{grasps[0]}, 1);
   pick.emplace<ModifyPlanningScene>("attach", ctx_, std::vector<SceneChange>{{SceneChange::Kind::kAttach, 0, {}, {}, "attach target"}});
-  const task::PlanResult picked = pick.plan();
+  const task::TaskResult picked = pick.plan();
   ASSERT_EQ(picked.solutions.size(), 1u) << pick.report().toText();
   Eigen::Isometry3d X_place = scene_.objectPose(0);
   X_place.translation().y() -= 0.2;
   task::Task place("place");
   place.emplace<PlaceIk>("place IK", ctx_, scene_, home_, grasps, std::vector<Eigen::Isometry3d>{X_place}, 1);
-  const task::PlanResult placed = place.plan();
+  const task::TaskResult placed = place.plan();
   ASSERT_EQ(placed.solutions.size(), 2u) << place.report().toText();
   const task::InterfaceState& lifted = picked.solutions[0].end();
   // Solutions are ranked by cost (0 for both): generation order, grasp 1 first.

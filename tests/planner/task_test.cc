@@ -171,8 +171,8 @@ TEST(TaskTest, SerialCostsAddInOrder) {
   task.emplace<MockPropagator>("ik", succeed(10));
   task.emplace<MockPropagator>("approach", succeed(100));
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::success) << result.comment;
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kSuccess) << result.comment;
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{111, 112, 113}));
   const SolutionSequence& best = result.solutions.front();
   EXPECT_EQ(stagesOf(best), (std::vector<std::string>{"grasp", "ik", "approach"}));
@@ -189,8 +189,8 @@ TEST(TaskTest, FailureCommentsAreReportedUnderTheirStage) {
   task.emplace<MockPropagator>("ComputeIK",
                                reject({"grasp3"}, "no IK solution for grasp 3 of 24: out of reach", 1));
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::success);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kSuccess);
   EXPECT_EQ(result.solutions.size(), 23u);
 
   const StageReport report = task.report();
@@ -232,8 +232,8 @@ TEST(TaskTest, BestCandidateUnreachableFallsBackToTheNext) {
   task.emplace<MockPropagator>("ComputeIK", reject({"grasp0"}, "out of reach", 0));
 
   for (std::size_t max_solutions : {kUnlimited, std::size_t{1}}) {
-    const PlanResult result = task.plan(max_solutions);
-    ASSERT_EQ(result.status, PlanStatus::success);
+    const TaskResult result = task.plan(max_solutions);
+    ASSERT_EQ(result.status, TaskStatus::kSuccess);
     EXPECT_EQ(label(result.solutions.front().end()), "grasp1>ComputeIK");
     EXPECT_DOUBLE_EQ(result.solutions.front().cost, 0.3);
   }
@@ -248,7 +248,7 @@ TEST(TaskTest, AlternativesKeepEverySolutionRankedByCost) {
   alternatives.emplace<MockPropagator>("top", reject({"start0"}, "blocked", 0));
   alternatives.emplace<MockPropagator>("front", succeed(2));
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(label(result.solutions[0].end()), "start0>right");
   EXPECT_EQ(label(result.solutions[1].end()), "start0>front");
@@ -270,7 +270,7 @@ TEST(TaskTest, FallbacksStopAtTheFirstChildThatYieldsASolution) {
   auto& coarse = fallbacks.emplace<MockPropagator>("coarse", succeed(5));
   auto& last_resort = fallbacks.emplace<MockPropagator>("last resort", succeed(1));
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{5, 5}));
   EXPECT_EQ(precise.calls, 2);
   EXPECT_EQ(coarse.calls, 2);
@@ -290,8 +290,8 @@ TEST(TaskTest, FallbacksPassFailuresOnWhenNoChildSucceeds) {
   fallbacks.emplace<MockPropagator>("precise", reject({"grasp0"}, "no path", 0));
   fallbacks.emplace<MockPropagator>("coarse", reject({"grasp0"}, "collides", 0));
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::failed);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kFailed);
   EXPECT_NE(result.comment.find("precise: no path"), std::string::npos) << result.comment;
   EXPECT_EQ(task.report().children[1].comments,
             (std::vector<std::string>{"precise: no path", "coarse: collides"}));
@@ -332,8 +332,8 @@ TEST(TaskTest, ConnectingBridgesTheCurrentStateAndGeneratedGrasps) {
   grasp.emplace<MockPropagator>("ComputeIK", reject({"candidate0"}, "out of reach", 10));
   grasp.emplace<MockPropagator>("approach", succeed(100));
 
-  const PlanResult result = task.plan();
-  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  const TaskResult result = task.plan();
+  ASSERT_EQ(result.status, TaskStatus::kSuccess) << result.comment;
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{119, 120}));
   const SolutionSequence& best = result.solutions.front();
   EXPECT_EQ(stagesOf(best),
@@ -354,7 +354,7 @@ TEST(TaskTest, ConnectingReusesTheGoalSideForEveryStart) {
   task.emplace<MockConnector>("move", 1);
   auto& goals = task.emplace<MockGenerator>("place", std::vector<double>{0, 10});
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{1, 2, 11, 12}));
   EXPECT_EQ(goals.calls, 2);
 }
@@ -375,7 +375,7 @@ TEST(TaskTest, IncompatibleStatesAreNotConnectedNorCountedAsFailures) {
   task.emplace<MockGenerator>("grasp", std::vector<double>{0, 1, 2});
   auto& transport = task.emplace<SameDigitConnector>("transport", 10);
   task.emplace<MockGenerator>("place", std::vector<double>{0, 100});  // place0, place1: no place2
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{10, 111}));
   // Only the compatible pairs were planned.
   EXPECT_EQ(transport.calls, (std::vector<std::pair<std::string, std::string>>{{"grasp0", "place0"}, {"grasp1", "place1"}}));
@@ -393,7 +393,7 @@ TEST(TaskTest, ConnectionsPerStartAreLimitedToTheCheapestReachableGoals) {
   auto& move = task.emplace<MockConnector>("move", 1, std::set<std::string>{"place0"});
   move.setMaxSolutionsPerStart(1);
   task.emplace<MockGenerator>("place", std::vector<double>{0, 10, 20});
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{11, 12}));
   EXPECT_EQ(move.calls, (std::vector<std::pair<std::string, std::string>>{
                             {"current0", "place0"}, {"current0", "place1"}, {"current1", "place0"}, {"current1", "place1"}}));
@@ -410,7 +410,7 @@ TEST(TaskTest, AFailedConnectionIsExplainedAndOthersAreKept) {
   approach.emplace<MockPropagator>("precise", reject({"grasp1"}, "too close to the table", 1));
   approach.emplace<MockPropagator>("coarse", succeed(2));
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   ASSERT_EQ(costsOf(result.solutions), std::vector<double>{1 + 5 + 2});
   EXPECT_EQ(stagesOf(result.solutions[0]),
             (std::vector<std::string>{"current", "move", "grasp", "coarse"}));
@@ -434,7 +434,7 @@ TEST(TaskTest, AlternativeGeneratorRootedPipelinesMergeIntoOneRanking) {
   side.emplace<MockPropagator>("side ik", succeed(1));
   task.emplace<MockPropagator>("lift", succeed(10));
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{11, 13, 14}));
   EXPECT_EQ(label(result.solutions[0].end()), "top1>top ik>lift");
   EXPECT_EQ(label(result.solutions[1].end()), "side0>side ik>lift");
@@ -447,9 +447,9 @@ TEST(TaskTest, StageTimeoutStopsCallingTheStage) {
   slow.setTimeout(milliseconds(50));
 
   const auto begin = std::chrono::steady_clock::now();
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   const auto elapsed = std::chrono::steady_clock::now() - begin;
-  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  EXPECT_EQ(result.status, TaskStatus::kTimedOut) << result.comment;
   // Checked between calls: the call that crosses the budget finishes, no further call starts.
   // Each call takes at least 20 ms, so at most 3 fit (0, 20, 40 ms into the budget).
   EXPECT_LE(slow.calls, 3);
@@ -471,8 +471,8 @@ TEST(TaskTest, ContainerTimeoutCoversItsChildren) {
   });
   auto& second = approach.emplace<MockPropagator>("second", slowFailure(milliseconds(10)));
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kTimedOut) << result.comment;
   // Both children's time counts: about 20 ms per grasp, so 3 grasps fit in 50 ms.
   EXPECT_LE(first.calls, 3);
   EXPECT_LE(second.calls, first.calls);
@@ -487,8 +487,8 @@ TEST(TaskTest, AStageThatThrowsFailsItsBranchOnly) {
     return SubTrajectory{};
   });
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::success);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kSuccess);
   ASSERT_EQ(result.solutions.size(), 1u);
   EXPECT_EQ(label(result.solutions[0].end()), "grasp1>ik");
   EXPECT_EQ(task.report().children[1].comments,
@@ -502,9 +502,9 @@ TEST(TaskTest, TaskTimeoutStopsThePlan) {
   task.setTimeout(milliseconds(100));
 
   const auto begin = std::chrono::steady_clock::now();
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   const auto elapsed = std::chrono::steady_clock::now() - begin;
-  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  EXPECT_EQ(result.status, TaskStatus::kTimedOut) << result.comment;
   EXPECT_TRUE(result.solutions.empty());
   EXPECT_GE(elapsed, milliseconds(100));
   EXPECT_LT(elapsed, milliseconds(100 + 10 + 100));
@@ -519,8 +519,8 @@ TEST(TaskTest, SolutionsFoundBeforeTheTimeoutAreKept) {
   });
   task.setTimeout(milliseconds(50));
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::success);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kSuccess);
   EXPECT_FALSE(result.solutions.empty());
   EXPECT_LT(result.solutions.size(), 1000u);
   EXPECT_NE(result.comment.find("timeout"), std::string::npos) << result.comment;
@@ -530,7 +530,7 @@ TEST(TaskTest, ANaNCostIsAFailure) {
   Task task("pick");
   task.emplace<MockGenerator>("grasp", std::vector<double>{std::nan(""), 2});
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), std::vector<double>{2});
   EXPECT_EQ(task.report().children[0].comments, std::vector<std::string>{"grasp: returned a NaN cost"});
 }
@@ -541,8 +541,8 @@ TEST(TaskTest, InvalidStructuresAreExplained) {
   task.emplace<MockGenerator>("grasp", std::vector<double>{0});
   task.emplace<MockConnector>("move", 1);
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::failed);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kFailed);
   EXPECT_NE(result.comment.find("grasp generates states in the middle"), std::string::npos)
       << result.comment;
   EXPECT_NE(result.comment.find("move is Connecting and needs a stage before and after it"),
@@ -559,8 +559,8 @@ TEST(TaskTest, AlternativesMustAgreeOnTheirStart) {
   alternatives.emplace<MockConnector>("move", 0);
   task.emplace<Fallbacks>("empty");
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::failed);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kFailed);
   for (const char* error : {"next (Alternatives): grasp generates its start and ik does not",
                             "next (Alternatives): move is Connecting",
                             "empty (Fallbacks): has no children"}) {
@@ -583,8 +583,8 @@ TEST(TaskTest, BackwardApproachFromGeneratedGraspsIsConnectedToTheCurrentState) 
   grasp.emplace<MockGenerator>("candidate", std::vector<double>{3, 1, 2});
   grasp.emplace<MockPropagator>("lift", succeed(100));
 
-  const PlanResult result = task.plan();
-  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  const TaskResult result = task.plan();
+  ASSERT_EQ(result.status, TaskStatus::kSuccess) << result.comment;
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{7 + 10 + 3 + 100, 7 + 20 + 1 + 100,
                                                             7 + 30 + 2 + 100}));
   const SolutionSequence& best = result.solutions.front();
@@ -619,8 +619,8 @@ TEST(TaskTest, ABackwardFailureIsReportedAndOtherGraspsStillSucceed) {
   grasp.emplace<MockBackward>("approach", reject({"candidate1"}, "the approach hits the shelf", 10));
   grasp.emplace<MockGenerator>("candidate", std::vector<double>{0, 0, 0});
 
-  const PlanResult result = task.plan();
-  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  const TaskResult result = task.plan();
+  ASSERT_EQ(result.status, TaskStatus::kSuccess) << result.comment;
   ASSERT_EQ(result.solutions.size(), 2u);
   EXPECT_EQ(label(result.solutions[0].steps[2].end), "candidate0");
   EXPECT_EQ(label(result.solutions[1].steps[2].end), "candidate2");
@@ -654,8 +654,8 @@ TEST(TaskTest, ChainedBackwardStagesRunNearestFirstAndExecuteInOrder) {
   task.emplace<MockGenerator>("grasp", std::vector<double>{100, 200});
   task.emplace<MockPropagator>("lift", succeed(1000));
 
-  const PlanResult result = task.plan();
-  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  const TaskResult result = task.plan();
+  ASSERT_EQ(result.status, TaskStatus::kSuccess) << result.comment;
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{1111, 1211}));
   const SolutionSequence& best = result.solutions.front();
   EXPECT_EQ(stagesOf(best), (std::vector<std::string>{"pre-approach", "approach", "grasp", "lift"}));
@@ -675,7 +675,7 @@ TEST(TaskTest, MaxSolutionsOfABackwardStage) {
   approach.setMaxSolutions(3);
   task.emplace<MockGenerator>("grasp", std::vector<double>(10, 1.0));
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   ASSERT_EQ(result.solutions.size(), 3u) << result.comment;
   // The second grasp's second direction is not passed on, and no third grasp is tried.
   EXPECT_EQ(approach.calls, 2);
@@ -696,8 +696,8 @@ TEST(TaskTest, ABackwardStageThatThrowsOrReturnsNaNFailsItsBranchOnly) {
   });
   task.emplace<MockGenerator>("grasp", std::vector<double>{0, 1, 2});
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::success);
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kSuccess);
   ASSERT_EQ(result.solutions.size(), 1u);
   EXPECT_EQ(label(result.solutions[0].start()), "grasp2<approach");
   EXPECT_EQ(task.report().children[0].comments,
@@ -711,8 +711,8 @@ TEST(TaskTest, BackwardStageTimeoutStopsCallingIt) {
   slow.setTimeout(milliseconds(50));
   task.emplace<MockGenerator>("grasp", std::vector<double>(20, 0.0));
 
-  const PlanResult result = task.plan();
-  EXPECT_EQ(result.status, PlanStatus::timed_out) << result.comment;
+  const TaskResult result = task.plan();
+  EXPECT_EQ(result.status, TaskStatus::kTimedOut) << result.comment;
   EXPECT_LE(slow.calls, 3);
   const StageReport report = task.report().children[0];
   EXPECT_EQ(report.status, "timed_out");
@@ -727,7 +727,7 @@ TEST(TaskTest, TheBackwardGoalSideIsEnumeratedOnceForEveryStart) {
   auto& approach = task.emplace<MockBackward>("approach", succeed(2));
   auto& goals = task.emplace<MockGenerator>("place", std::vector<double>{0, 10});
 
-  const PlanResult result = task.plan();
+  const TaskResult result = task.plan();
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{3, 4, 13, 14}));
   EXPECT_EQ(goals.calls, 2);
   EXPECT_EQ(approach.calls, 2);
@@ -749,8 +749,8 @@ TEST(TaskTest, BackwardRootedPipelinesAreAlternativesToGenerators) {
   top.emplace<MockGenerator>("top", std::vector<double>{0});
   families.emplace<MockGenerator>("side", std::vector<double>{5});
 
-  const PlanResult result = task.plan();
-  ASSERT_EQ(result.status, PlanStatus::success) << result.comment;
+  const TaskResult result = task.plan();
+  ASSERT_EQ(result.status, TaskStatus::kSuccess) << result.comment;
   EXPECT_EQ(costsOf(result.solutions), (std::vector<double>{6, 11}));
   EXPECT_EQ(stagesOf(result.solutions[1]),
             (std::vector<std::string>{"current", "move", "top approach", "top"}));
@@ -759,8 +759,8 @@ TEST(TaskTest, BackwardRootedPipelinesAreAlternativesToGenerators) {
 
 TEST(TaskTest, MisplacedBackwardStagesAreExplained) {
   const auto errorsOf = [](Task& task) {
-    const PlanResult result = task.plan();
-    EXPECT_EQ(result.status, PlanStatus::failed);
+    const TaskResult result = task.plan();
+    EXPECT_EQ(result.status, TaskStatus::kFailed);
     return result.comment;
   };
   const auto expectError = [](const std::string& comment, const std::string& error) {
