@@ -6,31 +6,50 @@ namespace graspsim::runner {
 
 const char* outcomeName(EpisodeOutcome outcome) {
   switch (outcome) {
-    case EpisodeOutcome::kSuccess: return "success";
-    case EpisodeOutcome::kPerceptionMiss: return "perception_miss";
-    case EpisodeOutcome::kNoGrasp: return "no_grasp";
-    case EpisodeOutcome::kMissedGrasp: return "missed_grasp";
-    case EpisodeOutcome::kSlipped: return "slipped";
-    case EpisodeOutcome::kDropped: return "dropped";
-    case EpisodeOutcome::kCollision: return "collision";
-    case EpisodeOutcome::kIkFailed: return "ik_failed";
-    case EpisodeOutcome::kPlanningFailed: return "planning_failed";
-    case EpisodeOutcome::kDiverged: return "diverged";
-    case EpisodeOutcome::kTimeout: return "timeout";
-    case EpisodeOutcome::kPlaceFailed: return "place_failed";
+    case EpisodeOutcome::kSuccess:
+      return "success";
+    case EpisodeOutcome::kPerceptionMiss:
+      return "perception_miss";
+    case EpisodeOutcome::kNoGrasp:
+      return "no_grasp";
+    case EpisodeOutcome::kMissedGrasp:
+      return "missed_grasp";
+    case EpisodeOutcome::kSlipped:
+      return "slipped";
+    case EpisodeOutcome::kDropped:
+      return "dropped";
+    case EpisodeOutcome::kCollision:
+      return "collision";
+    case EpisodeOutcome::kIkFailed:
+      return "ik_failed";
+    case EpisodeOutcome::kPlanningFailed:
+      return "planning_failed";
+    case EpisodeOutcome::kDiverged:
+      return "diverged";
+    case EpisodeOutcome::kTimeout:
+      return "timeout";
+    case EpisodeOutcome::kPlaceFailed:
+      return "place_failed";
   }
   return "unknown";
 }
 
 const char* layerName(FailureLayer layer) {
   switch (layer) {
-    case FailureLayer::kPerception: return "perception";
-    case FailureLayer::kGrasp: return "grasp";
-    case FailureLayer::kIk: return "ik";
-    case FailureLayer::kPlanning: return "planning";
-    case FailureLayer::kControl: return "control";
-    case FailureLayer::kPhysics: return "physics";
-    case FailureLayer::kBudget: return "budget";
+    case FailureLayer::kPerception:
+      return "perception";
+    case FailureLayer::kGrasp:
+      return "grasp";
+    case FailureLayer::kIk:
+      return "ik";
+    case FailureLayer::kPlanning:
+      return "planning";
+    case FailureLayer::kControl:
+      return "control";
+    case FailureLayer::kPhysics:
+      return "physics";
+    case FailureLayer::kBudget:
+      return "budget";
   }
   return "unknown";
 }
@@ -45,19 +64,32 @@ ReasonInfo infoOf(FailureReason reason) {
   using L = FailureLayer;
   using O = EpisodeOutcome;
   switch (reason) {
-    case FailureReason::kNoTargetDetected: return {"no_target_detected", L::kPerception, O::kPerceptionMiss};
-    case FailureReason::kNoGraspCandidate: return {"no_grasp_candidate", L::kGrasp, O::kNoGrasp};
-    case FailureReason::kNoIkSolution: return {"no_ik_solution", L::kIk, O::kIkFailed};
-    case FailureReason::kNoMotionPlan: return {"no_motion_plan", L::kPlanning, O::kPlanningFailed};
-    case FailureReason::kPlanningTimeout: return {"planning_timeout", L::kPlanning, O::kPlanningFailed};
-    case FailureReason::kUnplannedContact: return {"unplanned_contact", L::kControl, O::kCollision};
-    case FailureReason::kPadsMissed: return {"pads_missed", L::kPhysics, O::kMissedGrasp};
-    case FailureReason::kSlipped: return {"slipped", L::kPhysics, O::kSlipped};
-    case FailureReason::kDropped: return {"dropped", L::kPhysics, O::kDropped};
-    case FailureReason::kNotPlaced: return {"not_placed", L::kPhysics, O::kPlaceFailed};
-    case FailureReason::kDiverged: return {"diverged", L::kPhysics, O::kDiverged};
-    case FailureReason::kSimTimeBudget: return {"sim_time_budget", L::kBudget, O::kTimeout};
-    case FailureReason::kWallTimeBudget: return {"wall_time_budget", L::kBudget, O::kTimeout};
+    case FailureReason::kNoTargetDetected:
+      return {"no_target_detected", L::kPerception, O::kPerceptionMiss};
+    case FailureReason::kNoGraspCandidate:
+      return {"no_grasp_candidate", L::kGrasp, O::kNoGrasp};
+    case FailureReason::kNoIkSolution:
+      return {"no_ik_solution", L::kIk, O::kIkFailed};
+    case FailureReason::kNoMotionPlan:
+      return {"no_motion_plan", L::kPlanning, O::kPlanningFailed};
+    case FailureReason::kPlanningTimeout:
+      return {"planning_timeout", L::kPlanning, O::kPlanningFailed};
+    case FailureReason::kUnplannedContact:
+      return {"unplanned_contact", L::kControl, O::kCollision};
+    case FailureReason::kPadsMissed:
+      return {"pads_missed", L::kPhysics, O::kMissedGrasp};
+    case FailureReason::kSlipped:
+      return {"slipped", L::kPhysics, O::kSlipped};
+    case FailureReason::kDropped:
+      return {"dropped", L::kPhysics, O::kDropped};
+    case FailureReason::kNotPlaced:
+      return {"not_placed", L::kPhysics, O::kPlaceFailed};
+    case FailureReason::kDiverged:
+      return {"diverged", L::kPhysics, O::kDiverged};
+    case FailureReason::kSimTimeBudget:
+      return {"sim_time_budget", L::kBudget, O::kTimeout};
+    case FailureReason::kWallTimeBudget:
+      return {"wall_time_budget", L::kBudget, O::kTimeout};
   }
   return {"unknown", L::kPhysics, O::kDiverged};
 }
@@ -91,8 +123,8 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
   j["metrics"] = r.metrics;
   nlohmann::json stages = nlohmann::json::array();
   for (const ExecutedStage& s : r.stages) {
-    stages.push_back({{"name", s.name}, {"ok", s.ok}, {"start_s", s.start_s}, {"end_s", s.end_s},
-                      {"comment", s.comment}});
+    stages.push_back(
+        {{"name", s.name}, {"ok", s.ok}, {"start_s", s.start_s}, {"end_s", s.end_s}, {"comment", s.comment}});
   }
   j["stages"] = stages;
   if (!r.perception.is_null()) j["perception"] = r.perception;

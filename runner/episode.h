@@ -18,18 +18,18 @@ namespace graspsim::runner {
 
 // Expected outcomes are values (the comment is the human-readable meaning).
 enum class EpisodeOutcome {
-  kSuccess,    // the target was lifted and held within the slip limit (and placed, if asked)
+  kSuccess,         // the target was lifted and held within the slip limit (and placed, if asked)
   kPerceptionMiss,  // perception found no object that can be the target
-  kNoGrasp,    // perception found the target, but every grasp candidate was rejected
-  kMissedGrasp,  // after closing, the pads do not both touch the target
-  kSlipped,    // the target moved in the gripper beyond the limit during lift or hold
-  kDropped,    // the target left the gripper during lift or hold
-  kCollision,  // the robot touched something it must not (table, another object, itself)
-  kIkFailed,   // no inverse-kinematics solution for a required pose
+  kNoGrasp,         // perception found the target, but every grasp candidate was rejected
+  kMissedGrasp,     // after closing, the pads do not both touch the target
+  kSlipped,         // the target moved in the gripper beyond the limit during lift or hold
+  kDropped,         // the target left the gripper during lift or hold
+  kCollision,       // the robot touched something it must not (table, another object, itself)
+  kIkFailed,        // no inverse-kinematics solution for a required pose
   kPlanningFailed,  // IK solutions exist, but no collision-free motion to them was found
-  kDiverged,   // the simulation produced NaN/Inf or MuJoCo reported an instability
-  kTimeout,    // the simulated or wall-clock time budget ran out
-  kPlaceFailed,  // after release the target is not at the place pose, upright and free
+  kDiverged,        // the simulation produced NaN/Inf or MuJoCo reported an instability
+  kTimeout,         // the simulated or wall-clock time budget ran out
+  kPlaceFailed,     // after release the target is not at the place pose, upright and free
 };
 const char* outcomeName(EpisodeOutcome outcome);
 

@@ -132,11 +132,14 @@ SegmentResult Executor::step() {
     max_slip_ = std::max(max_slip_, (p - X_TCP_O_->translation()).norm());
   }
   if (now() > sc_.budgets.sim_time_s) {
-    return fail(FailureReason::kSimTimeBudget, fmt::format("simulated time budget of {} s exceeded", sc_.budgets.sim_time_s));
+    return fail(FailureReason::kSimTimeBudget,
+                fmt::format("simulated time budget of {} s exceeded", sc_.budgets.sim_time_s));
   }
   // The wall clock is read every 100 steps: cheap, and precise enough for a budget.
-  if (++steps_ % 100 == 0 && std::chrono::duration<double>(Clock::now() - wall_start_).count() > sc_.budgets.wall_time_s) {
-    return fail(FailureReason::kWallTimeBudget, fmt::format("wall-clock budget of {} s exceeded", sc_.budgets.wall_time_s));
+  if (++steps_ % 100 == 0 &&
+      std::chrono::duration<double>(Clock::now() - wall_start_).count() > sc_.budgets.wall_time_s) {
+    return fail(FailureReason::kWallTimeBudget,
+                fmt::format("wall-clock budget of {} s exceeded", sc_.budgets.wall_time_s));
   }
   return std::nullopt;
 }

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "runner/episode.h"
 #include "sim/controller.h"
 #include "sim/scene.h"
 #include "sim/trajectory.h"
-#include "runner/episode.h"
 
 namespace graspsim::runner {
 

@@ -64,13 +64,15 @@ std::optional<FailureCause> judgePlace(const sim::World& world, int target, cons
   metrics["place_tilt_deg"] = tilt;
   const std::string name = nameOf(world, target);
   const sim::PadContacts pads = sim::padContacts(world, target);
-  if (pads.left || pads.right) return cause(FailureReason::kNotPlaced, fmt::format("'{}' still touches a pad after release", name));
+  if (pads.left || pads.right)
+    return cause(FailureReason::kNotPlaced, fmt::format("'{}' still touches a pad after release", name));
   if (error > tolerance) {
     return cause(FailureReason::kNotPlaced,
                  fmt::format("'{}' is {} from the place pose (tolerance {})", name, mm(error), mm(tolerance)));
   }
   if (tilt > max_tilt_deg) {
-    return cause(FailureReason::kNotPlaced, fmt::format("'{}' is tilted {:.1f} deg (limit {:.1f})", name, tilt, max_tilt_deg));
+    return cause(FailureReason::kNotPlaced,
+                 fmt::format("'{}' is tilted {:.1f} deg (limit {:.1f})", name, tilt, max_tilt_deg));
   }
   return std::nullopt;
 }

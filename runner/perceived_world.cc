@@ -29,7 +29,6 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
 }
 
-
 GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cylinder>& cylinders) {
   GroundTruthError e;
   e.object = truth.name;
@@ -112,8 +111,8 @@ namespace {
 // The box from the table up around some cloud points, aligned with their principal axes in the
 // table plane: a yawed box's world-aligned bound would reach up to 41% further out and block
 // grasps next to it.
-sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points,
-                              double table_height, std::string name) {
+sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points, double table_height,
+                              std::string name) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (int i : points) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
   mean /= static_cast<double>(points.size());
@@ -167,7 +166,8 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
     o.radius = cyl.radius;
     o.height = cyl.height;
     o.X_WO.translation() = cyl.center.cast<double>();
-    o.X_WO.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
+    o.X_WO.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
     objects.push_back(o);
   }
   for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
@@ -177,11 +177,13 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
     const std::vector<std::vector<int>> rest = perception::euclideanClusters(
         cloud, unexplained(cloud, p.clusters[static_cast<std::size_t>(p.cylinder_cluster[c])], p.cylinders[c]), groups);
     for (std::size_t k = 0; k < rest.size(); ++k) {
-      objects.push_back(boxAround(cloud, rest[k], table_height, "beside_cylinder_" + std::to_string(c) + "_" + std::to_string(k)));
+      objects.push_back(
+          boxAround(cloud, rest[k], table_height, "beside_cylinder_" + std::to_string(c) + "_" + std::to_string(k)));
     }
   }
   for (std::size_t k = 0; k < p.clusters.size(); ++k) {
-    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) == p.cylinder_cluster.end()) {
+    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) ==
+        p.cylinder_cluster.end()) {
       objects.push_back(boxAround(cloud, p.clusters[k], table_height, "cluster_" + std::to_string(k)));
     }
   }
@@ -202,7 +204,6 @@ std::vector<planner::stages::GraspOption> graspsFor(const perception::Perception
   }
   return out;
 }
-
 
 WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_rgba, double table_height,
                           double& colour_distance) {
@@ -348,6 +349,5 @@ nlohmann::json toJson(const PerceiveRun& run) {
   }
   return j;
 }
-
 
 }  // namespace graspsim::runner

@@ -79,8 +79,7 @@ struct Look {
   perception::PerceptionResult seen;
   int robot_points_removed = 0;
 };
-Look look(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed,
-          int look);
+Look look(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed, int look);
 
 // The detected cylinder that is the target: the one whose points have the target's colour
 // (chromaticity, which shading scales away), with its colour distance; -1 when none is within
@@ -102,7 +101,7 @@ std::vector<planner::stages::GraspOption> graspsFor(const perception::Perception
 // (obstacles and the target), which one is the target, and the target's grasp options.
 struct WorldModel {
   std::vector<sim::ObjectInstance> objects;
-  int target = -1;  // index into objects; -1 when no object can be the target
+  int target = -1;                                   // index into objects; -1 when no object can be the target
   std::vector<planner::stages::GraspOption> grasps;  // best first
 };
 

@@ -8,15 +8,15 @@
 #include "planner/cartesian_path.h"
 #include "planner/motion_planner.h"
 #include "planner/planning_scene.h"
-#include "planner/time_parameterization.h"
 #include "planner/robot_model.h"
 #include "planner/stages/robot_stages.h"
-#include "sim/camera.h"
-#include "sim/controller.h"
-#include "sim/seeds.h"
+#include "planner/time_parameterization.h"
 #include "runner/executor.h"
 #include "runner/perceived_world.h"
 #include "runner/task_builder.h"
+#include "sim/camera.h"
+#include "sim/controller.h"
+#include "sim/seeds.h"
 
 namespace graspsim::runner {
 
@@ -59,8 +59,8 @@ void collectFailures(const planner::task::StageReport& r, std::vector<std::pair<
 
 // After a failed execution: open the gripper, rise 10 cm and go home, ignoring the target
 // (wherever it went) but not the other obstacles. The failure of a segment that failed.
-SegmentResult backOff(Executor& exec, sim::World& world, const planner::RobotModel& robot,
-             planner::PlanningScene scene, int target, const sim::ArmVector& home) {
+SegmentResult backOff(Executor& exec, sim::World& world, const planner::RobotModel& robot, planner::PlanningScene scene,
+                      int target, const sim::ArmVector& home) {
   if (SegmentResult f = exec.open("back off: open gripper")) return f;
   scene.allowedCollisions().allow(scene.robotBodies(), {scene.objectBody(target)});
   const planner::CollisionChecker checker(scene);
@@ -149,7 +149,8 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
         now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
       }
       nlohmann::json errors = nlohmann::json::array();
-      for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.cylinders)) errors.push_back(gtErrorJson(e));
+      for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.cylinders))
+        errors.push_back(gtErrorJson(e));
       result.perception = {{"world_model", "perception"},
                            {"robot_points_removed", looked.robot_points_removed},
                            {"cylinders", looked.seen.cylinders.size()},

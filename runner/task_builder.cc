@@ -41,8 +41,10 @@ st::SceneChange attachTarget(const TaskInputs& in) {
 
 st::SceneChange targetTable(const TaskInputs& in, bool allow) {
   const planner::PlanningScene& scene = now(in).scene;
-  return {allow ? st::SceneChange::Kind::kAllow : st::SceneChange::Kind::kForbid, -1,
-          {scene.objectBody(in.context->target)}, {scene.tableBody()},
+  return {allow ? st::SceneChange::Kind::kAllow : st::SceneChange::Kind::kForbid,
+          -1,
+          {scene.objectBody(in.context->target)},
+          {scene.tableBody()},
           allow ? "allow target vs table" : "forbid target vs table"};
 }
 
@@ -61,7 +63,8 @@ void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& s
   grasp.emplace<st::ModifyPlanningScene>("attach target", ctx,
                                          std::vector<st::SceneChange>{attachTarget(in), targetTable(in, true)});
   grasp.emplace<st::MoveRelative>(
-      "lift", ctx, st::RelativeMotion{Eigen::Vector3d::UnitZ(), false, std::min(success.min_lift, spec.lift), spec.lift});
+      "lift", ctx,
+      st::RelativeMotion{Eigen::Vector3d::UnitZ(), false, std::min(success.min_lift, spec.lift), spec.lift});
   grasp.emplace<st::ModifyPlanningScene>("forbid target vs table", ctx,
                                          std::vector<st::SceneChange>{targetTable(in, false)});
 }
@@ -71,8 +74,8 @@ void addPlace(task::Task& t, const sim::TaskSpec& spec, const TaskInputs& in) {
   st::StageContext& ctx = *in.context;
   t.emplace<st::Connect>("transport", ctx, transitOptions()).setMaxSolutionsPerStart(kTransportsPerLift);
   auto& place = t.emplace<task::SerialContainer>("place");
-  place.emplace<st::MoveRelativeBackward>(
-      "lower", ctx, st::RelativeMotion{-Eigen::Vector3d::UnitZ(), false, spec.lift, spec.lift});
+  place.emplace<st::MoveRelativeBackward>("lower", ctx,
+                                          st::RelativeMotion{-Eigen::Vector3d::UnitZ(), false, spec.lift, spec.lift});
   place.emplace<st::PlaceIk>("place pose IK", ctx, now(in).scene, now(in).q, in.grasps, in.place_poses);
   place.emplace<st::Gripper>("release", ctx, false);
   place.emplace<st::ModifyPlanningScene>(
@@ -210,7 +213,8 @@ class CustomBuilder {
 
   std::unique_ptr<task::Stage> connect(const sim::StageSpec& s, bool) {
     return std::make_unique<st::Connect>(
-        s.name, *in_.context, transitOptions(s.number("time_budget_s", kTransitBudgetS), s.text("planner", "RRTConnect")));
+        s.name, *in_.context,
+        transitOptions(s.number("time_budget_s", kTransitBudgetS), s.text("planner", "RRTConnect")));
   }
 
   std::unique_ptr<task::Stage> moveTo(const sim::StageSpec& s, bool) {
@@ -240,7 +244,8 @@ class CustomBuilder {
     const sim::StageSpec& child = s.children.at(0);
     const int max_ik = static_cast<int>(s.number("max_ik_solutions", 8));
     if (child.type == "generate_place_pose") {
-      return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses, max_ik);
+      return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses,
+                                           max_ik);
     }
     std::vector<st::GraspOption> grasps;
     const double min_score = child.number("min_score", 0.0);
@@ -301,7 +306,8 @@ std::unique_ptr<task::Task> buildTask(const sim::Scenario& sc, const TaskInputs&
       break;
     }
   }
-  t->setTimeout(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(spec.planning_timeout_s)));
+  t->setTimeout(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(spec.planning_timeout_s)));
   return t;
 }
 

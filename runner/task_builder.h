@@ -40,8 +40,8 @@ std::vector<std::string_view> buildableStageTypes();
 // Candidate places for the target: the `count` points of a 3 x 3 grid over the place region
 // nearest its centre, with the target's base `clearance` above the table, its perceived
 // orientation turned by `yaw` (rad) about the vertical.
-std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height,
-                                          double object_height, const Eigen::Matrix3d& R_WO,
-                                          double yaw, int count = 3, double clearance = 0.005);
+std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height, double object_height,
+                                          const Eigen::Matrix3d& R_WO, double yaw, int count = 3,
+                                          double clearance = 0.005);
 
 }  // namespace graspsim::runner

@@ -78,9 +78,8 @@ bool clearOf(const std::vector<Footprint>& placed, const Footprint& f) {
   });
 }
 
-Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, const std::string& name,
-                       double radius, const std::vector<Footprint>& placed,
-                       std::mt19937_64& rng) {
+Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, const std::string& name, double radius,
+                       const std::vector<Footprint>& placed, std::mt19937_64& rng) {
   for (int i = 0; i < kPlacementTries; ++i) {
     // y before x: the order in which GCC evaluated the arguments of the former
     // Vector2d(draw(x), draw(y)), kept explicit so that instances do not change.
@@ -91,13 +90,11 @@ Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, const std::str
   }
   std::string message = s.file + ": cannot place object '";
   message.append(name);
-  message.append("' on the table clear of the others after " + std::to_string(kPlacementTries) +
-                 " tries");
+  message.append("' on the table clear of the others after " + std::to_string(kPlacementTries) + " tries");
   throw SampleError(message);
 }
 
-Eigen::Isometry3d uprightPose(const Footprint& f, double table_height, double height,
-                              double yaw_deg) {
+Eigen::Isometry3d uprightPose(const Footprint& f, double table_height, double height, double yaw_deg) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translate(Eigen::Vector3d(f.centre.x(), f.centre.y(), table_height + height / 2));
   X.rotate(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
@@ -189,6 +186,5 @@ SceneInstance sample(const Scenario& scenario, uint64_t seed) {
   }
   return inst;
 }
-
 
 }  // namespace graspsim::sim

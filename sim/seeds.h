@@ -12,15 +12,15 @@ namespace graspsim::sim {
 
 // What a stream draws, and what its index counts.
 enum class SeedStream : uint64_t {
-  kSceneSample = 1,   // sim::sample: counts, sizes, masses, frictions, poses, cameras; index 0
-  kCameraNoise = 2,   // depth noise of one capture; index: the episode's capture number
-  kPerception = 3,    // RANSAC of one look at the scene; index: the look (attempt) number
-  kTaskPlan = 4,      // one Task::plan (its stage context); index: the attempt number
-  kMotionQuery = 5,   // one OMPL query; derived from its plan's seed; index: the query number
-  kOmplGenerator = 6, // the generators inside one OMPL query; derived from the query's seed;
-                      // index: sampler, planner, simplifier
-  kPlaceYaw = 7,      // the place yaw of a pick_place episode; index 0
-  kPlanQueries = 8,   // `graspsim plan`: the random start/goal states; index 0
+  kSceneSample = 1,    // sim::sample: counts, sizes, masses, frictions, poses, cameras; index 0
+  kCameraNoise = 2,    // depth noise of one capture; index: the episode's capture number
+  kPerception = 3,     // RANSAC of one look at the scene; index: the look (attempt) number
+  kTaskPlan = 4,       // one Task::plan (its stage context); index: the attempt number
+  kMotionQuery = 5,    // one OMPL query; derived from its plan's seed; index: the query number
+  kOmplGenerator = 6,  // the generators inside one OMPL query; derived from the query's seed;
+                       // index: sampler, planner, simplifier
+  kPlaceYaw = 7,       // the place yaw of a pick_place episode; index 0
+  kPlanQueries = 8,    // `graspsim plan`: the random start/goal states; index 0
 };
 
 // SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijection of 64-bit words whose outputs

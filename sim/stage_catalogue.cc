@@ -52,16 +52,14 @@ const std::vector<StageRule>& stageCatalogue() {
        .props = {joints, named, {.key = "position", .kind = PropKind::kNumbers, .count = 3}},
        .exactly_one = {"joints", "named", "position"}},
       {.type = "move_relative",
-       .props = {{.key = "direction",
-                  .kind = PropKind::kNumbers,
-                  .count = 3,
-                  .required = true,
-                  .nonzero = true},
+       .props = {{.key = "direction", .kind = PropKind::kNumbers, .count = 3, .required = true, .nonzero = true},
                  {.key = "frame", .kind = PropKind::kChoice, .choices = {"world", "tcp"}},
-                 {.key = "min_distance", .kind = PropKind::kNumber, .range = kPositive,
-                  .required = true},
-                 {.key = "max_distance", .kind = PropKind::kNumber, .range = kPositive,
-                  .required = true, .at_least = "min_distance"}}},
+                 {.key = "min_distance", .kind = PropKind::kNumber, .range = kPositive, .required = true},
+                 {.key = "max_distance",
+                  .kind = PropKind::kNumber,
+                  .range = kPositive,
+                  .required = true,
+                  .at_least = "min_distance"}}},
       {.type = "compute_ik",
        .props = {{.key = "max_ik_solutions", .kind = PropKind::kInteger, .range = kAtLeastOne}},
        .min_children = 1,
@@ -169,8 +167,7 @@ class StageParser {
     checkExactlyOne(f, *rule, s);
     checkAtLeast(f, *rule, s);
     if (rule->needs_place && !has_place_) {
-      p_.error(n.Mark(), keyName(path) + ": a " + s.type +
-                             " stage needs 'task.place', which is not given");
+      p_.error(n.Mark(), keyName(path) + ": a " + s.type + " stage needs 'task.place', which is not given");
     }
     if (rule->max_children > 0) children(f, *rule, s);
   }
@@ -202,10 +199,12 @@ class StageParser {
         parents.push_back(r.type);
       }
     }
-    if (parents.empty() || (parent != nullptr && std::find(parents.begin(), parents.end(), parent->type) != parents.end())) {
+    if (parents.empty() ||
+        (parent != nullptr && std::find(parents.begin(), parents.end(), parent->type) != parents.end())) {
       return;
     }
-    std::string message = f.where() + ": a " + std::string(rule.type) + " stage stands only inside " + join(parents, ", ");
+    std::string message =
+        f.where() + ": a " + std::string(rule.type) + " stage stands only inside " + join(parents, ", ");
     p_.error(f.node().Mark(), message);
   }
 
@@ -246,8 +245,8 @@ class StageParser {
     list(*n, path, s.children, &rule);
     if (!n->IsSequence() || n->size() == 0) return;
     if (s.children.size() > rule.max_children) {
-      std::string message = keyName(path) + ofStage(s) + " must hold exactly " +
-                            std::to_string(rule.max_children) + " stage";
+      std::string message =
+          keyName(path) + ofStage(s) + " must hold exactly " + std::to_string(rule.max_children) + " stage";
       message.append(rule.max_children == 1 ? "" : "s");
       message.append(", got " + std::to_string(s.children.size()));
       p_.error(n->Mark(), message);
@@ -256,12 +255,11 @@ class StageParser {
     for (size_t i = 0; i < s.children.size(); ++i) {
       const StageSpec& child = s.children[i];
       if (child.type.empty() || !findStageRule(child.type) ||
-          std::find(rule.child_types.begin(), rule.child_types.end(), child.type) !=
-              rule.child_types.end()) {
+          std::find(rule.child_types.begin(), rule.child_types.end(), child.type) != rule.child_types.end()) {
         continue;  // fine, or already reported
       }
-      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " +
-                            child.type + "; the child of a " + s.type + " stage must be one of: ";
+      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " + child.type +
+                            "; the child of a " + s.type + " stage must be one of: ";
       message.append(join(rule.child_types, ", "));
       p_.error((*n)[i]["type"].Mark(), message);
     }
@@ -277,8 +275,7 @@ class StageParser {
     s.properties[std::string(prop.key)] = std::move(*v);
   }
 
-  std::optional<StageProperty> value(const YAML::Node& n, const std::string& path,
-                                     const PropRule& prop) {
+  std::optional<StageProperty> value(const YAML::Node& n, const std::string& path, const PropRule& prop) {
     switch (prop.kind) {
       case PropKind::kNumber:
         if (const auto v = p_.number(n, path, prop.range)) return StageProperty{*v, {}};
@@ -311,12 +308,10 @@ class StageParser {
     return std::nullopt;
   }
 
-  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& path,
-                                             const PropRule& prop) {
+  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& path, const PropRule& prop) {
     if (!n.IsSequence() || n.size() != prop.count) {
       const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
-      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(prop.count) +
-                             " numbers, got " + got);
+      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(prop.count) + " numbers, got " + got);
       return std::nullopt;
     }
     std::vector<double> out;
@@ -344,12 +339,10 @@ class StageParser {
     return std::nullopt;
   }
 
-  std::optional<std::vector<std::string>> entityList(const YAML::Node& n, const std::string& path,
-                                                     size_t count) {
+  std::optional<std::vector<std::string>> entityList(const YAML::Node& n, const std::string& path, size_t count) {
     if (!n.IsSequence() || n.size() != count) {
       const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
-      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(count) +
-                             " entities, got " + got);
+      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(count) + " entities, got " + got);
       return std::nullopt;
     }
     std::vector<std::string> out;
@@ -361,8 +354,7 @@ class StageParser {
     }
     if (!ok) return std::nullopt;
     if (count == 2 && out[0] == out[1]) {
-      p_.error(n.Mark(), keyName(path) + " must name two different entities, got '" + out[0] +
-                             "' twice");
+      p_.error(n.Mark(), keyName(path) + " must name two different entities, got '" + out[0] + "' twice");
       return std::nullopt;
     }
     return out;

@@ -40,8 +40,7 @@ namespace graspsim::sim {
 std::string Range::str() const {
   using yaml::fmtNumber;
   if (max == kInf) return (min_open ? "> " : ">= ") + fmtNumber(min);
-  return std::string("in ") + (min_open ? "(" : "[") + fmtNumber(min) + ", " + fmtNumber(max) +
-         (max_open ? ")" : "]");
+  return std::string("in ") + (min_open ? "(" : "[") + fmtNumber(min) + ", " + fmtNumber(max) + (max_open ? ")" : "]");
 }
 
 }  // namespace graspsim::sim
@@ -50,11 +49,16 @@ namespace graspsim::sim::yaml {
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "null (no value)";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Scalar: return "the scalar '" + n.Scalar() + "'";
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Null:
+      return "null (no value)";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      return "the scalar '" + n.Scalar() + "'";
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "nothing";
 }
@@ -76,21 +80,20 @@ std::optional<int64_t> scalarInteger(const YAML::Node& n) {
 }
 
 // Range checks on a distribution apply to its whole support [lo(), hi()].
-std::optional<Distribution> checkSupport(Parser& p, const Distribution& d, const YAML::Node& n,
-                                         const std::string& path, const Range& r) {
+std::optional<Distribution> checkSupport(Parser& p, const Distribution& d, const YAML::Node& n, const std::string& path,
+                                         const Range& r) {
   if (r.contains(d.lo()) && r.contains(d.hi())) return d;
   if (d.kind == Distribution::Kind::kFixed) {
     p.error(n.Mark(), keyName(path) + " must be " + r.str() + ", got " + fmtNumber(d.a));
   } else {
     const char* support = d.kind == Distribution::Kind::kNormal ? " (mean +- 3 sigma)" : "";
-    p.error(n.Mark(), keyName(path) + " must be " + r.str() + " over its whole support, got [" +
-                          fmtNumber(d.lo()) + ", " + fmtNumber(d.hi()) + "]" + support);
+    p.error(n.Mark(), keyName(path) + " must be " + r.str() + " over its whole support, got [" + fmtNumber(d.lo()) +
+                          ", " + fmtNumber(d.hi()) + "]" + support);
   }
   return std::nullopt;
 }
 
-std::optional<Distribution> Parser::distribution(const YAML::Node& n, const std::string& path,
-                                                 const Range& r) {
+std::optional<Distribution> Parser::distribution(const YAML::Node& n, const std::string& path, const Range& r) {
   if (const std::optional<double> v = scalarNumber(n)) {
     Distribution d = Distribution::fixed(*v);
     d.loc = loc(n.Mark());
@@ -113,16 +116,15 @@ std::optional<Distribution> Parser::distribution(const YAML::Node& n, const std:
   const std::string key = uniform ? "uniform" : "normal";
   const auto params = f.numbers<2>(key);
   if (!params) return std::nullopt;
-  Distribution d{uniform ? Distribution::Kind::kUniform : Distribution::Kind::kNormal, (*params)[0],
-                 (*params)[1], loc(n.Mark())};
+  Distribution d{uniform ? Distribution::Kind::kUniform : Distribution::Kind::kNormal, (*params)[0], (*params)[1],
+                 loc(n.Mark())};
   if (uniform && d.a > d.b) {
-    error(n.Mark(), keyName(f.path(key)) + " must be [lo, hi] with lo <= hi, got [" +
-                        fmtNumber(d.a) + ", " + fmtNumber(d.b) + "]");
+    error(n.Mark(), keyName(f.path(key)) + " must be [lo, hi] with lo <= hi, got [" + fmtNumber(d.a) + ", " +
+                        fmtNumber(d.b) + "]");
     return std::nullopt;
   }
   if (!uniform && d.b < 0.0) {
-    error(n.Mark(), keyName(f.path(key)) + " must be [mean, sigma] with sigma >= 0, got sigma " +
-                        fmtNumber(d.b));
+    error(n.Mark(), keyName(f.path(key)) + " must be [mean, sigma] with sigma >= 0, got sigma " + fmtNumber(d.b));
     return std::nullopt;
   }
   return checkSupport(*this, d, n, path, r);

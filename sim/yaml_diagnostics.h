@@ -27,7 +27,6 @@ std::string join(const std::vector<std::string_view>& parts, std::string_view se
 std::string fmtNumber(double v);
 std::string keyName(std::string_view path);  // 'path', quoted
 
-
 enum class Need { kOptional, kRequired };
 inline constexpr Need kRequired = Need::kRequired;
 
@@ -109,18 +108,16 @@ class Parser {
     return v;
   }
 
-  std::optional<Distribution> distribution(const YAML::Node& n, const std::string& path,
-                                           const Range& r);
+  std::optional<Distribution> distribution(const YAML::Node& n, const std::string& path, const Range& r);
 
   // A sequence of exactly N elements, each parsed by parse_one(node, "path[i]").
   template <size_t N, class ParseOne>
-  auto elements(const YAML::Node& n, const std::string& path, std::string_view what,
-                ParseOne parse_one)
+  auto elements(const YAML::Node& n, const std::string& path, std::string_view what, ParseOne parse_one)
       -> std::optional<std::array<typename decltype(parse_one(n, path))::value_type, N>> {
     if (!n.IsSequence() || n.size() != N) {
       const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
-      error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(N) + " " +
-                          std::string(what) + ", got " + got);
+      error(n.Mark(),
+            keyName(path) + " must be a list of " + std::to_string(N) + " " + std::string(what) + ", got " + got);
       return std::nullopt;
     }
     std::array<typename decltype(parse_one(n, path))::value_type, N> out{};
@@ -137,8 +134,7 @@ class Parser {
   }
 
  private:
-  std::optional<double> checkRange(double v, const YAML::Node& n, const std::string& path,
-                                   const Range& r) {
+  std::optional<double> checkRange(double v, const YAML::Node& n, const std::string& path, const Range& r) {
     if (r.contains(v)) return v;
     error(n.Mark(), keyName(path) + " must be " + r.str() + ", got " + fmtNumber(v));
     return std::nullopt;
@@ -155,8 +151,7 @@ using Misplaced = std::vector<std::pair<std::string_view, std::string>>;
 // non-map, duplicate and unknown keys, and parses its values with their full key paths.
 class Fields {
  public:
-  Fields(Parser& p, const YAML::Node& node, std::string path)
-      : p_(p), node_(node), path_(std::move(path)) {
+  Fields(Parser& p, const YAML::Node& node, std::string path) : p_(p), node_(node), path_(std::move(path)) {
     if (!node.IsMap()) {
       p_.error(node.Mark(), where() + " must be a map, got " + describe(node));
       return;
@@ -180,8 +175,8 @@ class Fields {
     for (const Entry& e : entries_) {
       if (std::find(keys.begin(), keys.end(), e.key) != keys.end()) continue;
       ok = false;
-      const auto why = std::find_if(misplaced.begin(), misplaced.end(),
-                                    [&](const auto& m) { return m.first == e.key; });
+      const auto why =
+          std::find_if(misplaced.begin(), misplaced.end(), [&](const auto& m) { return m.first == e.key; });
       if (why != misplaced.end()) {
         p_.error(e.key_mark, keyName(path(e.key)) + " " + why->second);
       } else {
@@ -210,21 +205,14 @@ class Fields {
     return n;
   }
 
-  std::optional<double> number(std::string_view key, const Range& r = kAnyValue,
-                               Need need = Need::kOptional) {
-    return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.number(n, path, r);
-    });
+  std::optional<double> number(std::string_view key, const Range& r = kAnyValue, Need need = Need::kOptional) {
+    return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.number(n, path, r); });
   }
-  std::optional<int64_t> integer(std::string_view key, const Range& r = kAnyValue,
-                                 Need need = Need::kOptional) {
-    return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.integer(n, path, r);
-    });
+  std::optional<int64_t> integer(std::string_view key, const Range& r = kAnyValue, Need need = Need::kOptional) {
+    return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.integer(n, path, r); });
   }
   std::optional<std::string> text(std::string_view key, Need need = Need::kOptional) {
-    return parse(key, need,
-                 [&](const YAML::Node& n, const std::string& path) { return p_.text(n, path); });
+    return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.text(n, path); });
   }
   std::optional<bool> boolean(std::string_view key) {
     return parse(key, Need::kOptional,
@@ -232,36 +220,29 @@ class Fields {
   }
   std::optional<Distribution> distribution(std::string_view key, const Range& r = kAnyValue,
                                            Need need = Need::kOptional) {
-    return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.distribution(n, path, r);
-    });
+    return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.distribution(n, path, r); });
   }
   template <size_t N>
   std::optional<std::array<double, N>> numbers(std::string_view key, const Range& r = kAnyValue,
                                                Need need = Need::kOptional) {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.elements<N>(n, path, "numbers", [&](const YAML::Node& e, const std::string& ep) {
-        return p_.number(e, ep, r);
-      });
+      return p_.elements<N>(n, path, "numbers",
+                            [&](const YAML::Node& e, const std::string& ep) { return p_.number(e, ep, r); });
     });
   }
   template <size_t N>
-  std::optional<std::array<int64_t, N>> integers(std::string_view key, const Range& r,
-                                                 Need need = Need::kOptional) {
+  std::optional<std::array<int64_t, N>> integers(std::string_view key, const Range& r, Need need = Need::kOptional) {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.elements<N>(n, path, "integers", [&](const YAML::Node& e, const std::string& ep) {
-        return p_.integer(e, ep, r);
-      });
+      return p_.elements<N>(n, path, "integers",
+                            [&](const YAML::Node& e, const std::string& ep) { return p_.integer(e, ep, r); });
     });
   }
   template <size_t N>
-  std::optional<std::array<Distribution, N>> distributions(std::string_view key,
-                                                           const Range& r = kAnyValue,
+  std::optional<std::array<Distribution, N>> distributions(std::string_view key, const Range& r = kAnyValue,
                                                            Need need = Need::kOptional) {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
-      return p_.elements<N>(
-          n, path, "numbers or distributions",
-          [&](const YAML::Node& e, const std::string& ep) { return p_.distribution(e, ep, r); });
+      return p_.elements<N>(n, path, "numbers or distributions",
+                            [&](const YAML::Node& e, const std::string& ep) { return p_.distribution(e, ep, r); });
     });
   }
 
@@ -285,8 +266,7 @@ class Fields {
   }
 
   template <class ParseOne>
-  auto parse(std::string_view key, Need need, ParseOne parse_one)
-      -> decltype(parse_one(YAML::Node(), std::string())) {
+  auto parse(std::string_view key, Need need, ParseOne parse_one) -> decltype(parse_one(YAML::Node(), std::string())) {
     const std::optional<YAML::Node> n = get(key, need);
     if (!n) return std::nullopt;
     return parse_one(*n, path(key));
@@ -305,7 +285,7 @@ void assign(T& dst, const std::optional<T>& v) {
 }
 
 // Range checks on a distribution apply to its whole support [lo(), hi()].
-std::optional<Distribution> checkSupport(Parser& p, const Distribution& d, const YAML::Node& n,
-                                         const std::string& path, const Range& r);
+std::optional<Distribution> checkSupport(Parser& p, const Distribution& d, const YAML::Node& n, const std::string& path,
+                                         const Range& r);
 
 }  // namespace graspsim::sim::yaml

@@ -15,10 +15,10 @@
 
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
+#include "runner/perceived_world.h"
 #include "sim/scene.h"
 #include "sim/seeds.h"
 #include "tools/cli_support.h"
-#include "runner/perceived_world.h"
 
 namespace graspsim::runner {
 namespace {

@@ -77,8 +77,8 @@ TEST(GroundTruthEpisodeTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunn
 TEST(GroundTruthEpisodeTest, ResultJsonHasTheDocumentedFields) {
   const EpisodeResult r = runEpisode(bundledScenario(), 3, {.capture = false, .world = WorldSource::kGroundTruth});
   const nlohmann::json j = toJson(r);
-  for (const char* key : {"scenario", "seed", "outcome", "success", "sim_time_s", "wall_time_s",
-                          "timings_ms", "metrics", "stages"}) {
+  for (const char* key :
+       {"scenario", "seed", "outcome", "success", "sim_time_s", "wall_time_s", "timings_ms", "metrics", "stages"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["seed"], 3);

@@ -55,8 +55,7 @@ TEST(FrictionTest, SlipsOrDropsWhenFrictionCannotCarryTheWeight) {
     ASSERT_LE(2 * g.mu * g.force, 0.5 * kMass * kGravity);
     for (uint64_t seed : {1, 2}) {
       const EpisodeResult r = pick(g, seed);
-      EXPECT_TRUE(r.outcome() == EpisodeOutcome::kSlipped || r.outcome() == EpisodeOutcome::kDropped)
-          << describe(g, r);
+      EXPECT_TRUE(r.outcome() == EpisodeOutcome::kSlipped || r.outcome() == EpisodeOutcome::kDropped) << describe(g, r);
       ASSERT_TRUE(r.failure.has_value());
       EXPECT_EQ(r.failure->layer(), FailureLayer::kPhysics);
     }

@@ -45,7 +45,8 @@ std::vector<std::string> allowedValues(const sim::PropRule& prop) {
       }
       ADD_FAILURE() << prop.key << ": no example value in " << prop.range.str();
       return {};
-    case sim::PropKind::kChoice: return {prop.choices.begin(), prop.choices.end()};
+    case sim::PropKind::kChoice:
+      return {prop.choices.begin(), prop.choices.end()};
     case sim::PropKind::kNumbers:
       if (prop.count == 6) return {"[0, -1.5708, 1.5708, -1.5708, -1.5708, 0]"};
       if (prop.count == 3) return {"[0.4, 0.0, 0.3]"};
@@ -96,7 +97,8 @@ std::vector<std::string> stageVariants(const sim::StageRule& rule) {
       variants.push_back({{prop.key, values[i]}});
     }
   }
-  const auto write = [&](const std::vector<std::pair<std::string_view, std::string>>& changes, const std::string& kids) {
+  const auto write = [&](const std::vector<std::pair<std::string_view, std::string>>& changes,
+                         const std::string& kids) {
     std::string yaml = "{type: ";
     yaml.append(rule.type);
     std::vector<std::pair<std::string_view, std::string>> props = base;
@@ -104,7 +106,8 @@ std::vector<std::string> stageVariants(const sim::StageRule& rule) {
       // An exactly-one key replaces the group's base key; any other replaces its own value.
       props.erase(std::remove_if(props.begin(), props.end(),
                                  [&](const auto& p) {
-                                   return p.first == key || (in(rule.exactly_one, key) && in(rule.exactly_one, p.first));
+                                   return p.first == key ||
+                                          (in(rule.exactly_one, key) && in(rule.exactly_one, p.first));
                                  }),
                   props.end());
       props.emplace_back(key, value);
@@ -151,7 +154,8 @@ class StageCatalogueTest : public ::testing::Test {
   // The bundled pick_place scenario made custom, with `stage` after a current_state.
   std::string withStage(const std::string& stage) const {
     std::string text = head_;
-    text.insert(text.find("  stages:\n") + 10, std::string("    - {type: current_state}\n    - ").append(stage).append("\n"));
+    text.insert(text.find("  stages:\n") + 10,
+                std::string("    - {type: current_state}\n    - ").append(stage).append("\n"));
     return text;
   }
 

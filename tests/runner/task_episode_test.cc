@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
-#include "sim/scenario.h"
 #include "runner/task_builder.h"
+#include "sim/scenario.h"
 
 namespace graspsim::runner {
 namespace {
