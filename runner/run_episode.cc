@@ -57,10 +57,71 @@ void collectFailures(const planner::task::StageReport& r, std::vector<std::pair<
   if (r.children.empty() && r.failures > 0 && !r.comments.empty()) out.emplace_back(path, r.comments.front());
 }
 
+// Why a plan found no solution: a timeout, a pose generator without IK solutions, or else no
+// motion; the stage is where it died, the message the task status and the first comments.
+FailureCause planFailure(planner::task::TaskStatus status, const planner::task::StageReport& report) {
+  std::vector<std::pair<std::string, std::string>> why;
+  collectFailures(report, why);
+  FailureCause f;
+  const std::string ik_path = ikFailurePath(report);
+  if (status == planner::task::TaskStatus::kTimedOut) {
+    f.reason = FailureReason::kPlanningTimeout;
+  } else {
+    f.reason = ik_path.empty() ? FailureReason::kNoMotionPlan : FailureReason::kNoIkSolution;
+  }
+  f.stage = !ik_path.empty() ? ik_path : why.empty() ? report.name : why.front().first;
+  f.message = "task " + std::string(planner::task::toString(status));
+  for (std::size_t i = 0; i < why.size() && i < 3; ++i) f.message += (i == 0 ? ": " : "; ") + why[i].second;
+  return f;
+}
+
+// Executes a solution segment by segment, then judges it: the place (when the solution put the
+// target down) or the pick after the hold (when it ends holding it).
+SegmentResult execute(Executor& exec, const planner::task::SolutionSequence& solution, const sim::TaskSpec& task) {
+  std::optional<Eigen::Isometry3d> place;
+  for (const planner::task::SubTrajectory& step : solution.steps) {
+    const auto* segment = std::any_cast<st::Segment>(&step.trajectory);
+    if (segment == nullptr || segment->kind == st::Segment::Kind::kScene) continue;
+    SegmentResult failure;
+    if (segment->kind == st::Segment::Kind::kArm) {
+      failure = exec.follow(segment->trajectory, step.stage);
+    } else if (segment->close) {
+      failure = exec.close(step.stage);
+    } else {
+      if (segment->place_pose) place = segment->place_pose;
+      failure = exec.open(step.stage);
+    }
+    if (failure) return failure;
+  }
+  if (place && task.place)
+    return exec.checkPlaced(*place, task.place->tolerance, task.place->max_tilt_deg, "place check");
+  if (exec.holding()) return exec.holdAndJudge(task.hold, "hold");
+  return std::nullopt;
+}
+
+// What perception found and how far off the truth (the objects where they are now) it was.
+nlohmann::json perceptionRecord(const Look& looked, const WorldModel& model, double colour_distance,
+                                const sim::World& world) {
+  sim::SceneInstance now_true = world.scene().instance();
+  for (std::size_t i = 0; i < now_true.objects.size(); ++i)
+    now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
+  nlohmann::json errors = nlohmann::json::array();
+  for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.cylinders)) errors.push_back(gtErrorJson(e));
+  return {{"world_model", "perception"},
+          {"robot_points_removed", looked.robot_points_removed},
+          {"cylinders", looked.seen.cylinders.size()},
+          {"clusters", looked.seen.clusters.size()},
+          {"target_detection", model.target},
+          {"target_colour_distance", colour_distance},
+          {"grasp_scores", scoreSummary(model.grasps)},
+          {"notes", looked.seen.notes},
+          {"gt_errors", errors}};
+}
+
 // After a failed execution: open the gripper, rise 10 cm and go home, ignoring the target
 // (wherever it went) but not the other obstacles. The failure of a segment that failed.
 SegmentResult backOff(Executor& exec, sim::World& world, const planner::RobotModel& robot, planner::PlanningScene scene,
-                      int target, const sim::ArmVector& home) {
+                      int target, const sim::ArmVector& home, uint64_t query_seed) {
   if (SegmentResult f = exec.open("back off: open gripper")) return f;
   scene.allowedCollisions().allow(scene.robotBodies(), {scene.objectBody(target)});
   const planner::CollisionChecker checker(scene);
@@ -74,7 +135,9 @@ SegmentResult backOff(Executor& exec, sim::World& world, const planner::RobotMod
     const auto t = planner::timeParameterize(rise.path, robot, {.velocity_scale = 0.2, .acceleration_scale = 0.2});
     if (SegmentResult f = exec.follow(t, "back off: rise")) return f;
   }
-  const planner::PlanResult r = planner::MotionPlanner(checker).plan(world.armQ(), home, {});
+  planner::PlannerOptions options;
+  options.seed = query_seed;
+  const planner::PlanResult r = planner::MotionPlanner(checker).plan(world.armQ(), home, options);
   if (!r.ok()) return std::nullopt;  // look from where the arm is
   const auto t = planner::timeParameterize(r.path, robot, {.velocity_scale = 0.5, .acceleration_scale = 0.5});
   return exec.follow(t, "back off: home");
@@ -144,22 +207,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       const Look looked = look(world, frame, sc.table, seed, attempt);
       double colour_distance = 0;
       model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);
-      sim::SceneInstance now_true = instance;  // the truth now, to score perception
-      for (std::size_t i = 0; i < now_true.objects.size(); ++i) {
-        now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
-      }
-      nlohmann::json errors = nlohmann::json::array();
-      for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.cylinders))
-        errors.push_back(gtErrorJson(e));
-      result.perception = {{"world_model", "perception"},
-                           {"robot_points_removed", looked.robot_points_removed},
-                           {"cylinders", looked.seen.cylinders.size()},
-                           {"clusters", looked.seen.clusters.size()},
-                           {"target_detection", model.target},
-                           {"target_colour_distance", colour_distance},
-                           {"grasp_scores", scoreSummary(model.grasps)},
-                           {"notes", looked.seen.notes},
-                           {"gt_errors", errors}};
+      result.perception = perceptionRecord(looked, model, colour_distance, world);
       if (model.target < 0) {
         endAttempt(FailureCause{FailureReason::kNoTargetDetected, "perceive",
                                 looked.seen.cylinders.empty()
@@ -202,50 +250,21 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
     result.timings_ms["plan"] += msSince(t);
     record["plan"] = planner::task::toString(plan.status);
     if (plan.solutions.empty()) {
-      std::vector<std::pair<std::string, std::string>> why;
-      collectFailures(report, why);
-      FailureCause f;
-      const std::string ik_path = ikFailurePath(report);
-      if (plan.status == planner::task::TaskStatus::kTimedOut) {
-        f.reason = FailureReason::kPlanningTimeout;
-      } else {
-        f.reason = ik_path.empty() ? FailureReason::kNoMotionPlan : FailureReason::kNoIkSolution;
-      }
-      f.stage = !ik_path.empty() ? ik_path : why.empty() ? report.name : why.front().first;
-      f.message = "task " + std::string(planner::task::toString(plan.status));
-      for (std::size_t i = 0; i < why.size() && i < 3; ++i) f.message += (i == 0 ? ": " : "; ") + why[i].second;
-      endAttempt(std::move(f));
+      endAttempt(planFailure(plan.status, report));
       break;
     }
 
     // --- execute the best solution, segment by segment
     const planner::task::SolutionSequence& best = plan.solutions.front();
     record["cost"] = best.cost;
-    std::optional<Eigen::Isometry3d> place;
-    SegmentResult failure;
-    for (const planner::task::SubTrajectory& step : best.steps) {
-      const auto* segment = std::any_cast<st::Segment>(&step.trajectory);
-      if (segment == nullptr || segment->kind == st::Segment::Kind::kScene) continue;
-      if (segment->kind == st::Segment::Kind::kArm) {
-        failure = exec.follow(segment->trajectory, step.stage);
-      } else if (segment->close) {
-        failure = exec.close(step.stage);
-      } else {
-        if (segment->place_pose) place = segment->place_pose;
-        failure = exec.open(step.stage);
-      }
-      if (failure) break;
-    }
-    if (!failure && place && sc.task.place) {
-      failure = exec.checkPlaced(*place, sc.task.place->tolerance, sc.task.place->max_tilt_deg, "place check");
-    } else if (!failure && exec.holding()) {
-      failure = exec.holdAndJudge(sc.task.hold, "hold");
-    }
+    SegmentResult failure = execute(exec, best, sc.task);
     const bool retry = failure && retryable(failure->reason) && attempt < sc.task.retries;
     endAttempt(std::move(failure));
     if (!retry) break;
     // Try again: back off so that the arm does not hide the scene, then look and plan anew.
-    if (SegmentResult f = backOff(exec, world, robot, planning, detected, home)) {
+    // Its query is number 0 of the attempt's plan seed (the plan's own queries count from 1).
+    if (SegmentResult f = backOff(exec, world, robot, planning, detected, home,
+                                  sim::deriveSeed(ctx.seed, sim::SeedStream::kMotionQuery, 0))) {
       result.failure = std::move(f);
       break;
     }

@@ -98,6 +98,21 @@ TEST_F(CliTest, ObjectOffTheTableNamesFileLineAndKey) {
                  "objects[0].position");
 }
 
+// When nothing was planned, --explain gives the failure's layer, reason and stage instead.
+TEST_F(CliTest, ExplainWithoutAPlanGivesTheCause) {
+  // The camera looks away from the table.
+  const std::string path = edited("look_at: [0.45, 0.0, 0.0]", "look_at: [0.45, 3.0, 0.0]").first;
+  const CliRun r = runCli("run " + path + " --explain --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("no task was planned: perception failure (no_target_detected) at 'perceive'"),
+            std::string::npos)
+      << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readText(dir_ / "out" / "result.json"));
+  EXPECT_EQ(j["outcome"], "perception_miss");
+  EXPECT_EQ(j["failure"]["layer"], "perception");
+  EXPECT_EQ(j["failure"]["reason"], "no_target_detected");
+}
+
 TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   const fs::path out = dir_ / "out";
   const CliRun r = runCli("run scenarios/pick_cylinder.yaml --oracle --seed 4 --out " + out.string());
