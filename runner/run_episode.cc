@@ -180,6 +180,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
   std::mt19937_64 place_rng(sim::deriveSeed(seed, sim::SeedStream::kPlaceYaw, 0));
   const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * M_PI / 180 : 0.0;
 
+  std::optional<FailureCause> first_grasp_failure;  // of the first attempt that executed and failed
   for (int attempt = 0; attempt <= sc.task.retries; ++attempt) {
     nlohmann::json record = {{"attempt", attempt}};
     const auto endAttempt = [&](std::optional<FailureCause> failure) {
@@ -259,6 +260,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
     record["cost"] = best.cost;
     SegmentResult failure = execute(exec, best, sc.task);
     const bool retry = failure && retryable(failure->reason) && attempt < sc.task.retries;
+    if (failure && retryable(failure->reason) && !first_grasp_failure) first_grasp_failure = failure;
     endAttempt(std::move(failure));
     if (!retry) break;
     // Try again: back off so that the arm does not hide the scene, then look and plan anew.
@@ -268,6 +270,14 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       result.failure = std::move(f);
       break;
     }
+  }
+  // An episode whose grasp failed and whose retries failed too fails as its grasp did: what
+  // follows a drop (the fallen can out of reach: ik_failed) is its consequence, not its cause.
+  // The attempts keep every failure.
+  if (result.failure && first_grasp_failure && result.failure->reason != first_grasp_failure->reason) {
+    FailureCause cause = *first_grasp_failure;
+    cause.message += "; the retries ended " + std::string(outcomeName(result.outcome())) + ": " + result.message();
+    result.failure = std::move(cause);
   }
   finishEpisode(exec, world, wall_start, result);
   return result;
