@@ -91,7 +91,10 @@ SegmentResult execute(Executor& exec, const planner::task::SolutionSequence& sol
       if (segment->place_pose) place = segment->place_pose;
       failure = exec.open(step.stage);
     }
-    if (failure) return failure;
+    if (failure) {
+      failure->stage = step.stage_path.empty() ? step.stage : step.stage_path;
+      return failure;
+    }
   }
   if (place && task.place)
     return exec.checkPlaced(*place, task.place->tolerance, task.place->max_tilt_deg, "place check");

@@ -22,6 +22,7 @@ std::string where(const Stage& stage) {
 }  // namespace
 
 Stage& Container::add(std::unique_ptr<Stage> child) {
+  child->parent_ = this;
   children_.push_back(std::move(child));
   return *children_.back();
 }

@@ -23,7 +23,8 @@ struct SubTrajectory {
   double cost = 0.0;
   std::string comment;
   std::any trajectory;
-  std::string stage;  // name of the stage that computed it; filled in by the stage
+  std::string stage;       // name of the stage that computed it; filled in by the stage
+  std::string stage_path;  // its path in the task tree (Stage::path)
 
   static SubTrajectory failure(std::string comment) {
     SubTrajectory s;

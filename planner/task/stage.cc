@@ -101,6 +101,7 @@ SubTrajectory Stage::threwFailure(const std::exception& e) {
 SolutionSequence Stage::wrap(SubTrajectory step) const {
   if (std::isnan(step.cost)) step = SubTrajectory::failure("returned a NaN cost");
   step.stage = name_;
+  step.stage_path = path();
   SolutionSequence sequence;
   sequence.cost = step.cost;
   if (step.failed()) {

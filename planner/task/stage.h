@@ -48,6 +48,8 @@ class Stage {
   Stage& operator=(const Stage&) = delete;
 
   const std::string& name() const { return name_; }
+  // The names from the root container down to this stage: "pick/grasp/close gripper".
+  std::string path() const { return parent_ != nullptr ? parent_->path() + "/" + name_ : name_; }
   virtual StageKind kind() const = 0;
 
   // The stage stops producing after `n` solutions (failures do not count).
@@ -117,6 +119,7 @@ class Stage {
   static constexpr std::size_t kMaxComments = 20;
 
   std::string name_;
+  const Stage* parent_ = nullptr;  // the container holding it (set by Container::add)
   std::size_t max_solutions_ = kUnlimited;
   std::optional<Clock::duration> timeout_;
   Clock::duration elapsed_{};

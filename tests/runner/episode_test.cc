@@ -70,8 +70,9 @@ TEST(GroundTruthEpisodeTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunn
   EXPECT_NEAR(r.sim_time_s, 1.0, 0.002);
   ASSERT_FALSE(r.stages.empty());
   EXPECT_FALSE(r.stages.back().ok);
-  EXPECT_EQ(r.failure->stage, r.stages.back().name);
-  EXPECT_EQ(r.message().rfind(r.stages.back().name + ": simulated time budget", 0), 0u) << r.message();
+  // The stage is named by its path in the task tree: "pick/move to pre-grasp".
+  EXPECT_EQ(r.failure->stage, "pick/" + r.stages.back().name);
+  EXPECT_EQ(r.message().rfind(r.failure->stage + ": simulated time budget", 0), 0u) << r.message();
 }
 
 TEST(GroundTruthEpisodeTest, ResultJsonHasTheDocumentedFields) {
