@@ -1,7 +1,8 @@
-// The perceived world, shared by `graspsim run` and `graspsim perceive`: the cloud of a frame,
-// the robot's self filter, the pipeline, which detection is the target, the obstacles the
-// planner is told about, the target's grasp options, and perception scored against the truth.
-// Nothing here hands the planner the simulator's truth: the truth only scores.
+// The world models an episode's planner is told, and perception scored against the truth, shared
+// by `graspsim run` and `graspsim perceive`: the cloud of a frame, the robot's self filter, the
+// pipeline, which detection is the target, the obstacles, the target's grasp options. The
+// perceived world (perceivedWorld) carries nothing of the simulator's truth, which only scores
+// it; the true world (trueWorld) is the oracle's, for comparison.
 #pragma once
 
 #include <array>
@@ -54,7 +55,8 @@ perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const
 PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input, uint64_t seed);
 
 // Samples the scenario with `seed`, renders its first camera (with its noise model, noise drawn
-// from the seed), runs the pipeline in the world frame and scores it against the true objects.
+// from the seed), takes the episode's first look at it (self filter, pipeline in the world
+// frame) and scores it against the true objects.
 // Throws sim::SampleError / sim::SceneError as the episode runner does, std::invalid_argument
 // when the scenario has no camera.
 PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed);

@@ -22,11 +22,10 @@
 #include "sim/scenario.h"
 #include "sim/scene.h"
 #include "runner/episode.h"
+#include "runner/task_builder.h"
 #include "tools/cli_support.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
-#include "runner/task_builder.h"
-#include "runner/episode.h"
 
 namespace {
 
@@ -143,7 +142,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--oracle", run_args.oracle,
                     "Tell the planner the truth (true objects, grasps on the true target) instead of what perception found");
   run_cmd->add_flag("--explain", run_args.explain,
-                    "Print the planned task tree: every stage's solutions, failures and comments");
+                    "Print the planned task tree (every stage's solutions, failures and comments), or the\n"
+                    "failure's cause when nothing was planned");
 
   runner::PerceiveArgs perceive_args;
   CLI::App* perceive_cmd = app.add_subcommand(

@@ -41,6 +41,44 @@ TEST(SceneTest, BasePoseComesFromTheScenario) {
   EXPECT_NEAR(d->xmat[9 * base + 3], 1.0, 1e-12);
 }
 
+// An object's friction is the friction of its contacts with the pads and the table: one explicit
+// pair each, with the object's sliding friction and the pad's (or table's) other parameters,
+// replacing MuJoCo's own contact of those geoms (whose pad friction 1 would win by priority).
+TEST(SceneTest, ObjectFrictionSetsItsPadAndTableContacts) {
+  const Scenario s = testing::basicScenario();
+  const auto scene = Scene::compile(testing::instanceOf(s, {testing::cylinder("can", 0.5, 0.1, 0.03, 0.1, 0.3, 0.25)}));
+  const mjModel* m = scene->model();
+  const SceneIds& ids = scene->ids();
+  ASSERT_EQ(m->npair, 3);
+  for (int p = 0; p < m->npair; ++p) {
+    EXPECT_EQ(m->pair_geom2[p], ids.object_geom[0]);
+    EXPECT_EQ(m->pair_friction[5 * p + 0], 0.25);
+    EXPECT_EQ(m->pair_friction[5 * p + 1], 0.25);
+    const int other = m->pair_geom1[p];
+    EXPECT_EQ(m->pair_solref[2 * p], m->geom_solref[2 * other]);  // the pad's stiffness stays the pad's
+    EXPECT_EQ(m->pair_friction[5 * p + 2], m->geom_friction[3 * other + 1]);
+  }
+  for (int p = 0; p < m->npair; ++p) {  // MuJoCo orders the pairs by body: find the pads'
+    if (m->pair_geom1[p] == ids.pad_left_geom || m->pair_geom1[p] == ids.pad_right_geom) {
+      EXPECT_EQ(m->pair_solref[2 * p], 0.002);  // the tuned pads of models/ur5e_gripper.xml
+      EXPECT_EQ(m->pair_dim[p], 4);
+    }
+  }
+  // Resting on the table, the can's contacts with it are the pair's, each once.
+  World world(scene);
+  int table_contacts = 0;
+  for (int c = 0; c < world.data()->ncon; ++c) {
+    const mjContact& k = world.data()->contact[c];
+    if ((k.geom1 == ids.table_geom && k.geom2 == ids.object_geom[0]) ||
+        (k.geom2 == ids.table_geom && k.geom1 == ids.object_geom[0])) {
+      ++table_contacts;
+      EXPECT_EQ(k.friction[0], 0.25);
+    }
+  }
+  EXPECT_GE(table_contacts, 1);
+  EXPECT_LE(table_contacts, 4);  // MuJoCo's cylinder-box contacts, not doubled by the pair
+}
+
 TEST(SceneTest, MissingRobotModelIsASceneErrorNamingTheFile) {
   Scenario s = testing::basicScenario();
   s.robot.model = "/nonexistent/robot.xml";
