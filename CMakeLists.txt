@@ -39,6 +39,7 @@ add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(planner)
 add_subdirectory(runner)
+add_subdirectory(batch)
 add_subdirectory(tools)
 
 if(GRASPSIM_BUILD_TESTS)

@@ -69,3 +69,7 @@ graspsim_add_test(planner_time_parameterization_test SOURCES planner/time_parame
 graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_cli)
 graspsim_runs_cli(tools_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)
+
+graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch)
+graspsim_add_test(tools_batch_cli_test SOURCES tools/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+graspsim_runs_cli(tools_batch_cli_test)

@@ -1,11 +1,12 @@
 # graspsim_cli: the `graspsim` subcommands over the episode core (runner/): `perceive` (perception
 # on a cloud file or a rendered scenario, scored against the truth, with its overlay image) and
-# `plan` (motion-planning statistics in a scenario's scene); main.cc parses the command line.
-add_library(graspsim_cli perceive.cc plan_command.cc)
+# `plan` (motion-planning statistics in a scenario's scene), `batch` (batch/); main.cc parses
+# the command line.
+add_library(graspsim_cli batch_command.cc perceive.cc plan_command.cc)
 target_include_directories(graspsim_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_cli PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_cli
-  PUBLIC graspsim_runner
+  PUBLIC graspsim_runner graspsim_batch
   PRIVATE fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 
 add_executable(graspsim main.cc)

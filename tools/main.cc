@@ -3,6 +3,8 @@
 //   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle] [--explain]
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
+//   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
+//                  [--resume] [--keep all|failures|none] [--quiet]
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
 // 2 bad input or usage, 3 an internal error.
@@ -14,7 +16,12 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <optional>
+#include <sstream>
+#include <thread>
 
 #include "perception/cloud.h"
 #include "perception/ply_io.h"
@@ -23,6 +30,7 @@
 #include "sim/scene.h"
 #include "runner/episode.h"
 #include "runner/task_builder.h"
+#include "tools/batch_command.h"
 #include "tools/cli_support.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
@@ -69,11 +77,29 @@ struct RunArgs {
   bool explain = false;
 };
 
+// Test-only fault injection for `graspsim batch`'s crash and hang isolation: GRASPSIM_FAULT is
+// a comma-separated list of crash:SCENARIO:SEED and hang:SCENARIO:SEED; the matching episode
+// raises SIGSEGV or sleeps forever. Unset in normal use.
+void injectFault(const std::string& scenario, uint64_t seed) {
+  const char* spec = std::getenv("GRASPSIM_FAULT");
+  if (spec == nullptr) return;
+  std::stringstream list(spec);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    const std::string suffix = ":" + scenario + ":" + std::to_string(seed);
+    if (item == "crash" + suffix) std::raise(SIGSEGV);
+    if (item == "hang" + suffix) {
+      for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+    }
+  }
+}
+
 int run(const RunArgs& args) {
   const std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
   if (!loaded) return kExitBadInput;
   const sim::Scenario& scenario = *loaded;
   const uint64_t seed = args.seed.value_or(scenario.seed);
+  injectFault(scenario.name, seed);
   runner::EpisodeResult result;
   try {
     const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
@@ -175,6 +201,27 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--budget", plan_args.time_budget_s, "Time budget per query, s")->capture_default_str();
   plan_cmd->add_option("--out", plan_args.out, "Output directory (created if missing)")->capture_default_str();
 
+  runner::BatchArgs batch_args;
+  CLI::App* batch_cmd = app.add_subcommand(
+      "batch", "Run many seeds of scenarios and suites, each episode in its own process, N at a time.\n"
+               "Appends DIR/episodes.jsonl as episodes end, writes DIR/summary.json (rates with Wilson\n"
+               "intervals, sorted by scenario and seed) and DIR/<scenario>/<seed>/result.json.\n"
+               "A crashed episode is 'crashed', one past --timeout-s 'hung'; the batch goes on.\n"
+               "Exit code: 0 every episode ran (whatever its outcome), 2 bad input, 130 interrupted.");
+  batch_cmd->add_option("inputs", batch_args.inputs,
+                        "Scenario YAML files, or suite YAML files: a list of {scenario: FILE, seeds: RANGES}")
+      ->required();
+  batch_cmd->add_option("--seeds", batch_args.seeds, "Seeds of the scenario arguments, like 1-200 or 1,5,9-12");
+  batch_cmd->add_option("--workers", batch_args.workers, "Episodes at a time (default: the number of cores)");
+  batch_cmd->add_option("--out", batch_args.out, "Batch directory")->capture_default_str();
+  batch_cmd->add_option("--timeout-s", batch_args.timeout_s, "Wall-clock limit of one episode, s; past it the "
+                                                             "episode is killed and is 'hung'")
+      ->capture_default_str();
+  batch_cmd->add_flag("--resume", batch_args.resume, "Continue the batch in DIR: run only the episodes it lacks");
+  batch_cmd->add_option("--keep", batch_args.keep, "Which episodes keep their images: all, failures or none")
+      ->capture_default_str();
+  batch_cmd->add_flag("--quiet", batch_args.quiet, "No progress lines, no final table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -184,6 +231,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return run(run_args);
     if (perceive_cmd->parsed()) return runner::perceiveCommand(perceive_args);
     if (plan_cmd->parsed()) return runner::planCommand(plan_args);
+    if (batch_cmd->parsed()) return runner::batchCommand(batch_args);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.
     std::cerr << "graspsim: internal error: " << e.what() << "\n";

@@ -1,0 +1,486 @@
+#include "batch/batch.h"
+
+#include <fcntl.h>
+#include <mujoco/mujoco.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "batch/stats.h"
+
+#ifndef GRASPSIM_VERSION
+#define GRASPSIM_VERSION "unknown"
+#endif
+#ifndef GRASPSIM_GIT_COMMIT
+#define GRASPSIM_GIT_COMMIT "unknown"
+#endif
+
+namespace graspsim::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+constexpr const char* kEpisodes = "episodes.jsonl";
+constexpr std::size_t kStderrTail = 2000;  // bytes of a failed child's stderr kept in its record
+
+volatile std::sig_atomic_t g_interrupts = 0;  // Ctrl-C presses; the only state a handler may touch
+void onInterrupt(int) { g_interrupts = g_interrupts + 1; }
+
+struct Job {
+  const BatchEntry* entry = nullptr;
+  uint64_t seed = 0;
+  std::string dir;  // relative to the batch directory: <name>/<seed>
+};
+
+struct Running {
+  Job job;
+  Clock::time_point start;
+  bool timed_out = false;
+};
+
+std::string key(const std::string& name, uint64_t seed) { return name + "#" + std::to_string(seed); }
+
+std::string readTail(const fs::path& file, std::size_t bytes) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(std::max<std::streamoff>(0, size - static_cast<std::streamoff>(bytes)));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The episodes file: appended one record per line, each in one write; a failed write is cut
+// back so that the file stays whole lines of JSON (a full disk loses the record, not the file).
+class EpisodeLog {
+ public:
+  explicit EpisodeLog(const fs::path& file) : file_(file) {
+    fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(file.string() + ": error: cannot open for writing: " + std::strerror(errno));
+  }
+  ~EpisodeLog() { ::close(fd_); }
+  EpisodeLog(const EpisodeLog&) = delete;
+  EpisodeLog& operator=(const EpisodeLog&) = delete;
+
+  void append(const json& record) {
+    const std::string line = record.dump() + "\n";
+    const off_t before = ::lseek(fd_, 0, SEEK_END);
+    const ssize_t n = ::write(fd_, line.data(), line.size());
+    if (n != static_cast<ssize_t>(line.size())) {
+      const std::string why = n < 0 ? std::strerror(errno) : "short write (disk full?)";
+      if (before >= 0 && ::ftruncate(fd_, before) != 0) {
+        // Nothing more to do: the next resume drops a partial last line.
+      }
+      throw std::runtime_error(file_.string() + ": error: cannot append a record: " + why);
+    }
+  }
+
+ private:
+  fs::path file_;
+  int fd_ = -1;
+};
+
+// Records of a previous run of this batch directory; drops a partial last line (a batch
+// killed while writing) by truncating the file to its last whole line.
+std::vector<json> readRecords(const fs::path& file) {
+  std::vector<json> records;
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  std::streamoff good = 0;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const bool complete = !in.eof();  // getline stopped at a newline
+    try {
+      if (!complete) throw std::runtime_error("no newline");
+      records.push_back(json::parse(line));
+      good = in.tellg();
+    } catch (const std::exception&) {
+      if (complete && in.peek() != EOF) {
+        throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": error: not a JSON record");
+      }
+      break;  // the last line, cut short
+    }
+  }
+  in.close();
+  if (fs::file_size(file) != static_cast<std::uintmax_t>(good))
+    fs::resize_file(file, static_cast<std::uintmax_t>(good));
+  return records;
+}
+
+// The record of an episode that ran to its end: its result.json less the task tree and the
+// wall-clock figures of its phases.
+json recordFrom(const Job& job, const fs::path& dir, double wall_s) {
+  std::ifstream in(dir / "result.json");
+  const json r = json::parse(in);
+  json rec = {{"scenario", job.entry->name},
+              {"file", job.entry->file},
+              {"sha256", job.entry->sha256},
+              {"seed", job.seed},
+              {"outcome", r.at("outcome")},
+              {"success", r.at("success")},
+              {"failure", r.value("failure", json())},
+              {"sim_time_s", r.at("sim_time_s")},
+              {"wall_time_s", r.value("wall_time_s", wall_s)},
+              {"metrics", r.value("metrics", json::object())},
+              {"attempts", r.value("attempts", json::array())},
+              {"dir", job.dir}};
+  return rec;
+}
+
+json processFailure(const Job& job, const std::string& outcome, json failure, double wall_s, const fs::path& dir) {
+  failure["layer"] = "process";
+  failure["stage"] = "";
+  failure["stderr_tail"] = readTail(dir / "stderr.txt", kStderrTail);
+  return {
+      {"scenario", job.entry->name}, {"file", job.entry->file},   {"sha256", job.entry->sha256}, {"seed", job.seed},
+      {"outcome", outcome},          {"success", false},          {"failure", failure},          {"sim_time_s", 0.0},
+      {"wall_time_s", wall_s},       {"metrics", json::object()}, {"attempts", json::array()},   {"dir", job.dir}};
+}
+
+pid_t spawn(const BatchOptions& options, const Job& job, const fs::path& dir) {
+  fs::create_directories(dir);
+  const std::string seed = std::to_string(job.seed), out = dir.string(), err = (dir / "stderr.txt").string();
+  const pid_t batch_pid = ::getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("cannot start an episode: fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);          // a killed batch takes its episodes with it
+    if (::getppid() != batch_pid) ::_exit(127);  // the batch died before that took effect
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    const int errfd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
+    if (errfd >= 0) ::dup2(errfd, STDERR_FILENO);
+    ::signal(SIGINT, SIG_IGN);  // Ctrl-C is the batch's: the episode finishes, or is killed
+    const char* argv[] = {
+        options.program.c_str(), "run", job.entry->file.c_str(), "--seed", seed.c_str(), "--out", out.c_str(), nullptr};
+    ::execv(options.program.c_str(), const_cast<char* const*>(argv));
+    std::fprintf(stderr, "graspsim batch: cannot run %s: %s\n", options.program.c_str(), std::strerror(errno));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+void dropImages(const fs::path& dir) {
+  for (const char* f : {"rgb.png", "depth.png", "cloud.ply"}) fs::remove(dir / f);
+}
+
+json statsOf(const std::vector<const json*>& records) {
+  int n = 0, successes = 0;
+  std::map<std::string, int> outcomes, layers;
+  std::vector<double> wall, sim;
+  for (const json* r : records) {
+    ++n;
+    successes += r->at("success").get<bool>() ? 1 : 0;
+    ++outcomes[r->at("outcome").get<std::string>()];
+    if (r->contains("failure") && r->at("failure").is_object()) ++layers[r->at("failure").value("layer", "unknown")];
+    wall.push_back(r->at("wall_time_s").get<double>());
+    sim.push_back(r->at("sim_time_s").get<double>());
+  }
+  const auto [lo, hi] = wilsonInterval(successes, n);
+  return {{"n", n},
+          {"successes", successes},
+          {"rate", n > 0 ? static_cast<double>(successes) / n : 0.0},
+          {"wilson95", {lo, hi}},
+          {"outcomes", outcomes},
+          {"failure_layers", layers},
+          {"wall_time_s", {{"p50", quantile(wall, 0.5)}, {"p95", quantile(wall, 0.95)}}},
+          {"sim_time_s", {{"p50", quantile(sim, 0.5)}, {"p95", quantile(sim, 0.95)}}}};
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+// summary.json: per scenario and in total, sorted by scenario; the episodes sorted by seed.
+json summarise(const BatchInputs& inputs, const std::map<std::string, json>& records, const BatchOptions& options,
+               double batch_wall_s, int ran) {
+  json scenarios = json::array();
+  std::vector<const json*> all;
+  for (const BatchEntry& e : inputs.entries) {
+    std::vector<const json*> mine;
+    for (uint64_t seed : e.seeds) {
+      const auto it = records.find(key(e.name, seed));
+      if (it != records.end()) mine.push_back(&it->second);
+    }
+    json s = statsOf(mine);
+    s["scenario"] = e.name;
+    s["file"] = e.file;
+    s["sha256"] = e.sha256;
+    s["seeds"] = e.seeds.size();
+    scenarios.push_back(s);
+    all.insert(all.end(), mine.begin(), mine.end());
+  }
+  char host[256] = "";
+  ::gethostname(host, sizeof host - 1);
+  json total = statsOf(all);
+  total["episodes_per_minute"] = batch_wall_s > 0 ? 60.0 * ran / batch_wall_s : 0.0;
+  return {{"scenarios", scenarios},
+          {"total", total},
+          {"provenance",
+           {{"graspsim_version", GRASPSIM_VERSION},
+            {"git_commit", GRASPSIM_GIT_COMMIT},
+            {"mujoco_version", mj_version()},
+            {"workers", options.workers},
+            {"host", host},
+            {"date", utcNow()}}}};
+}
+
+void writeFile(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error(file.string() + ": error: cannot write");
+  }
+  fs::rename(tmp, file);  // a reader never sees half a summary
+}
+
+std::string percent(double x) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.1f%%", 100 * x);
+  return buf;
+}
+
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+
+  void update(std::size_t done, int successes, bool force = false) {
+    if (quiet_ || total_ == 0 || (force && printed_ && done == last_done_)) return;
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const std::size_t step = std::max<std::size_t>(1, total_ / 20);  // 5%
+    const bool due =
+        tty_ || force || done / step != last_done_ / step || std::chrono::duration<double>(now - last_).count() >= 10.0;
+    if (!due) return;
+    last_ = now;
+    last_done_ = done;
+    printed_ = true;
+    const auto [lo, hi] = wilsonInterval(successes, static_cast<int>(done));
+    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "batch: %zu/%zu done, %d successes (%s, 95%% CI %s-%s), %.2f episodes/s, ETA %.0f s", done, total_,
+                  successes, done ? percent(static_cast<double>(successes) / done).c_str() : "-", percent(lo).c_str(),
+                  percent(hi).c_str(), rate, eta);
+    std::cerr << (tty_ ? "\r" : "") << line << (tty_ ? "\033[K" : "\n") << std::flush;
+  }
+  void finish() {
+    if (!quiet_ && tty_) std::cerr << "\n";
+  }
+
+ private:
+  std::size_t total_;
+  bool quiet_, tty_;
+  Clock::time_point start_ = Clock::now(), last_ = Clock::now();
+  std::size_t last_done_ = 0;
+  bool printed_ = false;
+};
+
+}  // namespace
+
+int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
+  const fs::path out(options.out);
+  const fs::path log_file = out / kEpisodes;
+  std::map<std::string, json> records;  // (scenario, seed) -> record
+  try {
+    fs::create_directories(out);
+    if (fs::exists(log_file) && fs::file_size(log_file) > 0) {
+      if (!options.resume) {
+        std::cerr << log_file.string() << ": error: the directory holds another batch's results; pass --resume to "
+                  << "continue it, or choose another --out\n";
+        return 2;
+      }
+      std::map<std::string, const BatchEntry*> by_name;
+      for (const BatchEntry& e : inputs.entries) by_name[e.name] = &e;
+      for (json& r : readRecords(log_file)) {
+        const std::string name = r.at("scenario").get<std::string>();
+        const uint64_t seed = r.at("seed").get<uint64_t>();
+        const auto it = by_name.find(name);
+        if (it != by_name.end() && r.at("sha256") != it->second->sha256) {
+          std::cerr << it->second->file << ": error: the scenario changed since " << log_file.string()
+                    << " was written (sha256 " << r.at("sha256").get<std::string>().substr(0, 12) << " then, "
+                    << it->second->sha256.substr(0, 12) << " now); resume only an unchanged batch\n";
+          return 2;
+        }
+        records[key(name, seed)] = std::move(r);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << out.string() << ": error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::deque<Job> queue;
+  std::size_t total = 0;
+  int successes = 0;
+  for (const BatchEntry& e : inputs.entries) {
+    for (uint64_t seed : e.seeds) {
+      ++total;
+      const auto it = records.find(key(e.name, seed));
+      if (it != records.end()) {
+        successes += it->second.at("success").get<bool>() ? 1 : 0;
+        continue;
+      }
+      queue.push_back({&e, seed, e.name + "/" + std::to_string(seed)});
+    }
+  }
+  const std::size_t resumed = total - queue.size();
+  if (resumed > 0 && !options.quiet) std::cerr << "batch: resuming, " << resumed << " of " << total << " done before\n";
+
+  std::unique_ptr<EpisodeLog> log;
+  try {
+    log = std::make_unique<EpisodeLog>(log_file);
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  g_interrupts = 0;
+  struct sigaction action {
+  }, previous{};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &previous);
+
+  const auto batch_start = Clock::now();
+  std::map<pid_t, Running> running;
+  Progress progress(total, options.quiet);
+  int ran = 0;
+  std::string write_error;
+  bool killed = false;
+  while ((!queue.empty() && g_interrupts == 0 && write_error.empty()) || !running.empty()) {
+    while (!queue.empty() && g_interrupts == 0 && write_error.empty() &&
+           running.size() < static_cast<std::size_t>(options.workers)) {
+      const Job job = queue.front();
+      queue.pop_front();
+      try {
+        running[spawn(options, job, out / job.dir)] = {job, Clock::now(), false};
+      } catch (const std::exception& e) {
+        write_error = e.what();
+      }
+    }
+    if (g_interrupts >= 2 && !killed) {  // a second Ctrl-C: stop the running episodes too
+      for (const auto& [pid, r] : running) ::kill(pid, SIGKILL);
+      killed = true;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid <= 0) {
+      for (auto& [p, r] : running) {
+        if (!r.timed_out && std::chrono::duration<double>(Clock::now() - r.start).count() > options.timeout_s) {
+          ::kill(p, SIGKILL);
+          r.timed_out = true;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Running r = it->second;
+    running.erase(it);
+    const fs::path dir = out / r.job.dir;
+    const double wall_s = std::chrono::duration<double>(Clock::now() - r.start).count();
+    json record;
+    if (r.timed_out) {
+      record = processFailure(
+          r.job, "hung",
+          {{"reason", "timeout"},
+           {"message", "killed after the episode timeout of " + std::to_string(options.timeout_s) + " s"}},
+          wall_s, dir);
+    } else if (WIFSIGNALED(status)) {
+      if (killed) continue;  // stopped by the user: it did not finish, so it has no record
+      const int sig = WTERMSIG(status);
+      record = processFailure(
+          r.job, "crashed",
+          {{"reason", "signal"},
+           {"signal", sig},
+           {"message", std::string("killed by signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")"}},
+          wall_s, dir);
+    } else {
+      const int code = WEXITSTATUS(status);
+      try {
+        if (code != 0 && code != 1) throw std::runtime_error("exit code " + std::to_string(code));
+        record = recordFrom(r.job, dir, wall_s);
+      } catch (const std::exception& e) {
+        record = processFailure(r.job, "error",
+                                {{"reason", "exit_code"},
+                                 {"exit_code", code},
+                                 {"message", std::string("the episode did not write its result: ") + e.what()}},
+                                wall_s, dir);
+      }
+    }
+    const bool ok = record.at("success").get<bool>();
+    if (options.keep == Keep::kNone || (options.keep == Keep::kFailures && ok)) dropImages(dir);
+    try {
+      log->append(record);
+    } catch (const std::exception& e) {
+      write_error = e.what();  // stop handing out seeds; what is written stays valid
+      continue;
+    }
+    ++ran;
+    successes += ok ? 1 : 0;
+    records[key(r.job.entry->name, r.job.seed)] = std::move(record);
+    progress.update(records.size(), successes);
+  }
+  progress.update(records.size(), successes, true);
+  progress.finish();
+  sigaction(SIGINT, &previous, nullptr);
+
+  const double batch_wall_s = std::chrono::duration<double>(Clock::now() - batch_start).count();
+  const json summary = summarise(inputs, records, options, batch_wall_s, ran);
+  try {
+    writeFile(out / "summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    if (write_error.empty()) write_error = e.what();
+  }
+  if (!options.quiet) {
+    std::fprintf(stdout, "%-24s %6s %9s %8s %-17s %s\n", "scenario", "n", "successes", "rate", "95% interval",
+                 "outcomes");
+    for (const json& s : summary.at("scenarios")) {
+      std::string outcomes;
+      for (const auto& [name, n] : s.at("outcomes").items()) {
+        outcomes += (outcomes.empty() ? "" : ", ") + name + " " + std::to_string(n.get<int>());
+      }
+      const auto w = s.at("wilson95");
+      std::fprintf(stdout, "%-24s %6d %9d %8s %-17s %s\n", s.at("scenario").get<std::string>().c_str(),
+                   s.at("n").get<int>(), s.at("successes").get<int>(), percent(s.at("rate").get<double>()).c_str(),
+                   (percent(w[0].get<double>()) + "-" + percent(w[1].get<double>())).c_str(), outcomes.c_str());
+    }
+    std::fprintf(stdout, "-> %s, %s\n", (out / kEpisodes).string().c_str(), (out / "summary.json").string().c_str());
+  }
+  if (!write_error.empty()) {
+    std::cerr << write_error << "\n";
+    return 2;
+  }
+  if (g_interrupts > 0) return 130;
+  return 0;
+}
+
+}  // namespace graspsim::batch

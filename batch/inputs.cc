@@ -1,0 +1,171 @@
+#include "batch/inputs.h"
+
+#include <openssl/evp.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "batch/seed_set.h"
+
+namespace graspsim::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string where(const std::string& file, const YAML::Mark& m) {
+  return file + ":" + std::to_string(std::max(1, m.line + 1)) + ":" + std::to_string(std::max(1, m.column + 1));
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
+
+struct Collector {
+  std::vector<std::string> errors, notes;
+  std::map<std::string, BatchEntry> by_file;  // absolute path -> entry
+
+  // Validates the scenario and adds its seeds; `at` names the place that gave them.
+  void add(const std::string& path, const SeedSet& seeds, const std::string& at) {
+    std::error_code ec;
+    const std::string file = fs::weakly_canonical(fs::absolute(path), ec).string();
+    if (!fs::is_regular_file(file)) {
+      errors.push_back(at + ": error: scenario file '" + path + "' does not exist");
+      return;
+    }
+    auto it = by_file.find(file);
+    if (it == by_file.end()) {
+      try {
+        const sim::Scenario scenario = sim::loadScenario(file);
+        BatchEntry e;
+        e.name = scenario.name;
+        e.file = file;
+        e.sha256 = sha256OfFile(file);
+        it = by_file.emplace(file, std::move(e)).first;
+      } catch (const sim::ScenarioError& err) {
+        errors.insert(errors.end(), err.errors().begin(), err.errors().end());
+        return;
+      }
+    } else {
+      notes.push_back(at + ": note: " + path + " is named again; its seeds are merged");
+    }
+    for (const std::string& n : seeds.notes) notes.push_back(at + ": note: " + n);
+    std::vector<uint64_t>& all = it->second.seeds;
+    all.insert(all.end(), seeds.seeds.begin(), seeds.seeds.end());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+  }
+
+  void addSuite(const std::string& suite, const YAML::Node& root) {
+    const fs::path dir = fs::absolute(suite).parent_path();
+    if (root.size() == 0) errors.push_back(where(suite, root.Mark()) + ": error: the suite lists no scenarios");
+    std::size_t i = 0;
+    for (const YAML::Node& entry : root) {
+      std::string key(1, '[');  // appended: GCC 12 warns falsely (-Wrestrict) on "[" + ...
+      key.append(std::to_string(i++)).push_back(']');
+      if (!entry.IsMap() || !entry["scenario"] || !entry["seeds"]) {
+        errors.push_back(where(suite, entry.Mark()) + ": error: suite entry " + key +
+                         " must be a map {scenario: FILE, seeds: RANGES}");
+        continue;
+      }
+      for (const auto& kv : entry) {
+        const std::string k = kv.first.as<std::string>("");
+        if (k != "scenario" && k != "seeds") {
+          errors.push_back(where(suite, kv.first.Mark()) + ": error: unknown key '" + k + "' in suite entry " + key +
+                           "; expected one of: scenario, seeds");
+        }
+      }
+      const YAML::Node s = entry["seeds"];
+      SeedSet seeds;
+      try {
+        seeds = parseSeedSet(s.IsScalar() ? s.Scalar() : "");
+      } catch (const std::invalid_argument& e) {
+        errors.push_back(where(suite, s.Mark()) + ": error: 'seeds' of suite entry " + key + ": " + e.what());
+        continue;
+      }
+      const std::string path = entry["scenario"].as<std::string>("");
+      add((dir / path).string(), seeds, where(suite, entry["scenario"].Mark()));
+    }
+  }
+};
+
+}  // namespace
+
+BatchInputError::BatchInputError(std::vector<std::string> errors)
+    : std::runtime_error(join(errors)), errors_(std::move(errors)) {}
+
+std::string sha256OfFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": error: cannot read the file");
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
+  EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    EVP_DigestUpdate(ctx.get(), buf, static_cast<std::size_t>(in.gcount()));
+    if (in.eof()) break;
+  }
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int n = 0;
+  EVP_DigestFinal_ex(ctx.get(), digest, &n);
+  static const char* kHex = "0123456789abcdef";
+  std::string hex;
+  for (unsigned int i = 0; i < n; ++i) {
+    hex.push_back(kHex[digest[i] >> 4]);
+    hex.push_back(kHex[digest[i] & 15]);
+  }
+  return hex;
+}
+
+BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds) {
+  Collector c;
+  std::optional<SeedSet> scenario_seeds;
+  if (seeds) {
+    try {
+      scenario_seeds = parseSeedSet(*seeds);
+    } catch (const std::invalid_argument& e) {
+      c.errors.push_back(std::string("--seeds: error: ") + e.what());
+    }
+  }
+  if (arguments.empty()) c.errors.push_back("graspsim batch: error: no scenario or suite given");
+  for (const std::string& arg : arguments) {
+    if (!fs::is_regular_file(arg)) {
+      c.errors.push_back(arg + ": error: no such file");
+      continue;
+    }
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(arg);
+    } catch (const YAML::Exception& e) {
+      c.errors.push_back(where(arg, e.mark) + ": error: " + e.msg);
+      continue;
+    }
+    if (root.IsSequence()) {
+      c.addSuite(arg, root);
+    } else if (!seeds) {
+      c.errors.push_back(arg + ": error: a scenario argument needs --seeds (like --seeds 1-100)");
+    } else if (scenario_seeds) {
+      c.add(arg, *scenario_seeds, arg);
+    }
+  }
+  // Two files of one scenario name would share DIR/<name>/.
+  std::map<std::string, std::string> names;
+  BatchInputs out;
+  for (auto& [file, entry] : c.by_file) {
+    const auto [it, fresh] = names.emplace(entry.name, file);
+    if (!fresh)
+      c.errors.push_back(file + ": error: scenario name '" + entry.name + "' is also the name of " + it->second);
+    out.entries.push_back(entry);
+  }
+  if (!c.errors.empty()) throw BatchInputError(c.errors);
+  std::sort(out.entries.begin(), out.entries.end(),
+            [](const BatchEntry& a, const BatchEntry& b) { return a.name < b.name; });
+  out.notes = std::move(c.notes);
+  return out;
+}
+
+}  // namespace graspsim::batch
