@@ -2,12 +2,14 @@
 
 #include <fcntl.h>
 #include <mujoco/mujoco.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -20,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -50,12 +53,6 @@ struct Job {
   const BatchEntry* entry = nullptr;
   uint64_t seed = 0;
   std::string dir;  // relative to the batch directory: <name>/<seed>
-};
-
-struct Running {
-  Job job;
-  Clock::time_point start;
-  bool timed_out = false;
 };
 
 std::string key(const std::string& name, uint64_t seed) { return name + "#" + std::to_string(seed); }
@@ -159,31 +156,76 @@ json processFailure(const Job& job, const std::string& outcome, json failure, do
       {"wall_time_s", wall_s},       {"metrics", json::object()}, {"attempts", json::array()},   {"dir", job.dir}};
 }
 
-pid_t spawn(const BatchOptions& options, const Job& job, const fs::path& dir) {
-  fs::create_directories(dir);
-  const std::string seed = std::to_string(job.seed), out = dir.string(), err = (dir / "stderr.txt").string();
+const char* keepName(Keep keep) {
+  switch (keep) {
+    case Keep::kAll:
+      return "all";
+    case Keep::kFailures:
+      return "failures";
+    case Keep::kNone:
+      return "none";
+  }
+  return "failures";
+}
+
+// A worker process (`graspsim worker`): reads one job a line on stdin, runs the episode into its
+// directory, answers "done" or "error" a line on stdout. Episodes run one after the other in it,
+// so process start-up and the renderer's warm-up are paid once per worker, not per episode.
+struct Worker {
+  pid_t pid = -1;
+  int to = -1, from = -1;  // its stdin, its stdout
+  std::string pending;     // what it wrote that is not a whole line yet
+  std::optional<Job> job;  // the episode it runs
+  Clock::time_point start;
+  bool timed_out = false;
+};
+
+Worker startWorker(const BatchOptions& options) {
+  int in[2], out[2];
+  if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("cannot start a worker: pipe: ") + std::strerror(errno));
+  }
   const pid_t batch_pid = ::getpid();
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start an episode: fork: ") + std::strerror(errno));
+  if (pid < 0) throw std::runtime_error(std::string("cannot start a worker: fork: ") + std::strerror(errno));
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);          // a killed batch takes its episodes with it
     if (::getppid() != batch_pid) ::_exit(127);  // the batch died before that took effect
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    const int errfd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (devnull >= 0) ::dup2(devnull, STDOUT_FILENO);
-    if (errfd >= 0) ::dup2(errfd, STDERR_FILENO);
+    ::dup2(in[0], STDIN_FILENO);
+    ::dup2(out[1], STDOUT_FILENO);
     ::signal(SIGINT, SIG_IGN);  // Ctrl-C is the batch's: the episode finishes, or is killed
-    const char* argv[] = {
-        options.program.c_str(), "run", job.entry->file.c_str(), "--seed", seed.c_str(), "--out", out.c_str(), nullptr};
+    const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep), nullptr};
     ::execv(options.program.c_str(), const_cast<char* const*>(argv));
     std::fprintf(stderr, "graspsim batch: cannot run %s: %s\n", options.program.c_str(), std::strerror(errno));
     ::_exit(127);
   }
-  return pid;
+  ::close(in[0]);
+  ::close(out[1]);
+  Worker w;
+  w.pid = pid;
+  w.to = in[1];
+  w.from = out[0];
+  return w;
 }
 
-void dropImages(const fs::path& dir) {
-  for (const char* f : {"rgb.png", "depth.png", "cloud.ply"}) fs::remove(dir / f);
+void stopWorker(Worker& w, bool kill) {
+  if (kill) ::kill(w.pid, SIGKILL);
+  ::close(w.to);
+  ::close(w.from);
+  ::waitpid(w.pid, nullptr, 0);
+  w.pid = -1;
+}
+
+// Hands `job` to an idle worker; false when the worker is gone (its pipe is closed).
+bool assign(Worker& w, const Job& job, const fs::path& out) {
+  const fs::path dir = out / job.dir;
+  fs::create_directories(dir);
+  const std::string line = std::to_string(job.seed) + "\t" + dir.string() + "\t" + job.entry->file + "\n";
+  if (::write(w.to, line.data(), line.size()) != static_cast<ssize_t>(line.size())) return false;
+  w.job = job;
+  w.start = Clock::now();
+  w.timed_out = false;
+  return true;
 }
 
 json statsOf(const std::vector<const json*>& records) {
@@ -369,86 +411,128 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   sigaction(SIGINT, &action, &previous);
 
   const auto batch_start = Clock::now();
-  std::map<pid_t, Running> running;
+  ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
+  std::vector<Worker> workers;
   Progress progress(total, options.quiet);
   int ran = 0;
   std::string write_error;
   bool killed = false;
-  while ((!queue.empty() && g_interrupts == 0 && write_error.empty()) || !running.empty()) {
-    while (!queue.empty() && g_interrupts == 0 && write_error.empty() &&
-           running.size() < static_cast<std::size_t>(options.workers)) {
-      const Job job = queue.front();
-      queue.pop_front();
-      try {
-        running[spawn(options, job, out / job.dir)] = {job, Clock::now(), false};
-      } catch (const std::exception& e) {
-        write_error = e.what();
-      }
-    }
-    if (g_interrupts >= 2 && !killed) {  // a second Ctrl-C: stop the running episodes too
-      for (const auto& [pid, r] : running) ::kill(pid, SIGKILL);
-      killed = true;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid <= 0) {
-      for (auto& [p, r] : running) {
-        if (!r.timed_out && std::chrono::duration<double>(Clock::now() - r.start).count() > options.timeout_s) {
-          ::kill(p, SIGKILL);
-          r.timed_out = true;
-        }
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      continue;
-    }
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Running r = it->second;
-    running.erase(it);
-    const fs::path dir = out / r.job.dir;
-    const double wall_s = std::chrono::duration<double>(Clock::now() - r.start).count();
-    json record;
-    if (r.timed_out) {
-      record = processFailure(
-          r.job, "hung",
-          {{"reason", "timeout"},
-           {"message", "killed after the episode timeout of " + std::to_string(options.timeout_s) + " s"}},
-          wall_s, dir);
-    } else if (WIFSIGNALED(status)) {
-      if (killed) continue;  // stopped by the user: it did not finish, so it has no record
-      const int sig = WTERMSIG(status);
-      record = processFailure(
-          r.job, "crashed",
-          {{"reason", "signal"},
-           {"signal", sig},
-           {"message", std::string("killed by signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")"}},
-          wall_s, dir);
-    } else {
-      const int code = WEXITSTATUS(status);
-      try {
-        if (code != 0 && code != 1) throw std::runtime_error("exit code " + std::to_string(code));
-        record = recordFrom(r.job, dir, wall_s);
-      } catch (const std::exception& e) {
-        record = processFailure(r.job, "error",
-                                {{"reason", "exit_code"},
-                                 {"exit_code", code},
-                                 {"message", std::string("the episode did not write its result: ") + e.what()}},
-                                wall_s, dir);
-      }
-    }
+  const auto finishJob = [&](const Job& job, json record) {
     const bool ok = record.at("success").get<bool>();
-    if (options.keep == Keep::kNone || (options.keep == Keep::kFailures && ok)) dropImages(dir);
     try {
       log->append(record);
     } catch (const std::exception& e) {
       write_error = e.what();  // stop handing out seeds; what is written stays valid
-      continue;
+      return;
     }
     ++ran;
     successes += ok ? 1 : 0;
-    records[key(r.job.entry->name, r.job.seed)] = std::move(record);
+    records[key(job.entry->name, job.seed)] = std::move(record);
     progress.update(records.size(), successes);
+  };
+  const auto handingOut = [&] { return !queue.empty() && g_interrupts == 0 && write_error.empty(); };
+  const auto busy = [&] {
+    return std::any_of(workers.begin(), workers.end(), [](const Worker& w) { return w.job.has_value(); });
+  };
+  while (handingOut() || busy()) {
+    // Start workers while there are more jobs than idle workers, and give every idle one a job.
+    const auto idle = [&] {
+      return static_cast<std::size_t>(
+          std::count_if(workers.begin(), workers.end(), [](const Worker& w) { return !w.job; }));
+    };
+    while (handingOut() && idle() < queue.size() && workers.size() < static_cast<std::size_t>(options.workers)) {
+      try {
+        workers.push_back(startWorker(options));
+      } catch (const std::exception& e) {
+        write_error = e.what();
+      }
+    }
+    for (Worker& w : workers) {
+      if (!w.job && w.pid > 0 && handingOut()) {
+        if (assign(w, queue.front(), out)) queue.pop_front();
+      }
+    }
+    if (g_interrupts >= 2 && !killed) {  // a second Ctrl-C: stop the running episodes too
+      for (Worker& w : workers) {
+        if (w.job) ::kill(w.pid, SIGKILL);
+      }
+      killed = true;
+    }
+    std::vector<pollfd> fds;
+    for (const Worker& w : workers) fds.push_back({w.pid > 0 ? w.from : -1, POLLIN, 0});
+    ::poll(fds.data(), fds.size(), 20);
+    for (std::size_t i = 0; i < workers.size(); ++i) {
+      Worker& w = workers[i];
+      if (w.pid <= 0) continue;
+      if (w.job && !w.timed_out && std::chrono::duration<double>(Clock::now() - w.start).count() > options.timeout_s) {
+        ::kill(w.pid, SIGKILL);
+        w.timed_out = true;
+      }
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buf[256];
+      const ssize_t n = ::read(w.from, buf, sizeof buf);
+      if (n > 0) {
+        w.pending.append(buf, static_cast<std::size_t>(n));
+        std::size_t eol;
+        while ((eol = w.pending.find('\n')) != std::string::npos && w.job) {
+          const std::string answer = w.pending.substr(0, eol);
+          w.pending.erase(0, eol + 1);
+          const Job job = *w.job;
+          w.job.reset();
+          const fs::path dir = out / job.dir;
+          const double wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
+          json record;
+          try {
+            if (answer != "done") throw std::runtime_error(answer);
+            record = recordFrom(job, dir, wall_s);
+          } catch (const std::exception& e) {
+            record = processFailure(
+                job, "error",
+                {{"reason", "no_result"}, {"message", std::string("the episode wrote no result: ") + e.what()}}, wall_s,
+                dir);
+          }
+          finishJob(job, std::move(record));
+        }
+        continue;
+      }
+      // The worker is gone: a crash, the timeout's SIGKILL or the user's second Ctrl-C.
+      int status = 0;
+      ::close(w.to);
+      ::close(w.from);
+      ::waitpid(w.pid, &status, 0);
+      w.pid = -1;
+      if (!w.job || (killed && !w.timed_out)) continue;  // stopped by the user: no record
+      const Job job = *w.job;
+      w.job.reset();
+      const fs::path dir = out / job.dir;
+      const double wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
+      if (w.timed_out) {
+        finishJob(job, processFailure(job, "hung",
+                                      {{"reason", "timeout"},
+                                       {"message", "killed after the episode timeout of " +
+                                                       std::to_string(options.timeout_s) + " s"}},
+                                      wall_s, dir));
+      } else if (WIFSIGNALED(status)) {
+        const int sig = WTERMSIG(status);
+        finishJob(job,
+                  processFailure(job, "crashed",
+                                 {{"reason", "signal"},
+                                  {"signal", sig},
+                                  {"message", "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")"}},
+                                 wall_s, dir));
+      } else {
+        finishJob(job, processFailure(job, "error",
+                                      {{"reason", "exit_code"},
+                                       {"exit_code", WIFEXITED(status) ? WEXITSTATUS(status) : -1},
+                                       {"message", "the episode's process exited before it wrote a result"}},
+                                      wall_s, dir));
+      }
+    }
+    workers.erase(std::remove_if(workers.begin(), workers.end(), [](const Worker& w) { return w.pid <= 0; }),
+                  workers.end());
   }
+  for (Worker& w : workers) stopWorker(w, false);  // idle: they exit at the end of their input
+  ::signal(SIGPIPE, SIG_DFL);
   progress.update(records.size(), successes, true);
   progress.finish();
   sigaction(SIGINT, &previous, nullptr);

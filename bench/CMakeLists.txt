@@ -41,3 +41,10 @@ target_link_libraries(planning_bench PRIVATE graspsim_planner benchmark::benchma
 add_executable(episode_suite episode_suite.cc)
 target_compile_options(episode_suite PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(episode_suite PRIVATE graspsim_runner)
+
+# Not a Google Benchmark: graspsim batch against runEpisode in a loop, and 2 workers against 1.
+add_executable(batch_bench batch_bench.cc)
+target_compile_options(batch_bench PRIVATE ${GRASPSIM_WARNINGS})
+target_compile_definitions(batch_bench PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
+target_link_libraries(batch_bench PRIVATE graspsim_runner)
+add_dependencies(batch_bench graspsim)

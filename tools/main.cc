@@ -16,8 +16,12 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <csignal>
+#include <map>
 #include <cstdlib>
 #include <optional>
 #include <sstream>
@@ -94,33 +98,85 @@ void injectFault(const std::string& scenario, uint64_t seed) {
   }
 }
 
+enum class Images { kAll, kFailures, kNone };  // which episodes write rgb.png, depth.png, cloud.ply
+
+// Runs one episode and writes DIR/result.json and the images; nullopt, with the reason on stderr,
+// for input the scenario's validation could not catch (a scene that cannot be sampled).
+std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world,
+                                             const fs::path& dir, Images images) {
+  injectFault(scenario.name, seed);
+  runner::EpisodeResult result;
+  try {
+    result = runner::runEpisode(scenario, seed, {.world = world});
+  } catch (const runner::TaskBuildError& e) {
+    std::cerr << e.what() << "\n";
+    return std::nullopt;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";
+    return std::nullopt;
+  } catch (const sim::SampleError& e) {
+    std::cerr << e.what() << "\n";
+    return std::nullopt;
+  } catch (const sim::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return std::nullopt;
+  }
+  fs::create_directories(dir);
+  writeJson(runner::toJson(result), dir / "result.json");
+  if (result.has_frame && (images == Images::kAll || (images == Images::kFailures && !result.success()))) {
+    writeFrame(result.frame, dir);
+  }
+  return result;
+}
+
+// `graspsim worker --keep K`, started by `graspsim batch`: reads "SEED<tab>DIR<tab>SCENARIO"
+// lines on stdin, runs each episode into DIR (its stderr into DIR/stderr.txt), answers "done"
+// or "error: ..." a line on stdout, and exits at the end of its input.
+int worker(const std::string& keep) {
+  const Images images = keep == "all" ? Images::kAll : keep == "none" ? Images::kNone : Images::kFailures;
+  std::map<std::string, sim::Scenario> scenarios;  // loaded once per worker
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
+    if (a == std::string::npos || b == std::string::npos) {
+      std::cout << "error: malformed job line" << std::endl;
+      continue;
+    }
+    const uint64_t seed = std::stoull(line.substr(0, a));
+    const fs::path dir = line.substr(a + 1, b - a - 1);
+    const std::string file = line.substr(b + 1);
+    fs::create_directories(dir);
+    std::fflush(stderr);
+    const int err = ::open((dir / "stderr.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (err >= 0) {
+      ::dup2(err, STDERR_FILENO);
+      ::close(err);
+    }
+    auto it = scenarios.find(file);
+    if (it == scenarios.end()) {
+      std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(file);
+      if (!loaded) {
+        std::cout << "error: the scenario does not load" << std::endl;
+        continue;
+      }
+      it = scenarios.emplace(file, std::move(*loaded)).first;
+    }
+    const bool ok = runInto(it->second, seed, runner::WorldSource::kPerception, dir, images).has_value();
+    std::cout << (ok ? "done" : "error: the episode could not run (its stderr says why)") << std::endl;
+  }
+  return kExitSuccess;
+}
+
 int run(const RunArgs& args) {
   const std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
   if (!loaded) return kExitBadInput;
   const sim::Scenario& scenario = *loaded;
   const uint64_t seed = args.seed.value_or(scenario.seed);
-  injectFault(scenario.name, seed);
-  runner::EpisodeResult result;
-  try {
-    const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
-    result = runner::runEpisode(scenario, seed, {.world = world});
-  } catch (const runner::TaskBuildError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const sim::SampleError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const sim::SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  }
   const fs::path dir(args.out);
-  fs::create_directories(dir);
-  writeJson(runner::toJson(result), dir / "result.json");
-  if (result.has_frame) writeFrame(result.frame, dir);
+  const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
+  const std::optional<runner::EpisodeResult> ran = runInto(scenario, seed, world, dir, Images::kAll);
+  if (!ran) return kExitBadInput;
+  const runner::EpisodeResult& result = *ran;
   if (args.explain) {
     if (!result.task_text.empty()) {
       std::cout << result.task_text;
@@ -222,6 +278,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   batch_cmd->add_flag("--quiet", batch_args.quiet, "No progress lines, no final table");
 
+  // Started by `graspsim batch` only; not listed in --help.
+  std::string worker_keep = "failures";
+  CLI::App* worker_cmd = app.add_subcommand("worker", "")->group("");
+  worker_cmd->add_option("--keep", worker_keep)->check(CLI::IsMember({"all", "failures", "none"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -232,6 +293,7 @@ int main(int argc, char** argv) {
     if (perceive_cmd->parsed()) return runner::perceiveCommand(perceive_args);
     if (plan_cmd->parsed()) return runner::planCommand(plan_args);
     if (batch_cmd->parsed()) return runner::batchCommand(batch_args);
+    if (worker_cmd->parsed()) return worker(worker_keep);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.
     std::cerr << "graspsim: internal error: " << e.what() << "\n";
