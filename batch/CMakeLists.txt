@@ -1,6 +1,6 @@
 # graspsim_batch: `graspsim batch`, many episodes in child processes: inputs (scenarios and
 # suites, seed sets), the scheduler with crash and timeout isolation, the resumable episodes
-# log and the summary with Wilson intervals. Runs `graspsim run` per episode, so it needs
+# log and the summary with Wilson intervals. Its workers are `graspsim worker` processes, so it needs
 # nothing of the runner but its result.json.
 find_package(OpenSSL REQUIRED)
 

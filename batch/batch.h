@@ -1,5 +1,5 @@
-// graspsim batch: many seeds of many scenarios, each episode in a child process (`graspsim run`),
-// N at a time. Results are appended to DIR/episodes.jsonl as each episode ends (a killed batch
+// graspsim batch: many seeds of many scenarios over N worker processes (`graspsim worker`, one
+// episode at a time each). Results are appended to DIR/episodes.jsonl as each episode ends (a killed batch
 // loses only the episodes in flight, and --resume runs what is missing); DIR/summary.json
 // gives per-scenario rates with Wilson intervals, sorted by scenario and seed, never in finish
 // order. A crash of an episode is the outcome `crashed`, one past the timeout `hung`: the batch

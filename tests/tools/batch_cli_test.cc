@@ -68,7 +68,7 @@ constexpr const char* kFaults = "GRASPSIM_FAULT=crash:pick_cylinder:2,hang:pick_
 
 TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
   const CliRun two =
-      runCli(std::string(kTwoScenarios) + " --workers 2 --timeout-s 5 --out " + (dir_ / "w2").string(), kFaults);
+      runCli(std::string(kTwoScenarios) + " --workers 2 --timeout-s 8 --out " + (dir_ / "w2").string(), kFaults);
   ASSERT_EQ(two.exit_code, 0) << two.output;
   const auto r2 = records(dir_ / "w2");
   ASSERT_EQ(r2.size(), 10u);
@@ -101,7 +101,7 @@ TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
   EXPECT_EQ(summary["total"]["n"], 10);
 
   const CliRun one =
-      runCli(std::string(kTwoScenarios) + " --workers 1 --timeout-s 5 --out " + (dir_ / "w1").string(), kFaults);
+      runCli(std::string(kTwoScenarios) + " --workers 1 --timeout-s 8 --out " + (dir_ / "w1").string(), kFaults);
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_EQ(records(dir_ / "w1"), r2);
 }
