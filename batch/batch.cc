@@ -302,6 +302,89 @@ void writeFile(const fs::path& file, const std::string& text) {
   fs::rename(tmp, file);  // a reader never sees half a summary
 }
 
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        // XML 1.0 allows no control characters but tab, newline and carriage return.
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') out.push_back(c);
+    }
+  }
+  return out;
+}
+
+// JUnit XML as Jenkins and GitLab read it: a testsuite per scenario, a testcase per seed
+// ("pick_cylinder[seed=7]", time = the episode's wall time), a failure element per failed
+// episode with the outcome as its type and the cause in its text.
+std::string junitXml(const BatchInputs& inputs, const std::map<std::string, json>& records) {
+  std::ostringstream suites;
+  int tests = 0, failures = 0;
+  double time = 0;
+  for (const BatchEntry& e : inputs.entries) {
+    std::ostringstream cases;
+    int n = 0, failed = 0;
+    double t = 0;
+    for (uint64_t seed : e.seeds) {
+      const auto it = records.find(key(e.name, seed));
+      if (it == records.end()) continue;
+      const json& r = it->second;
+      const double wall = r.at("wall_time_s").get<double>();
+      ++n;
+      t += wall;
+      const std::string name = e.name + "[seed=" + std::to_string(seed) + "]";
+      cases << "    <testcase classname=\"" << xmlEscaped(e.name) << "\" name=\"" << xmlEscaped(name) << "\" time=\""
+            << wall << "\"";
+      if (r.at("success").get<bool>()) {
+        cases << "/>\n";
+        continue;
+      }
+      ++failed;
+      const json f = r.value("failure", json::object());
+      const std::string outcome = r.at("outcome").get<std::string>();
+      std::string message = outcome;
+      if (f.is_object() && f.contains("message")) {
+        const std::string stage = f.value("stage", "");
+        message += ": " + (stage.empty() ? "" : stage + ": ") + f.value("message", "");
+      }
+      std::string text = "layer: " + (f.is_object() ? f.value("layer", "") : std::string()) +
+                         "\nreason: " + (f.is_object() ? f.value("reason", "") : std::string()) +
+                         "\nstage: " + (f.is_object() ? f.value("stage", "") : std::string()) +
+                         "\nmessage: " + (f.is_object() ? f.value("message", "") : std::string()) +
+                         "\ndirectory: " + r.at("dir").get<std::string>();
+      if (f.is_object() && f.contains("stderr_tail")) text += "\nstderr:\n" + f.value("stderr_tail", "");
+      cases << ">\n      <failure type=\"" << xmlEscaped(outcome) << "\" message=\"" << xmlEscaped(message) << "\">"
+            << xmlEscaped(text) << "</failure>\n    </testcase>\n";
+    }
+    tests += n;
+    failures += failed;
+    time += t;
+    suites << "  <testsuite name=\"" << xmlEscaped(e.name) << "\" tests=\"" << n << "\" failures=\"" << failed
+           << "\" errors=\"0\" skipped=\"0\" time=\"" << t << "\">\n"
+           << cases.str() << "  </testsuite>\n";
+  }
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"graspsim batch\" tests=\"" << tests
+      << "\" failures=\"" << failures << "\" errors=\"0\" time=\"" << time << "\">\n"
+      << suites.str() << "</testsuites>\n";
+  return xml.str();
+}
+
 std::string percent(double x) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.1f%%", 100 * x);
@@ -541,6 +624,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const json summary = summarise(inputs, records, options, batch_wall_s, ran);
   try {
     writeFile(out / "summary.json", summary.dump(2) + "\n");
+    if (!options.junit.empty()) writeFile(options.junit, junitXml(inputs, records));
   } catch (const std::exception& e) {
     if (write_error.empty()) write_error = e.what();
   }

@@ -21,6 +21,7 @@ struct BatchOptions {
   bool resume = false;
   Keep keep = Keep::kFailures;
   bool quiet = false;   // no progress lines
+  std::string junit;   // JUnit XML file to write, or empty
   std::string program;  // the graspsim binary that runs one episode
 };
 

@@ -42,6 +42,7 @@ int batchCommand(const BatchArgs& args) {
   options.resume = args.resume;
   options.keep = keep;
   options.quiet = args.quiet;
+  options.junit = args.junit;
   options.program = std::filesystem::read_symlink("/proc/self/exe").string();  // this graspsim
   return batch::runBatch(inputs, options);
 }

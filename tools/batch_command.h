@@ -1,5 +1,5 @@
 // graspsim batch SCENARIO_OR_SUITE... [--seeds 1-200|1,5,9-12] [--workers N] [--out DIR]
-//     [--timeout-s T] [--resume] [--keep all|failures|none] [--quiet]
+//     [--timeout-s T] [--resume] [--keep all|failures|none] [--junit FILE] [--quiet]
 #pragma once
 
 #include <optional>
@@ -17,6 +17,7 @@ struct BatchArgs {
   bool resume = false;
   std::string keep = "failures";
   bool quiet = false;
+  std::string junit;  // JUnit XML file, or empty
 };
 
 // Validates every input first (all errors, exit 2), then runs batch::runBatch. Returns its

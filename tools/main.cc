@@ -4,7 +4,7 @@
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
-//                  [--resume] [--keep all|failures|none] [--quiet]
+//                  [--resume] [--keep all|failures|none] [--junit FILE] [--quiet]
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
 // 2 bad input or usage, 3 an internal error.
@@ -276,6 +276,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_flag("--resume", batch_args.resume, "Continue the batch in DIR: run only the episodes it lacks");
   batch_cmd->add_option("--keep", batch_args.keep, "Which episodes keep their images: all, failures or none")
       ->capture_default_str();
+  batch_cmd->add_option("--junit", batch_args.junit,
+                        "Also write JUnit XML: a testsuite per scenario, a testcase per seed");
   batch_cmd->add_flag("--quiet", batch_args.quiet, "No progress lines, no final table");
 
   // Started by `graspsim batch` only; not listed in --help.

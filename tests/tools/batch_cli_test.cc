@@ -25,8 +25,8 @@ struct CliRun {
   std::string output;
 };
 
-CliRun runCli(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(GRASPSIM_BINARY) + " " + args + " 2>&1";
+CliRun shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   char buf[4096];
@@ -34,6 +34,10 @@ CliRun runCli(const std::string& args, const std::string& env = "") {
   const int status = pipe != nullptr ? pclose(pipe) : -1;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+CliRun runCli(const std::string& args, const std::string& env = "") {
+  return shell(env + " " + std::string(GRASPSIM_BINARY) + " " + args);
 }
 
 // Records by (scenario, seed), less what depends on the wall clock.
@@ -67,8 +71,10 @@ constexpr const char* kTwoScenarios = "batch scenarios/pick_cylinder.yaml scenar
 constexpr const char* kFaults = "GRASPSIM_FAULT=crash:pick_cylinder:2,hang:pick_cylinder:3";
 
 TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
-  const CliRun two =
-      runCli(std::string(kTwoScenarios) + " --workers 2 --timeout-s 8 --out " + (dir_ / "w2").string(), kFaults);
+  const std::string junit = (dir_ / "junit.xml").string();
+  const CliRun two = runCli(
+      std::string(kTwoScenarios) + " --workers 2 --timeout-s 8 --junit " + junit + " --out " + (dir_ / "w2").string(),
+      kFaults);
   ASSERT_EQ(two.exit_code, 0) << two.output;
   const auto r2 = records(dir_ / "w2");
   ASSERT_EQ(r2.size(), 10u);
@@ -99,6 +105,27 @@ TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
   EXPECT_LT(pick["wilson95"][0].get<double>(), pick["rate"].get<double>());
   EXPECT_GT(pick["wilson95"][1].get<double>(), pick["rate"].get<double>());
   EXPECT_EQ(summary["total"]["n"], 10);
+
+  // JUnit, as a CI server's parser reads it: a suite per scenario, a case per seed, a failure
+  // element with the outcome and the cause.
+  const CliRun parsed = shell("/usr/bin/python3 tests/tools/junit_check.py " + junit);
+  ASSERT_EQ(parsed.exit_code, 0) << parsed.output;
+  const json j = json::parse(parsed.output);
+  EXPECT_EQ(j["tests"], 10);
+  ASSERT_EQ(j["suites"].size(), 2u);
+  const json& pick_suite = j["suites"][1];
+  EXPECT_EQ(pick_suite["name"], "pick_cylinder");
+  EXPECT_EQ(pick_suite["tests"], 5);
+  EXPECT_GE(pick_suite["failures"].get<int>(), 2);
+  EXPECT_EQ(pick_suite["cases"][0]["name"], "pick_cylinder[seed=1]");
+  const json& crash_case = pick_suite["cases"][1];
+  EXPECT_EQ(crash_case["name"], "pick_cylinder[seed=2]");
+  ASSERT_TRUE(crash_case["failure"].is_array());
+  EXPECT_EQ(crash_case["failure"][0], "crashed");
+  EXPECT_NE(crash_case["failure"][1].get<std::string>().find("killed by signal 11"), std::string::npos);
+  EXPECT_NE(crash_case["failure"][2].get<std::string>().find("layer: process"), std::string::npos);
+  EXPECT_EQ(pick_suite["cases"][2]["failure"][0], "hung");
+  EXPECT_GT(pick_suite["cases"][0]["time"].get<double>(), 0.0);
 
   const CliRun one =
       runCli(std::string(kTwoScenarios) + " --workers 1 --timeout-s 8 --out " + (dir_ / "w1").string(), kFaults);
