@@ -393,7 +393,9 @@ std::string percent(double x) {
 
 class Progress {
  public:
-  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+  // `resumed`: episodes done by an earlier run; they count as done, not in the rate.
+  Progress(std::size_t total, std::size_t resumed, bool quiet)
+      : total_(total), resumed_(resumed), quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
 
   void update(std::size_t done, int successes, bool force = false) {
     if (quiet_ || total_ == 0 || (force && printed_ && done == last_done_)) return;
@@ -407,7 +409,7 @@ class Progress {
     last_done_ = done;
     printed_ = true;
     const auto [lo, hi] = wilsonInterval(successes, static_cast<int>(done));
-    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    const double rate = elapsed > 0 ? static_cast<double>(done - std::min(done, resumed_)) / elapsed : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
     char line[200];
     std::snprintf(line, sizeof line,
@@ -421,7 +423,7 @@ class Progress {
   }
 
  private:
-  std::size_t total_;
+  std::size_t total_, resumed_;
   bool quiet_, tty_;
   Clock::time_point start_ = Clock::now(), last_ = Clock::now();
   std::size_t last_done_ = 0;
@@ -496,7 +498,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const auto batch_start = Clock::now();
   ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
   std::vector<Worker> workers;
-  Progress progress(total, options.quiet);
+  Progress progress(total, resumed, options.quiet);
   int ran = 0;
   std::string write_error;
   bool killed = false;
