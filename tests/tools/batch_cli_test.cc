@@ -166,6 +166,34 @@ TEST_F(BatchCliTest, BatchKilledWithSigkillAndResumedGivesTheSameRecords) {
   EXPECT_EQ(records(cut), records(full));
 }
 
+// Ctrl-C: no more seeds are handed out, the running episodes finish and are recorded, the
+// summary covers exactly what finished, and the exit code is 130.
+TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) {
+  const fs::path out = dir_ / "b";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(GRASPSIM_BINARY, GRASPSIM_BINARY, "batch", "scenarios/pick_cylinder.yaml", "--seeds", "1-40", "--quiet",
+          "--workers", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (records(out).size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::size_t done = records(out).size();
+  EXPECT_GE(done, 2u);
+  EXPECT_LT(done, 40u);
+  std::ifstream in(out / "summary.json");
+  const json summary = json::parse(in);
+  EXPECT_EQ(summary["total"]["n"].get<std::size_t>(), done);
+}
+
 TEST_F(BatchCliTest, ResumeRefusesAChangedScenario) {
   std::string text;
   {
