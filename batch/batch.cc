@@ -23,7 +23,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <thread>
 
@@ -208,8 +207,8 @@ Worker startWorker(const BatchOptions& options) {
   return w;
 }
 
-void stopWorker(Worker& w, bool kill) {
-  if (kill) ::kill(w.pid, SIGKILL);
+// An idle worker exits at the end of its input.
+void stopWorker(Worker& w) {
   ::close(w.to);
   ::close(w.from);
   ::waitpid(w.pid, nullptr, 0);
@@ -616,7 +615,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
     workers.erase(std::remove_if(workers.begin(), workers.end(), [](const Worker& w) { return w.pid <= 0; }),
                   workers.end());
   }
-  for (Worker& w : workers) stopWorker(w, false);  // idle: they exit at the end of their input
+  for (Worker& w : workers) stopWorker(w);
   ::signal(SIGPIPE, SIG_DFL);
   progress.update(records.size(), successes, true);
   progress.finish();

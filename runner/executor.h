@@ -44,7 +44,6 @@ class Executor {
 
   double now() const { return world_.data()->time; }
   bool holding() const { return X_TCP_O_.has_value(); }
-  double maxSlip() const { return max_slip_; }  // since the last grasp
   double controlMs() const { return control_ms_; }
   const std::vector<ExecutedStage>& stages() const { return stages_; }
   const std::map<std::string, double>& metrics() const { return metrics_; }
