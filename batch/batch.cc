@@ -1,7 +1,6 @@
 #include "batch/batch.h"
 
 #include <fcntl.h>
-#include <mujoco/mujoco.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -26,14 +25,9 @@
 #include <sstream>
 #include <thread>
 
+#include "batch/report.h"
 #include "batch/stats.h"
-
-#ifndef GRASPSIM_VERSION
-#define GRASPSIM_VERSION "unknown"
-#endif
-#ifndef GRASPSIM_GIT_COMMIT
-#define GRASPSIM_GIT_COMMIT "unknown"
-#endif
+#include "batch/summary.h"
 
 namespace graspsim::batch {
 namespace {
@@ -53,8 +47,6 @@ struct Job {
   uint64_t seed = 0;
   std::string dir;  // relative to the batch directory: <name>/<seed>
 };
-
-std::string key(const std::string& name, uint64_t seed) { return name + "#" + std::to_string(seed); }
 
 std::string readTail(const fs::path& file, std::size_t bytes) {
   std::ifstream in(file, std::ios::binary);
@@ -125,8 +117,17 @@ std::vector<json> readRecords(const fs::path& file) {
   return records;
 }
 
+// The compute time of each leaf stage of a task tree (result.json's "task"), with its path
+// ("pick/grasp/close gripper"), in the tree's order. Containers' times are their children's.
+void stageTimes(const json& node, const std::string& parent, json& out) {
+  const std::string path = parent.empty() ? node.value("name", "") : parent + "/" + node.value("name", "");
+  const json children = node.value("children", json::array());
+  if (children.empty() && node.contains("time_ms")) out.push_back({{"stage", path}, {"ms", node.at("time_ms")}});
+  for (const json& child : children) stageTimes(child, path, out);
+}
+
 // The record of an episode that ran to its end: its result.json less the task tree and the
-// wall-clock figures of its phases.
+// perception details, with the compute times of its phases and of its task's stages.
 json recordFrom(const Job& job, const fs::path& dir, double wall_s) {
   std::ifstream in(dir / "result.json");
   const json r = json::parse(in);
@@ -141,7 +142,10 @@ json recordFrom(const Job& job, const fs::path& dir, double wall_s) {
               {"wall_time_s", r.value("wall_time_s", wall_s)},
               {"metrics", r.value("metrics", json::object())},
               {"attempts", r.value("attempts", json::array())},
+              {"timings_ms", r.value("timings_ms", json::object())},
+              {"stage_ms", json::array()},
               {"dir", job.dir}};
+  if (r.contains("task") && r.at("task").is_object()) stageTimes(r.at("task"), "", rec["stage_ms"]);
   return rec;
 }
 
@@ -227,70 +231,6 @@ bool assign(Worker& w, const Job& job, const fs::path& out) {
   return true;
 }
 
-json statsOf(const std::vector<const json*>& records) {
-  int n = 0, successes = 0;
-  std::map<std::string, int> outcomes, layers;
-  std::vector<double> wall, sim;
-  for (const json* r : records) {
-    ++n;
-    successes += r->at("success").get<bool>() ? 1 : 0;
-    ++outcomes[r->at("outcome").get<std::string>()];
-    if (r->contains("failure") && r->at("failure").is_object()) ++layers[r->at("failure").value("layer", "unknown")];
-    wall.push_back(r->at("wall_time_s").get<double>());
-    sim.push_back(r->at("sim_time_s").get<double>());
-  }
-  const auto [lo, hi] = wilsonInterval(successes, n);
-  return {{"n", n},
-          {"successes", successes},
-          {"rate", n > 0 ? static_cast<double>(successes) / n : 0.0},
-          {"wilson95", {lo, hi}},
-          {"outcomes", outcomes},
-          {"failure_layers", layers},
-          {"wall_time_s", {{"p50", quantile(wall, 0.5)}, {"p95", quantile(wall, 0.95)}}},
-          {"sim_time_s", {{"p50", quantile(sim, 0.5)}, {"p95", quantile(sim, 0.95)}}}};
-}
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-// summary.json: per scenario and in total, sorted by scenario; the episodes sorted by seed.
-json summarise(const BatchInputs& inputs, const std::map<std::string, json>& records, const BatchOptions& options,
-               double batch_wall_s, int ran) {
-  json scenarios = json::array();
-  std::vector<const json*> all;
-  for (const BatchEntry& e : inputs.entries) {
-    std::vector<const json*> mine;
-    for (uint64_t seed : e.seeds) {
-      const auto it = records.find(key(e.name, seed));
-      if (it != records.end()) mine.push_back(&it->second);
-    }
-    json s = statsOf(mine);
-    s["scenario"] = e.name;
-    s["file"] = e.file;
-    s["sha256"] = e.sha256;
-    s["seeds"] = e.seeds.size();
-    scenarios.push_back(s);
-    all.insert(all.end(), mine.begin(), mine.end());
-  }
-  char host[256] = "";
-  ::gethostname(host, sizeof host - 1);
-  json total = statsOf(all);
-  total["episodes_per_minute"] = batch_wall_s > 0 ? 60.0 * ran / batch_wall_s : 0.0;
-  return {{"scenarios", scenarios},
-          {"total", total},
-          {"provenance",
-           {{"graspsim_version", GRASPSIM_VERSION},
-            {"git_commit", GRASPSIM_GIT_COMMIT},
-            {"mujoco_version", mj_version()},
-            {"workers", options.workers},
-            {"host", host},
-            {"date", utcNow()}}}};
-}
-
 void writeFile(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.string() + ".tmp";
   {
@@ -299,95 +239,6 @@ void writeFile(const fs::path& file, const std::string& text) {
     if (!out) throw std::runtime_error(file.string() + ": error: cannot write");
   }
   fs::rename(tmp, file);  // a reader never sees half a summary
-}
-
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // XML 1.0 allows no control characters but tab, newline and carriage return.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n' || c == '\r') out.push_back(c);
-    }
-  }
-  return out;
-}
-
-// JUnit XML as Jenkins and GitLab read it: a testsuite per scenario, a testcase per seed
-// ("pick_cylinder[seed=7]", time = the episode's wall time), a failure element per failed
-// episode with the outcome as its type and the cause in its text.
-std::string junitXml(const BatchInputs& inputs, const std::map<std::string, json>& records) {
-  std::ostringstream suites;
-  int tests = 0, failures = 0;
-  double time = 0;
-  for (const BatchEntry& e : inputs.entries) {
-    std::ostringstream cases;
-    int n = 0, failed = 0;
-    double t = 0;
-    for (uint64_t seed : e.seeds) {
-      const auto it = records.find(key(e.name, seed));
-      if (it == records.end()) continue;
-      const json& r = it->second;
-      const double wall = r.at("wall_time_s").get<double>();
-      ++n;
-      t += wall;
-      const std::string name = e.name + "[seed=" + std::to_string(seed) + "]";
-      cases << "    <testcase classname=\"" << xmlEscaped(e.name) << "\" name=\"" << xmlEscaped(name) << "\" time=\""
-            << wall << "\"";
-      if (r.at("success").get<bool>()) {
-        cases << "/>\n";
-        continue;
-      }
-      ++failed;
-      const json f = r.value("failure", json::object());
-      const std::string outcome = r.at("outcome").get<std::string>();
-      std::string message = outcome;
-      if (f.is_object() && f.contains("message")) {
-        const std::string stage = f.value("stage", "");
-        message += ": " + (stage.empty() ? "" : stage + ": ") + f.value("message", "");
-      }
-      std::string text = "layer: " + (f.is_object() ? f.value("layer", "") : std::string()) +
-                         "\nreason: " + (f.is_object() ? f.value("reason", "") : std::string()) +
-                         "\nstage: " + (f.is_object() ? f.value("stage", "") : std::string()) +
-                         "\nmessage: " + (f.is_object() ? f.value("message", "") : std::string()) +
-                         "\ndirectory: " + r.at("dir").get<std::string>();
-      if (f.is_object() && f.contains("stderr_tail")) text += "\nstderr:\n" + f.value("stderr_tail", "");
-      cases << ">\n      <failure type=\"" << xmlEscaped(outcome) << "\" message=\"" << xmlEscaped(message) << "\">"
-            << xmlEscaped(text) << "</failure>\n    </testcase>\n";
-    }
-    tests += n;
-    failures += failed;
-    time += t;
-    suites << "  <testsuite name=\"" << xmlEscaped(e.name) << "\" tests=\"" << n << "\" failures=\"" << failed
-           << "\" errors=\"0\" skipped=\"0\" time=\"" << t << "\">\n"
-           << cases.str() << "  </testsuite>\n";
-  }
-  std::ostringstream xml;
-  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"graspsim batch\" tests=\"" << tests
-      << "\" failures=\"" << failures << "\" errors=\"0\" time=\"" << time << "\">\n"
-      << suites.str() << "</testsuites>\n";
-  return xml.str();
-}
-
-std::string percent(double x) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.1f%%", 100 * x);
-  return buf;
 }
 
 class Progress {
@@ -401,8 +252,9 @@ class Progress {
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const std::size_t step = std::max<std::size_t>(1, total_ / 20);  // 5%
-    const bool due =
-        tty_ || force || done / step != last_done_ / step || std::chrono::duration<double>(now - last_).count() >= 10.0;
+    const double since = std::chrono::duration<double>(now - last_).count();
+    const bool due = tty_ ? force || done != last_done_ || since >= 0.5  // a live bar
+                          : force || done / step != last_done_ / step || since >= 10.0;
     if (!due) return;
     last_ = now;
     last_done_ = done;
@@ -412,10 +264,17 @@ class Progress {
     const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
     char line[200];
     std::snprintf(line, sizeof line,
-                  "batch: %zu/%zu done, %d successes (%s, 95%% CI %s-%s), %.2f episodes/s, ETA %.0f s", done, total_,
+                  "%zu/%zu done, %d successes (%s, 95%% CI %s-%s), %.2f episodes/s, ETA %.0f s", done, total_,
                   successes, done ? percent(static_cast<double>(successes) / done).c_str() : "-", percent(lo).c_str(),
                   percent(hi).c_str(), rate, eta);
-    std::cerr << (tty_ ? "\r" : "") << line << (tty_ ? "\033[K" : "\n") << std::flush;
+    if (!tty_) {
+      std::cerr << "batch: " << line << "\n" << std::flush;
+      return;
+    }
+    constexpr std::size_t kWidth = 30;
+    const std::size_t filled = kWidth * done / total_;
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] " << line
+              << "\033[K" << std::flush;
   }
   void finish() {
     if (!quiet_ && tty_) std::cerr << "\n";
@@ -434,7 +293,7 @@ class Progress {
 int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const fs::path out(options.out);
   const fs::path log_file = out / kEpisodes;
-  std::map<std::string, json> records;  // (scenario, seed) -> record
+  Records records;
   try {
     fs::create_directories(out);
     if (fs::exists(log_file) && fs::file_size(log_file) > 0) {
@@ -455,7 +314,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
                     << it->second->sha256.substr(0, 12) << " now); resume only an unchanged batch\n";
           return 2;
         }
-        records[key(name, seed)] = std::move(r);
+        records[{name, seed}] = std::move(r);
       }
     }
   } catch (const std::exception& e) {
@@ -469,7 +328,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   for (const BatchEntry& e : inputs.entries) {
     for (uint64_t seed : e.seeds) {
       ++total;
-      const auto it = records.find(key(e.name, seed));
+      const auto it = records.find({e.name, seed});
       if (it != records.end()) {
         successes += it->second.at("success").get<bool>() ? 1 : 0;
         continue;
@@ -496,6 +355,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
 
   const auto batch_start = Clock::now();
   ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
+  ::signal(SIGXFSZ, SIG_IGN);  // a file-size limit fails the write (EFBIG), as a full disk does
   std::vector<Worker> workers;
   Progress progress(total, resumed, options.quiet);
   int ran = 0;
@@ -511,7 +371,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
     }
     ++ran;
     successes += ok ? 1 : 0;
-    records[key(job.entry->name, job.seed)] = std::move(record);
+    records[{job.entry->name, job.seed}] = std::move(record);
     progress.update(records.size(), successes);
   };
   const auto handingOut = [&] { return !queue.empty() && g_interrupts == 0 && write_error.empty(); };
@@ -617,32 +477,24 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   }
   for (Worker& w : workers) stopWorker(w);
   ::signal(SIGPIPE, SIG_DFL);
+  ::signal(SIGXFSZ, SIG_DFL);
   progress.update(records.size(), successes, true);
   progress.finish();
   sigaction(SIGINT, &previous, nullptr);
 
   const double batch_wall_s = std::chrono::duration<double>(Clock::now() - batch_start).count();
-  const json summary = summarise(inputs, records, options, batch_wall_s, ran);
+  const json summary = summarise(inputs, records, {options.workers, batch_wall_s, ran});
+  const fs::path html = options.html.empty() ? out / "report.html" : fs::path(options.html);
   try {
     writeFile(out / "summary.json", summary.dump(2) + "\n");
     if (!options.junit.empty()) writeFile(options.junit, junitXml(inputs, records));
+    writeFile(html, htmlReport(summary, records, out, html));
   } catch (const std::exception& e) {
     if (write_error.empty()) write_error = e.what();
   }
   if (!options.quiet) {
-    std::fprintf(stdout, "%-24s %6s %9s %8s %-17s %s\n", "scenario", "n", "successes", "rate", "95% interval",
-                 "outcomes");
-    for (const json& s : summary.at("scenarios")) {
-      std::string outcomes;
-      for (const auto& [name, n] : s.at("outcomes").items()) {
-        outcomes += (outcomes.empty() ? "" : ", ") + name + " " + std::to_string(n.get<int>());
-      }
-      const auto w = s.at("wilson95");
-      std::fprintf(stdout, "%-24s %6d %9d %8s %-17s %s\n", s.at("scenario").get<std::string>().c_str(),
-                   s.at("n").get<int>(), s.at("successes").get<int>(), percent(s.at("rate").get<double>()).c_str(),
-                   (percent(w[0].get<double>()) + "-" + percent(w[1].get<double>())).c_str(), outcomes.c_str());
-    }
-    std::fprintf(stdout, "-> %s, %s\n", (out / kEpisodes).string().c_str(), (out / "summary.json").string().c_str());
+    std::cout << summaryTable(summary) << "-> " << log_file.string() << ", " << (out / "summary.json").string() << ", "
+              << html.string() << "\n";
   }
   if (!write_error.empty()) {
     std::cerr << write_error << "\n";

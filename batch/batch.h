@@ -22,6 +22,7 @@ struct BatchOptions {
   Keep keep = Keep::kFailures;
   bool quiet = false;   // no progress lines
   std::string junit;   // JUnit XML file to write, or empty
+  std::string html;    // the HTML report; empty: DIR/report.html
   std::string program;  // the graspsim binary that runs one episode
 };
 

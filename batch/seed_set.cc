@@ -57,4 +57,20 @@ SeedSet parseSeedSet(const std::string& text) {
   return set;
 }
 
+std::string formatSeedSet(const std::vector<uint64_t>& seeds) {
+  std::string text;
+  for (std::size_t i = 0; i < seeds.size();) {
+    std::size_t j = i;
+    while (j + 1 < seeds.size() && seeds[j + 1] == seeds[j] + 1) ++j;
+    if (!text.empty()) text += ',';
+    text += std::to_string(seeds[i]);
+    if (j > i) {
+      text += '-';
+      text += std::to_string(seeds[j]);
+    }
+    i = j + 1;
+  }
+  return text;
+}
+
 }  // namespace graspsim::batch

@@ -17,4 +17,7 @@ struct SeedSet {
 // "abc", "", "1,,2", a range of more than 1,000,000 seeds.
 SeedSet parseSeedSet(const std::string& text);
 
+// The shortest text parseSeedSet reads back as `seeds` (sorted, distinct): {1,2,3,7} -> "1-3,7".
+std::string formatSeedSet(const std::vector<uint64_t>& seeds);
+
 }  // namespace graspsim::batch

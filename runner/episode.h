@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/pipeline.h"
 #include "sim/camera.h"
 #include "sim/scenario.h"
 
@@ -106,6 +107,9 @@ struct EpisodeResult {
   std::vector<double> final_qpos;
   bool has_frame = false;
   sim::RgbdFrame frame;  // the start-of-episode capture, when has_frame
+  // What perception found in `frame` (for the overlay of the first capture); none for the
+  // ground-truth world, or without has_frame.
+  std::optional<perception::PerceptionResult> first_seen;
   // The task tree of the last plan (planner::task::StageReport::toJson) and its indented text,
   // the last look's world model (perception's findings and their error against the truth), and
   // each attempt's outcome and failure.

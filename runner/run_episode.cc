@@ -209,6 +209,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(model.grasps)}};
     } else {
       const Look looked = look(world, frame, sc.table, seed, attempt);
+      if (attempt == 0 && options.capture) result.first_seen = looked.seen;
       double colour_distance = 0;
       model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);
       result.perception = perceptionRecord(looked, model, colour_distance, world);

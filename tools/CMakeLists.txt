@@ -2,7 +2,7 @@
 # on a cloud file or a rendered scenario, scored against the truth, with its overlay image) and
 # `plan` (motion-planning statistics in a scenario's scene), `batch` (batch/); main.cc parses
 # the command line.
-add_library(graspsim_cli batch_command.cc perceive.cc plan_command.cc)
+add_library(graspsim_cli batch_command.cc overlay.cc perceive.cc plan_command.cc)
 target_include_directories(graspsim_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_cli PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_cli

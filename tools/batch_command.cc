@@ -43,6 +43,7 @@ int batchCommand(const BatchArgs& args) {
   options.keep = keep;
   options.quiet = args.quiet;
   options.junit = args.junit;
+  options.html = args.html;
   options.program = std::filesystem::read_symlink("/proc/self/exe").string();  // this graspsim
   return batch::runBatch(inputs, options);
 }

@@ -1,5 +1,5 @@
 // graspsim batch SCENARIO_OR_SUITE... [--seeds 1-200|1,5,9-12] [--workers N] [--out DIR]
-//     [--timeout-s T] [--resume] [--keep all|failures|none] [--junit FILE] [--quiet]
+//     [--timeout-s T] [--resume] [--keep all|failures|none] [--junit FILE] [--html FILE] [--quiet]
 #pragma once
 
 #include <optional>
@@ -18,6 +18,7 @@ struct BatchArgs {
   std::string keep = "failures";
   bool quiet = false;
   std::string junit;  // JUnit XML file, or empty
+  std::string html;   // HTML report; empty: DIR/report.html
 };
 
 // Validates every input first (all errors, exit 2), then runs batch::runBatch. Returns its

@@ -4,7 +4,7 @@
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
-//                  [--resume] [--keep all|failures|none] [--junit FILE] [--quiet]
+//                  [--resume] [--keep all|failures|none] [--junit FILE] [--html FILE] [--quiet]
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
 // 2 bad input or usage, 3 an internal error.
@@ -36,6 +36,7 @@
 #include "runner/task_builder.h"
 #include "tools/batch_command.h"
 #include "tools/cli_support.h"
+#include "tools/overlay.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
 
@@ -46,8 +47,9 @@ using namespace graspsim;
 
 constexpr int kExitSuccess = 0, kExitEpisodeFailed = 1, kExitBadInput = 2, kExitInternalError = 3;
 
-// Writes rgb.png, depth.png (16-bit, millimetres, 0 = no return) and cloud.ply (world frame).
-void writeFrame(const sim::RgbdFrame& f, const fs::path& dir) {
+// Writes rgb.png, depth.png (16-bit, millimetres, 0 = no return), cloud.ply (world frame), and
+// overlay.png with perception's findings (`seen`, may be null) and its thumbnail thumb.jpg.
+void writeFrame(const sim::RgbdFrame& f, const perception::PerceptionResult* seen, const fs::path& dir) {
   const int W = f.intrinsics.width, H = f.intrinsics.height;
   cv::Mat rgb(H, W, CV_8UC3, const_cast<uint8_t*>(f.rgb.data())), bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
@@ -58,10 +60,11 @@ void writeFrame(const sim::RgbdFrame& f, const fs::path& dir) {
       depth_mm.at<uint16_t>(v, u) = static_cast<uint16_t>(std::clamp(std::lround(z), 0L, 65535L));
     }
   }
-  if (!cv::imwrite((dir / "rgb.png").string(), bgr) ||
-      !cv::imwrite((dir / "depth.png").string(), depth_mm)) {
-    throw std::runtime_error("cannot write images into " + dir.string());
-  }
+  runner::writeImage(bgr, (dir / "rgb.png").string());
+  runner::writeImage(depth_mm, (dir / "depth.png").string());
+  const cv::Mat overlay = runner::overlayImage(f, seen);
+  runner::writeImage(overlay, (dir / "overlay.png").string());
+  runner::writeThumbnail(overlay, (dir / "thumb.jpg").string());
   const perception::Intrinsics K{W, H, f.intrinsics.fx, f.intrinsics.fy, f.intrinsics.cx, f.intrinsics.cy};
   perception::writePly((dir / "cloud.ply").string(),
                        perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC));
@@ -124,7 +127,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
   fs::create_directories(dir);
   writeJson(runner::toJson(result), dir / "result.json");
   if (result.has_frame && (images == Images::kAll || (images == Images::kFailures && !result.success()))) {
-    writeFrame(result.frame, dir);
+    writeFrame(result.frame, result.first_seen ? &*result.first_seen : nullptr, dir);
   }
   return result;
 }
@@ -278,6 +281,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   batch_cmd->add_option("--junit", batch_args.junit,
                         "Also write JUnit XML: a testsuite per scenario, a testcase per seed");
+  batch_cmd->add_option("--html", batch_args.html, "The HTML report (default: DIR/report.html)");
   batch_cmd->add_flag("--quiet", batch_args.quiet, "No progress lines, no final table");
 
   // Started by `graspsim batch` only; not listed in --help.

@@ -1,4 +1,4 @@
-// Units of the batch runner: seed sets, the Wilson interval, inputs. The batch as a user runs
+// Units of the batch runner: seed sets, the Wilson interval, inputs, the summary and the report. The batch as a user runs
 // it, with real episodes in child processes, is tests/tools/batch_cli_test.cc.
 #include <gtest/gtest.h>
 
@@ -6,8 +6,10 @@
 #include <fstream>
 
 #include "batch/inputs.h"
+#include "batch/report.h"
 #include "batch/seed_set.h"
 #include "batch/stats.h"
+#include "batch/summary.h"
 
 namespace graspsim::batch {
 namespace {
@@ -114,6 +116,77 @@ TEST_F(InputsTest, EveryErrorOfEveryFileIsReportedTogether) {
     EXPECT_NE(all.find("bad.yaml:"), std::string::npos) << all;  // the scenario's own errors
     EXPECT_NE(all.find("missing.yaml: error: no such file"), std::string::npos) << all;
   }
+}
+
+TEST(SeedSetTest, FormatIsTheShortestTextThatParsesBack) {
+  EXPECT_EQ(formatSeedSet({1, 2, 3, 7, 9, 10}), "1-3,7,9-10");
+  EXPECT_EQ(formatSeedSet({5}), "5");
+  EXPECT_EQ(formatSeedSet({}), "");
+  const std::vector<uint64_t> seeds = parseSeedSet("4,1-2,8-11,13").seeds;
+  EXPECT_EQ(parseSeedSet(formatSeedSet(seeds)).seeds, seeds);
+}
+
+// Two scenarios' records, one with a failure whose name and message carry markup.
+struct SmallBatch {
+  BatchInputs inputs;
+  Records records;
+};
+
+SmallBatch smallBatch() {
+  using nlohmann::json;
+  SmallBatch b;
+  b.inputs.entries = {{"a<b>", "/s/a.yaml", std::string(64, 'a'), {1, 2, 3}}, {"c", "/s/c.yaml", "", {5}}};
+  const auto record = [](const std::string& name, uint64_t seed, bool ok, double plan_ms, double ik_ms) {
+    return json{{"scenario", name},
+                {"seed", seed},
+                {"success", ok},
+                {"outcome", ok ? "success" : "slipped"},
+                {"failure", ok ? json() : json{{"layer", "physics"}, {"reason", "slipped"}, {"stage", "pick/lift"},
+                                               {"message", "moved <script>alert(1)</script>"}}},
+                {"wall_time_s", 1.0 + static_cast<double>(seed)},
+                {"sim_time_s", 7.0},
+                {"timings_ms", {{"plan", plan_ms}}},
+                {"stage_ms", {{{"stage", "pick/z first"}, {"ms", ik_ms}}, {{"stage", "pick/a second"}, {"ms", 1.0}}}},
+                {"dir", name + "/" + std::to_string(seed)}};
+  };
+  b.records[{"a<b>", 1}] = record("a<b>", 1, true, 10, 1);
+  b.records[{"a<b>", 3}] = record("a<b>", 3, false, 30, 3);  // seed 2 did not run
+  b.records[{"c", 5}] = record("c", 5, true, 50, 5);
+  return b;
+}
+
+TEST(SummaryTest, PerScenarioStatisticsMediansAndWhatIsMissing) {
+  const SmallBatch b = smallBatch();
+  const nlohmann::json s = summarise(b.inputs, b.records, {2, 10.0, 3});
+  const nlohmann::json& a = s["scenarios"][0];
+  EXPECT_EQ(a["n"], 2);
+  EXPECT_EQ(a["successes"], 1);
+  EXPECT_EQ(a["missing"], 1);
+  EXPECT_EQ(a["seeds"], "1-3");
+  EXPECT_EQ(a["outcomes"]["slipped"], 1);
+  EXPECT_EQ(a["failure_layers"]["physics"], 1);
+  EXPECT_EQ(a["compute_ms_p50"]["plan"], 10.0);  // nearest rank of {10, 30}
+  ASSERT_EQ(a["stage_compute_ms_p50"].size(), 2u);
+  EXPECT_EQ(a["stage_compute_ms_p50"][0]["stage"], "pick/z first");  // the tree's order, not sorted
+  EXPECT_EQ(s["total"]["n"], 3);
+  EXPECT_EQ(s["total"]["episodes_per_minute"], 18.0);
+  EXPECT_EQ(s["provenance"]["workers"], 2);
+  EXPECT_EQ(s["provenance"]["scenario_sha256"]["a<b>"], std::string(64, 'a'));
+  EXPECT_NE(s["provenance"]["git_commit"], "");
+  EXPECT_EQ(s["provenance"]["mujoco_version"].get<std::string>().rfind("2.", 0), 0u);
+}
+
+TEST(ReportTest, EscapesWhatEpisodesSayAndLinksRelativeToTheReport) {
+  const SmallBatch b = smallBatch();
+  const nlohmann::json s = summarise(b.inputs, b.records, {1, 1.0, 3});
+  const std::string html = htmlReport(s, b.records, "/data/batch", "/data/reports/r.html");
+  EXPECT_EQ(html.find("<script>"), std::string::npos);
+  EXPECT_NE(html.find("moved &lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
+  EXPECT_NE(html.find("a&lt;b&gt;"), std::string::npos);
+  EXPECT_NE(html.find("href=\"../batch/a%3Cb%3E/3/\""), std::string::npos);
+  EXPECT_NE(html.find("<h2>Failures (1)</h2>"), std::string::npos);
+  EXPECT_NE(html.find("no image"), std::string::npos);  // no thumb.jpg in its directory
+  EXPECT_NE(html.find("stage: pick/z first"), std::string::npos);
 }
 
 TEST_F(InputsTest, AScenarioArgumentNeedsSeeds) {

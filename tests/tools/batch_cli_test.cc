@@ -1,14 +1,18 @@
 // graspsim batch as a user runs it: real episodes in child processes, an injected crash and
-// hang, the same records with 1 and 2 workers, a batch killed with SIGKILL and resumed, and
-// bad input.
+// hang, the same records with 1 and 2 workers, a batch killed with SIGKILL and resumed, a disk
+// that fills up, the HTML report of real failures, and bad input.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <fcntl.h>
+
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -40,7 +44,7 @@ CliRun runCli(const std::string& args, const std::string& env = "") {
   return shell(env + " " + std::string(GRASPSIM_BINARY) + " " + args);
 }
 
-// Records by (scenario, seed), less what depends on the wall clock.
+// Records by (scenario, seed), less what depends on the wall clock (times and compute times).
 std::map<std::string, json> records(const fs::path& dir) {
   std::map<std::string, json> out;
   std::ifstream in(dir / "episodes.jsonl");
@@ -48,6 +52,8 @@ std::map<std::string, json> records(const fs::path& dir) {
   while (std::getline(in, line)) {
     json r = json::parse(line);
     r.erase("wall_time_s");
+    r.erase("timings_ms");
+    r.erase("stage_ms");
     if (r["failure"].is_object()) r["failure"].erase("stderr_tail");
     out[r["scenario"].get<std::string>() + "#" + std::to_string(r["seed"].get<int>())] = r;
   }
@@ -194,18 +200,126 @@ TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) {
   EXPECT_EQ(summary["total"]["n"].get<std::size_t>(), done);
 }
 
-TEST_F(BatchCliTest, ResumeRefusesAChangedScenario) {
-  std::string text;
-  {
-    std::ifstream in("scenarios/pick_cylinder.yaml");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
+std::string readFile(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void replace(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// pick_cylinder.yaml written into `dir` as `name`.yaml (the model path made absolute), with
+// `edit` applied to its text.
+fs::path scenarioCopy(const fs::path& dir, const std::string& name, const std::function<void(std::string&)>& edit) {
+  std::string text = readFile("scenarios/pick_cylinder.yaml");
+  replace(text, "../models/ur5e_gripper.xml", fs::absolute("models/ur5e_gripper.xml").string());
+  replace(text, "name: pick_cylinder", "name: " + name);
+  edit(text);
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// A can too heavy for its friction (2 mu F = 6.4 N at most against m g >= 7.8 N) fails every
+// seed; each failure keeps its images, overlay and thumbnail and gets a row in the report with
+// the thumbnail inline and a link to its directory; the successes of the other scenario keep
+// result.json only.
+TEST_F(BatchCliTest, FailuresKeepTheirImagesAndAppearInTheReport) {
+  const fs::path slippery = scenarioCopy(dir_, "slippery_can", [](std::string& text) {
+    replace(text, "mass: {uniform: [0.2, 0.4]}", "mass: {uniform: [0.8, 1.0]}");
+    replace(text, "friction: {uniform: [0.8, 1.2]}", "friction: {uniform: [0.03, 0.08]}");
+  });
+  const fs::path out = dir_ / "b", html = dir_ / "reports" / "report.html";
+  fs::create_directories(html.parent_path());
+  const CliRun r = runCli("batch " + slippery.string() + " scenarios/pick_cylinder.yaml --seeds 1-3 --workers 2 " +
+                          "--quiet --out " + out.string() + " --html " + html.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto recs = records(out);
+  ASSERT_EQ(recs.size(), 6u);
+  int failures = 0;
+  for (const auto& [key, rec] : recs) {
+    const fs::path episode = out / rec["dir"].get<std::string>();
+    const bool failed = !rec["success"].get<bool>();
+    failures += failed ? 1 : 0;
+    for (const char* file : {"rgb.png", "depth.png", "cloud.ply", "overlay.png", "thumb.jpg"}) {
+      EXPECT_EQ(fs::exists(episode / file), failed) << key << ": " << file;
+    }
+    EXPECT_EQ(rec["success"].get<bool>(), key.rfind("pick_cylinder#", 0) == 0) << key << ": " << rec.dump();
   }
-  const std::string model = "../models/ur5e_gripper.xml";
-  text.replace(text.find(model), model.size(), fs::absolute("models/ur5e_gripper.xml").string());
-  const fs::path scenario = dir_ / "pick.yaml";
-  std::ofstream(scenario) << text;
+  ASSERT_EQ(failures, 3);
+  EXPECT_FALSE(fs::exists(out / "report.html"));  // --html put it elsewhere
+  const std::string report = readFile(html);
+  EXPECT_EQ(report.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(report.find("<h2>Failures (3)</h2>"), std::string::npos);
+  EXPECT_EQ(count(report, "data:image/jpeg;base64,/9j/"), 3u);  // a JPEG's first bytes, base64
+  for (int seed = 1; seed <= 3; ++seed) {  // links relative to the report's folder
+    EXPECT_NE(report.find("href=\"../b/slippery_can/" + std::to_string(seed) + "/\""), std::string::npos) << seed;
+  }
+  EXPECT_EQ(report.find("href=\"../b/pick_cylinder/"), std::string::npos);
+  EXPECT_EQ(count(report, "<svg"), 2u * 3u + 1u);  // interval, outcome and layer bars; histogram
+  EXPECT_EQ(report.find("http"), std::string::npos);  // self-contained: nothing to fetch
+  std::ifstream in(out / "summary.json");
+  const json summary = json::parse(in);
+  const json& slip = summary["scenarios"][1];
+  EXPECT_EQ(slip["scenario"], "slippery_can");
+  EXPECT_EQ(slip["seeds"], "1-3");
+  EXPECT_EQ(slip["successes"], 0);
+  EXPECT_GT(slip["compute_ms_p50"]["perceive"].get<double>(), 0.0);
+  ASSERT_FALSE(slip["stage_compute_ms_p50"].empty());
+  EXPECT_EQ(slip["stage_compute_ms_p50"][0]["stage"], "pick/current state");  // the tree's order
+}
+
+// A disk that fills up while the batch writes (a file-size limit makes the write fail as a full
+// disk does): the batch stops handing out seeds and exits 2 naming the file, episodes.jsonl
+// stays whole lines of JSON, and a resume with room completes it.
+TEST_F(BatchCliTest, AFullDiskKeepsTheRecordsWrittenSoFar) {
+  const fs::path out = dir_ / "b";
+  const fs::path log = dir_ / "stderr.txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // Room for a result.json (about 7 kB), not for the 12 records (about 1.1 kB each).
+    const rlimit limit{10000, 10000};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    execl(GRASPSIM_BINARY, GRASPSIM_BINARY, "batch", "scenarios/pick_cylinder.yaml", "--seeds", "1-12", "--quiet",
+          "--keep", "none", "--workers", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(readFile(log).find("episodes.jsonl: error: cannot append a record"), std::string::npos) << readFile(log);
+  const std::string text = readFile(out / "episodes.jsonl");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const std::size_t written = records(out).size();  // throws on a line that is not JSON
+  EXPECT_GE(written, 3u);
+  EXPECT_LT(written, 12u);
+  for (const auto& [key, rec] : records(out)) {  // an episode whose own result did not fit is an error
+    EXPECT_TRUE(rec["outcome"] == "success" || rec["outcome"] == "error") << key << ": " << rec.dump();
+  }
+  const CliRun resumed =
+      runCli("batch scenarios/pick_cylinder.yaml --seeds 1-12 --quiet --workers 2 --resume --out " + out.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(records(out).size(), 12u);
+}
+
+TEST_F(BatchCliTest, ResumeRefusesAChangedScenario) {
+  const fs::path scenario = scenarioCopy(dir_, "pick", [](std::string&) {});
   const std::string args = "batch " + scenario.string() + " --seeds 1 --quiet --out " + (dir_ / "b").string();
   ASSERT_EQ(runCli(args).exit_code, 0);
   std::ofstream(scenario, std::ios::app) << "# edited\n";
