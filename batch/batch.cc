@@ -25,6 +25,7 @@
 #include <sstream>
 #include <thread>
 
+#include "batch/compare.h"
 #include "batch/report.h"
 #include "batch/stats.h"
 #include "batch/summary.h"
@@ -231,16 +232,6 @@ bool assign(Worker& w, const Job& job, const fs::path& out) {
   return true;
 }
 
-void writeFile(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error(file.string() + ": error: cannot write");
-  }
-  fs::rename(tmp, file);  // a reader never sees half a summary
-}
-
 class Progress {
  public:
   // `resumed`: episodes done by an earlier run; they count as done, not in the rate.
@@ -289,6 +280,36 @@ class Progress {
 };
 
 }  // namespace
+
+void writeFile(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error(file.string() + ": error: cannot write");
+  }
+  fs::rename(tmp, file);  // a reader never sees half a summary
+}
+
+json writeResults(const BatchInputs& inputs, const Records& records, const RunInfo& run, const fs::path& out,
+                  const OutputFiles& files) {
+  const json summary = summarise(inputs, records, run);
+  writeFile(out / "summary.json", summary.dump(2) + "\n");
+  if (!files.junit.empty()) writeFile(files.junit, junitXml(inputs, records));
+  const fs::path html = files.html.empty() ? out / "report.html" : fs::path(files.html);
+  writeFile(html, htmlReport(summary, records, out, html));
+  if (!files.baseline.empty()) {
+    std::vector<json> listed;  // the records of the listed entries, by scenario and seed
+    for (const BatchEntry& e : inputs.entries) {
+      for (uint64_t seed : e.seeds) {
+        const auto it = records.find({e.name, seed});
+        if (it != records.end()) listed.push_back(it->second);
+      }
+    }
+    writeFile(files.baseline, baselineText(baselineOf(summary, listed, files.baseline)));
+  }
+  return summary;
+}
 
 int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const fs::path out(options.out);
@@ -483,18 +504,16 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   sigaction(SIGINT, &previous, nullptr);
 
   const double batch_wall_s = std::chrono::duration<double>(Clock::now() - batch_start).count();
-  const json summary = summarise(inputs, records, {options.workers, batch_wall_s, ran});
-  const fs::path html = options.html.empty() ? out / "report.html" : fs::path(options.html);
+  json summary;
   try {
-    writeFile(out / "summary.json", summary.dump(2) + "\n");
-    if (!options.junit.empty()) writeFile(options.junit, junitXml(inputs, records));
-    writeFile(html, htmlReport(summary, records, out, html));
+    summary = writeResults(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}}, out, options.files);
   } catch (const std::exception& e) {
     if (write_error.empty()) write_error = e.what();
+    summary = summarise(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}});
   }
   if (!options.quiet) {
     std::cout << summaryTable(summary) << "-> " << log_file.string() << ", " << (out / "summary.json").string() << ", "
-              << html.string() << "\n";
+              << (options.files.html.empty() ? (out / "report.html").string() : options.files.html) << "\n";
   }
   if (!write_error.empty()) {
     std::cerr << write_error << "\n";

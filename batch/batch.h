@@ -8,11 +8,22 @@
 
 #include <string>
 
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
 #include "batch/inputs.h"
+#include "batch/summary.h"
 
 namespace graspsim::batch {
 
 enum class Keep { kAll, kFailures, kNone };  // which episodes keep their images
+
+// What a batch or a merge writes beside DIR/summary.json.
+struct OutputFiles {
+  std::string junit;     // JUnit XML, or empty
+  std::string html;      // the HTML report; empty: DIR/report.html
+  std::string baseline;  // a baseline file for `graspsim compare`, or empty
+};
 
 struct BatchOptions {
   std::string out = "out/batch";
@@ -21,8 +32,8 @@ struct BatchOptions {
   bool resume = false;
   Keep keep = Keep::kFailures;
   bool quiet = false;   // no progress lines
-  std::string junit;   // JUnit XML file to write, or empty
-  std::string html;    // the HTML report; empty: DIR/report.html
+  OutputFiles files;
+  std::string shard;    // "i/N" when the inputs are one shard of a suite (selectShard)
   std::string program;  // the graspsim binary that runs one episode
 };
 
@@ -30,5 +41,19 @@ struct BatchOptions {
 // input or an unwritable DIR (reported on stderr), 130 interrupted (Ctrl-C; what finished is
 // kept and summarised).
 int runBatch(const BatchInputs& inputs, const BatchOptions& options);
+
+// Writes DIR/summary.json, the HTML report, and the JUnit and baseline files when asked, each
+// whole or not at all; returns the summary. Throws std::runtime_error naming a file it cannot
+// write.
+nlohmann::json writeResults(const BatchInputs& inputs, const Records& records, const RunInfo& run,
+                            const std::filesystem::path& out, const OutputFiles& files);
+
+// `graspsim merge DIR... --out OUT`: the shards (or any disjoint batches) of one suite as one
+// batch: OUT/episodes.jsonl in scenario and seed order (each record's directory relative to
+// OUT), its summary, report, JUnit and baseline. Returns 2, naming the problem, for a DIR that
+// cannot be read, a scenario whose file differs between DIRs, an episode in two DIRs, or
+// episodes of the suite that no DIR holds (unless allow_missing); 0 when merged.
+int runMerge(const std::vector<std::string>& dirs, const std::string& out, bool allow_missing,
+             const OutputFiles& files, bool quiet);
 
 }  // namespace graspsim::batch

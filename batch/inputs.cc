@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -165,6 +166,40 @@ BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std
   std::sort(out.entries.begin(), out.entries.end(),
             [](const BatchEntry& a, const BatchEntry& b) { return a.name < b.name; });
   out.notes = std::move(c.notes);
+  return out;
+}
+
+Shard parseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  const auto number = [&](const std::string& part) {
+    int v = -1;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (part.empty() || ec != std::errc() || end != part.data() + part.size() || v < 0)
+      throw std::invalid_argument("'" + text + "' is not a shard; write INDEX/COUNT, like 0/4");
+    return v;
+  };
+  if (slash == std::string::npos) throw std::invalid_argument("'" + text + "' is not a shard; write INDEX/COUNT, like 0/4");
+  const Shard shard{number(text.substr(0, slash)), number(text.substr(slash + 1))};
+  if (shard.count < 1) throw std::invalid_argument("'" + text + "': the shard count must be at least 1");
+  if (shard.index >= shard.count)
+    throw std::invalid_argument("'" + text + "': the shard index must be below the count (they count from 0)");
+  return shard;
+}
+
+BatchInputs selectShard(const BatchInputs& inputs, const Shard& shard) {
+  BatchInputs out;
+  out.notes = inputs.notes;
+  std::size_t position = 0;
+  for (const BatchEntry& e : inputs.entries) {  // sorted by name, seeds sorted
+    BatchEntry mine = e;
+    mine.seeds.clear();
+    mine.suite_seeds = e.suite_seeds.empty() ? e.seeds : e.suite_seeds;
+    for (uint64_t seed : e.seeds) {
+      if (position++ % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index))
+        mine.seeds.push_back(seed);
+    }
+    if (!mine.seeds.empty()) out.entries.push_back(std::move(mine));
+  }
   return out;
 }
 

@@ -20,7 +20,9 @@ struct BatchEntry {
   std::string name;             // the scenario's name (its results live in DIR/<name>/<seed>/)
   std::string file;             // absolute path
   std::string sha256;           // of the file's bytes, hex
-  std::vector<uint64_t> seeds;  // sorted, distinct
+  std::vector<uint64_t> seeds;  // sorted, distinct: what this batch runs
+  // The seeds of the whole suite when this batch is one shard of it (selectShard); else empty.
+  std::vector<uint64_t> suite_seeds;
 };
 
 // Every error of every file, each "file:line:column: error: ...", and the notes (merged seeds).
@@ -43,6 +45,21 @@ struct BatchInputs {
 // own. The same scenario file named twice runs the union of its seeds (with a note); two files
 // with the same scenario name are an error. Throws BatchInputError with all errors.
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds);
+
+// One of `count` disjoint parts of a batch: "i/N" with 0 <= i < N, as Slurm array task ids and
+// Kubernetes completion indices count.
+struct Shard {
+  int index = 0, count = 1;
+};
+
+// Throws std::invalid_argument naming the problem ("3/2": the index must be below the count).
+Shard parseShard(const std::string& text);
+
+// The episodes of shard i of N: of the (scenario, seed) list in name and seed order, every one
+// whose position is i modulo N. Shards are disjoint, together complete, and differ in size by
+// at most one episode; each scenario's episodes spread over all shards. Entries left with no
+// seed are dropped; each kept entry remembers the suite's seeds (suite_seeds).
+BatchInputs selectShard(const BatchInputs& inputs, const Shard& shard);
 
 // SHA-256 of a file's bytes as 64 hex digits (OpenSSL); throws std::runtime_error naming the
 // file when it cannot be read.

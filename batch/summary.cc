@@ -109,6 +109,7 @@ json summarise(const BatchInputs& inputs, const Records& records, const RunInfo&
     s["file"] = e.file;
     s["sha256"] = e.sha256;
     s["seeds"] = formatSeedSet(e.seeds);
+    s["suite_seeds"] = formatSeedSet(e.suite_seeds.empty() ? e.seeds : e.suite_seeds);  // what merge expects
     s["missing"] = e.seeds.size() - mine.size();  // not run (yet): an interrupted batch
     scenarios.push_back(s);
     hashes[e.name] = e.sha256;
@@ -119,17 +120,17 @@ json summarise(const BatchInputs& inputs, const Records& records, const RunInfo&
   ::gethostname(host, sizeof host - 1);
   json total = statsOf(all);
   total["episodes_per_minute"] = run.wall_s > 0 ? 60.0 * run.ran / run.wall_s : 0.0;
-  return {{"scenarios", scenarios},
-          {"total", total},
-          {"provenance",
-           {{"graspsim_version", GRASPSIM_VERSION},
-            {"git_commit", GRASPSIM_GIT_COMMIT},
-            {"mujoco_version", mujocoVersion()},
-            {"scenario_sha256", hashes},
-            {"seeds", seeds},
-            {"workers", run.workers},
-            {"host", host},
-            {"date", utcNow()}}}};
+  json provenance = {{"graspsim_version", GRASPSIM_VERSION},
+                     {"git_commit", GRASPSIM_GIT_COMMIT},
+                     {"mujoco_version", mujocoVersion()},
+                     {"scenario_sha256", hashes},
+                     {"seeds", seeds},
+                     {"workers", run.workers},
+                     {"host", host},
+                     {"date", utcNow()}};
+  if (!run.shard.empty()) provenance["shard"] = run.shard;
+  if (!run.merged_from.empty()) provenance["merged_from"] = run.merged_from;
+  return {{"scenarios", scenarios}, {"total", total}, {"provenance", provenance}};
 }
 
 std::string xmlEscaped(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "batch/inputs.h"
 
@@ -22,6 +23,8 @@ struct RunInfo {
   int workers = 1;
   double wall_s = 0.0;  // of this run of the batch
   int ran = 0;          // episodes this run finished (a resumed batch ran fewer than it holds)
+  std::string shard;    // "i/N" for a shard of a suite; empty for a whole batch
+  std::vector<std::string> merged_from;  // `graspsim merge`: the batch directories
 };
 
 // summary.json: a block per entry of `inputs` (its episodes in `records`) and the total, and

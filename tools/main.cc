@@ -4,7 +4,10 @@
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
-//                  [--resume] [--keep all|failures|none] [--junit FILE] [--html FILE] [--quiet]
+//                  [--resume] [--keep all|failures|none] [--shard I/N] [--junit FILE] [--html FILE]
+//                  [--write-baseline FILE] [--quiet]
+//   graspsim compare BASELINE CANDIDATE [--alpha A] [--max-drop P] [--junit FILE] [--out FILE]
+//   graspsim merge DIR... --out DIR [--allow-missing] [--junit FILE] [--html FILE] [--write-baseline FILE]
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
 // 2 bad input or usage, 3 an internal error.
@@ -282,7 +285,41 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--junit", batch_args.junit,
                         "Also write JUnit XML: a testsuite per scenario, a testcase per seed");
   batch_cmd->add_option("--html", batch_args.html, "The HTML report (default: DIR/report.html)");
+  batch_cmd->add_option("--shard", batch_args.shard,
+                        "Run only shard I of N (0 <= I < N) of the episodes, for cluster arrays; "
+                        "`graspsim merge` joins the shards");
+  batch_cmd->add_option("--write-baseline", batch_args.baseline,
+                        "Also write a baseline file of the results, for `graspsim compare`");
   batch_cmd->add_flag("--quiet", batch_args.quiet, "No progress lines, no final table");
+
+  runner::CompareArgs compare_args;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "Did the candidate make grasping worse than the baseline? Per scenario, on the seeds\n"
+                 "both ran: the paired table, the exact McNemar test, Wilson intervals of both rates and\n"
+                 "the Newcombe interval of the difference; the regressed seeds with the command that\n"
+                 "re-runs each. Writes compare.json.\n"
+                 "Exit code: 0 pass, 1 regression, 2 bad input.");
+  compare_cmd->add_option("baseline", compare_args.baseline, "Batch directory or baseline file")->required();
+  compare_cmd->add_option("candidate", compare_args.candidate, "Batch directory or baseline file")->required();
+  compare_cmd->add_option("--alpha", compare_args.alpha, "Significance of the test")->capture_default_str();
+  compare_cmd->add_option("--max-drop", compare_args.max_drop,
+                          "Also a regression: a rate drop beyond this fraction (0.05 = 5 points)");
+  compare_cmd->add_option("--junit", compare_args.junit, "Also write JUnit XML: a testcase per scenario");
+  compare_cmd->add_option("--out", compare_args.out,
+                          "compare.json (default: in CANDIDATE when it is a directory, else here)");
+
+  runner::MergeArgs merge_args;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "merge", "Join the shards of a suite (batch directories) into one batch: episodes.jsonl,\n"
+               "summary.json, report.html. Exit code: 0 merged; 2 an overlap, a changed scenario,\n"
+               "or missing episodes (unless --allow-missing).");
+  merge_cmd->add_option("dirs", merge_args.dirs, "Batch directories")->required();
+  merge_cmd->add_option("--out", merge_args.out, "The merged batch directory")->required();
+  merge_cmd->add_flag("--allow-missing", merge_args.allow_missing, "Merge even when episodes of the suite are missing");
+  merge_cmd->add_option("--junit", merge_args.junit, "Also write JUnit XML");
+  merge_cmd->add_option("--html", merge_args.html, "The HTML report (default: OUT/report.html)");
+  merge_cmd->add_option("--write-baseline", merge_args.baseline, "Also write a baseline file");
+  merge_cmd->add_flag("--quiet", merge_args.quiet, "No final table");
 
   // Started by `graspsim batch` only; not listed in --help.
   std::string worker_keep = "failures";
@@ -299,6 +336,8 @@ int main(int argc, char** argv) {
     if (perceive_cmd->parsed()) return runner::perceiveCommand(perceive_args);
     if (plan_cmd->parsed()) return runner::planCommand(plan_args);
     if (batch_cmd->parsed()) return runner::batchCommand(batch_args);
+    if (compare_cmd->parsed()) return runner::compareCommand(compare_args);
+    if (merge_cmd->parsed()) return runner::mergeCommand(merge_args);
     if (worker_cmd->parsed()) return worker(worker_keep);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.

@@ -2,9 +2,12 @@
 // it, with real episodes in child processes, is tests/tools/batch_cli_test.cc.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
+#include "batch/compare.h"
 #include "batch/inputs.h"
 #include "batch/report.h"
 #include "batch/seed_set.h"
@@ -59,6 +62,132 @@ TEST(StatsTest, WilsonIntervalMatchesKnownValues) {
   EXPECT_EQ(wilsonInterval(0, 0), (std::pair<double, double>{0.0, 1.0}));
   EXPECT_EQ(quantile({3, 1, 2, 4}, 0.5), 2.0);
   EXPECT_EQ(quantile({3, 1, 2, 4}, 0.95), 4.0);
+}
+
+// Against published values: Newcombe's worked examples (1998), a paired table from Fagerland
+// et al., the tea-tasting table of Fisher's test, and binomial tails worked by hand.
+TEST(StatsTest, PairedAndUnpairedTestsMatchPublishedValues) {
+  EXPECT_DOUBLE_EQ(mcnemarExact(5, 0), 2 * std::pow(0.5, 5));
+  EXPECT_NEAR(mcnemarExact(2, 10), 2 * 79.0 / 4096, 1e-12);  // P(X <= 2) of Bin(12, 1/2) is 79/4096
+  EXPECT_EQ(mcnemarExact(0, 0), 1.0);
+  EXPECT_EQ(mcnemarExact(7, 7), 1.0);
+  EXPECT_NEAR(fisherExact(3, 1, 1, 3), 0.4857, 1e-4);
+  EXPECT_NEAR(fisherExact(10, 0, 0, 10), 1.0825e-5, 1e-8);  // 2 / C(20, 10)
+  // Cavo et al. 2012 in Fagerland, Lydersen and Laake, "Statistical analysis of contingency
+  // tables" (2017), chapter 8: D = -0.0621, 95% -0.1186 to -0.0046.
+  const auto [pl, pu] = newcombePaired(59, 6, 16, 80);
+  EXPECT_NEAR(pl, -0.1186, 1e-4);
+  EXPECT_NEAR(pu, -0.0046, 1e-4);
+  const auto [il, iu] = newcombeIndependent(56, 70, 48, 80);  // D = 0.2
+  EXPECT_NEAR(il, 0.0524, 1e-4);
+  EXPECT_NEAR(iu, 0.3339, 1e-4);
+  const auto [el, eu] = newcombeIndependent(9, 10, 3, 10);  // D = 0.6
+  EXPECT_NEAR(el, 0.1705, 1e-4);
+  EXPECT_NEAR(eu, 0.8090, 1e-4);
+}
+
+TEST(ShardTest, MalformedShardsAreErrors) {
+  for (const char* bad : {"3/2", "2/2", "a/b", "1", "-1/2", "0/0", "1/", "/4"}) {
+    EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
+  }
+  EXPECT_EQ(parseShard("3/4").index, 3);
+  EXPECT_EQ(parseShard("3/4").count, 4);
+}
+
+// Shards are disjoint, together complete, balanced within one episode, and each remembers the
+// suite's seeds.
+TEST(ShardTest, ShardsPartitionTheEpisodesEvenly) {
+  BatchInputs in;
+  in.entries = {{"a", "/a.yaml", "", parseSeedSet("1-7").seeds, {}},
+                {"b", "/b.yaml", "", parseSeedSet("1-3,10").seeds, {}},
+                {"c", "/c.yaml", "", {42}, {}}};
+  for (int count : {1, 2, 3, 4, 5, 13, 20}) {
+    std::set<std::pair<std::string, uint64_t>> seen;
+    std::size_t smallest = 1000, largest = 0;
+    for (int i = 0; i < count; ++i) {
+      const BatchInputs shard = selectShard(in, {i, count});
+      std::size_t size = 0;
+      for (const BatchEntry& e : shard.entries) {
+        EXPECT_FALSE(e.seeds.empty());
+        EXPECT_EQ(e.suite_seeds, e.name == "a" ? in.entries[0].seeds : e.name == "b" ? in.entries[1].seeds
+                                                                                      : in.entries[2].seeds);
+        for (uint64_t seed : e.seeds) EXPECT_TRUE(seen.insert({e.name, seed}).second) << e.name << seed;
+        size += e.seeds.size();
+      }
+      smallest = std::min(smallest, size);
+      largest = std::max(largest, size);
+    }
+    EXPECT_EQ(seen.size(), 12u) << count;
+    EXPECT_LE(largest - smallest, 1u) << count;
+  }
+}
+
+// A side of a comparison, made by hand: `outcomes` per seed, 's' success, 'd' dropped.
+ResultSet sideOf(const std::string& name, uint64_t first_seed, const std::string& outcomes, double wall_s = 1.0) {
+  ResultSet set;
+  set.source = name;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const bool ok = outcomes[i] == 's';
+    const uint64_t seed = first_seed + i;
+    set.records["pick"][seed] = {{"scenario", "pick"},
+                                 {"seed", seed},
+                                 {"success", ok},
+                                 {"outcome", ok ? "success" : "dropped"},
+                                 {"failure", ok ? nlohmann::json() : nlohmann::json{{"layer", "physics"},
+                                                                                   {"reason", "dropped"},
+                                                                                   {"stage", "hold"}}},
+                                 {"wall_time_s", wall_s}};
+  }
+  set.file["pick"] = "/s/pick.yaml";
+  return set;
+}
+
+TEST(CompareTest, EightRegressedSeedsAndNoneFixedIsARegressionWithTheSeedsListed) {
+  const ResultSet base = sideOf("base", 1, std::string(20, 's'));
+  const ResultSet cand = sideOf("cand", 1, "ssdsdsddsssdsdsdsdss");  // 8 drops
+  const nlohmann::json c = compareResults(base, cand, {});
+  EXPECT_EQ(c["verdict"], "regression");
+  const nlohmann::json& s = c["scenarios"][0];
+  EXPECT_EQ(s["paired"]["regressed"], 8);
+  EXPECT_EQ(s["paired"]["fixed"], 0);
+  EXPECT_EQ(s["paired"]["both_succeed"], 12);
+  EXPECT_DOUBLE_EQ(s["p_value"].get<double>(), 2 * std::pow(0.5, 8));
+  EXPECT_DOUBLE_EQ(s["difference"].get<double>(), -0.4);
+  EXPECT_LT(s["newcombe95"][1].get<double>(), 0.0);
+  ASSERT_EQ(s["regressed_seeds"].size(), 8u);
+  EXPECT_EQ(s["regressed_seeds"][0]["seed"], 3);
+  EXPECT_EQ(s["regressed_seeds"][0]["rerun"], "graspsim run /s/pick.yaml --seed 3 --explain");
+  EXPECT_EQ(s["regressed_seeds"][0]["cause"]["reason"], "dropped");
+  EXPECT_NE(compareJunit(c).find("<failure type=\"regression\""), std::string::npos);
+}
+
+TEST(CompareTest, TheSameResultsPassAndDiscordantPairsBothWaysAreNotARegression) {
+  const ResultSet base = sideOf("base", 1, "ssssdsssssssdsssssss");
+  EXPECT_EQ(compareResults(base, base, {})["verdict"], "pass");
+  const ResultSet swapped = sideOf("cand", 1, "ssssssssdssssssssdss");  // 2 regressed, 2 fixed
+  const nlohmann::json c = compareResults(base, swapped, {});
+  EXPECT_EQ(c["verdict"], "pass");
+  EXPECT_EQ(c["scenarios"][0]["p_value"], 1.0);
+  // --max-drop gates on the size of the drop alone: 1 of 20 (5 points) is more than 4.
+  const ResultSet one_worse = sideOf("cand", 1, "ssssdsssssssdssdssss");
+  EXPECT_EQ(compareResults(base, one_worse, {0.05, 0.04})["verdict"], "regression");
+  EXPECT_EQ(compareResults(base, one_worse, {0.05, 0.06})["verdict"], "pass");
+}
+
+TEST(CompareTest, DisjointSeedsAreComparedUnpairedAndSlowerEpisodesWarn) {
+  const ResultSet base = sideOf("base", 1, std::string(30, 's'));
+  const ResultSet cand = sideOf("cand", 101, "sdsdsdsdsdsdsdsdsdsdsdsdsdsdsd", 2.0);
+  const nlohmann::json c = compareResults(base, cand, {});
+  const nlohmann::json& s = c["scenarios"][0];
+  EXPECT_NE(s["test"].get<std::string>().find("unpaired: Fisher"), std::string::npos);
+  EXPECT_NEAR(s["p_value"].get<double>(), fisherExact(15, 15, 30, 0), 1e-12);
+  EXPECT_EQ(c["verdict"], "regression");
+  EXPECT_EQ(s["seeds_only_in_baseline"], 30);
+  const ResultSet slow = sideOf("slow", 1, std::string(30, 's'), 1.5);
+  const nlohmann::json t = compareResults(base, slow, {});
+  EXPECT_EQ(t["verdict"], "pass");  // time is a warning, not a failure
+  ASSERT_EQ(t["scenarios"][0]["warnings"].size(), 1u);
+  EXPECT_NE(t["scenarios"][0]["warnings"][0].get<std::string>().find("+50%"), std::string::npos);
 }
 
 class InputsTest : public ::testing::Test {
@@ -135,7 +264,7 @@ struct SmallBatch {
 SmallBatch smallBatch() {
   using nlohmann::json;
   SmallBatch b;
-  b.inputs.entries = {{"a<b>", "/s/a.yaml", std::string(64, 'a'), {1, 2, 3}}, {"c", "/s/c.yaml", "", {5}}};
+  b.inputs.entries = {{"a<b>", "/s/a.yaml", std::string(64, 'a'), {1, 2, 3}, {}}, {"c", "/s/c.yaml", "", {5}, {}}};
   const auto record = [](const std::string& name, uint64_t seed, bool ok, double plan_ms, double ik_ms) {
     return json{{"scenario", name},
                 {"seed", seed},
@@ -157,7 +286,7 @@ SmallBatch smallBatch() {
 
 TEST(SummaryTest, PerScenarioStatisticsMediansAndWhatIsMissing) {
   const SmallBatch b = smallBatch();
-  const nlohmann::json s = summarise(b.inputs, b.records, {2, 10.0, 3});
+  const nlohmann::json s = summarise(b.inputs, b.records, {2, 10.0, 3, "", {}});
   const nlohmann::json& a = s["scenarios"][0];
   EXPECT_EQ(a["n"], 2);
   EXPECT_EQ(a["successes"], 1);
@@ -178,7 +307,7 @@ TEST(SummaryTest, PerScenarioStatisticsMediansAndWhatIsMissing) {
 
 TEST(ReportTest, EscapesWhatEpisodesSayAndLinksRelativeToTheReport) {
   const SmallBatch b = smallBatch();
-  const nlohmann::json s = summarise(b.inputs, b.records, {1, 1.0, 3});
+  const nlohmann::json s = summarise(b.inputs, b.records, {1, 1.0, 3, "", {}});
   const std::string html = htmlReport(s, b.records, "/data/batch", "/data/reports/r.html");
   EXPECT_EQ(html.find("<script>"), std::string::npos);
   EXPECT_NE(html.find("moved &lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
@@ -187,6 +316,33 @@ TEST(ReportTest, EscapesWhatEpisodesSayAndLinksRelativeToTheReport) {
   EXPECT_NE(html.find("<h2>Failures (1)</h2>"), std::string::npos);
   EXPECT_NE(html.find("no image"), std::string::npos);  // no thumb.jpg in its directory
   EXPECT_NE(html.find("stage: pick/z first"), std::string::npos);
+}
+
+// A baseline file reads back as the batch it was made from, with the scenario file relative to
+// the baseline's folder; a future format version and a file that is no baseline are refused.
+TEST_F(InputsTest, BaselineFilesReadBackAndBadOnesAreRefused) {
+  const SmallBatch b = smallBatch();
+  const nlohmann::json summary = summarise(b.inputs, b.records, {1, 1.0, 3, "", {}});
+  std::vector<nlohmann::json> records;
+  for (const auto& [k, r] : b.records) records.push_back(r);
+  const std::string file = (dir_ / "baselines" / "base.json").string();
+  fs::create_directories(dir_ / "baselines");
+  const nlohmann::json baseline = baselineOf(summary, records, file);
+  EXPECT_EQ(baseline["summary"]["scenarios"][0]["file"],
+            fs::path("/s/a.yaml").lexically_relative(dir_ / "baselines").generic_string());
+  std::ofstream(file) << baseline.dump();
+  const ResultSet set = loadResults(file);
+  ASSERT_EQ(set.records.size(), 2u);
+  EXPECT_EQ(set.records.at("a<b>").size(), 2u);
+  EXPECT_FALSE(set.records.at("a<b>").at(3)["success"].get<bool>());
+  EXPECT_EQ(set.file.at("a<b>"), "/s/a.yaml");
+  nlohmann::json future = baseline;
+  future["version"] = 99;
+  std::ofstream(dir_ / "future.json") << future.dump();
+  EXPECT_THROW(loadResults((dir_ / "future.json").string()), CompareInputError);
+  std::ofstream(dir_ / "other.json") << "{\"a\": 1}";
+  EXPECT_THROW(loadResults((dir_ / "other.json").string()), CompareInputError);
+  EXPECT_THROW(loadResults((dir_ / "nothing").string()), CompareInputError);
 }
 
 TEST_F(InputsTest, AScenarioArgumentNeedsSeeds) {

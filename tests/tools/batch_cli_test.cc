@@ -318,6 +318,82 @@ TEST_F(BatchCliTest, AFullDiskKeepsTheRecordsWrittenSoFar) {
   EXPECT_EQ(records(out).size(), 12u);
 }
 
+// Records less their directory, which a merge rewrites relative to its own.
+std::map<std::string, json> recordsLessDir(const fs::path& dir) {
+  std::map<std::string, json> out = records(dir);
+  for (auto& [key, r] : out) r.erase("dir");
+  return out;
+}
+
+// --shard splits a suite into disjoint parts whose merge is the batch run whole; a merge refuses
+// overlapping or incomplete shards; compare passes the same results and catches a real
+// regression (a grip too weak to lift the can), naming the seeds and how to re-run them.
+TEST_F(BatchCliTest, ShardsMergeIntoTheWholeBatchAndCompareCatchesARegression) {
+  const fs::path suite = dir_ / "suite.yaml";
+  std::ofstream(suite) << "- {scenario: " << fs::absolute("scenarios/pick_cylinder.yaml").string() << ", seeds: 1-3}\n"
+                       << "- {scenario: " << fs::absolute("scenarios/clutter.yaml").string() << ", seeds: 1-3}\n";
+  const fs::path whole = dir_ / "whole", baseline = dir_ / "baseline.json";
+  ASSERT_EQ(runCli("batch " + suite.string() + " --quiet --workers 2 --out " + whole.string() + " --write-baseline " +
+                   baseline.string())
+                .exit_code,
+            0);
+  std::vector<std::string> shards;
+  for (int i = 0; i < 2; ++i) {
+    shards.push_back((dir_ / ("shard" + std::to_string(i))).string());
+    const CliRun r = runCli("batch " + suite.string() + " --quiet --workers 1 --shard " + std::to_string(i) +
+                            "/2 --out " + shards.back());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(records(shards.back()).size(), 3u);  // 6 episodes, balanced
+  }
+  const CliRun merged = runCli("merge " + shards[0] + " " + shards[1] + " --quiet --out " + (dir_ / "merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_EQ(recordsLessDir(dir_ / "merged"), recordsLessDir(whole));
+  for (const auto& [key, r] : records(dir_ / "merged")) {  // directories point into the shards
+    EXPECT_TRUE(fs::exists(dir_ / "merged" / r["dir"].get<std::string>() / "result.json")) << key;
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "merged" / "report.html"));
+
+  const CliRun missing = runCli("merge " + shards[0] + " --quiet --out " + (dir_ / "m1").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("3 episodes of the suite are in no directory"), std::string::npos) << missing.output;
+  EXPECT_EQ(runCli("merge " + shards[0] + " --quiet --allow-missing --out " + (dir_ / "m2").string()).exit_code, 0);
+  const CliRun overlap = runCli("merge " + shards[0] + " " + whole.string() + " --quiet --out " + (dir_ / "m3").string());
+  EXPECT_EQ(overlap.exit_code, 2);
+  EXPECT_NE(overlap.output.find("shards must not overlap"), std::string::npos) << overlap.output;
+
+  const CliRun same = runCli("compare " + baseline.string() + " " + (dir_ / "merged").string());
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("verdict: pass"), std::string::npos) << same.output;
+  std::ifstream in(dir_ / "merged" / "compare.json");
+  const json c = json::parse(in);
+  EXPECT_EQ(c["scenarios"][1]["paired"]["both_succeed"], 3);
+
+  // The same can, gripped with 1 N per finger: it cannot be lifted.
+  const fs::path weak = scenarioCopy(dir_, "pick_cylinder", [](std::string& text) {
+    replace(text, "grip_force: 40 ", "grip_force: 1 ");
+  });
+  const fs::path weak_dir = dir_ / "weak", junit = dir_ / "compare.xml";
+  ASSERT_EQ(runCli("batch " + weak.string() + " --seeds 1-3 --quiet --workers 2 --keep none --out " + weak_dir.string())
+                .exit_code,
+            0);
+  const CliRun worse = runCli("compare " + baseline.string() + " " + weak_dir.string() + " --max-drop 0.1 --junit " +
+                              junit.string());
+  EXPECT_EQ(worse.exit_code, 1) << worse.output;
+  EXPECT_NE(worse.output.find("verdict: regression"), std::string::npos) << worse.output;
+  EXPECT_NE(worse.output.find("graspsim run " + weak.string() + " --seed 1 --explain"), std::string::npos)
+      << worse.output;
+  EXPECT_NE(worse.output.find("the scenario file differs from the baseline's"), std::string::npos) << worse.output;
+  EXPECT_NE(worse.output.find("scenario clutter is only in the baseline"), std::string::npos) << worse.output;
+  const CliRun parsed = shell("/usr/bin/python3 tests/tools/junit_check.py " + junit.string());
+  ASSERT_EQ(parsed.exit_code, 0) << parsed.output;
+  EXPECT_EQ(json::parse(parsed.output)["suites"][0]["failures"], 1);
+
+  const CliRun bad = runCli("compare " + baseline.string() + " " + (dir_ / "nothing").string() + " --alpha 2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--alpha: error"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("nothing: error: no such file or directory"), std::string::npos) << bad.output;
+}
+
 TEST_F(BatchCliTest, ResumeRefusesAChangedScenario) {
   const fs::path scenario = scenarioCopy(dir_, "pick", [](std::string&) {});
   const std::string args = "batch " + scenario.string() + " --seeds 1 --quiet --out " + (dir_ / "b").string();
