@@ -198,7 +198,8 @@ Worker startWorker(const BatchOptions& options) {
     ::dup2(in[0], STDIN_FILENO);
     ::dup2(out[1], STDOUT_FILENO);
     ::signal(SIGINT, SIG_IGN);  // Ctrl-C is the batch's: the episode finishes, or is killed
-    const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep), nullptr};
+    const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep),
+                          options.oracle ? "--oracle" : nullptr, nullptr};
     ::execv(options.program.c_str(), const_cast<char* const*>(argv));
     std::fprintf(stderr, "graspsim batch: cannot run %s: %s\n", options.program.c_str(), std::strerror(errno));
     ::_exit(127);
@@ -315,6 +316,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const fs::path out(options.out);
   const fs::path log_file = out / kEpisodes;
   Records records;
+  const std::string world_model = options.oracle ? "ground_truth" : "perception";
   try {
     fs::create_directories(out);
     if (fs::exists(log_file) && fs::file_size(log_file) > 0) {
@@ -333,6 +335,12 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
           std::cerr << it->second->file << ": error: the scenario changed since " << log_file.string()
                     << " was written (sha256 " << r.at("sha256").get<std::string>().substr(0, 12) << " then, "
                     << it->second->sha256.substr(0, 12) << " now); resume only an unchanged batch\n";
+          return 2;
+        }
+        if (r.value("world_model", world_model) != world_model) {
+          std::cerr << log_file.string() << ": error: its episodes ran with the world model "
+                    << r.value("world_model", "") << ", this run would use " << world_model
+                    << "; resume with the same --oracle setting\n";
           return 2;
         }
         records[{name, seed}] = std::move(r);
@@ -384,6 +392,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   bool killed = false;
   const auto finishJob = [&](const Job& job, json record) {
     const bool ok = record.at("success").get<bool>();
+    record["world_model"] = world_model;
     try {
       log->append(record);
     } catch (const std::exception& e) {
@@ -506,10 +515,11 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const double batch_wall_s = std::chrono::duration<double>(Clock::now() - batch_start).count();
   json summary;
   try {
-    summary = writeResults(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}}, out, options.files);
+    summary = writeResults(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}, options.oracle}, out,
+                           options.files);
   } catch (const std::exception& e) {
     if (write_error.empty()) write_error = e.what();
-    summary = summarise(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}});
+    summary = summarise(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}, options.oracle});
   }
   if (!options.quiet) {
     std::cout << summaryTable(summary) << "-> " << log_file.string() << ", " << (out / "summary.json").string() << ", "

@@ -34,6 +34,7 @@ struct BatchOptions {
   bool quiet = false;   // no progress lines
   OutputFiles files;
   std::string shard;    // "i/N" when the inputs are one shard of a suite (selectShard)
+  bool oracle = false;  // the world model is the truth (`graspsim run --oracle`)
   std::string program;  // the graspsim binary that runs one episode
 };
 

@@ -106,7 +106,7 @@ std::string fmt(const char* format, double v) {
   return buf;
 }
 
-std::string points(double fraction) { return fmt("%+.1f points", 100 * fraction); }
+std::string points(double fraction) { return fmt("%.1f points", 100 * fraction); }
 
 json compareScenario(const std::string& name, const ResultSet& base, const ResultSet& cand,
                      const CompareOptions& options) {
@@ -166,7 +166,7 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
     out["newcombe95"] = {lo, hi};
     out["regressed_seeds"] = regressed_seeds;
     if (regressed > fixed && p < options.alpha)
-      reasons.push_back("the rate is lower by " + points(cand_rate - base_rate) + " with McNemar p = " +
+      reasons.push_back("the rate is " + points(base_rate - cand_rate) + " lower, McNemar p = " +
                         fmt("%.3g", p) + " < alpha " + fmt("%g", options.alpha));
     const double base_wall = medianWall(b, common), cand_wall = medianWall(c, common);
     out["wall_time_p50_s"] = {{"baseline", base_wall}, {"candidate", cand_wall}};
@@ -189,7 +189,7 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
     out["newcombe95"] = {lo, hi};
     out["regressed_seeds"] = json::array();
     if (cand_rate < base_rate && p < options.alpha)
-      reasons.push_back("the rate is lower by " + points(cand_rate - base_rate) + " with Fisher p = " + fmt("%.3g", p) +
+      reasons.push_back("the rate is " + points(base_rate - cand_rate) + " lower, Fisher p = " + fmt("%.3g", p) +
                         " < alpha " + fmt("%g", options.alpha));
   }
   out["p_value"] = p;

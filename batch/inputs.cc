@@ -7,6 +7,7 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 
@@ -62,7 +63,8 @@ struct Collector {
     all.erase(std::unique(all.begin(), all.end()), all.end());
   }
 
-  void addSuite(const std::string& suite, const YAML::Node& root) {
+  // `only`: --seeds, which keeps of each entry the seeds it also lists.
+  void addSuite(const std::string& suite, const YAML::Node& root, const std::optional<SeedSet>& only) {
     const fs::path dir = fs::absolute(suite).parent_path();
     if (root.size() == 0) errors.push_back(where(suite, root.Mark()) + ": error: the suite lists no scenarios");
     std::size_t i = 0;
@@ -90,6 +92,16 @@ struct Collector {
         continue;
       }
       const std::string path = entry["scenario"].as<std::string>("");
+      if (only) {
+        std::vector<uint64_t> kept;
+        std::set_intersection(seeds.seeds.begin(), seeds.seeds.end(), only->seeds.begin(), only->seeds.end(),
+                              std::back_inserter(kept));
+        if (kept.empty()) {
+          notes.push_back(where(suite, s.Mark()) + ": note: --seeds leaves suite entry " + key + " no seed; skipped");
+          continue;
+        }
+        seeds.seeds = std::move(kept);
+      }
       add((dir / path).string(), seeds, where(suite, entry["scenario"].Mark()));
     }
   }
@@ -146,7 +158,7 @@ BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std
       continue;
     }
     if (root.IsSequence()) {
-      c.addSuite(arg, root);
+      if (!seeds || scenario_seeds) c.addSuite(arg, root, scenario_seeds);
     } else if (!seeds) {
       c.errors.push_back(arg + ": error: a scenario argument needs --seeds (like --seeds 1-100)");
     } else if (scenario_seeds) {

@@ -42,7 +42,8 @@ struct BatchInputs {
 
 // Loads and validates every argument before anything runs. `seeds` (the --seeds option) gives
 // the seeds of scenario arguments and is required when there is one; suite entries give their
-// own. The same scenario file named twice runs the union of its seeds (with a note); two files
+// own, and `seeds`, when given, keeps of each only the seeds it also lists (a short run of a
+// suite: --seeds 1-10). The same scenario file named twice runs the union of its seeds (with a note); two files
 // with the same scenario name are an error. Throws BatchInputError with all errors.
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds);
 

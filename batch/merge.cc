@@ -35,6 +35,7 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
     std::map<std::string, std::string> first_dir;        // scenario -> the DIR that named it first
     std::map<std::pair<std::string, uint64_t>, std::string> owner;  // episode -> its DIR
     Records records;
+    std::string world_model;  // "perception" or "ground_truth" (--oracle), the same in every DIR
     for (const std::string& dir : dirs) {
       std::ifstream in(fs::path(dir) / "summary.json");
       if (!in) throw MergeError{(fs::path(dir) / "summary.json").string() + ": error: cannot read (not a batch directory?)"};
@@ -44,6 +45,11 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
       } catch (const json::exception& e) {
         throw MergeError{(fs::path(dir) / "summary.json").string() + ": error: not JSON: " + e.what()};
       }
+      const std::string world = summary.value("provenance", json::object()).value("world_model", "perception");
+      if (world_model.empty()) world_model = world;
+      if (world != world_model)
+        throw MergeError{dir + ": error: its episodes' world model is " + world + ", that of " + dirs.front() + " " +
+                         world_model + "; merge only batches of one kind"};
       for (const json& s : summary.value("scenarios", json::array())) {
         const std::string name = s.value("scenario", "");
         BatchEntry e{name, s.value("file", ""), s.value("sha256", ""), {}, {}};
@@ -108,6 +114,7 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
     RunInfo run;
     run.merged_from = dirs;
     run.workers = 0;
+    run.oracle = world_model == "ground_truth";
     const json summary = writeResults(inputs, records, run, out, files);
     if (!quiet) std::cout << summaryTable(summary) << "-> " << (out / "summary.json").string() << "\n";
     return 0;

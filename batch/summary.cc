@@ -125,6 +125,7 @@ json summarise(const BatchInputs& inputs, const Records& records, const RunInfo&
                      {"mujoco_version", mujocoVersion()},
                      {"scenario_sha256", hashes},
                      {"seeds", seeds},
+                     {"world_model", run.oracle ? "ground_truth" : "perception"},
                      {"workers", run.workers},
                      {"host", host},
                      {"date", utcNow()}};

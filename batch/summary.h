@@ -25,6 +25,7 @@ struct RunInfo {
   int ran = 0;          // episodes this run finished (a resumed batch ran fewer than it holds)
   std::string shard;    // "i/N" for a shard of a suite; empty for a whole batch
   std::vector<std::string> merged_from;  // `graspsim merge`: the batch directories
+  bool oracle = false;                   // the episodes' world model was the truth
 };
 
 // summary.json: a block per entry of `inputs` (its episodes in `records`) and the total, and

@@ -73,3 +73,8 @@ graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS gr
 graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch)
 graspsim_add_test(tools_batch_cli_test SOURCES tools/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 graspsim_runs_cli(tools_batch_cli_test)
+
+# A real one-node Slurm cluster runs the shards of a suite (root only; skips otherwise).
+add_test(NAME SlurmOneNodeCluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:graspsim>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmOneNodeCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

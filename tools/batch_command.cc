@@ -54,6 +54,7 @@ int batchCommand(const BatchArgs& args) {
   options.keep = keep;
   options.quiet = args.quiet;
   options.files = {args.junit, args.html, args.baseline};
+  options.oracle = args.oracle;
   if (shard) options.shard = std::to_string(shard->index) + "/" + std::to_string(shard->count);
   options.program = std::filesystem::read_symlink("/proc/self/exe").string();  // this graspsim
   return batch::runBatch(inputs, options);

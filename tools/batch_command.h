@@ -26,6 +26,7 @@ struct BatchArgs {
   std::string html;   // HTML report; empty: DIR/report.html
   std::string baseline;  // baseline file to write, or empty
   std::optional<std::string> shard;  // "i/N"
+  bool oracle = false;
 };
 
 // Validates every input first (all errors, exit 2), then runs batch::runBatch. Returns its

@@ -9,8 +9,9 @@
 //   graspsim compare BASELINE CANDIDATE [--alpha A] [--max-drop P] [--junit FILE] [--out FILE]
 //   graspsim merge DIR... --out DIR [--allow-missing] [--junit FILE] [--html FILE] [--write-baseline FILE]
 //
-// Exit codes: 0 success (perceive: it ran; plan: all solved), 1 the episode (a query) failed,
-// 2 bad input or usage, 3 an internal error.
+// Exit codes: 0 success (perceive: it ran; plan: all solved; batch: every episode ran; compare:
+// no regression), 1 the episode (a query) failed or compare found a regression, 2 bad input or
+// usage, 3 an internal error, 130 a batch interrupted.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -135,10 +136,11 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
   return result;
 }
 
-// `graspsim worker --keep K`, started by `graspsim batch`: reads "SEED<tab>DIR<tab>SCENARIO"
+// `graspsim worker --keep K [--oracle]`, started by `graspsim batch`: reads "SEED<tab>DIR<tab>SCENARIO"
 // lines on stdin, runs each episode into DIR (its stderr into DIR/stderr.txt), answers "done"
 // or "error: ..." a line on stdout, and exits at the end of its input.
-int worker(const std::string& keep) {
+int worker(const std::string& keep, bool oracle) {
+  const runner::WorldSource world = oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
   const Images images = keep == "all" ? Images::kAll : keep == "none" ? Images::kNone : Images::kFailures;
   std::map<std::string, sim::Scenario> scenarios;  // loaded once per worker
   std::string line;
@@ -167,7 +169,7 @@ int worker(const std::string& keep) {
       }
       it = scenarios.emplace(file, std::move(*loaded)).first;
     }
-    const bool ok = runInto(it->second, seed, runner::WorldSource::kPerception, dir, images).has_value();
+    const bool ok = runInto(it->second, seed, world, dir, images).has_value();
     std::cout << (ok ? "done" : "error: the episode could not run (its stderr says why)") << std::endl;
   }
   return kExitSuccess;
@@ -285,6 +287,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--junit", batch_args.junit,
                         "Also write JUnit XML: a testsuite per scenario, a testcase per seed");
   batch_cmd->add_option("--html", batch_args.html, "The HTML report (default: DIR/report.html)");
+  batch_cmd->add_flag("--oracle", batch_args.oracle,
+                      "Every episode as `graspsim run --oracle`: the planner is told the truth");
   batch_cmd->add_option("--shard", batch_args.shard,
                         "Run only shard I of N (0 <= I < N) of the episodes, for cluster arrays; "
                         "`graspsim merge` joins the shards");
@@ -325,6 +329,8 @@ int main(int argc, char** argv) {
   std::string worker_keep = "failures";
   CLI::App* worker_cmd = app.add_subcommand("worker", "")->group("");
   worker_cmd->add_option("--keep", worker_keep)->check(CLI::IsMember({"all", "failures", "none"}));
+  bool worker_oracle = false;
+  worker_cmd->add_flag("--oracle", worker_oracle);
 
   try {
     app.parse(argc, argv);
@@ -338,7 +344,7 @@ int main(int argc, char** argv) {
     if (batch_cmd->parsed()) return runner::batchCommand(batch_args);
     if (compare_cmd->parsed()) return runner::compareCommand(compare_args);
     if (merge_cmd->parsed()) return runner::mergeCommand(merge_args);
-    if (worker_cmd->parsed()) return worker(worker_keep);
+    if (worker_cmd->parsed()) return worker(worker_keep, worker_oracle);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.
     std::cerr << "graspsim: internal error: " << e.what() << "\n";

@@ -286,7 +286,7 @@ SmallBatch smallBatch() {
 
 TEST(SummaryTest, PerScenarioStatisticsMediansAndWhatIsMissing) {
   const SmallBatch b = smallBatch();
-  const nlohmann::json s = summarise(b.inputs, b.records, {2, 10.0, 3, "", {}});
+  const nlohmann::json s = summarise(b.inputs, b.records, {2, 10.0, 3, "", {}, false});
   const nlohmann::json& a = s["scenarios"][0];
   EXPECT_EQ(a["n"], 2);
   EXPECT_EQ(a["successes"], 1);
@@ -307,7 +307,7 @@ TEST(SummaryTest, PerScenarioStatisticsMediansAndWhatIsMissing) {
 
 TEST(ReportTest, EscapesWhatEpisodesSayAndLinksRelativeToTheReport) {
   const SmallBatch b = smallBatch();
-  const nlohmann::json s = summarise(b.inputs, b.records, {1, 1.0, 3, "", {}});
+  const nlohmann::json s = summarise(b.inputs, b.records, {1, 1.0, 3, "", {}, false});
   const std::string html = htmlReport(s, b.records, "/data/batch", "/data/reports/r.html");
   EXPECT_EQ(html.find("<script>"), std::string::npos);
   EXPECT_NE(html.find("moved &lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
@@ -322,7 +322,7 @@ TEST(ReportTest, EscapesWhatEpisodesSayAndLinksRelativeToTheReport) {
 // the baseline's folder; a future format version and a file that is no baseline are refused.
 TEST_F(InputsTest, BaselineFilesReadBackAndBadOnesAreRefused) {
   const SmallBatch b = smallBatch();
-  const nlohmann::json summary = summarise(b.inputs, b.records, {1, 1.0, 3, "", {}});
+  const nlohmann::json summary = summarise(b.inputs, b.records, {1, 1.0, 3, "", {}, false});
   std::vector<nlohmann::json> records;
   for (const auto& [k, r] : b.records) records.push_back(r);
   const std::string file = (dir_ / "baselines" / "base.json").string();

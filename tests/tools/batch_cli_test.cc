@@ -394,10 +394,46 @@ TEST_F(BatchCliTest, ShardsMergeIntoTheWholeBatchAndCompareCatchesARegression) {
   EXPECT_NE(bad.output.find("nothing: error: no such file or directory"), std::string::npos) << bad.output;
 }
 
-TEST_F(BatchCliTest, ResumeRefusesAChangedScenario) {
+// The project's own regression gate, short: 10 seeds of each scenario of the bundled suite
+// against the same seeds of the bundled baseline.
+TEST_F(BatchCliTest, TheRegressionSuiteOnTenSeedsPassesAgainstTheBundledBaseline) {
+  const fs::path out = dir_ / "regression";
+  const CliRun ran = runCli("batch suites/regression.yaml --seeds 1-10 --workers 2 --quiet --out " + out.string());
+  ASSERT_EQ(ran.exit_code, 0) << ran.output;
+  EXPECT_EQ(records(out).size(), 30u);
+  const CliRun compared = runCli("compare suites/baselines/regression.json " + out.string());
+  EXPECT_EQ(compared.exit_code, 0) << compared.output;
+  std::ifstream in(out / "compare.json");
+  const json c = json::parse(in);
+  ASSERT_EQ(c["scenarios"].size(), 3u);
+  for (const json& s : c["scenarios"]) {
+    EXPECT_EQ(s["seeds_compared"], 10) << s.dump();
+    EXPECT_EQ(s["regression"], false) << s.dump();
+  }
+}
+
+// On a terminal the progress is one line redrawn in place with a bar; in a log, whole lines.
+TEST_F(BatchCliTest, ProgressIsALiveBarOnATerminalAndLinesInALog) {
+  const std::string args = std::string(GRASPSIM_BINARY) + " batch scenarios/pick_cylinder.yaml --seeds 1-2 --workers 2 --out ";
+  // script(1) runs the batch on a pseudo-terminal.
+  const CliRun tty = shell("script -qec '" + args + (dir_ / "tty").string() + "' /dev/null");
+  ASSERT_EQ(tty.exit_code, 0) << tty.output;
+  EXPECT_NE(tty.output.find("\r[###############...............] 1/2 done"), std::string::npos) << tty.output;
+  EXPECT_NE(tty.output.find("\r[##############################] 2/2 done"), std::string::npos) << tty.output;
+  const CliRun log = runCli(std::string("batch scenarios/pick_cylinder.yaml --seeds 1-2 --workers 2 --out ") +
+                            (dir_ / "log").string());
+  ASSERT_EQ(log.exit_code, 0) << log.output;
+  EXPECT_EQ(log.output.find('\r'), std::string::npos) << log.output;
+  EXPECT_NE(log.output.find("batch: 2/2 done, 2 successes (100.0%"), std::string::npos) << log.output;
+}
+
+TEST_F(BatchCliTest, ResumeRefusesAChangedScenarioOrWorldModel) {
   const fs::path scenario = scenarioCopy(dir_, "pick", [](std::string&) {});
   const std::string args = "batch " + scenario.string() + " --seeds 1 --quiet --out " + (dir_ / "b").string();
   ASSERT_EQ(runCli(args).exit_code, 0);
+  const CliRun oracle = runCli(args + " --resume --oracle");  // the same seeds with another world model
+  EXPECT_EQ(oracle.exit_code, 2);
+  EXPECT_NE(oracle.output.find("resume with the same --oracle setting"), std::string::npos) << oracle.output;
   std::ofstream(scenario, std::ios::app) << "# edited\n";
   const CliRun r = runCli(args + " --resume");
   EXPECT_EQ(r.exit_code, 2);
