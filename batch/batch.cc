@@ -40,8 +40,13 @@ using nlohmann::json;
 constexpr const char* kEpisodes = "episodes.jsonl";
 constexpr std::size_t kStderrTail = 2000;  // bytes of a failed child's stderr kept in its record
 
-volatile std::sig_atomic_t g_interrupts = 0;  // Ctrl-C presses; the only state a handler may touch
-void onInterrupt(int) { g_interrupts = g_interrupts + 1; }
+// Ctrl-C presses and SIGTERMs (a cluster's time limit, `kill`), and the last of them: the only
+// state a handler may touch.
+volatile std::sig_atomic_t g_interrupts = 0, g_signal = 0;
+void onInterrupt(int sig) {
+  g_interrupts = g_interrupts + 1;
+  g_signal = sig;
+}
 
 struct Job {
   const BatchEntry* entry = nullptr;
@@ -197,7 +202,8 @@ Worker startWorker(const BatchOptions& options) {
     if (::getppid() != batch_pid) ::_exit(127);  // the batch died before that took effect
     ::dup2(in[0], STDIN_FILENO);
     ::dup2(out[1], STDOUT_FILENO);
-    ::signal(SIGINT, SIG_IGN);  // Ctrl-C is the batch's: the episode finishes, or is killed
+    ::signal(SIGINT, SIG_IGN);  // Ctrl-C and SIGTERM are the batch's: the episode finishes, or is killed
+    ::signal(SIGTERM, SIG_IGN);
     const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep),
                           options.oracle ? "--oracle" : nullptr, nullptr};
     ::execv(options.program.c_str(), const_cast<char* const*>(argv));
@@ -376,11 +382,14 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
     return 2;
   }
   g_interrupts = 0;
+  g_signal = 0;
   struct sigaction action {
   }, previous{};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
+  struct sigaction previous_term {};
   sigaction(SIGINT, &action, &previous);
+  sigaction(SIGTERM, &action, &previous_term);
 
   const auto batch_start = Clock::now();
   ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
@@ -426,7 +435,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
         if (assign(w, queue.front(), out)) queue.pop_front();
       }
     }
-    if (g_interrupts >= 2 && !killed) {  // a second Ctrl-C: stop the running episodes too
+    if (g_interrupts >= 2 && !killed) {  // a second Ctrl-C or SIGTERM: stop the running episodes too
       for (Worker& w : workers) {
         if (w.job) ::kill(w.pid, SIGKILL);
       }
@@ -511,6 +520,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   progress.update(records.size(), successes, true);
   progress.finish();
   sigaction(SIGINT, &previous, nullptr);
+  sigaction(SIGTERM, &previous_term, nullptr);
 
   const double batch_wall_s = std::chrono::duration<double>(Clock::now() - batch_start).count();
   json summary;
@@ -529,7 +539,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
     std::cerr << write_error << "\n";
     return 2;
   }
-  if (g_interrupts > 0) return 130;
+  if (g_interrupts > 0) return 128 + g_signal;  // 130 for Ctrl-C, 143 for SIGTERM
   return 0;
 }
 

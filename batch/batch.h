@@ -39,8 +39,9 @@ struct BatchOptions {
 };
 
 // Runs the batch; returns the exit code: 0 every episode ran (whatever its outcome), 2 bad
-// input or an unwritable DIR (reported on stderr), 130 interrupted (Ctrl-C; what finished is
-// kept and summarised).
+// input or an unwritable DIR (reported on stderr), 130 interrupted by Ctrl-C or 143 by SIGTERM
+// (no more episodes start, the running ones finish; what finished is kept and summarised; a
+// second signal kills the running episodes).
 int runBatch(const BatchInputs& inputs, const BatchOptions& options);
 
 // Writes DIR/summary.json, the HTML report, and the JUnit and baseline files when asked, each

@@ -4,6 +4,7 @@ find_package(nanoflann REQUIRED)
 
 add_library(graspsim_perception
   cloud.cc
+  cloud_io_error.cc
   clustering.cc
   cylinder.cc
   filters.cc

@@ -19,6 +19,9 @@ static_assert(std::endian::native == std::endian::little, "PCD binary reading as
   throw CloudIoError(path + (where.empty() ? "" : ":" + where) + ": error: " + what);
 }
 
+constexpr int kMaxFieldCount = 65536;           // values of one field in a point (PCL's largest is 308)
+constexpr size_t kMaxPointBytes = 1 << 20;      // bytes of one point record
+
 struct Field {
   std::string name;
   int size = 4;
@@ -92,7 +95,8 @@ void applyHeaderLine(const std::vector<std::string>& words, Header& header, cons
     checkCount("one count per field");
     for (size_t i = 0; i < n; ++i) {
       header.fields[i].count = parseInt(words[i + 1], path, line);
-      if (header.fields[i].count < 1) fail(path, where, "field count must be >= 1");
+      if (header.fields[i].count < 1 || header.fields[i].count > kMaxFieldCount)
+        fail(path, where, "field count must be in [1, " + std::to_string(kMaxFieldCount) + "]");
     }
   } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
     if (n != 1) fail(path, where, key + " takes one integer");
@@ -118,14 +122,23 @@ void finishHeader(Header& header, const std::string& path) {
   const std::string where = std::to_string(header.lines);
   if (header.fields.empty()) fail(path, where, "header has no FIELDS");
   if (header.width < 0 || header.height < 0) fail(path, where, "header lacks WIDTH or HEIGHT");
-  if (header.points < 0) header.points = (long long)header.width * header.height;
+  const long long cells = (long long)header.width * header.height;  // two ints: no overflow
+  if (cells > (long long)kMaxCloudPoints) {
+    fail(path, where, "WIDTH x HEIGHT " + std::to_string(header.width) + " x " + std::to_string(header.height) +
+                          " is more than the limit of " + std::to_string(kMaxCloudPoints) + " points");
+  }
+  if (header.points < 0) header.points = cells;
   if (header.points != (long long)header.width * header.height) {
     fail(path, where, "POINTS " + std::to_string(header.points) + " != WIDTH x HEIGHT " +
                           std::to_string(header.width) + " x " + std::to_string(header.height));
   }
   for (Field& field : header.fields) {
     field.offset = header.point_size;
-    header.point_size += size_t(field.size) * size_t(field.count);
+    header.point_size += size_t(field.size) * size_t(field.count);  // <= 8 x 65536 a field
+  }
+  if (header.point_size > kMaxPointBytes) {
+    fail(path, where, "a point of " + std::to_string(header.point_size) + " bytes is more than the limit of " +
+                          std::to_string(kMaxPointBytes));
   }
 }
 
@@ -172,13 +185,55 @@ std::array<uint8_t, 3> unpackRgb(uint32_t packed) {
   return {uint8_t(packed >> 16), uint8_t(packed >> 8), uint8_t(packed)};
 }
 
+// The cloud the header declares, allocated once the binary data was checked to hold it; ascii
+// points are appended as their lines are read.
 PointCloud emptyCloud(const Header& header, const Layout& layout) {
   PointCloud cloud;
   cloud.width = header.width;
   cloud.height = header.height;
+  if (header.data == DataFormat::kAscii) return cloud;
   cloud.points.resize(size_t(header.points));
   if (layout.rgb >= 0) cloud.colors.resize(size_t(header.points));
   return cloud;
+}
+
+// Refuses a header that declares more points than the data after it can hold, before the cloud
+// is allocated: binary data needs point_size bytes a point, binary_compressed gives at most 88
+// bytes of data per byte of LZF (a 3-byte back-reference copies at most 264 bytes).
+void checkDeclaredSize(const std::string& text, const Header& header, const std::string& path) {
+  const size_t available = text.size() - header.body_offset;
+  const size_t points = size_t(header.points);
+  const size_t needed = header.point_size * points;  // <= 2^20 x 5e7: no overflow
+  const std::string declared = "the header declares " + std::to_string(points) + " points";
+  switch (header.data) {
+    case DataFormat::kAscii:
+      break;  // read line by line, the cloud growing with the lines that are there
+    case DataFormat::kBinary:
+      if (available < needed) {
+        fail(path, "point " + std::to_string(available / header.point_size),
+             "file truncated (" + std::to_string(needed) + " data bytes expected, " + std::to_string(available) +
+                 " present)");
+      }
+      break;
+    case DataFormat::kBinaryCompressed: {
+      uint32_t sizes[2] = {0, 0};  // compressed, uncompressed
+      if (available < sizeof(sizes)) fail(path, "", "file truncated before the binary_compressed size words");
+      std::memcpy(sizes, text.data() + header.body_offset, sizeof(sizes));
+      if (sizes[1] != needed) {
+        fail(path, "", "binary_compressed holds " + std::to_string(sizes[1]) + " bytes, FIELDS x POINTS needs " +
+                           std::to_string(needed));
+      }
+      if (available - sizeof(sizes) < sizes[0]) {
+        fail(path, "", "file truncated (" + std::to_string(sizes[0]) + " compressed bytes declared, " +
+                           std::to_string(available - sizeof(sizes)) + " present)");
+      }
+      if (needed > 88 * size_t(sizes[0])) {
+        fail(path, "", "corrupt binary_compressed body: " + std::to_string(sizes[0]) + " bytes of LZF cannot hold " +
+                           std::to_string(needed));
+      }
+      break;
+    }
+  }
 }
 
 // Reads one ascii number from [p, end) after skipping blanks; false at end of line or on junk.
@@ -212,7 +267,8 @@ bool parseAsciiValue(const char*& p, const char* end, const Field& field, float&
 void readAscii(const std::string& text, const Header& header, const std::string& path, PointCloud& cloud,
                const Layout& layout) {
   size_t pos = header.body_offset;
-  for (size_t i = 0; i < cloud.points.size(); ++i) {
+  const size_t points = size_t(header.points);
+  for (size_t i = 0; i < points; ++i) {
     const int line = header.lines + int(i) + 1;
     if (pos >= text.size()) {
       fail(path, std::to_string(line), "file ends at point " + std::to_string(i) + " of " + std::to_string(header.points));
@@ -221,6 +277,8 @@ void readAscii(const std::string& text, const Header& header, const std::string&
     if (eol == std::string::npos) eol = text.size();
     const char* p = text.data() + pos;
     const char* end = text.data() + eol;
+    cloud.points.emplace_back(Eigen::Vector3f::Zero());
+    if (layout.rgb >= 0) cloud.colors.emplace_back();
     for (size_t f = 0; f < header.fields.size(); ++f) {
       for (int c = 0; c < header.fields[f].count; ++c) {
         float as_float = 0;
@@ -258,14 +316,8 @@ void extractFields(const uint8_t* data, const Layout& layout, PointCloud& cloud,
   }
 }
 
-void readBinary(const std::string& text, const Header& header, const std::string& path, PointCloud& cloud,
-                const Layout& layout) {
-  const size_t available = text.size() - header.body_offset;
-  const size_t needed = header.point_size * cloud.points.size();
-  if (available < needed) {
-    fail(path, "point " + std::to_string(available / header.point_size),
-         "file truncated (" + std::to_string(needed) + " data bytes expected, " + std::to_string(available) + " present)");
-  }
+void readBinary(const std::string& text, const Header& header, PointCloud& cloud, const Layout& layout) {
+  // checkDeclaredSize: the data holds every point.
   const auto* data = reinterpret_cast<const uint8_t*>(text.data() + header.body_offset);
   extractFields(data, layout, cloud,
                 [&](int f, size_t i) { return i * header.point_size + header.fields[size_t(f)].offset; });
@@ -273,19 +325,10 @@ void readBinary(const std::string& text, const Header& header, const std::string
 
 void readBinaryCompressed(const std::string& text, const Header& header, const std::string& path,
                           PointCloud& cloud, const Layout& layout) {
-  const size_t available = text.size() - header.body_offset;
-  uint32_t sizes[2] = {0, 0};  // compressed, uncompressed
-  if (available < sizeof(sizes)) fail(path, "", "file truncated before the binary_compressed size words");
+  uint32_t sizes[2] = {0, 0};  // compressed, uncompressed; checked by checkDeclaredSize
   std::memcpy(sizes, text.data() + header.body_offset, sizeof(sizes));
-  const size_t expected = header.point_size * cloud.points.size();
-  if (sizes[1] != expected) {
-    fail(path, "", "binary_compressed holds " + std::to_string(sizes[1]) + " bytes, FIELDS x POINTS needs " +
-                       std::to_string(expected));
-  }
-  if (available - sizeof(sizes) < sizes[0]) {
-    fail(path, "", "file truncated (" + std::to_string(sizes[0]) + " compressed bytes declared, " +
-                       std::to_string(available - sizeof(sizes)) + " present)");
-  }
+  const size_t expected = sizes[1];
+  if (expected == 0) return;  // no points
   std::vector<uint8_t> raw(expected);
   const auto* compressed = reinterpret_cast<const uint8_t*>(text.data() + header.body_offset + sizeof(sizes));
   if (lzfDecompress(compressed, sizes[0], raw.data(), raw.size()) != long(expected)) {
@@ -303,15 +346,17 @@ void readBinaryCompressed(const std::string& text, const Header& header, const s
 }  // namespace
 
 PointCloud readPcd(const std::string& path) {
+  checkCloudFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "", "cannot open for reading");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const Header header = readHeader(text, path);
   const Layout layout = findLayout(header, path);
+  checkDeclaredSize(text, header, path);
   PointCloud cloud = emptyCloud(header, layout);
   switch (header.data) {
     case DataFormat::kAscii: readAscii(text, header, path, cloud, layout); break;
-    case DataFormat::kBinary: readBinary(text, header, path, cloud, layout); break;
+    case DataFormat::kBinary: readBinary(text, header, cloud, layout); break;
     case DataFormat::kBinaryCompressed: readBinaryCompressed(text, header, path, cloud, layout); break;
   }
   return cloud;

@@ -1,8 +1,11 @@
 #include "perception/ply_io.h"
 
 #include <bit>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <vector>
 
@@ -67,14 +70,15 @@ double decode(ScalarType type, const char* bytes) {
 
 struct Property {
   std::string name;
-  ScalarType type = ScalarType::kFloat32;
+  ScalarType type = ScalarType::kFloat32;  // a list's item type
+  bool list = false;
+  ScalarType count_type = ScalarType::kUint8;  // a list's length type
 };
 
 struct Element {
   std::string name;
   size_t count = 0;
   std::vector<Property> properties;
-  bool has_list = false;  // list properties make records variable-sized: only skippable in ascii
 };
 
 struct Header {
@@ -82,6 +86,16 @@ struct Header {
   std::vector<Element> elements;
   int line = 0;  // lines consumed by the header, so body errors can name their line
 };
+
+// A count of PLY elements: digits only ("1.5", "2300abc" and "-1" are errors).
+size_t parseCount(const std::string& word, const std::string& path, const std::string& where) {
+  size_t value = 0;
+  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (word.empty() || ec != std::errc() || end != word.data() + word.size()) {
+    fail(path, where, "element count '" + word + "' is not a whole number");
+  }
+  return value;
+}
 
 Header readHeader(std::istream& in, const std::string& path) {
   Header header;
@@ -95,32 +109,40 @@ Header readHeader(std::istream& in, const std::string& path) {
   if (line != "ply") fail(path, "1", "not a PLY file (first line is not 'ply')");
   bool have_format = false;
   for (next(); line != "end_header"; next()) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
+    std::istringstream in_words(line);
+    const std::vector<std::string> words{std::istream_iterator<std::string>(in_words),
+                                         std::istream_iterator<std::string>()};
+    const std::string keyword = words.empty() ? "" : words[0];
     const std::string where = std::to_string(header.line);
     if (keyword == "format") {
-      std::string format;
-      words >> format;
+      const std::string format = words.size() > 1 ? words[1] : "";
       if (format == "binary_little_endian") header.binary = true;
       else if (format != "ascii") fail(path, where, "unsupported format '" + format + "' (ascii, binary_little_endian)");
       have_format = true;
     } else if (keyword == "element") {
-      Element element;
-      long long count = -1;
-      if (!(words >> element.name >> count) || count < 0) fail(path, where, "malformed element line");
-      element.count = size_t(count);
+      if (words.size() != 3) fail(path, where, "malformed element line (element NAME COUNT)");
+      Element element{words[1], parseCount(words[2], path, where), {}};
+      if (element.name == "vertex") {
+        for (const Element& e : header.elements)
+          if (e.name == "vertex") fail(path, where, "a second 'vertex' element");
+        if (element.count > kMaxCloudPoints) {
+          fail(path, where, std::to_string(element.count) + " vertices, more than the limit of " +
+                                std::to_string(kMaxCloudPoints));
+        }
+      }
       header.elements.push_back(element);
     } else if (keyword == "property") {
       if (header.elements.empty()) fail(path, where, "property before any element");
-      std::string type_name, name;
-      words >> type_name;
-      if (type_name == "list") {
-        header.elements.back().has_list = true;
-        continue;
-      }
       Property property;
-      if (!(words >> property.name) || !parseScalarType(type_name, property.type)) {
+      const bool list = words.size() > 1 && words[1] == "list";
+      if (list && words.size() == 5 && parseScalarType(words[2], property.count_type) &&
+          parseScalarType(words[3], property.type) && property.count_type != ScalarType::kFloat32 &&
+          property.count_type != ScalarType::kFloat64) {
+        property.list = true;
+        property.name = words[4];
+      } else if (!list && words.size() == 3 && parseScalarType(words[1], property.type)) {
+        property.name = words[2];
+      } else {
         fail(path, where, "malformed property line '" + line + "'");
       }
       header.elements.back().properties.push_back(property);
@@ -143,7 +165,9 @@ VertexLayout vertexLayout(const Element& vertex, const std::string& path) {
   VertexLayout layout;
   for (size_t c = 0; c < vertex.properties.size(); ++c) {
     for (int w = 0; w < 6; ++w) {
-      if (vertex.properties[c].name == kWanted[w]) layout.column[w] = int(c);
+      if (vertex.properties[c].name != kWanted[w]) continue;
+      if (vertex.properties[c].list) fail(path, "", "vertex property '" + vertex.properties[c].name + "' is a list");
+      layout.column[w] = int(c);
     }
   }
   if (layout.column[0] < 0 || layout.column[1] < 0 || layout.column[2] < 0) {
@@ -152,16 +176,26 @@ VertexLayout vertexLayout(const Element& vertex, const std::string& path) {
   return layout;
 }
 
-void storeVertex(const double* values, const VertexLayout& layout, PointCloud& cloud, size_t i) {
-  cloud.points[i] = Eigen::Vector3f(float(values[layout.column[0]]), float(values[layout.column[1]]),
-                                    float(values[layout.column[2]]));
+// Appends vertex `values` (one per property; a list's is unused) to the cloud.
+void appendVertex(const std::vector<double>& values, const VertexLayout& layout, PointCloud& cloud) {
+  cloud.points.emplace_back(float(values[size_t(layout.column[0])]), float(values[size_t(layout.column[1])]),
+                            float(values[size_t(layout.column[2])]));
   if (layout.has_color()) {
-    cloud.colors[i] = {uint8_t(values[layout.column[3]]), uint8_t(values[layout.column[4]]),
-                       uint8_t(values[layout.column[5]])};
+    cloud.colors.push_back({uint8_t(values[size_t(layout.column[3])]), uint8_t(values[size_t(layout.column[4])]),
+                            uint8_t(values[size_t(layout.column[5])])});
   }
 }
 
-void readAsciiBody(std::istream& in, const Header& header, const std::string& path, PointCloud& cloud) {
+// A list's length as read from the file: a whole number no larger than what is left to read.
+size_t listLength(double value, size_t limit, const std::string& path, const std::string& where) {
+  if (!(value >= 0) || value != std::floor(value) || value > double(limit)) {
+    fail(path, where, "list length " + std::to_string(value) + " is not a count the file can hold");
+  }
+  return size_t(value);
+}
+
+void readAsciiBody(std::istream& in, const Header& header, const std::string& path, size_t file_size,
+                   PointCloud& cloud) {
   int line_number = header.line;
   std::string line;
   std::vector<double> values;
@@ -170,50 +204,60 @@ void readAsciiBody(std::istream& in, const Header& header, const std::string& pa
     const VertexLayout layout = is_vertex ? vertexLayout(element, path) : VertexLayout{};
     for (size_t i = 0; i < element.count; ++i) {
       ++line_number;
+      const std::string where = std::to_string(line_number);
       if (!std::getline(in, line)) {
-        fail(path, std::to_string(line_number), "file ends at " + element.name + " " + std::to_string(i) +
-                                                     " of " + std::to_string(element.count));
+        fail(path, where, "file ends at " + element.name + " " + std::to_string(i) + " of " +
+                              std::to_string(element.count));
       }
       if (!is_vertex) continue;
       std::istringstream words(line);
       values.assign(element.properties.size(), 0.0);
-      for (double& v : values) {
-        if (!(words >> v)) fail(path, std::to_string(line_number), "vertex " + std::to_string(i) + ": expected " +
-                                                                       std::to_string(values.size()) + " numbers");
+      for (size_t c = 0; c < values.size(); ++c) {
+        if (!(words >> values[c])) {
+          fail(path, where, "vertex " + std::to_string(i) + ": expected a number for '" + element.properties[c].name + "'");
+        }
+        if (!element.properties[c].list) continue;
+        const size_t n = listLength(values[c], file_size, path, where);  // skip the list's items
+        for (size_t k = 0; k < n; ++k) {
+          double item = 0;
+          if (!(words >> item)) fail(path, where, "vertex " + std::to_string(i) + ": list '" +
+                                                       element.properties[c].name + "' is shorter than its length");
+        }
       }
-      storeVertex(values.data(), layout, cloud, i);
+      std::string extra;
+      if (words >> extra) fail(path, where, "vertex " + std::to_string(i) + ": more values than the header declares");
+      appendVertex(values, layout, cloud);
     }
     if (is_vertex) return;  // later elements (faces ...) are not needed
   }
 }
 
-void readBinaryBody(std::istream& in, const Header& header, const std::string& path, PointCloud& cloud) {
-  std::vector<char> record;
+void readBinaryBody(std::istream& in, const Header& header, const std::string& path, size_t file_size,
+                    PointCloud& cloud) {
+  char bytes[8];
   std::vector<double> values;
   for (const Element& element : header.elements) {
     const bool is_vertex = element.name == "vertex";
-    if (element.has_list) fail(path, "", "binary element '" + element.name + "' with list properties before the vertices");
-    size_t record_size = 0;
-    for (const Property& p : element.properties) record_size += byteSize(p.type);
-    if (!is_vertex) {
-      in.seekg(std::streamoff(record_size * element.count), std::ios::cur);
-      continue;
-    }
-    const VertexLayout layout = vertexLayout(element, path);
-    record.resize(record_size);
+    const VertexLayout layout = is_vertex ? vertexLayout(element, path) : VertexLayout{};
     values.resize(element.properties.size());
+    const auto read = [&](ScalarType type, size_t i) {
+      if (!in.read(bytes, std::streamsize(byteSize(type)))) {
+        fail(path, element.name + " " + std::to_string(i), "file truncated (" + std::to_string(element.count) + " " +
+                                                                element.name + " records declared)");
+      }
+      return decode(type, bytes);
+    };
     for (size_t i = 0; i < element.count; ++i) {
-      if (!in.read(record.data(), std::streamsize(record_size))) {
-        fail(path, "vertex " + std::to_string(i), "file truncated (" + std::to_string(element.count) + " vertices declared)");
-      }
-      size_t offset = 0;
       for (size_t c = 0; c < values.size(); ++c) {
-        values[c] = decode(element.properties[c].type, record.data() + offset);
-        offset += byteSize(element.properties[c].type);
+        const Property& p = element.properties[c];
+        values[c] = read(p.list ? p.count_type : p.type, i);
+        if (!p.list) continue;
+        const size_t n = listLength(values[c], file_size, path, element.name + " " + std::to_string(i));
+        in.seekg(std::streamoff(n * byteSize(p.type)), std::ios::cur);  // past the end: the next read fails
       }
-      storeVertex(values.data(), layout, cloud, i);
+      if (is_vertex) appendVertex(values, layout, cloud);
     }
-    return;
+    if (is_vertex) return;
   }
 }
 
@@ -239,6 +283,7 @@ void writePly(const std::string& path, const PointCloud& cloud) {
 }
 
 PointCloud readPly(const std::string& path) {
+  const size_t file_size = size_t(checkCloudFile(path));
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "", "cannot open for reading");
   const Header header = readHeader(in, path);
@@ -248,13 +293,13 @@ PointCloud readPly(const std::string& path) {
   }
   if (vertex == nullptr) fail(path, "", "no 'vertex' element");
 
+  // The cloud grows with the vertices actually read: a count the file cannot hold ends in a
+  // "file ends" or "truncated" error, not in an allocation of what it declares.
   PointCloud cloud;
   cloud.width = int(vertex->count);
   cloud.height = 1;
-  cloud.points.resize(vertex->count);
-  if (vertexLayout(*vertex, path).has_color()) cloud.colors.resize(vertex->count);
-  if (header.binary) readBinaryBody(in, header, path, cloud);
-  else readAsciiBody(in, header, path, cloud);
+  if (header.binary) readBinaryBody(in, header, path, file_size, cloud);
+  else readAsciiBody(in, header, path, file_size, cloud);
   return cloud;
 }
 

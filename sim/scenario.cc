@@ -122,10 +122,10 @@ void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
     Fields base(p, *base_node, "robot.base");
     if (base.isMap()) {
       base.allowOnly({"position", "yaw_deg"});
-      if (const auto pos = base.numbers<3>("position")) {
+      if (const auto pos = base.numbers<3>("position", kWorldCoordinate)) {
         robot.base_position = Eigen::Vector3d((*pos)[0], (*pos)[1], (*pos)[2]);
       }
-      assign(robot.base_yaw_deg, base.number("yaw_deg"));
+      assign(robot.base_yaw_deg, base.number("yaw_deg", kAngleDeg));
     }
   }
   assign(robot.home, f.numbers<6>("home", kAnyValue, kRequired));
@@ -149,10 +149,24 @@ bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table) {
               {{"friction", "is not a table setting: an object's 'friction' is the friction of its contacts with "
                             "the table and the pads"}});
   table.loc = p.loc(n.Mark());
-  assign(table.size, f.numbers<2>("size", kPositive));
-  assign(table.center_xy, f.numbers<2>("center"));
-  assign(table.height, f.number("height"));
+  assign(table.size, f.numbers<2>("size", kTableSide));
+  assign(table.center_xy, f.numbers<2>("center", kWorldCoordinate));
+  assign(table.height, f.number("height", kWorldCoordinate));
   return p.errorCount() == errors_before;
+}
+
+// A base below the table top, inside its footprint, puts the arm in the table: every motion
+// collides, and the planner searched until its budget (issue 16).
+void checkBaseAboveTable(Parser& p, const RobotSpec& robot, const TableSpec& table) {
+  const Eigen::Vector3d& b = robot.base_position;
+  const bool over = std::abs(b.x() - table.center_xy[0]) < table.size[0] / 2 &&
+                    std::abs(b.y() - table.center_xy[1]) < table.size[1] / 2;
+  if (over && b.z() < table.height - 1e-9) {
+    std::ostringstream m;
+    m << "the robot base at z = " << b.z() << " m is below the table top (z = " << table.height
+      << " m) and inside its footprint; mount the robot on the table (base z >= table height) or beside it";
+    p.error(robot.loc, m.str());
+  }
 }
 
 std::optional<ShapeKind> parseShape(Parser& p, Fields& f) {
@@ -193,10 +207,10 @@ Misplaced misplacedShapeKeys(std::optional<ShapeKind> shape) {
 
 void parseObjectSize(Fields& f, std::optional<ShapeKind> shape, ObjectSpec& o) {
   if (shape == ShapeKind::kCylinder) {
-    assign(o.radius, f.distribution("radius", kPositive, kRequired));
-    assign(o.height, f.distribution("height", kPositive, kRequired));
+    assign(o.radius, f.distribution("radius", kObjectRadius, kRequired));
+    assign(o.height, f.distribution("height", kObjectLength, kRequired));
   } else if (shape == ShapeKind::kBox) {
-    if (const auto size = f.distributions<3>("size", kPositive, kRequired)) {
+    if (const auto size = f.distributions<3>("size", kObjectLength, kRequired)) {
       o.size_xy = {(*size)[0], (*size)[1]};
       o.height = (*size)[2];
     }
@@ -248,16 +262,16 @@ void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const 
   Fields f(p, n, path);
   if (!f.isMap()) return;
   o.loc = p.loc(n.Mark());
-  assign(o.name, f.text("name", kRequired));
+  assign(o.name, f.name("name", kRequired));
   const std::optional<ShapeKind> shape = parseShape(p, f);
   f.allowOnly(objectKeys(shape), misplacedShapeKeys(shape));
   if (shape) o.shape = *shape;
   parseObjectSize(f, shape, o);
-  assign(o.mass, f.distribution("mass", kPositive, kRequired));
+  assign(o.mass, f.distribution("mass", kObjectMass, kRequired));
   o.friction = Distribution::fixed(1.0);
-  assign(o.friction, f.distribution("friction", kPositive));
-  assign(o.xy, f.distributions<2>("position", kAnyValue, kRequired));
-  assign(o.yaw_deg, f.distribution("yaw_deg"));
+  assign(o.friction, f.distribution("friction", kFriction));
+  assign(o.xy, f.distributions<2>("position", kWorldCoordinate, kRequired));
+  assign(o.yaw_deg, f.distribution("yaw_deg", kAngleDeg));
   if (const auto rgba = f.numbers<4>("color", kUnit)) {
     for (size_t i = 0; i < 4; ++i) o.rgba[i] = static_cast<float>((*rgba)[i]);
   }
@@ -389,13 +403,13 @@ void parseCamera(Parser& p, const YAML::Node& n, const std::string& path, Camera
   f.allowOnly({"name", "resolution", "fovy_deg", "position", "look_at", "quaternion", "near", "far",
                "shadows", "noise"});
   c.loc = p.loc(n.Mark());
-  assign(c.name, f.text("name", kRequired));
+  assign(c.name, f.name("name", kRequired));
   if (const auto res = f.integers<2>("resolution", kPixels, kRequired)) {
     c.width = static_cast<int>((*res)[0]);
     c.height = static_cast<int>((*res)[1]);
   }
   assign(c.fovy_deg, f.number("fovy_deg", kFieldOfView, kRequired));
-  const auto position = f.distributions<3>("position", kAnyValue, kRequired);
+  const auto position = f.distributions<3>("position", kWorldCoordinate, kRequired);
   assign(c.position, position);
   parseCameraOrientation(p, f, c, position.has_value());
   const auto near = f.number("near", kPositive);
@@ -530,7 +544,7 @@ std::optional<PlaceSpec> parsePlace(Parser& p, const YAML::Node& n, const TableS
       if (x && y && table) checkRegionOnTable(p, *region, *table, place);
     }
   }
-  assign(place.yaw_deg, f.distribution("yaw_deg"));
+  assign(place.yaw_deg, f.distribution("yaw_deg", kAngleDeg));
   assign(place.tolerance, f.number("tolerance", kPositive));
   assign(place.max_tilt_deg, f.number("max_tilt_deg", kTiltDeg));
   return place;
@@ -620,12 +634,18 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "task", "success",
                "budgets"});
   s.name = std::filesystem::path(p.file()).stem().string();
-  assign(s.name, f.text("name"));
+  assign(s.name, f.name("name"));
   if (const auto n = f.get("seed")) assign(s.seed, parseSeed(p, *n));
-  if (const auto n = f.get("robot", kRequired)) parseRobot(p, *n, s.robot);
+  const size_t errors_before_robot = p.errorCount();
+  bool robot_ok = false;
+  if (const auto n = f.get("robot", kRequired)) {
+    parseRobot(p, *n, s.robot);
+    robot_ok = p.errorCount() == errors_before_robot;
+  }
   if (const auto n = f.get("gripper")) parseGripper(p, *n, s.gripper);
   bool table_ok = false;
   if (const auto n = f.get("table", kRequired)) table_ok = parseTable(p, *n, s.table);
+  if (table_ok && robot_ok) checkBaseAboveTable(p, s.robot, s.table);
   if (const auto n = f.get("objects", kRequired)) {
     parseObjects(p, *n, table_ok ? &s.table : nullptr, s.objects);
   }
@@ -641,11 +661,15 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
 
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& file_name) {
-  Parser p(file_name);
+  Parser p(file_name, yaml_text);
   Scenario s;
   s.file = file_name;
   try {
-    parseRoot(p, YAML::Load(yaml_text), s);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
+    if (documents.size() > 1) {
+      p.error(documents[1].Mark(), "a second YAML document ('---'); a scenario is one document");
+    }
+    parseRoot(p, documents.empty() ? YAML::Node() : documents[0], s);
   } catch (const YAML::ParserException& e) {
     p.error(e.mark, "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -657,11 +681,18 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file_nam
 }
 
 Scenario loadScenario(const std::string& path) {
+  constexpr std::uintmax_t kMaxScenarioBytes = 16 << 20;  // scenarios are a few kB
   std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!std::filesystem::is_regular_file(path, ec) || !in) {
-    throw ScenarioError({path + ": error: cannot read the scenario file"});
+  // Checked before opening: opening a FIFO without a writer would block.
+  if (!std::filesystem::exists(path, ec)) throw ScenarioError({path + ": error: no such scenario file"});
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ScenarioError({path + ": error: not a regular file (a directory, FIFO or device)"});
   }
+  if (std::filesystem::file_size(path, ec) > kMaxScenarioBytes) {
+    throw ScenarioError({path + ": error: more than 16 MB; a scenario is a few kB of YAML"});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({path + ": error: cannot read the scenario file"});
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError({path + ": error: cannot read the scenario file"});

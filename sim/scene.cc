@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <set>
 #include <sstream>
 
 namespace graspsim::sim {
@@ -29,6 +31,21 @@ std::string rgba(const std::array<float, 4>& c) {
   return num(c[0]) + " " + num(c[1]) + " " + num(c[2]) + " " + num(c[3]);
 }
 
+// Text for a double-quoted XML attribute. Names are validated identifiers already; paths are not.
+std::string attr(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out.push_back(c);
+    }
+  }
+  return out;
+}
+
 // The parts of the scene that are not the robot: options, lights, table, objects, cameras.
 std::string composeXml(const SceneInstance& inst) {
   const Scenario& sc = *inst.scenario;
@@ -42,8 +59,8 @@ std::string composeXml(const SceneInstance& inst) {
                                   sc.table.height + inst.table_top_padding - table_thickness / 2);
 
   std::ostringstream x;
-  x << "<mujoco model=\"graspsim_" << sc.name << "\">\n"
-    << "  <include file=\"" << sc.robot.model << "\"/>\n"
+  x << "<mujoco model=\"graspsim_" << attr(sc.name) << "\">\n"
+    << "  <include file=\"" << attr(sc.robot.model) << "\"/>\n"
     // 1 kHz; elliptic cones and noslip iterations keep held objects from creeping.
     << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"3\"/>\n"
     << "  <size nconmax=\"200\" njmax=\"1000\"/>\n"
@@ -66,10 +83,10 @@ std::string composeXml(const SceneInstance& inst) {
 
   for (const ObjectInstance& o : inst.objects) {
     const Eigen::Quaterniond q(o.X_WO.rotation());
-    x << "    <body name=\"" << o.name << "\" pos=\"" << vec(o.X_WO.translation()) << "\" quat=\""
+    x << "    <body name=\"" << attr(o.name) << "\" pos=\"" << vec(o.X_WO.translation()) << "\" quat=\""
       << quat(q) << "\">\n";
-    if (!o.fixed) x << "      <freejoint name=\"" << o.name << "\"/>\n";
-    x << "      <geom name=\"" << o.name << "\" ";
+    if (!o.fixed) x << "      <freejoint name=\"" << attr(o.name) << "\"/>\n";
+    x << "      <geom name=\"" << attr(o.name) << "\" ";
     if (o.shape == ShapeKind::kCylinder) {
       x << "type=\"cylinder\" size=\"" << num(o.radius) << " " << num(o.height / 2) << "\"";
     } else {
@@ -85,7 +102,7 @@ std::string composeXml(const SceneInstance& inst) {
     // MuJoCo cameras look along -z with y up; the optical frame has z forward and y down.
     const Eigen::Matrix3d R = c.X_WC.rotation();
     const Eigen::Vector3d x_axis = R.col(0), y_axis = -R.col(1);
-    x << "    <camera name=\"" << c.name << "\" pos=\"" << vec(c.X_WC.translation())
+    x << "    <camera name=\"" << attr(c.name) << "\" pos=\"" << vec(c.X_WC.translation())
       << "\" xyaxes=\"" << vec(x_axis) << " " << vec(y_axis) << "\" fovy=\"" << num(c.fovy_deg)
       << "\"/>\n";
   }
@@ -100,7 +117,7 @@ std::string composeXml(const SceneInstance& inst) {
     if (!any) x << "  <contact>\n";
     any = true;
     for (const char* other : {kPadLeftGeom, kPadRightGeom, kTableGeom}) {
-      x << "    <pair geom1=\"" << other << "\" geom2=\"" << o.name << "\"/>\n";
+      x << "    <pair geom1=\"" << other << "\" geom2=\"" << attr(o.name) << "\"/>\n";
     }
   }
   if (any) x << "  </contact>\n";
@@ -194,6 +211,46 @@ SceneIds resolveIds(const mjModel* m, const SceneInstance& inst) {
 
 }  // namespace
 
+namespace {
+
+// After MuJoCo's "repeated name in ... array" (which names neither the name nor the file): the
+// object or camera whose name the robot model or the scene (the table and floor geoms) already
+// uses, as the scenario's error at that name's YAML line; nullopt when it is none of them.
+std::optional<std::string> nameClash(const SceneInstance& instance, const std::string& error) {
+  if (error.find("repeated name") == std::string::npos) return std::nullopt;
+  const Scenario& sc = *instance.scenario;
+  char robot_error[1024] = "";
+  mjModel* robot = mj_loadXML(sc.robot.model.c_str(), nullptr, robot_error, sizeof robot_error);
+  if (robot == nullptr) return std::nullopt;
+  const auto names = [robot](std::initializer_list<std::pair<mjtObj, int>> types) {
+    std::set<std::string> out;
+    for (const auto& [type, count] : types) {
+      for (int id = 0; id < count; ++id) {
+        if (const char* name = mj_id2name(robot, type, id)) out.insert(name);
+      }
+    }
+    return out;
+  };
+  std::set<std::string> taken =
+      names({{mjOBJ_BODY, robot->nbody}, {mjOBJ_JOINT, robot->njnt}, {mjOBJ_GEOM, robot->ngeom}});
+  const std::set<std::string> cameras = names({{mjOBJ_CAMERA, robot->ncam}});
+  mj_deleteModel(robot);
+  taken.insert({"table", "floor"});
+  const std::string why = "' is also the name of a part of the robot model (" + sc.robot.model +
+                          ") or of the scene (the table and floor); names must be unique in the compiled model";
+  for (const ObjectInstance& o : instance.objects) {
+    if (taken.count(o.name) && o.spec >= 0 && o.spec < static_cast<int>(sc.objects.size())) {
+      return sc.objects[static_cast<std::size_t>(o.spec)].loc.str() + ": error: object name '" + o.name + why;
+    }
+  }
+  for (const CameraSpec& c : sc.cameras) {
+    if (cameras.count(c.name)) return c.loc.str() + ": error: camera name '" + c.name + why;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   if (instance.scenario == nullptr) throw SceneError("scene instance has no scenario");
   std::shared_ptr<Scene> scene(new Scene());
@@ -212,6 +269,7 @@ std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   scene->model_ = mj_loadXML(kName, &vfs, error, sizeof error);
   mj_deleteVFS(&vfs);
   if (scene->model_ == nullptr) {
+    if (const std::optional<std::string> clash = nameClash(instance, error)) throw SceneError(*clash);
     throw SceneError(instance.scenario->file + ": error: the scene does not compile (robot model " +
                      instance.scenario->robot.model + "): " + error);
   }

@@ -117,10 +117,23 @@ class StageParser {
       p_.error(n.Mark(), keyName(path) + " must be a non-empty list of stages, got " + got);
       return;
     }
+    if (++depth_ > kMaxDepth) {
+      p_.error(n.Mark(), keyName(path) + ": stages nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      --depth_;
+      return;
+    }
     for (const YAML::Node& element : n) {
+      // YAML aliases can repeat a subtree without copying it: a few lines can name 10^9 stages.
+      if (++count_ > kMaxStages) {
+        if (count_ == kMaxStages + 1)
+          p_.error(element.Mark(), keyName(path) + ": the task has more than " + std::to_string(kMaxStages) +
+                                       " stages (a YAML alias repeated?)");
+        break;
+      }
       StageSpec& s = out.emplace_back();
       stage(element, path + "[" + std::to_string(out.size() - 1) + "]", s, parent);
     }
+    --depth_;
   }
 
  private:
@@ -360,8 +373,13 @@ class StageParser {
     return out;
   }
 
+  static constexpr std::size_t kMaxStages = 1000;  // a real task has tens
+  static constexpr int kMaxDepth = 32;
+
   Parser& p_;
   bool has_place_;
+  std::size_t count_ = 0;  // stages seen in the whole tree
+  int depth_ = 0;
 };
 
 }  // namespace

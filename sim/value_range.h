@@ -30,6 +30,19 @@ inline constexpr Range kUnit{0.0, 1.0, false, false};
 inline constexpr Range kFraction{0.0, 1.0, false, true};
 inline constexpr Range kForce{0.0, 100.0, true, false};  // the gripper model's limit
 inline constexpr Range kFieldOfView{0.0, 180.0, true, true};
-inline constexpr Range kPixels{0.0, 65536.0, true, false};  // keeps width/height in an int
+// Image sides: OSMesa's offscreen buffer fails beyond a few thousand pixels (16384 did), and a
+// 4K sensor is 3840 wide.
+inline constexpr Range kPixels{1.0, 4096.0, false, false};
+
+// Physical bounds, so that nothing that passes validation fails in MuJoCo (a mass below
+// mjMINVAL) or sends the planner into a search it cannot finish (a table 1e9 m up). They are
+// the scale of a table-top grasp, with room.
+inline constexpr Range kObjectRadius{0.001, 1.0, false, false};  // m
+inline constexpr Range kObjectLength{0.002, 2.0, false, false};  // m: a height or a box side
+inline constexpr Range kObjectMass{0.001, 100.0, false, false};  // kg
+inline constexpr Range kFriction{0.0, 10.0, true, false};        // sliding coefficient
+inline constexpr Range kTableSide{0.05, 10.0, false, false};     // m
+inline constexpr Range kWorldCoordinate{-10.0, 10.0, false, false};  // m: positions in the cell
+inline constexpr Range kAngleDeg{-720.0, 720.0, false, false};       // yaw angles
 
 }  // namespace graspsim::sim

@@ -55,8 +55,13 @@ std::string describe(const YAML::Node& n) {
       return "a sequence";
     case YAML::NodeType::Map:
       return "a map";
-    case YAML::NodeType::Scalar:
-      return "the scalar '" + n.Scalar() + "'";
+    case YAML::NodeType::Scalar: {
+      // An error quotes a long value's start, not megabytes of it.
+      constexpr std::size_t kQuoted = 60;
+      const std::string& v = n.Scalar();
+      if (v.size() <= kQuoted) return "the scalar '" + v + "'";
+      return "the scalar '" + v.substr(0, kQuoted) + "...' (" + std::to_string(v.size()) + " characters)";
+    }
     case YAML::NodeType::Undefined:
       break;
   }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -45,7 +46,9 @@ struct Diagnostic {
 // Collects every diagnostic of one file and parses typed values out of nodes.
 class Parser {
  public:
-  explicit Parser(std::string file) : file_(std::move(file)) {}
+  // `source`: the file's text, which lets errors point at what YAML itself hides (the opening
+  // quote of a string that never closes); it must outlive the parser.
+  explicit Parser(std::string file, std::string_view source = {}) : file_(std::move(file)), source_(source) {}
 
   const std::string& file() const { return file_; }
   size_t errorCount() const { return errors_.size(); }
@@ -55,8 +58,8 @@ class Parser {
     return {file_, std::max(1, m.line + 1), std::max(1, m.column + 1)};
   }
 
-  void error(const YAML::Mark& m, const std::string& message) {
-    const SourceLoc l = loc(m);
+  void error(const YAML::Mark& m, const std::string& message) { error(loc(m), message); }
+  void error(const SourceLoc& l, const std::string& message) {
     errors_.push_back({l.line, l.column, l.str() + ": error: " + message});
   }
 
@@ -96,7 +99,56 @@ class Parser {
       error(n.Mark(), keyName(path) + " must be a non-empty string, got " + describe(n));
       return std::nullopt;
     }
+    if (const int end = quotedStringEnd(n); end > n.Mark().line + 1) {
+      error(n.Mark(), keyName(path) + ": this quoted string runs on to line " + std::to_string(end + 1) +
+                          "; is its closing quote missing?");
+      return std::nullopt;
+    }
     return n.Scalar();
+  }
+
+  // A name that goes into the generated MJCF and into file paths (DIR/<name>/<seed>): a letter
+  // or '_', then letters, digits, '_', '-' or '.', at most 64 characters. Anything else (a quote,
+  // '<', a space, '/') is refused here, so that no name can break the XML or leave its folder.
+  std::optional<std::string> name(const YAML::Node& n, const std::string& path) {
+    std::optional<std::string> v = text(n, path);
+    if (!v) return v;
+    const auto ok = [](unsigned char c, bool first) {
+      return std::isalpha(c) || c == '_' || (!first && (std::isdigit(c) || c == '-' || c == '.'));
+    };
+    bool valid = v->size() <= 64;
+    for (std::size_t i = 0; valid && i < v->size(); ++i) valid = ok(static_cast<unsigned char>((*v)[i]), i == 0);
+    if (!valid) {
+      error(n.Mark(), keyName(path) + " must be a name: a letter or '_', then letters, digits, '_', '-' or '.', "
+                                      "at most 64 characters; got " + describe(n));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  // The 0-based line on which the quoted scalar `n` closes its quote, or -1 when it is not
+  // quoted or the source is unknown. A YAML quoted string may span lines, so an unclosed quote
+  // silently swallows the rest of the file.
+  int quotedStringEnd(const YAML::Node& n) const {
+    const YAML::Mark m = n.Mark();
+    if (source_.empty() || m.pos < 0 || static_cast<std::size_t>(m.pos) >= source_.size()) return -1;
+    const char quote = source_[static_cast<std::size_t>(m.pos)];
+    if (quote != '"' && quote != '\'') return -1;
+    int line = m.line;
+    for (std::size_t i = static_cast<std::size_t>(m.pos) + 1; i < source_.size(); ++i) {
+      const char c = source_[i];
+      if (c == '\n') ++line;
+      if (quote == '"' && c == '\\') {
+        ++i;  // an escaped character
+      } else if (c == quote) {
+        if (quote == '\'' && i + 1 < source_.size() && source_[i + 1] == '\'') {
+          ++i;  // '' is a quote inside a single-quoted string
+        } else {
+          return line;
+        }
+      }
+    }
+    return line;
   }
 
   std::optional<bool> boolean(const YAML::Node& n, const std::string& path) {
@@ -141,6 +193,7 @@ class Parser {
   }
 
   std::string file_;
+  std::string_view source_;
   std::vector<Diagnostic> errors_;
 };
 
@@ -210,6 +263,9 @@ class Fields {
   }
   std::optional<int64_t> integer(std::string_view key, const Range& r = kAnyValue, Need need = Need::kOptional) {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.integer(n, path, r); });
+  }
+  std::optional<std::string> name(std::string_view key, Need need = Need::kOptional) {
+    return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.name(n, path); });
   }
   std::optional<std::string> text(std::string_view key, Need need = Need::kOptional) {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) { return p_.text(n, path); });

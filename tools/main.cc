@@ -11,7 +11,7 @@
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved; batch: every episode ran; compare:
 // no regression), 1 the episode (a query) failed or compare found a regression, 2 bad input or
-// usage, 3 an internal error, 130 a batch interrupted.
+// usage, 3 an internal error, 130 (143) a batch interrupted by Ctrl-C (SIGTERM).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
                "Appends DIR/episodes.jsonl as episodes end, writes DIR/summary.json (rates with Wilson\n"
                "intervals, sorted by scenario and seed) and DIR/<scenario>/<seed>/result.json.\n"
                "A crashed episode is 'crashed', one past --timeout-s 'hung'; the batch goes on.\n"
-               "Exit code: 0 every episode ran (whatever its outcome), 2 bad input, 130 interrupted.");
+               "Exit code: 0 every episode ran (whatever its outcome), 2 bad input, 130 interrupted (143: SIGTERM).");
   batch_cmd->add_option("inputs", batch_args.inputs,
                         "Scenario YAML files, or suite YAML files: a list of {scenario: FILE, seeds: RANGES}")
       ->required();

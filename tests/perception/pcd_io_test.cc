@@ -1,6 +1,7 @@
 #include "perception/pcd_io.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <bit>
 #include <cstring>
@@ -158,6 +159,66 @@ TEST(Pcd, MalformedFilesThrowNamingFileAndLine) {
   bad_body[8] = char(0xe0);  // first control byte becomes a back-reference into nothing
   writeBytes(corrupt, header("binary_compressed", 2, 2) + bad_body);
   EXPECT_NE(readError(corrupt).find("corrupt LZF"), std::string::npos) << readError(corrupt);
+}
+
+// Headers that declare more than the file holds, or than memory should hold: each one a clear
+// error before anything is allocated (the findings of issue 16: a point size that wrapped to 0
+// gave a use-after-free, a 4 GB binary_compressed body with 16 bytes present a null pointer,
+// WIDTH 2000000000 std::bad_alloc).
+TEST(Pcd, DeclaredSizesAreCheckedAgainstTheLimitsAndTheBytesPresent) {
+  const auto pcd = [](const std::string& fields, const std::string& sizes, const std::string& counts, long long width,
+                      long long height, const std::string& data) {
+    return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE F F F F\nCOUNT " + counts + "\nWIDTH " +
+           std::to_string(width) + "\nHEIGHT " + std::to_string(height) + "\nDATA " + data + "\n";
+  };
+  const std::string wrap = tempPath("wrap.pcd");  // 8 x 2^29 x ... would wrap the byte count
+  writeBytes(wrap, pcd("x y z pad", "4 4 4 8", "1 1 1 536870912", 8, 1, "binary") + std::string(64, '\0'));
+  EXPECT_NE(readError(wrap).find("wrap.pcd:5: error: field count must be in [1, 65536]"), std::string::npos)
+      << readError(wrap);
+  const std::string huge = tempPath("huge.pcd");
+  writeBytes(huge, pcd("x y z rgb", "4 4 4 4", "1 1 1 1", 65536, 65536, "binary"));
+  EXPECT_NE(readError(huge).find("WIDTH x HEIGHT 65536 x 65536 is more than the limit of 50000000 points"),
+            std::string::npos)
+      << readError(huge);
+  const std::string wide = tempPath("wide.pcd");  // ascii: the cloud grows with the lines there are
+  std::string lines;
+  for (int i = 0; i < 10; ++i) lines += "1 2 3 0\n";
+  writeBytes(wide, pcd("x y z rgb", "4 4 4 4", "1 1 1 1", 40000000, 1, "ascii") + lines);
+  EXPECT_NE(readError(wide).find("wide.pcd:19: error: file ends at point 10 of 40000000"), std::string::npos)
+      << readError(wide);
+  const std::string inflated = tempPath("inflated.pcd");  // 640 MB declared in 16 bytes of LZF
+  std::string words(8, '\0');
+  const uint32_t sizes[2] = {16, 640000000};
+  std::memcpy(words.data(), sizes, 8);
+  writeBytes(inflated, pcd("x y z rgb", "4 4 4 4", "1 1 1 1", 40000000, 1, "binary_compressed") + words +
+                           std::string(16, '\x01'));
+  EXPECT_NE(readError(inflated).find("16 bytes of LZF cannot hold 640000000"), std::string::npos)
+      << readError(inflated);
+  const std::string zero_points = tempPath("zero_points.pcd");  // empty, in every format
+  for (const char* data : {"ascii", "binary"}) {
+    writeBytes(zero_points, pcd("x y z rgb", "4 4 4 4", "1 1 1 1", 0, 0, data));
+    EXPECT_EQ(readPcd(zero_points).points.size(), 0u) << data;
+  }
+  writeBytes(zero_points, pcd("x y z rgb", "4 4 4 4", "1 1 1 1", 0, 0, "binary_compressed") + std::string(8, '\0'));
+  EXPECT_EQ(readPcd(zero_points).points.size(), 0u);
+}
+
+// Only regular files are read: a directory, a device and a FIFO without a writer (which would
+// block an open) are clear errors.
+TEST(Pcd, OnlyRegularFilesAreRead) {
+  EXPECT_NE(readError("/dev/zero").find("/dev/zero: error: not a regular file (a device or socket)"),
+            std::string::npos)
+      << readError("/dev/zero");
+  const std::string dir = tempPath("dir.pcd");
+  std::filesystem::create_directories(dir);
+  EXPECT_NE(readError(dir).find("dir.pcd: error: not a regular file (a directory)"), std::string::npos);
+  const std::string fifo = tempPath("fifo.pcd");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(readError(fifo).find("fifo.pcd: error: not a regular file (a FIFO)"), std::string::npos);
+  std::filesystem::remove(fifo);
+  EXPECT_NE(readError(tempPath("nothing.pcd")).find("nothing.pcd: error: cannot open for reading: no such file"),
+            std::string::npos);
 }
 
 TEST(Pcd, ReadsTheRealMugScene) {

@@ -88,5 +88,71 @@ TEST(Ply, MalformedFilesThrowNamingFileAndPlace) {
   EXPECT_NE(readError(truncated).find("truncated.ply:vertex 2"), std::string::npos) << readError(truncated);
 }
 
+// The findings of issue 16, each now a clear error or a correct read: two vertex elements
+// (ASan: heap-buffer-overflow, then a null reference), a count far beyond the file, counts that
+// are not whole numbers, and a list property before x that shifted the columns silently.
+TEST(Ply, HostileHeadersAreErrorsAndListsAreReadNotShifted) {
+  const std::string twice = tempPath("twice.ply");
+  std::string body;
+  for (int i = 0; i < 2000; ++i) body += "1 2 3 4 5 6\n";
+  writeText(twice, "ply\nformat ascii 1.0\nelement vertex 2000\nproperty float x\nproperty float y\n"
+                   "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                   "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n" +
+                       body + "1 2 3\n");
+  EXPECT_NE(readError(twice).find("twice.ply:10: error: a second 'vertex' element"), std::string::npos)
+      << readError(twice);
+  const std::string binary_twice = tempPath("binary_twice.ply");
+  writeText(binary_twice, "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                          "property float y\nproperty float z\nelement vertex 2000\nproperty float x\n"
+                          "property float y\nproperty float z\nend_header\n" + std::string(12 * 2001, '\0'));
+  EXPECT_NE(readError(binary_twice).find("binary_twice.ply:7: error: a second 'vertex' element"), std::string::npos);
+
+  const auto vertexHeader = [](const std::string& format, const std::string& count) {
+    return "ply\nformat " + format + " 1.0\nelement vertex " + count +
+           "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  };
+  const std::string huge = tempPath("huge.ply");
+  writeText(huge, vertexHeader("binary_little_endian", "4000000000") + std::string(12, '\0'));
+  EXPECT_NE(readError(huge).find("huge.ply:3: error: 4000000000 vertices, more than the limit of 50000000"),
+            std::string::npos)
+      << readError(huge);
+  const std::string many = tempPath("many.ply");  // within the limit, far beyond the file
+  writeText(many, vertexHeader("binary_little_endian", "40000000") + std::string(24, '\0'));
+  EXPECT_NE(readError(many).find("many.ply:vertex 2: error: file truncated"), std::string::npos) << readError(many);
+  for (const char* count : {"1.5", "2300abc", "-1", ""}) {
+    const std::string bad = tempPath("count.ply");
+    writeText(bad, vertexHeader("ascii", count) + "1 2 3\n");
+    EXPECT_NE(readError(bad).find("count.ply:3: error:"), std::string::npos) << count << ": " << readError(bad);
+  }
+
+  const std::string list_first = tempPath("list_first.ply");
+  writeText(list_first, "ply\nformat ascii 1.0\nelement vertex 2\nproperty list uchar int ids\nproperty float x\n"
+                        "property float y\nproperty float z\nend_header\n3 7 8 9 1 2 3\n0 4 5 6\n");
+  const PointCloud a = readPly(list_first);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a.points[0], Eigen::Vector3f(1, 2, 3));
+  EXPECT_EQ(a.points[1], Eigen::Vector3f(4, 5, 6));
+  const std::string short_list = tempPath("short_list.ply");
+  writeText(short_list, "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar int ids\nproperty float x\n"
+                        "property float y\nproperty float z\nend_header\n3 7 8\n");
+  EXPECT_NE(readError(short_list).find("short_list.ply:9: error: vertex 0"), std::string::npos)
+      << readError(short_list);
+
+  // Binary: a face element with a list before the vertices, and a list inside the vertex.
+  std::string bytes = "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                      "element vertex 1\nproperty float x\nproperty list uchar short tags\nproperty float y\n"
+                      "property float z\nend_header\n";
+  const auto put = [&bytes](const auto v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(uint8_t(3)), put(int32_t(0)), put(int32_t(1)), put(int32_t(2));
+  put(1.5f), put(uint8_t(2)), put(int16_t(7)), put(int16_t(8)), put(2.5f), put(3.5f);
+  const std::string binary_lists = tempPath("binary_lists.ply");
+  writeText(binary_lists, bytes);
+  const PointCloud b = readPly(binary_lists);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b.points[0], Eigen::Vector3f(1.5f, 2.5f, 3.5f));
+
+  EXPECT_NE(readError("/dev/urandom").find("not a regular file"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace graspsim::perception

@@ -2,6 +2,9 @@
 #include "sim/seeds.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
 
 #include <cmath>
 #include <cstdlib>
@@ -307,6 +310,70 @@ TEST_F(ScenarioFileTest, UnknownTopLevelKey) {
   EXPECT_TRUE(hasErrorWith(errors, "18:1", {"unknown key 'budget'", "budgets"}));
 }
 
+// A second document after a valid scenario was silently ignored (issue 16).
+TEST_F(ScenarioFileTest, ASecondYamlDocumentIsAnError) {
+  const auto errors = errorsOf(std::string(kValid) + "---\nname: other\n");
+  ASSERT_EQ(errors.size(), 1u) << joined(errors);
+  EXPECT_TRUE(hasErrorWith(errors, "19:1", {"a second YAML document"}));
+}
+
+// Only regular files are read: a FIFO without a writer would block the open, a directory gave
+// an internal error before (issue 16).
+TEST_F(ScenarioFileTest, OnlyRegularFilesAreRead) {
+  const auto message = [](const std::string& path) {
+    try {
+      loadScenario(path);
+    } catch (const ScenarioError& e) {
+      return joined(e.errors());
+    }
+    return std::string("loaded");
+  };
+  const std::string fifo = (dir_ / "fifo.yaml").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(message(fifo).find("fifo.yaml: error: not a regular file"), std::string::npos) << message(fifo);
+  EXPECT_NE(message(dir_.string()).find(": error: not a regular file"), std::string::npos);
+  EXPECT_NE(message("/dev/zero").find("/dev/zero: error: not a regular file"), std::string::npos);
+  EXPECT_NE(message((dir_ / "none.yaml").string()).find("none.yaml: error: no such scenario file"), std::string::npos);
+}
+
+// Values that passed validation and then failed in MuJoCo, or sent the planner into a search it
+// could not finish (issue 16), are refused with their line.
+TEST_F(ScenarioFileTest, NonsenseNumbersAreRefusedAtValidation) {
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("radius: 0.03", "radius: 1e-300")), "11:13", {"must be in [0.001, 1]"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("mass: 0.3", "mass: 1e-12")), "13:11", {"must be in [0.001, 100]"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("  height: 0.1\n", "  height: 1e9\n")), "7:11", {"must be in [-10, 10]"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("  home:", "  base: {yaw_deg: 1e308}\n  home:")), "3:19",
+                           {"'robot.base.yaw_deg' must be in [-720, 720]"}));
+  // The base inside the table's footprint and below its top.
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("  home:", "  base: {position: [0.5, 0, 0]}\n  home:")), "2:3",
+                           {"the robot base at z = 0 m is below the table top (z = 0.1 m)"}));
+  EXPECT_TRUE(errorsOf(edited("  home:", "  base: {position: [0.5, 0, 0.1]}\n  home:")).empty());
+}
+
+// An unclosed quote swallowed the rest of the file and gave only "missing required key"
+// errors (issue 16); the error now points at the quote.
+TEST_F(ScenarioFileTest, AnUnclosedQuoteIsNamed) {
+  const auto errors = errorsOf(edited("name: can", "name: \"can"));
+  EXPECT_TRUE(hasErrorWith(errors, "9:11", {"'objects[0].name': this quoted string runs on to line",
+                                            "is its closing quote missing?"}))
+      << joined(errors);
+  EXPECT_TRUE(errorsOf(edited("name: can", "name: 'can'")).empty());  // a quoted name is fine
+}
+
+TEST_F(ScenarioFileTest, NamesAreIdentifiersAndLongValuesAreNotEchoed) {
+  for (const char* bad : {"\"can\\\"x\"", "'a b'", "'<b>'", "'../up'", "'9lives'"}) {
+    EXPECT_TRUE(hasErrorWith(errorsOf(edited("name: can", std::string("name: ") + bad)), "9:11",
+                             {"'objects[0].name' must be a name"}))
+        << bad;
+  }
+  EXPECT_TRUE(errorsOf(edited("name: can\n", "name: can_2.b-c\n") + "").size() > 0);  // the target is 'can'
+  const std::string huge(10 << 20, '7');
+  const auto errors = errorsOf("seed: " + huge + "x\n" + kValid);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_LT(errors[0].size(), 400u);
+  EXPECT_NE(errors[0].find("(10485761 characters)"), std::string::npos) << errors[0].substr(0, 300);
+}
+
 TEST_F(ScenarioFileTest, WrongTypeNamesKeyAndWhatWasGiven) {
   const auto errors = errorsOf(edited("radius: 0.03", "radius: [0.03]"));
   ASSERT_EQ(errors.size(), 1u) << joined(errors);
@@ -337,10 +404,10 @@ TEST_F(ScenarioFileTest, MissingModelFileNamesTheKey) {
 
 TEST_F(ScenarioFileTest, NegativeRadius) {
   EXPECT_TRUE(hasError(errorsOf(edited("radius: 0.03", "radius: -0.03")), "11:13",
-                       "'objects[0].radius' must be > 0, got -0.03"));
+                       "'objects[0].radius' must be in [0.001, 1], got -0.03"));
   // A distribution is checked over its whole support.
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("radius: 0.03", "radius: {uniform: [-0.01, 0.03]}")),
-                           "11:13", {"'objects[0].radius' must be > 0 over its whole support"}));
+                           "11:13", {"'objects[0].radius' must be in [0.001, 1] over its whole support"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("radius: 0.03", "radius: {normal: [0.03, 0.02]}")),
                            "11:13", {"'objects[0].radius'", "3 sigma"}));
 }
@@ -420,7 +487,7 @@ TEST_F(ScenarioFileTest, AllErrorsOfAFileAreReportedInFileOrder) {
   } catch (const ScenarioError& e) {
     ASSERT_EQ(e.errors().size(), 3u) << e.what();
     EXPECT_EQ(e.errors()[0].rfind(file() + ":7:3: error: unknown key 'table.heigth'", 0), 0u);
-    EXPECT_EQ(e.errors()[1], file() + ":13:11: error: 'objects[0].mass' must be > 0, got -0.3");
+    EXPECT_EQ(e.errors()[1], file() + ":13:11: error: 'objects[0].mass' must be in [0.001, 100], got -0.3");
     EXPECT_EQ(e.errors()[2].rfind(file() + ":16:9: error: unknown task type 'place'", 0), 0u);
     EXPECT_EQ(std::string(e.what()), e.errors()[0] + "\n" + e.errors()[1] + "\n" + e.errors()[2]);
   }
@@ -899,6 +966,29 @@ constexpr const char* kTree =
     "        - {type: fixed_state, joints: [0, 0, 0, 0, 0, 0.5]}\n"             // 46
     "        - {type: modify_planning_scene, detach: target}\n"                 // 47
     "        - {type: modify_planning_scene, forbid: [robot, table]}\n";        // 48
+
+// An alias bomb: each level a serial of ten aliases of the one before, 10^9 stages in 12 lines
+// (6 GB, then a hang or exit 3 before, issue 16). Refused after 1000 stages, at once.
+TEST_F(ScenarioFileTest, AStageAliasBombIsRefused) {
+  std::string stages = "    - &s0 {type: current_state}\n";
+  for (int level = 1; level <= 9; ++level) {
+    const std::string prev = "*s" + std::to_string(level - 1);
+    stages += "    - &s" + std::to_string(level) + " {type: serial, children: [" + prev;
+    for (int i = 1; i < 10; ++i) stages += ", " + prev;
+    stages += "]}\n";
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto errors = errorsOf(customWith(stages));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_NE(joined(errors).find("the task has more than 1000 stages (a YAML alias repeated?)"), std::string::npos)
+      << joined(errors);
+  // Nesting deeper than 32 levels.
+  std::string deep = "    - ";
+  for (int i = 0; i < 40; ++i) deep += "{type: serial, children: [";
+  deep += "{type: current_state}";
+  for (int i = 0; i < 40; ++i) deep += "]}";
+  EXPECT_NE(joined(errorsOf(customWith(deep + "\n"))).find("stages nested deeper than 32 levels"), std::string::npos);
+}
 
 TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   const Scenario s = parseScenario(customWith(kTree), file());

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "test_scenes.h"
 
 namespace graspsim::sim {
@@ -87,6 +91,28 @@ TEST(SceneTest, MissingRobotModelIsASceneErrorNamingTheFile) {
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.xml"), std::string::npos) << e.what();
+  }
+}
+
+// An object or camera named like a part of the robot or the scene ("repeated name in geom
+// array", blamed on the robot model before, issue 16) is the scenario's error, at its line.
+TEST(SceneTest, ANameTakenByTheRobotOrTheSceneIsAnErrorAtItsYamlLine) {
+  std::stringstream text;
+  text << std::ifstream(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_cylinder.yaml").rdbuf();
+  const std::string original = text.str();
+  for (const std::string name : {"table", "floor", "base_link", "shoulder_pan_joint", "finger_left_pad"}) {
+    std::string yaml = original;
+    yaml.replace(yaml.find("- name: can"), 11, "- name: " + name);
+    yaml.replace(yaml.find("target: can"), 11, "target: " + name);
+    const std::filesystem::path file = std::filesystem::path(GRASPSIM_SOURCE_DIR) / "scenarios" / "clash.yaml";
+    const Scenario s = parseScenario(yaml, file.string());
+    try {
+      Scene::compile(sample(s, 1));
+      ADD_FAILURE() << name << ": compiled";
+    } catch (const SceneError& e) {
+      const std::string expected = file.string() + ":22:5: error: object name '" + name + "' is also the name of";
+      EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u) << e.what();
+    }
   }
 }
 

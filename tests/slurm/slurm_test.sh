@@ -16,6 +16,13 @@ for tool in munged slurmctld slurmd sbatch sinfo; do
   command -v "$tool" > /dev/null || { echo "FAIL: $tool is missing (tools/setup installs slurm-wlm and munge)"; exit 1; }
 done
 
+# slurmd 22.05 initializes its cgroup plugin whatever the config says; a chroot or container
+# without the cgroup file system cannot run it.
+if ! mountpoint -q /sys/fs/cgroup; then
+  echo "FAIL: no cgroup file system at /sys/fs/cgroup, which slurmd needs (mount -t cgroup2 none /sys/fs/cgroup)"
+  exit 1
+fi
+
 tmp="$(mktemp -d /tmp/graspsim-slurm.XXXXXX)"
 pids=()
 cleanup() {

@@ -172,10 +172,10 @@ TEST_F(BatchCliTest, BatchKilledWithSigkillAndResumedGivesTheSameRecords) {
   EXPECT_EQ(records(cut), records(full));
 }
 
-// Ctrl-C: no more seeds are handed out, the running episodes finish and are recorded, the
-// summary covers exactly what finished, and the exit code is 130.
-TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) {
-  const fs::path out = dir_ / "b";
+// Ctrl-C, or SIGTERM (a cluster's time limit): no more seeds are handed out, the running
+// episodes finish and are recorded, the summary covers exactly what finished, and the exit code
+// is 128 + the signal.
+void interruptAndCheck(const fs::path& out, int sig) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -187,11 +187,11 @@ TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) {
   while (records(out).size() < 2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  kill(pid, SIGINT);
+  kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
   const std::size_t done = records(out).size();
   EXPECT_GE(done, 2u);
   EXPECT_LT(done, 40u);
@@ -199,6 +199,10 @@ TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) {
   const json summary = json::parse(in);
   EXPECT_EQ(summary["total"]["n"].get<std::size_t>(), done);
 }
+
+TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) { interruptAndCheck(dir_ / "b", SIGINT); }
+
+TEST_F(BatchCliTest, SigtermIsAnInterruptToo) { interruptAndCheck(dir_ / "b", SIGTERM); }
 
 std::string readFile(const fs::path& file) {
   std::ifstream in(file);
