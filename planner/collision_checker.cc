@@ -184,7 +184,14 @@ std::vector<ArmVector> sampleValidConfigurations(const CollisionChecker& checker
   const double table_top = scene.instance().scenario->table.height;
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), above_horizontal(-M_PI, 0.0);
   std::vector<ArmVector> out;
-  while (static_cast<int>(out.size()) < n) {
+  const long max_draws = 100000 + 2000L * n;
+  for (long draw = 0; static_cast<int>(out.size()) < n; ++draw) {
+    if (draw == max_draws) {
+      throw NoValidConfiguration("found " + std::to_string(out.size()) + " of " + std::to_string(n) +
+                                 " collision-free arm configurations above the table top (z = " +
+                                 std::to_string(table_top) + " m) in " + std::to_string(max_draws) +
+                                 " random draws: can the arm clear the table from its base?");
+    }
     ArmVector q;
     for (int i = 0; i < sim::kArmDof; ++i) q[i] = i == 1 ? above_horizontal(rng) : angle(rng);
     if (!checker.isValid(q)) continue;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <atomic>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -81,7 +82,14 @@ class CollisionChecker : public ValidityChecker {
 // on the other side is often unreachable without passing through the table (measured with
 // `graspsim plan scenarios/pick_cylinder.yaml --queries 40`: all 5 failures had a start or goal
 // shoulder lift beyond +-2.5 rad; with this restriction 40 of 40 solved). Deterministic in rng.
+// Gives up after 100000 + 2000 n draws (a robot whose links can never clear the table, such as
+// a base far below the table top, made this loop forever) and throws NoValidConfiguration.
 std::vector<ArmVector> sampleValidConfigurations(const CollisionChecker& checker, int n,
                                                  std::mt19937_64& rng);
+
+class NoValidConfiguration : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace graspsim::planner

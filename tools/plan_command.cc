@@ -113,7 +113,13 @@ int planCommand(const PlanArgs& args) {
   const std::shared_ptr<const sim::Scene>& scene = checker.planningScene().modelPtr();
   planner::MotionPlanner motion_planner(checker);
   std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPlanQueries, 0));
-  const std::vector<ArmVector> q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);
+  std::vector<ArmVector> q;
+  try {
+    q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);
+  } catch (const planner::NoValidConfiguration& e) {
+    std::cerr << scenario.file << ": error: " << e.what() << "\n";
+    return 2;
+  }
 
   std::vector<double> ms;
   std::map<std::string, int> statuses;

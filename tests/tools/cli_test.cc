@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -175,6 +176,22 @@ TEST_F(CliTest, PlanWritesPlanningStatistics) {
   const CliRun bad = runCli("plan scenarios/pick_cylinder.yaml --queries 1 --planner AStar --out " + out.string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("unknown planner 'AStar'"), std::string::npos) << bad.output;
+}
+
+// A robot beside a table whose top is 0.75 m above its base can never lift every link above
+// the table: `plan` drew configurations forever (issue 16). Now a clear error, exit 2.
+TEST_F(CliTest, PlanGivesUpWhenNoConfigurationClearsTheTable) {
+  std::string text = bundled_;
+  replace(text, "height: 0.0 ", "height: 0.75 ");
+  replace(text, "base: {position: [0, 0, 0]", "base: {position: [-0.3, 0, 0]");
+  std::ofstream(dir_ / "high.yaml") << text;
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun r = runCli("plan " + (dir_ / "high.yaml").string() + " --queries 2 --out " + (dir_ / "p").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("high.yaml: error: found 0 of 4 collision-free arm configurations above the table top"),
+            std::string::npos)
+      << r.output;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
 }
 
 TEST_F(CliTest, HelpAndUsageErrors) {
