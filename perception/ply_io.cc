@@ -3,6 +3,7 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -189,7 +190,9 @@ void appendVertex(const std::vector<double>& values, const VertexLayout& layout,
 // A list's length as read from the file: a whole number no larger than what is left to read.
 size_t listLength(double value, size_t limit, const std::string& path, const std::string& where) {
   if (!(value >= 0) || value != std::floor(value) || value > double(limit)) {
-    fail(path, where, "list length " + std::to_string(value) + " is not a count the file can hold");
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    fail(path, where, std::string("list length ") + text + " is not a count the file can hold");
   }
   return size_t(value);
 }

@@ -78,3 +78,9 @@ graspsim_runs_cli(tools_batch_cli_test)
 add_test(NAME SlurmOneNodeCluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:graspsim>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(SlurmOneNodeCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Malformed clouds, scenarios and robot models (tests/corpus, written by make_corpus.py): each
+# one's exit code and message, under a memory and a time limit.
+add_test(NAME CorpusOfMalformedFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:graspsim> 2
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(CorpusOfMalformedFiles PROPERTIES TIMEOUT 900)

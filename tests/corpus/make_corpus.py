@@ -1,0 +1,370 @@
+#!/usr/bin/python3
+"""Writes tests/corpus/cases/: malformed point clouds, scenarios and robot models, each with the
+exit code and a fragment of the message graspsim must give (cases.tsv). The files are committed;
+rerun this after changing it:  tests/corpus/make_corpus.py
+
+cases.tsv columns: file (relative to cases/), command (perceive | run), expected exit code,
+expected fragment of the output. run_corpus.sh runs them all under memory and time limits.
+"""
+import os
+import shutil
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+OUT = os.path.join(HERE, "cases")
+ROOT = os.path.dirname(os.path.dirname(HERE))
+cases = []
+
+
+def put(name, data, command, code, fragment):
+    path = os.path.join(OUT, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+    assert "\t" not in fragment and "\n" not in fragment
+    cases.append((name, command, code, fragment))
+
+
+# ---- PCD ---------------------------------------------------------------------------------------
+
+def pcd_header(fields="x y z rgb", size="4 4 4 4", type_="F F F F", count="1 1 1 1", width=2, height=2,
+               points=None, data="ascii", extra=""):
+    points = width * height if points is None else points
+    return (f"# .PCD v0.7\nVERSION 0.7\nFIELDS {fields}\nSIZE {size}\nTYPE {type_}\nCOUNT {count}\n"
+            f"WIDTH {width}\nHEIGHT {height}\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {points}\n{extra}DATA {data}\n")
+
+
+def xyzrgb(n):
+    return b"".join(struct.pack("<fffI", i, i + 0.5, 1.0, 0x00ff0000) for i in range(n))
+
+
+def pcd():
+    p = "pcd/"
+    ascii4 = "1 2 3 0\n4 5 6 0\n7 8 9 0\n1 1 1 0\n"
+    put(p + "empty.pcd", "", "perceive", 2, "header ends without a DATA line")
+    put(p + "no_data_line.pcd", pcd_header().split("DATA")[0], "perceive", 2, "header ends without a DATA line")
+    put(p + "unknown_keyword.pcd", pcd_header(extra="COLOR 1\n") + ascii4, "perceive", 2, "unknown header keyword 'COLOR'")
+    put(p + "unknown_data.pcd", pcd_header(data="binary_zstd"), "perceive", 2, "unknown DATA 'binary_zstd'")
+    put(p + "data_missing_word.pcd", pcd_header(data=""), "perceive", 2, "unknown DATA ''")
+    put(p + "no_fields.pcd", pcd_header().replace("FIELDS x y z rgb\n", ""), "perceive", 2, "")
+    put(p + "fields_empty.pcd", pcd_header(fields=""), "perceive", 2, "FIELDS lists no field")
+    put(p + "no_xyz.pcd", pcd_header(fields="a b c d") + ascii4, "perceive", 2, "FIELDS lacks x, y or z")
+    put(p + "x_is_int.pcd", pcd_header(type_="I F F F") + ascii4, "perceive", 2, "field x must be a single 4-byte float")
+    put(p + "x_is_double.pcd", pcd_header(size="8 4 4 4") + ascii4, "perceive", 2, "field x must be a single 4-byte float")
+    put(p + "x_count_2.pcd", pcd_header(count="2 1 1 1") + ascii4, "perceive", 2, "field x must be a single 4-byte float")
+    for i, (k, v, msg) in enumerate([
+            ("SIZE", "4 4 4", "SIZE has 3 entries but FIELDS has 4"),
+            ("SIZE", "4 4 4 4 4", "SIZE has 5 entries but FIELDS has 4"),
+            ("SIZE", "4 4 4 3", "field size must be 1, 2, 4 or 8"),
+            ("SIZE", "4 4 4 0", "field size must be 1, 2, 4 or 8"),
+            ("SIZE", "4 4 4 -4", "field size must be 1, 2, 4 or 8"),
+            ("SIZE", "4 4 4 four", "expected an integer, got 'four'"),
+            ("TYPE", "F F F", "TYPE has 3 entries but FIELDS has 4"),
+            ("TYPE", "F F F X", "field type must be I, U or F, got 'X'"),
+            ("TYPE", "F F F float", "field type must be I, U or F, got 'float'"),
+            ("COUNT", "1 1 1", "COUNT has 3 entries but FIELDS has 4"),
+            ("COUNT", "1 1 1 0", "field count must be in [1, 65536]"),
+            ("COUNT", "1 1 1 -1", "field count must be in [1, 65536]"),
+            ("COUNT", "1 1 1 65537", "field count must be in [1, 65536]"),
+            ("COUNT", "1 1 1 536870912", "field count must be in [1, 65536]"),
+            ("COUNT", "1 1 1 99999999999", "expected an integer, got '99999999999'"),
+            ("COUNT", "1 1 1 1.5", "expected an integer, got '1.5'")]):
+        put(f"{p}header_{k.lower()}_{i}.pcd", pcd_header(**{{"SIZE": "size", "TYPE": "type_", "COUNT": "count"}[k]: v})
+            + ascii4, "perceive", 2, msg)
+    for name, width, height, points, msg in [
+            ("width_negative", -1, 2, None, "WIDTH must not be negative"),
+            ("height_negative", 2, -2, None, "HEIGHT must not be negative"),
+            ("width_word", "two", 2, None, "expected an integer, got 'two'"),
+            ("width_huge", 2000000000, 1, None, "more than the limit of 50000000 points"),
+            ("width_x_height_huge", 65536, 65536, None, "WIDTH x HEIGHT 65536 x 65536 is more than the limit"),
+            ("width_int_overflow", 4294967297, 1, None, "expected an integer, got '4294967297'"),
+            ("points_mismatch", 2, 2, 5, "POINTS 5 != WIDTH x HEIGHT 2 x 2"),
+            ("points_negative", 2, 2, -4, "POINTS must not be negative"),
+            ("points_huge", 2, 2, 2147483647, "POINTS 2147483647 != WIDTH x HEIGHT")]:
+        text = pcd_header(width=width, height=height, points="P")
+        text = text.replace("POINTS P\n", "" if points is None else f"POINTS {points}\n")
+        put(p + name + ".pcd", text + ascii4, "perceive", 2, msg)
+    put(p + "width_twice.pcd", pcd_header().replace("WIDTH 2\n", "WIDTH 2 3\n"), "perceive", 2, "WIDTH takes one integer")
+    # ascii bodies
+    put(p + "ascii_few_lines.pcd", pcd_header() + "1 2 3 0\n", "perceive", 2, "file ends at point 1 of 4")
+    put(p + "ascii_no_lines.pcd", pcd_header(), "perceive", 2, "file ends at point 0 of 4")
+    put(p + "ascii_short_line.pcd", pcd_header() + "1 2 3 0\n4 5 6\n7 8 9 0\n1 1 1 0\n", "perceive", 2,
+        "point 1: bad or missing value for field 'rgb'")
+    put(p + "ascii_long_line.pcd", pcd_header() + "1 2 3 0 9\n4 5 6 0\n7 8 9 0\n1 1 1 0\n", "perceive", 2,
+        "point 0: more values than FIELDS declares")
+    put(p + "ascii_word.pcd", pcd_header() + "1 two 3 0\n4 5 6 0\n7 8 9 0\n1 1 1 0\n", "perceive", 2,
+        "point 0: bad or missing value for field 'y'")
+    put(p + "ascii_wide_few_lines.pcd", pcd_header(width=40000000, height=1) + "1 2 3 0\n" * 10, "perceive", 2,
+        "file ends at point 10 of 40000000")
+    put(p + "ascii_million_claimed.pcd", pcd_header(width=1000, height=1000) + ascii4, "perceive", 2,
+        "file ends at point 4 of 1000000")
+    for i, junk in enumerate(["1e999", "nan(", "--1", "0x10", "1,5", "+-2", "1..2", "\x00"]):
+        put(f"{p}ascii_junk_{i}.pcd", pcd_header() + f"1 {junk} 3 0\n4 5 6 0\n7 8 9 0\n1 1 1 0\n", "perceive", 2,
+            "point 0: bad or missing value for field 'y'")
+    # binary bodies
+    put(p + "binary_empty_body.pcd", pcd_header(data="binary"), "perceive", 2, "file truncated (64 data bytes expected, 0 present)")
+    for cut in [1, 15, 16, 17, 63]:
+        put(f"{p}binary_cut_{cut}.pcd", (pcd_header(data="binary").encode() + xyzrgb(4))[:-cut], "perceive", 2,
+            "file truncated (64 data bytes expected")
+    put(p + "binary_huge_claim.pcd", pcd_header(width=40000000, height=1, data="binary").encode() + xyzrgb(4),
+        "perceive", 2, "file truncated (640000000 data bytes expected, 64 present)")
+    put(p + "binary_wrap_count.pcd", pcd_header(fields="x y z pad", size="4 4 4 8", count="1 1 1 536870912",
+                                                width=8, height=1, data="binary").encode() + bytes(64),
+        "perceive", 2, "field count must be in [1, 65536]")
+    put(p + "binary_big_point.pcd", pcd_header(fields="x y z a b", size="4 4 4 8 8", type_="F F F F F",
+                                               count="1 1 1 65536 65536", width=1, height=1, data="binary"),
+        "perceive", 2, "a point of 1048588 bytes is more than the limit of 1048576")
+    # binary_compressed bodies
+    words = lambda c, u: struct.pack("<II", c, u)
+    put(p + "compressed_no_words.pcd", pcd_header(data="binary_compressed") + "abc", "perceive", 2,
+        "file truncated before the binary_compressed size words")
+    put(p + "compressed_wrong_size.pcd", pcd_header(data="binary_compressed").encode() + words(10, 60) + bytes(10),
+        "perceive", 2, "binary_compressed holds 60 bytes, FIELDS x POINTS needs 64")
+    put(p + "compressed_truncated.pcd", pcd_header(data="binary_compressed").encode() + words(100, 64) + bytes(10),
+        "perceive", 2, "file truncated (100 compressed bytes declared, 10 present)")
+    put(p + "compressed_4gb_claim.pcd", pcd_header(width=40000000, height=1, data="binary_compressed").encode()
+        + words(16, 640000000) + bytes(16), "perceive", 2, "16 bytes of LZF cannot hold 640000000")
+    put(p + "compressed_wrap.pcd", pcd_header(fields="x y z pad", size="4 4 4 8", count="1 1 1 536870912",
+                                              width=8, height=1, data="binary_compressed").encode() + words(16, 0)
+        + bytes(16), "perceive", 2, "field count must be in [1, 65536]")
+    for i, body in enumerate([b"\xe0\xff", b"\x1f" + b"A" * 5, b"\x20\x00", b"\xff" * 16, b"\x00"]):
+        put(f"{p}compressed_corrupt_{i}.pcd", pcd_header(data="binary_compressed").encode() + words(len(body), 64)
+            + body, "perceive", 2, "corrupt")
+
+
+# ---- PLY ---------------------------------------------------------------------------------------
+
+def ply_header(fmt="ascii", count="3", props="property float x\nproperty float y\nproperty float z\n", extra=""):
+    return f"ply\nformat {fmt} 1.0\n{extra}element vertex {count}\n{props}end_header\n"
+
+
+def ply():
+    p = "ply/"
+    body3 = "1 2 3\n4 5 6\n7 8 9\n"
+    put(p + "empty.ply", "", "perceive", 2, "header ends before 'end_header'")
+    put(p + "not_ply.ply", "PLY\nformat ascii 1.0\n", "perceive", 2, "not a PLY file")
+    put(p + "no_end_header.ply", "ply\nformat ascii 1.0\nelement vertex 1\n", "perceive", 2, "header ends before 'end_header'")
+    put(p + "no_format.ply", "ply\nelement vertex 1\nproperty float x\nend_header\n1\n", "perceive", 2, "no 'format' line")
+    put(p + "big_endian.ply", ply_header(fmt="binary_big_endian"), "perceive", 2, "unsupported format 'binary_big_endian'")
+    put(p + "format_word.ply", ply_header(fmt="text"), "perceive", 2, "unsupported format 'text'")
+    put(p + "unknown_keyword.ply", ply_header(extra="colour red\n") + body3, "perceive", 2, "unknown header keyword 'colour'")
+    put(p + "property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", "perceive", 2,
+        "property before any element")
+    for i, count in enumerate(["1.5", "2300abc", "-1", "", "3 4", "0x10", "1e3", "99999999999999999999999"]):
+        put(f"{p}count_{i}.ply", ply_header(count=count) + body3, "perceive", 2, "error:")
+    put(p + "count_huge.ply", ply_header(fmt="binary_little_endian", count="4000000000") + "\0" * 12, "perceive", 2,
+        "4000000000 vertices, more than the limit of 50000000")
+    put(p + "count_beyond_file.ply", ply_header(fmt="binary_little_endian", count="40000000") + "\0" * 24, "perceive", 2,
+        "vertex 2: error: file truncated")
+    put(p + "ascii_count_beyond_file.ply", ply_header(count="40000000") + body3, "perceive", 2,
+        "file ends at vertex 3 of 40000000")
+    for i, t in enumerate(["float128", "string", "list", "int64", ""]):
+        put(f"{p}bad_type_{i}.ply", ply_header(props=f"property {t} x\nproperty float y\nproperty float z\n") + body3,
+            "perceive", 2, "malformed property line")
+    put(p + "bad_list.ply", ply_header(props="property list float int ids\nproperty float x\nproperty float y\n"
+                                             "property float z\n") + body3, "perceive", 2, "malformed property line")
+    put(p + "list_x.ply", ply_header(props="property list uchar float x\nproperty float y\nproperty float z\n") + body3,
+        "perceive", 2, "vertex property 'x' is a list")
+    put(p + "no_z.ply", ply_header(props="property float x\nproperty float y\n") + "1 2\n3 4\n5 6\n", "perceive", 2,
+        "vertex element lacks x, y or z")
+    put(p + "no_vertex.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int i\nend_header\n3 0 1 2\n",
+        "perceive", 2, "no 'vertex' element")
+    two = ("ply\nformat ascii 1.0\nelement vertex 2000\nproperty float x\nproperty float y\nproperty float z\n"
+           "property uchar red\nproperty uchar green\nproperty uchar blue\nelement vertex 1\nproperty float x\n"
+           "property float y\nproperty float z\nend_header\n" + "1 2 3 4 5 6\n" * 2000 + "1 2 3\n")
+    put(p + "two_vertex_elements.ply", two, "perceive", 2, "a second 'vertex' element")
+    put(p + "two_vertex_elements_binary.ply", two.replace("format ascii", "format binary_little_endian").split(
+        "end_header\n")[0] + "end_header\n" + "\0" * 30000, "perceive", 2, "a second 'vertex' element")
+    put(p + "ascii_short_row.ply", ply_header() + "1 2 3\n4 5\n7 8 9\n", "perceive", 2, "vertex 1: expected a number for 'z'")
+    put(p + "ascii_long_row.ply", ply_header() + "1 2 3\n4 5 6 7\n7 8 9\n", "perceive", 2,
+        "vertex 1: more values than the header declares")
+    put(p + "ascii_word.ply", ply_header() + "1 2 3\n4 five 6\n7 8 9\n", "perceive", 2, "vertex 1: expected a number for 'y'")
+    put(p + "ascii_few_rows.ply", ply_header() + "1 2 3\n", "perceive", 2, "file ends at vertex 1 of 3")
+    put(p + "ascii_list_short.ply", ply_header(props="property list uchar int ids\nproperty float x\nproperty float y\n"
+                                                     "property float z\n", count="1") + "3 7 8\n", "perceive", 2,
+        "list 'ids' is shorter than its length")
+    put(p + "ascii_list_negative.ply", ply_header(props="property list char int ids\nproperty float x\n"
+                                                        "property float y\nproperty float z\n", count="1")
+        + "-3 1 2 3\n", "perceive", 2, "list length")
+    put(p + "ascii_list_huge.ply", ply_header(props="property list uint int ids\nproperty float x\nproperty float y\n"
+                                                    "property float z\n", count="1") + "4000000000 1 2 3\n",
+        "perceive", 2, "is not a count the file can hold")
+    put(p + "ascii_list_fraction.ply", ply_header(props="property list uchar int ids\nproperty float x\n"
+                                                        "property float y\nproperty float z\n", count="1")
+        + "1.5 1 2 3\n", "perceive", 2, "is not a count the file can hold")
+    hdr = ply_header(fmt="binary_little_endian").encode()
+    for cut in [1, 4, 12, 35]:
+        put(f"{p}binary_cut_{cut}.ply", (hdr + struct.pack("<9f", *range(9)))[:-cut], "perceive", 2, "file truncated")
+    lhdr = ply_header(fmt="binary_little_endian", count="1",
+                      props="property list uint float ids\nproperty float x\nproperty float y\nproperty float z\n")
+    put(p + "binary_list_huge.ply", lhdr.encode() + struct.pack("<I", 4000000000) + bytes(12), "perceive", 2,
+        "is not a count the file can hold")
+    put(p + "binary_list_past_end.ply", lhdr.encode() + struct.pack("<I", 1000) + bytes(12), "perceive", 2,
+        "list length 1000 is not a count the file can hold")
+    put(p + "binary_list_short.ply", lhdr.encode() + struct.pack("<I", 20) + bytes(12), "perceive", 2,
+        "file truncated")
+    fhdr = ("ply\nformat binary_little_endian 1.0\nelement face 100000000\nproperty list uchar int v\n"
+            "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+    put(p + "binary_faces_first_huge.ply", fhdr.encode() + bytes(16), "perceive", 2, "file truncated")
+
+
+# ---- scenarios ---------------------------------------------------------------------------------
+
+def scenarios():
+    p = "scenario/"
+    with open(os.path.join(ROOT, "scenarios", "pick_cylinder.yaml")) as f:
+        base = f.read().replace("../models/", "../../../../models/")
+
+    def edit(name, old, new, fragment, count=1, code=2):
+        assert old in base, old
+        put(p + name + ".yaml", base.replace(old, new, count), "run", code, fragment)
+
+    edit("unknown_key", "    radius:", "    radus:", "unknown key 'objects[0].radus'")
+    edit("unknown_top_key", "seed: 1\n", "seed: 1\nseeds: 2\n", "unknown key 'seeds'")
+    edit("radius_word", "radius: {uniform: [0.025, 0.040]}", "radius: wide", "'objects[0].radius' must be")
+    edit("radius_tiny", "radius: {uniform: [0.025, 0.040]}", "radius: 1e-300", "must be in [0.001, 1]")
+    edit("radius_huge", "radius: {uniform: [0.025, 0.040]}", "radius: 1e300", "must be in [0.001, 1]")
+    edit("radius_inf", "radius: {uniform: [0.025, 0.040]}", "radius: .inf", "'objects[0].radius' must be")
+    edit("radius_nan", "radius: {uniform: [0.025, 0.040]}", "radius: .nan", "'objects[0].radius' must be")
+    edit("radius_backwards", "radius: {uniform: [0.025, 0.040]}", "radius: {uniform: [0.04, 0.025]}", "radius")
+    edit("radius_normal_wide", "radius: {uniform: [0.025, 0.040]}", "radius: {normal: [0.03, 0.02]}", "3 sigma")
+    edit("radius_list", "radius: {uniform: [0.025, 0.040]}", "radius: [0.03]", "'objects[0].radius' must be")
+    edit("radius_unknown_dist", "radius: {uniform: [0.025, 0.040]}", "radius: {gauss: [0.03, 0.001]}", "radius")
+    edit("mass_tiny", "mass: {uniform: [0.2, 0.4]}", "mass: 1e-12", "must be in [0.001, 100]")
+    edit("mass_negative", "mass: {uniform: [0.2, 0.4]}", "mass: -0.3", "must be in [0.001, 100]")
+    edit("mass_huge", "mass: {uniform: [0.2, 0.4]}", "mass: 1e9", "must be in [0.001, 100]")
+    edit("friction_zero", "friction: {uniform: [0.8, 1.2]}", "friction: 0", "'objects[0].friction' must be in (0, 10]")
+    edit("friction_huge", "friction: {uniform: [0.8, 1.2]}", "friction: 1e6", "'objects[0].friction' must be in (0, 10]")
+    edit("height_tiny", "height: {uniform: [0.08, 0.15]}", "height: 1e-9", "must be in [0.002, 2]")
+    edit("table_height_huge", "height: 0.0 ", "height: 1e9 ", "'table.height' must be in [-10, 10]")
+    edit("table_size_zero", "size: [1.1, 1.2]", "size: [0, 1.2]", "'table.size[0]' must be in [0.05, 10]")
+    edit("table_size_huge", "size: [1.1, 1.2]", "size: [1e6, 1.2]", "'table.size[0]' must be in [0.05, 10]")
+    edit("table_size_three", "size: [1.1, 1.2]", "size: [1.1, 1.2, 3]", "'table.size' must be a list of 2")
+    edit("table_friction", "height: 0.0 ", "friction: 1.0\n  height: 0.0 ", "is not a table setting")
+    edit("base_yaw_huge", "yaw_deg: 180}", "yaw_deg: 1e308}", "'robot.base.yaw_deg' must be in [-720, 720]")
+    edit("base_far", "position: [0, 0, 0], yaw_deg", "position: [1e9, 0, 0], yaw_deg", "'robot.base.position[0]' must be in [-10, 10]")
+    edit("base_under_table", "position: [0, 0, 0], yaw_deg", "position: [0.4, 0, -0.5], yaw_deg", "is below the table top")
+    edit("home_short", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: [0, 0, 0]", "'robot.home' must be a list of 6")
+    edit("home_word", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: up", "'robot.home' must be a list of 6")
+    edit("model_missing", "../../../../models/ur5e_gripper.xml", "../../../../models/nothing.xml", "robot.model")
+    edit("model_directory", "../../../../models/ur5e_gripper.xml", "../../../../models", "robot.model")
+    edit("grip_force_negative", "grip_force: 40 ", "grip_force: -40 ", "'gripper.grip_force' must be in (0, 100]")
+    edit("grip_force_huge", "grip_force: 40 ", "grip_force: 1e5 ", "'gripper.grip_force' must be in (0, 100]")
+    edit("camera_resolution_huge", "resolution: [640, 480]", "resolution: [65536, 65536]", "'cameras[0].resolution[0]' must be in [1, 4096]")
+    edit("camera_resolution_16k", "resolution: [640, 480]", "resolution: [16384, 16384]", "must be in [1, 4096]")
+    edit("camera_resolution_zero", "resolution: [640, 480]", "resolution: [0, 480]", "must be in [1, 4096]")
+    edit("camera_resolution_fraction", "resolution: [640, 480]", "resolution: [640.5, 480]", "'cameras[0].resolution[0]' must be an integer")
+    edit("camera_fovy_zero", "fovy_deg: 58", "fovy_deg: 0", "'cameras[0].fovy_deg' must be in (0, 180)")
+    edit("camera_fovy_180", "fovy_deg: 58", "fovy_deg: 180", "'cameras[0].fovy_deg' must be in (0, 180)")
+    edit("camera_far", "position: [1.1, 0.0, 0.65]", "position: [1e12, 0.0, 0.65]", "'cameras[0].position[0]' must be in [-10, 10]")
+    edit("camera_near_far", "near: 0.1", "near: 5.0", "near")
+    edit("camera_noise_key", "noise: {depth_sigma: 0.0, dropout: 0.0}", "noise: {sigma: 0.0}", "unknown key")
+    edit("camera_dropout_one", "dropout: 0.0}", "dropout: 1.0}", "dropout")
+    edit("task_type", "type: pick ", "type: grab ", "unknown task type 'grab'")
+    edit("task_target", "target: can ", "target: cup ", "target")
+    edit("task_retries_negative", "retries: 2 ", "retries: -1 ", "'task.retries'")
+    edit("task_retries_fraction", "retries: 2 ", "retries: 1.5 ", "'task.retries' must be an integer")
+    edit("task_lift_zero", "lift: 0.15 ", "lift: 0 ", "'task.lift' must be > 0")
+    edit("task_approach_backwards", "approach: {min: 0.10, max: 0.15}", "approach: {min: 0.20, max: 0.15}", "approach")
+    edit("task_stages_for_pick", "retries: 2 ", "retries: 2\n  stages: [{type: current_state}]\n", "'task.stages' is only valid for type custom")
+    edit("budget_negative", "sim_time_s: 30", "sim_time_s: -30", "'budgets.sim_time_s' must be > 0")
+    edit("seed_negative", "seed: 1\n", "seed: -1\n", "seed")
+    edit("seed_word", "seed: 1\n", "seed: one\n", "seed")
+    edit("seed_huge_value", "seed: 1\n", "seed: " + "7" * 100000 + "x\n", "characters)")
+    edit("name_quote", "  - name: can", '  - name: "c\\"an"', "'objects[0].name' must be a name")
+    edit("name_markup", "  - name: can", "  - name: '<b>'", "'objects[0].name' must be a name")
+    edit("name_space", "  - name: can", "  - name: 'a can'", "'objects[0].name' must be a name")
+    edit("name_slash", "  - name: can", "  - name: ../can", "'objects[0].name' must be a name")
+    edit("name_long", "  - name: can", "  - name: " + "c" * 65, "'objects[0].name' must be a name")
+    edit("name_scenario", "name: pick_cylinder", "name: 'pick cylinder\"'", "'name' must be a name")
+    edit("name_camera", "  - name: front", "  - name: 'front\"/><geom'", "'cameras[0].name' must be a name")
+    for taken in ["table", "floor", "base_link", "shoulder_pan_joint", "finger_left_pad", "gripper_base", "wrist_3_joint"]:
+        put(f"{p}name_taken_{taken}.yaml", base.replace("  - name: can", "  - name: " + taken).replace(
+            "target: can ", "target: " + taken + " "), "run", 2, f"object name '{taken}' is also the name of")
+    edit("unclosed_quote", "  - name: can", '  - name: "can', "is its closing quote missing?")
+    edit("unclosed_single_quote", "    shape: cylinder", "    shape: 'cylinder", "is its closing quote missing?")
+    put(p + "second_document.yaml", base + "---\nname: other\n", "run", 2, "a second YAML document")
+    put(p + "only_separator.yaml", "---\n", "run", 2, "error")
+    put(p + "empty.yaml", "", "run", 2, "error")
+    put(p + "list_not_map.yaml", "- 1\n- 2\n", "run", 2, "error")
+    put(p + "scalar.yaml", "hello\n", "run", 2, "error")
+    put(p + "tab_indent.yaml", base.replace("  grip_force", "\tgrip_force"), "run", 2, "error")
+    put(p + "bad_yaml.yaml", base.replace("objects:\n", "objects: [\n"), "run", 2, "YAML syntax error")
+    put(p + "binary_garbage.yaml", bytes(range(256)) * 4, "run", 2, "error")
+    put(p + "duplicate_key.yaml", base.replace("seed: 1\n", "seed: 1\nseed: 2\n"), "run", 2, "seed")
+    # alias bombs and deep trees in a custom task
+    custom = base.replace("  type: pick ", "  type: custom ")
+
+    def stages_case(name, stages, fragment):
+        put(p + name + ".yaml", custom.replace("  retries: 2 ", "  stages:\n" + stages + "  retries: 2 "), "run", 2, fragment)
+
+    bomb = "    - &s0 {type: current_state}\n"
+    for level in range(1, 10):
+        prev = f"*s{level - 1}"
+        bomb += f"    - &s{level} {{type: serial, children: [{', '.join([prev] * 10)}]}}\n"
+    stages_case("alias_bomb_stages", bomb, "the task has more than 1000 stages")
+    stages_case("deep_stages", "    - " + "{type: serial, children: [" * 40 + "{type: current_state}" + "]}" * 40 + "\n",
+                "stages nested deeper than 32 levels")
+    stages_case("unknown_stage", "    - {type: teleport}\n", "unknown stage type 'teleport'")
+    stages_case("empty_children", "    - {type: serial, children: []}\n", "must be a non-empty list of stages")
+    stages_case("generate_outside", "    - {type: generate_grasps}\n", "generate_grasps")
+    stages_case("gripper_width_number", "    - {type: gripper, width: 0.05}\n", "width")
+    stages_case("connect_planner", "    - {type: connect, planner: AStar}\n", "planner")
+    stages_case("stage_list_scalar", "    - current_state\n", "error")
+    big_list = "".join("    - {type: current_state}\n" for _ in range(1001))
+    stages_case("thousand_stages", big_list, "the task has more than 1000 stages")
+    # Every value of the bundled scenario, one at a time, replaced by a null, by a map, and
+    # (numbers only) by a word: each is an error naming its key, never a silent default.
+    import re
+    lines = base.split("\n")
+    for i, line in enumerate(lines):
+        m = re.match(r"^(\s*)(- )?(\w+): (.+?)(\s+#.*)?$", line)
+        if not m or m.group(4).startswith("&"):
+            continue
+        indent, dash, key, value = m.group(1), m.group(2) or "", m.group(3), m.group(4)
+        for tag, new in [("null", "~"), ("map", "{zz: 1}")] + ([("word", "zzz")] if re.match(r"^[-\d\[{]", value) else []):
+            text = "\n".join(lines[:i] + [f"{indent}{dash}{key}: {new}"] + lines[i + 1:])
+            put(f"{p}value_{i + 1:03d}_{key}_{tag}.yaml", text, "run", 2, key)
+    put(p + "alias_bomb_objects.yaml", base.replace("objects:\n", "x: &o [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\nobjects:\n"),
+        "run", 2, "unknown key 'x'")
+
+
+# ---- robot models ------------------------------------------------------------------------------
+
+def models():
+    p = "model/"
+    with open(os.path.join(ROOT, "scenarios", "pick_cylinder.yaml")) as f:
+        base = f.read()
+
+    def with_model(name, xml, fragment):
+        put(p + name + ".xml", xml, "none", 0, "")
+        cases.pop()  # the model is not a case itself; the scenario that names it is
+        put(p + name + ".yaml", base.replace("../models/ur5e_gripper.xml", name + ".xml"), "run", 2, fragment)
+
+    with open(os.path.join(ROOT, "models", "ur5e_gripper.xml")) as f:
+        ur5e = f.read()
+    with_model("empty_mjcf", "", "robot")
+    with_model("not_xml", "this is not xml", "robot")
+    with_model("unclosed", ur5e[: len(ur5e) // 2], "robot")
+    with_model("no_mujoco_root", "<robot name='r'><link name='a'/></robot>", "robot")
+    with_model("no_tcp", ur5e.replace('name="tcp"', 'name="tool"'), "tcp")
+    with_model("no_actuators", ur5e.split("<actuator>")[0] + ur5e.split("</actuator>")[1], "robot")
+    with_model("attribute_typo", ur5e.replace("<joint ", "<joint kv=\"1\" ", 1), "robot")
+    with_model("doctype_bomb", "<?xml version='1.0'?><!DOCTYPE m [<!ENTITY a 'aaaaaaaaaa'>"
+               "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'><!ENTITY c '&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;'>"
+               "<!ENTITY d '&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;'>]><mujoco model='&d;'/>", "robot")
+
+
+if __name__ == "__main__":
+    if os.path.isdir(OUT):
+        shutil.rmtree(OUT)
+    os.makedirs(OUT)
+    pcd()
+    ply()
+    scenarios()
+    models()
+    with open(os.path.join(HERE, "cases.tsv"), "w") as f:
+        f.write("# file\tcommand\texit code\tfragment of the output (written by make_corpus.py)\n")
+        for name, command, code, fragment in cases:
+            f.write(f"{name}\t{command}\t{code}\t{fragment}\n")
+    print(f"{len(cases)} cases in {OUT}")
