@@ -94,6 +94,9 @@ enum class WorldSource {
 struct EpisodeOptions {
   bool capture = true;  // keep the first capture in the result (frame, has_frame)
   WorldSource world = WorldSource::kPerception;
+  // Fault injection, for tests: a NaN force in this control step of the episode (counted from
+  // 1 over all its segments); the episode must end `diverged`, naming the step.
+  std::optional<long> fault_nan_step = std::nullopt;
 };
 
 struct EpisodeResult {

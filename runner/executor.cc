@@ -115,13 +115,14 @@ SegmentResult Executor::fail(FailureReason reason, const std::string& message) {
 }
 
 SegmentResult Executor::step() {
+  ++steps_;
   try {
-    sim::controlStep(world_, controller_);
+    sim::controlStep(world_, controller_, steps_ == nan_step_);
   } catch (const sim::MujocoError& e) {
     return fail(FailureReason::kDiverged, e.what());
   }
   if (const std::string fault = sim::simulationFault(world_); !fault.empty()) {
-    return fail(FailureReason::kDiverged, "simulation diverged: " + fault);
+    return fail(FailureReason::kDiverged, fmt::format("simulation diverged in control step {}: {}", steps_, fault));
   }
   const std::string contact = sim::unexpectedRobotContact(world_, target_);
   if (!contact.empty()) {
@@ -136,7 +137,7 @@ SegmentResult Executor::step() {
                 fmt::format("simulated time budget of {} s exceeded", sc_.budgets.sim_time_s));
   }
   // The wall clock is read every 100 steps: cheap, and precise enough for a budget.
-  if (++steps_ % 100 == 0 &&
+  if (steps_ % 100 == 0 &&
       std::chrono::duration<double>(Clock::now() - wall_start_).count() > sc_.budgets.wall_time_s) {
     return fail(FailureReason::kWallTimeBudget,
                 fmt::format("wall-clock budget of {} s exceeded", sc_.budgets.wall_time_s));

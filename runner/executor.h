@@ -42,6 +42,9 @@ class Executor {
   SegmentResult checkPlaced(const Eigen::Isometry3d& X_W_place, double tolerance, double max_tilt_deg,
                             const std::string& stage);
 
+  // Fault injection (EpisodeOptions::fault_nan_step): a NaN force in control step `step`.
+  void injectNanAtStep(long step) { nan_step_ = step; }
+
   double now() const { return world_.data()->time; }
   bool holding() const { return X_TCP_O_.has_value(); }
   double controlMs() const { return control_ms_; }
@@ -67,7 +70,8 @@ class Executor {
   std::map<std::string, double> metrics_;
   std::optional<Eigen::Isometry3d> X_TCP_O_;  // the target in the TCP frame while held
   double max_slip_ = 0.0, control_ms_ = 0.0, grasp_height_ = 0.0;
-  long steps_ = 0;
+  long steps_ = 0;     // control steps of the episode so far
+  long nan_step_ = -1;  // fault injection: the step that gets a NaN force, or none
 };
 
 // Closes an episode's result: the executor's stage reports and metrics, the simulated time, the

@@ -179,6 +179,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
   const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
   Executor exec(world, controller, sc, target, wall_start);
+  if (options.fault_nan_step) exec.injectNanAtStep(*options.fault_nan_step);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   std::mt19937_64 place_rng(sim::deriveSeed(seed, sim::SeedStream::kPlaceYaw, 0));
   const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * M_PI / 180 : 0.0;

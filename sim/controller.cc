@@ -1,6 +1,7 @@
 #include "sim/controller.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace graspsim::sim {
 
@@ -54,12 +55,14 @@ void Controller::update(const mjData* d, mjtNum* ctrl) const {
   ctrl[ids.gripper_actuator] = gripper_mode_ == GripperMode::kClose ? -gripper_force_ : gripper_force_;
 }
 
-void controlStep(World& world, const Controller& controller) {
+void controlStep(World& world, const Controller& controller, bool inject_nan) {
   const mjModel* m = world.model();
   mjData* d = world.data();
   mj_step1(m, d);
   controller.update(d, d->ctrl);
+  if (inject_nan) d->qfrc_applied[0] = std::numeric_limits<mjtNum>::quiet_NaN();
   mj_step2(m, d);
+  if (inject_nan) d->qfrc_applied[0] = 0;
 }
 
 }  // namespace graspsim::sim

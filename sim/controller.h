@@ -47,7 +47,9 @@ class Controller {
   mutable ArmVector last_tau_ = ArmVector::Zero();
 };
 
-// One 1 kHz step: mj_step1, controller, mj_step2.
-void controlStep(World& world, const Controller& controller);
+// One 1 kHz step: mj_step1, controller, mj_step2. `inject_nan` (fault injection, for tests of
+// the divergence check) applies a NaN generalized force in this step, so that MuJoCo computes a
+// NaN qacc, reports mjWARN_BADQACC and resets the state, as it does for a real divergence.
+void controlStep(World& world, const Controller& controller, bool inject_nan = false);
 
 }  // namespace graspsim::sim

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "mujoco_warnings.h"
 #include "sim/scenario.h"
 
 namespace graspsim::runner {
@@ -28,6 +31,28 @@ TEST(GroundTruthEpisodeTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
     EXPECT_NEAR(r.metrics.at("grip_width_m"), diameter, 2e-3) << "seed " << seed;
   }
   EXPECT_EQ(successes, 20);
+}
+
+// Fault injection: a NaN forced into the dynamics at a random control step of 20 episodes
+// (MuJoCo computes a NaN qacc, warns and resets the state). Each ends diverged, in the physics
+// layer, naming the step; none passes as a success on the reset state.
+TEST(GroundTruthEpisodeTest, ANanInTheDynamicsIsDivergedNamingTheStep) {
+  const sim::Scenario& s = bundledScenario();
+  std::mt19937_64 rng(2026);
+  std::uniform_int_distribution<long> step(1, 6000);  // an episode runs about 7000 steps
+  const testing::ExpectMujocoWarnings warnings;  // MuJoCo warns of the NaN qacc: it is announced
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const long at = step(rng);
+    const EpisodeResult r =
+        runEpisode(s, seed, {.capture = false, .world = WorldSource::kGroundTruth, .fault_nan_step = at});
+    ASSERT_TRUE(r.failure) << "seed " << seed << " step " << at << ": a success";
+    EXPECT_EQ(r.outcome(), EpisodeOutcome::kDiverged) << "seed " << seed << ": " << r.message();
+    EXPECT_EQ(r.failure->layer(), FailureLayer::kPhysics);
+    EXPECT_NE(r.message().find("simulation diverged in control step " + std::to_string(at) + ":"), std::string::npos)
+        << r.message();
+    EXPECT_NE(r.message().find("bad qacc"), std::string::npos) << r.message();
+  }
+  EXPECT_EQ(warnings.count(), 20);
 }
 
 TEST(GroundTruthEpisodeTest, SameSeedGivesBitIdenticalStateAndResult) {
