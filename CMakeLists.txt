@@ -13,6 +13,7 @@ endif()
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GRASPSIM_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 # Every dependency comes from a Debian package (tools/setup installs them).
 find_package(mujoco 2.2.2 REQUIRED)
@@ -27,6 +28,14 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # Strict warnings on our own targets only (not on third-party headers).
 set(GRASPSIM_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(GRASPSIM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPSIM_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GRASPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -41,6 +50,9 @@ add_subdirectory(planner)
 add_subdirectory(runner)
 add_subdirectory(batch)
 add_subdirectory(tools)
+if(GRASPSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(GRASPSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "batch/seed_set.h"
+#include "sim/yaml_diagnostics.h"
 
 namespace graspsim::batch {
 namespace {
@@ -150,9 +151,20 @@ BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std
       c.errors.push_back(arg + ": error: no such file");
       continue;
     }
+    if (fs::file_size(arg) > (16u << 20)) {
+      c.errors.push_back(arg + ": error: more than 16 MB; a scenario or a suite is a few kB of YAML");
+      continue;
+    }
+    std::ifstream in(arg, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (const auto hazard = sim::yaml::yamlCppHazard(text)) {
+      c.errors.push_back(arg + ":" + std::to_string(hazard->first) + ":" + std::to_string(hazard->second) +
+                         ": error: YAML syntax error: a line cannot start with ',' outside [ ] or { }");
+      continue;
+    }
     YAML::Node root;
     try {
-      root = YAML::LoadFile(arg);
+      root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       c.errors.push_back(where(arg, e.mark) + ": error: " + e.msg);
       continue;

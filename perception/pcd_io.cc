@@ -350,6 +350,10 @@ PointCloud readPcd(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "", "cannot open for reading");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parsePcd(text, path);
+}
+
+PointCloud parsePcd(const std::string& text, const std::string& path) {
   const Header header = readHeader(text, path);
   const Layout layout = findLayout(header, path);
   checkDeclaredSize(text, header, path);

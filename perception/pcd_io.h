@@ -15,4 +15,8 @@ namespace graspsim::perception {
 // point (binary) on a malformed, truncated or unsupported file.
 PointCloud readPcd(const std::string& path);
 
+// The same, of a file's bytes already in memory (`path` names it in errors); the fuzz target's
+// entry point.
+PointCloud parsePcd(const std::string& bytes, const std::string& path);
+
 }  // namespace graspsim::perception

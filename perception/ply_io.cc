@@ -250,6 +250,11 @@ void readBinaryBody(std::istream& in, const Header& header, const std::string& p
       }
       return decode(type, bytes);
     };
+    if (element.properties.empty()) continue;  // records of no bytes: nothing to read or skip
+    if (element.count > file_size) {  // every record holds at least one byte
+      fail(path, "", "element '" + element.name + "' declares " + std::to_string(element.count) +
+                         " records, more than the file's " + std::to_string(file_size) + " bytes");
+    }
     for (size_t i = 0; i < element.count; ++i) {
       for (size_t c = 0; c < values.size(); ++c) {
         const Property& p = element.properties[c];
@@ -285,10 +290,10 @@ void writePly(const std::string& path, const PointCloud& cloud) {
   if (!out) fail(path, "", "write failed");
 }
 
-PointCloud readPly(const std::string& path) {
-  const size_t file_size = size_t(checkCloudFile(path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "", "cannot open for reading");
+namespace {
+
+// Reads the cloud from `in`, which holds `file_size` bytes (the bound of list lengths).
+PointCloud readPlyStream(std::istream& in, const std::string& path, size_t file_size) {
   const Header header = readHeader(in, path);
   const Element* vertex = nullptr;
   for (const Element& e : header.elements) {
@@ -304,6 +309,20 @@ PointCloud readPly(const std::string& path) {
   if (header.binary) readBinaryBody(in, header, path, file_size, cloud);
   else readAsciiBody(in, header, path, file_size, cloud);
   return cloud;
+}
+
+}  // namespace
+
+PointCloud readPly(const std::string& path) {
+  const size_t file_size = size_t(checkCloudFile(path));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "", "cannot open for reading");
+  return readPlyStream(in, path, file_size);
+}
+
+PointCloud parsePly(const std::string& bytes, const std::string& path) {
+  std::istringstream in(bytes);
+  return readPlyStream(in, path, bytes.size());
 }
 
 }  // namespace graspsim::perception

@@ -17,4 +17,8 @@ void writePly(const std::string& path, const PointCloud& cloud);
 // unorganized cloud (height 1). Throws CloudIoError naming the file and the line or vertex.
 PointCloud readPly(const std::string& path);
 
+// The same, of a file's bytes already in memory (`path` names it in errors); the fuzz target's
+// entry point.
+PointCloud parsePly(const std::string& bytes, const std::string& path);
+
 }  // namespace graspsim::perception

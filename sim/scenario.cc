@@ -665,6 +665,11 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file_nam
   Scenario s;
   s.file = file_name;
   try {
+    if (const auto hazard = yaml::yamlCppHazard(yaml_text)) {
+      p.error(SourceLoc{file_name, hazard->first, hazard->second},
+              "YAML syntax error: a line cannot start with ',' outside [ ] or { }");
+      throw ScenarioError(p.sortedErrors());
+    }
     const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
     if (documents.size() > 1) {
       p.error(documents[1].Mark(), "a second YAML document ('---'); a scenario is one document");

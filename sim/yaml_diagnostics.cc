@@ -47,6 +47,54 @@ std::string Range::str() const {
 
 namespace graspsim::sim::yaml {
 
+std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text) {
+  int line = 1, column = 0, depth = 0;  // depth: open flow collections ([ {) outside strings
+  bool line_start = true;               // only blanks so far on this line
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      line_start = true;
+      continue;
+    }
+    if (line_start && (c == ' ' || c == '\t' || c == '\r')) continue;
+    const bool first = line_start;
+    line_start = false;
+    if (first && depth == 0 && c == ',') return std::pair{line, column};
+    if (first && (text.substr(i, 3) == "---" || text.substr(i, 3) == "...")) depth = 0;  // a new document
+    if (c == '#' && (first || text[i - 1] == ' ' || text[i - 1] == '\t')) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a comment
+    } else if (c == '"' || c == '\'') {
+      for (++i; i < text.size(); ++i) {  // a quoted string, which may span lines
+        if (text[i] == '\n') {
+          ++line;
+          column = 0;
+        } else {
+          ++column;
+        }
+        if (c == '"' && text[i] == '\\') {
+          ++i;
+          ++column;
+        } else if (text[i] == c) {
+          if (c == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+            ++i;
+            ++column;
+          } else {
+            break;
+          }
+        }
+      }
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null:

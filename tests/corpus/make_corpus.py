@@ -155,7 +155,7 @@ def ply():
     put(p + "count_huge.ply", ply_header(fmt="binary_little_endian", count="4000000000") + "\0" * 12, "perceive", 2,
         "4000000000 vertices, more than the limit of 50000000")
     put(p + "count_beyond_file.ply", ply_header(fmt="binary_little_endian", count="40000000") + "\0" * 24, "perceive", 2,
-        "vertex 2: error: file truncated")
+        "element 'vertex' declares 40000000 records, more than the file's")
     put(p + "ascii_count_beyond_file.ply", ply_header(count="40000000") + body3, "perceive", 2,
         "file ends at vertex 3 of 40000000")
     for i, t in enumerate(["float128", "string", "list", "int64", ""]):
@@ -205,7 +205,14 @@ def ply():
         "file truncated")
     fhdr = ("ply\nformat binary_little_endian 1.0\nelement face 100000000\nproperty list uchar int v\n"
             "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
-    put(p + "binary_faces_first_huge.ply", fhdr.encode() + bytes(16), "perceive", 2, "file truncated")
+    # Found by fuzz/ply_fuzz: an element of no properties and 7e15 records looped without end.
+    ehdr = ("ply\nformat binary_little_endian 1.0\nelement junk 7282803036935334404\nelement face 2\n"
+            "property list uchar int v\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+            "end_header\n")
+    put(p + "fuzz_empty_element_huge.ply", ehdr.encode() + bytes([0, 0]) + struct.pack("<3f", 1, 2, 3), "perceive", 0,
+        "0 cylinders")
+    put(p + "binary_faces_first_huge.ply", fhdr.encode() + bytes(16), "perceive", 2,
+        "element 'face' declares 100000000 records, more than the file's")
 
 
 # ---- scenarios ---------------------------------------------------------------------------------
@@ -325,6 +332,13 @@ def scenarios():
         for tag, new in [("null", "~"), ("map", "{zz: 1}")] + ([("word", "zzz")] if re.match(r"^[-\d\[{]", value) else []):
             text = "\n".join(lines[:i] + [f"{indent}{dash}{key}: {new}"] + lines[i + 1:])
             put(f"{p}value_{i + 1:03d}_{key}_{tag}.yaml", text, "run", 2, key)
+    # Found by fuzz/scenario_fuzz: yaml-cpp 0.7 loops without end on a line that starts with ','
+    # outside a flow collection.
+    put(p + "fuzz_leading_comma.yaml", ", 0.0, 0.65]", "run", 2, "1:1: error: YAML syntax error: a line cannot start with ','")
+    put(p + "fuzz_comma_after_comments.yaml", "# a comment\n\n  ,", "run", 2, "3:3: error: YAML syntax error")
+    put(p + "fuzz_comma_second_document.yaml", base + "...\n,\n", "run", 2, "a line cannot start with ','")
+    put(p + "fuzz_comma_in_block.yaml", "    mass: 0.3\n  , yaw_deg: 180}0  # the UR base frame t to the table", "run", 2,
+        "2:3: error: YAML syntax error: a line cannot start with ','")
     put(p + "alias_bomb_objects.yaml", base.replace("objects:\n", "x: &o [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\nobjects:\n"),
         "run", 2, "unknown key 'x'")
 

@@ -118,7 +118,12 @@ TEST(Ply, HostileHeadersAreErrorsAndListsAreReadNotShifted) {
       << readError(huge);
   const std::string many = tempPath("many.ply");  // within the limit, far beyond the file
   writeText(many, vertexHeader("binary_little_endian", "40000000") + std::string(24, '\0'));
-  EXPECT_NE(readError(many).find("many.ply:vertex 2: error: file truncated"), std::string::npos) << readError(many);
+  EXPECT_NE(readError(many).find("many.ply: error: element 'vertex' declares 40000000 records, more than the file's"),
+            std::string::npos)
+      << readError(many);
+  const std::string few = tempPath("few.ply");  // a count the bytes could hold, but they end
+  writeText(few, vertexHeader("binary_little_endian", "10") + std::string(24, '\0'));
+  EXPECT_NE(readError(few).find("few.ply:vertex 2: error: file truncated"), std::string::npos) << readError(few);
   for (const char* count : {"1.5", "2300abc", "-1", ""}) {
     const std::string bad = tempPath("count.ply");
     writeText(bad, vertexHeader("ascii", count) + "1 2 3\n");

@@ -1,4 +1,5 @@
 #include "sim/scenario.h"
+#include "sim/yaml_diagnostics.h"
 #include "sim/seeds.h"
 
 #include <gtest/gtest.h>
@@ -308,6 +309,20 @@ TEST_F(ScenarioFileTest, UnknownTopLevelKey) {
   const auto errors = errorsOf(std::string(kValid) + "budget: {sim_time_s: 1}\n");
   ASSERT_EQ(errors.size(), 1u) << joined(errors);
   EXPECT_TRUE(hasErrorWith(errors, "18:1", {"unknown key 'budget'", "budgets"}));
+}
+
+// yaml-cpp 0.7 loops and allocates without end on a line that starts with ',' outside a flow
+// collection (found by fuzz/scenario_fuzz in 30 s, then in 10 min); such text is refused before
+// it reaches yaml-cpp.
+TEST_F(ScenarioFileTest, ALineStartingWithACommaIsASyntaxErrorNotAHang) {
+  EXPECT_TRUE(hasErrorWith(errorsOf(", 0.0, 0.65]"), "1:1", {"a line cannot start with ','"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf("# c\n\n  ,\n"), "3:3", {"a line cannot start with ','"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "...\n,\n"), "19:1", {"a line cannot start with ','"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("    mass: 0.3\n", "    mass: 0.3\n  , yaw_deg: 180}\n")), "14:3",
+                           {"a line cannot start with ','"}));  // inside block context (fuzzed)
+  // Commas in flow collections (also at a line's start), in strings and in comments are fine.
+  EXPECT_EQ(yaml::yamlCppHazard(std::string(kValid) + "x: [1\n  , 2]\ny: {a: 1\n , b: 2}\nz: 'a\n, b' # ,\n"),
+            std::nullopt);
 }
 
 // A second document after a valid scenario was silently ignored (issue 16).

@@ -1,0 +1,12 @@
+# libFuzzer targets (the `fuzz` preset, clang): the PCD and PLY readers and the scenario parser,
+# each on arbitrary bytes, under ASan and UBSan. tools/fuzz runs them on seeds from
+# tests/corpus and the bundled files.
+foreach(target pcd_fuzz ply_fuzz scenario_fuzz)
+  add_executable(${target} ${target}.cc)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE ${GRASPSIM_WARNINGS})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(pcd_fuzz PRIVATE graspsim_perception)
+target_link_libraries(ply_fuzz PRIVATE graspsim_perception)
+target_link_libraries(scenario_fuzz PRIVATE graspsim_sim)

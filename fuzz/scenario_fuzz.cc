@@ -1,0 +1,18 @@
+// libFuzzer target: the scenario parser (YAML, the schema, the stage tree) on arbitrary text.
+// The robot model path is resolved but not loaded here, so what is fuzzed is the parser.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz/fuzz_common.h"
+#include "sim/scenario.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  try {
+    graspsim::sim::parseScenario(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
+  } catch (const graspsim::sim::ScenarioError&) {
+  } catch (const std::exception& e) {
+    graspsim::fuzz::unexpected(e);
+  }
+  return 0;
+}
