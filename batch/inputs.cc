@@ -159,7 +159,7 @@ BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (const auto hazard = sim::yaml::yamlCppHazard(text)) {
       c.errors.push_back(arg + ":" + std::to_string(hazard->first) + ":" + std::to_string(hazard->second) +
-                         ": error: YAML syntax error: a line cannot start with ',' outside [ ] or { }");
+                         ": error: YAML syntax error: a ',' outside [ ] or { } at the start of a line or after a closed [ ] or { }");
       continue;
     }
     YAML::Node root;

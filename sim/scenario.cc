@@ -667,7 +667,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file_nam
   try {
     if (const auto hazard = yaml::yamlCppHazard(yaml_text)) {
       p.error(SourceLoc{file_name, hazard->first, hazard->second},
-              "YAML syntax error: a line cannot start with ',' outside [ ] or { }");
+              "YAML syntax error: a ',' outside [ ] or { } at the start of a line or after a closed [ ] or { }");
       throw ScenarioError(p.sortedErrors());
     }
     const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);

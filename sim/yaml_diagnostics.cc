@@ -50,6 +50,7 @@ namespace graspsim::sim::yaml {
 std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text) {
   int line = 1, column = 0, depth = 0;  // depth: open flow collections ([ {) outside strings
   bool line_start = true;               // only blanks so far on this line
+  bool after_flow = false;              // only blanks since a ] or } that closed the last flow
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     ++column;
@@ -59,10 +60,11 @@ std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text) {
       line_start = true;
       continue;
     }
-    if (line_start && (c == ' ' || c == '\t' || c == '\r')) continue;
+    if (c == ' ' || c == '\t' || c == '\r') continue;
     const bool first = line_start;
     line_start = false;
-    if (first && depth == 0 && c == ',') return std::pair{line, column};
+    if (depth == 0 && c == ',' && (first || after_flow)) return std::pair{line, column};
+    after_flow = false;
     if (first && (text.substr(i, 3) == "---" || text.substr(i, 3) == "...")) depth = 0;  // a new document
     if (c == '#' && (first || text[i - 1] == ' ' || text[i - 1] == '\t')) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a comment
@@ -89,7 +91,7 @@ std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text) {
     } else if (c == '[' || c == '{') {
       ++depth;
     } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
+      after_flow = --depth == 0;
     }
   }
   return std::nullopt;

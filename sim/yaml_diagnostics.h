@@ -34,10 +34,11 @@ inline constexpr Need kRequired = Need::kRequired;
 // What a node is, for "got ..." in messages.
 std::string describe(const YAML::Node& n);
 
-// Text that yaml-cpp 0.7 cannot be given: a line that starts with ',' outside a flow collection
-// (invalid YAML) makes it loop and allocate without end (found by fuzz/scenario_fuzz). Returns
-// the 1-based line and column of the first such ',', or nullopt; check before YAML::Load.
-// Commas inside [ ] and { }, in quoted strings and in comments are fine.
+// Text that yaml-cpp 0.7 cannot be given: a ',' outside a flow collection that starts a line or
+// follows a closed [ ] or { } (invalid YAML either way) makes it loop and allocate without end
+// (found by fuzz/scenario_fuzz). Returns the 1-based line and column of the first such ',', or
+// nullopt; check before YAML::Load. Commas inside [ ] and { }, in plain scalars ("a, b"), in
+// quoted strings and in comments are fine.
 std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text);
 // A plain (unquoted) finite number; quoted scalars are strings in the schema.
 std::optional<double> scalarNumber(const YAML::Node& n);

@@ -334,11 +334,13 @@ def scenarios():
             put(f"{p}value_{i + 1:03d}_{key}_{tag}.yaml", text, "run", 2, key)
     # Found by fuzz/scenario_fuzz: yaml-cpp 0.7 loops without end on a line that starts with ','
     # outside a flow collection.
-    put(p + "fuzz_leading_comma.yaml", ", 0.0, 0.65]", "run", 2, "1:1: error: YAML syntax error: a line cannot start with ','")
+    put(p + "fuzz_leading_comma.yaml", ", 0.0, 0.65]", "run", 2, "1:1: error: YAML syntax error: a ',' outside [ ] or { }")
     put(p + "fuzz_comma_after_comments.yaml", "# a comment\n\n  ,", "run", 2, "3:3: error: YAML syntax error")
-    put(p + "fuzz_comma_second_document.yaml", base + "...\n,\n", "run", 2, "a line cannot start with ','")
+    put(p + "fuzz_comma_second_document.yaml", base + "...\n,\n", "run", 2, "a ',' outside [ ] or { }")
+    put(p + "fuzz_comma_after_flow.yaml", " {normal: [mean, sigma]}, drawn once per  wrist_3\ngripper:", "run", 2,
+        "1:25: error: YAML syntax error: a ',' outside [ ] or { }")
     put(p + "fuzz_comma_in_block.yaml", "    mass: 0.3\n  , yaw_deg: 180}0  # the UR base frame t to the table", "run", 2,
-        "2:3: error: YAML syntax error: a line cannot start with ','")
+        "2:3: error: YAML syntax error: a ',' outside [ ] or { }")
     put(p + "alias_bomb_objects.yaml", base.replace("objects:\n", "x: &o [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\nobjects:\n"),
         "run", 2, "unknown key 'x'")
 

@@ -315,12 +315,14 @@ TEST_F(ScenarioFileTest, UnknownTopLevelKey) {
 // collection (found by fuzz/scenario_fuzz in 30 s, then in 10 min); such text is refused before
 // it reaches yaml-cpp.
 TEST_F(ScenarioFileTest, ALineStartingWithACommaIsASyntaxErrorNotAHang) {
-  EXPECT_TRUE(hasErrorWith(errorsOf(", 0.0, 0.65]"), "1:1", {"a line cannot start with ','"}));
-  EXPECT_TRUE(hasErrorWith(errorsOf("# c\n\n  ,\n"), "3:3", {"a line cannot start with ','"}));
-  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "...\n,\n"), "19:1", {"a line cannot start with ','"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(", 0.0, 0.65]"), "1:1", {"a ',' outside [ ] or { }"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf("# c\n\n  ,\n"), "3:3", {"a ',' outside [ ] or { }"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "...\n,\n"), "19:1", {"a ',' outside [ ] or { }"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("    mass: 0.3\n", "    mass: 0.3\n  , yaw_deg: 180}\n")), "14:3",
-                           {"a line cannot start with ','"}));  // inside block context (fuzzed)
-  // Commas in flow collections (also at a line's start), in strings and in comments are fine.
+                           {"a ',' outside [ ] or { }"}));  // inside block context (fuzzed)
+  EXPECT_TRUE(hasErrorWith(errorsOf(" {a: 1}, b\nc:\n"), "1:8", {"a ',' outside [ ] or { }"}));  // fuzzed too
+  // Commas in flow collections (also at a line's start), plain scalars, strings and comments are fine.
+  EXPECT_EQ(yaml::yamlCppHazard("message: hello, world\nx: a ,b\n"), std::nullopt);
   EXPECT_EQ(yaml::yamlCppHazard(std::string(kValid) + "x: [1\n  , 2]\ny: {a: 1\n , b: 2}\nz: 'a\n, b' # ,\n"),
             std::nullopt);
 }

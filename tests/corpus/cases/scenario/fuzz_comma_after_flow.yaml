@@ -1,0 +1,2 @@
+ {normal: [mean, sigma]}, drawn once per  wrist_3
+gripper:
