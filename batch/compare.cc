@@ -100,13 +100,7 @@ double medianWall(const std::map<uint64_t, json>& records, const std::vector<uin
   return quantile(wall, 0.5);
 }
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
-std::string points(double fraction) { return fmt("%.1f points", 100 * fraction); }
+std::string points(double fraction) { return formatted("%.1f points", 100 * fraction); }
 
 json compareScenario(const std::string& name, const ResultSet& base, const ResultSet& cand,
                      const CompareOptions& options) {
@@ -167,12 +161,12 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
     out["regressed_seeds"] = regressed_seeds;
     if (regressed > fixed && p < options.alpha)
       reasons.push_back("the rate is " + points(base_rate - cand_rate) + " lower, McNemar p = " +
-                        fmt("%.3g", p) + " < alpha " + fmt("%g", options.alpha));
+                        formatted("%.3g", p) + " < alpha " + formatted("%g", options.alpha));
     const double base_wall = medianWall(b, common), cand_wall = medianWall(c, common);
     out["wall_time_p50_s"] = {{"baseline", base_wall}, {"candidate", cand_wall}};
     if (base_wall > 0 && std::abs(cand_wall / base_wall - 1) > kTimingWarning)
-      warnings.push_back("median wall time per episode " + fmt("%.3f s", base_wall) + " -> " +
-                         fmt("%.3f s", cand_wall) + " (" + fmt("%+.0f%%", 100 * (cand_wall / base_wall - 1)) + ")");
+      warnings.push_back("median wall time per episode " + formatted("%.3f s", base_wall) + " -> " +
+                         formatted("%.3f s", cand_wall) + " (" + formatted("%+.0f%%", 100 * (cand_wall / base_wall - 1)) + ")");
   } else {
     int bs = 0, cs = 0;
     for (const auto& [seed, r] : b) bs += r.at("success").get<bool>();
@@ -189,13 +183,13 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
     out["newcombe95"] = {lo, hi};
     out["regressed_seeds"] = json::array();
     if (cand_rate < base_rate && p < options.alpha)
-      reasons.push_back("the rate is " + points(base_rate - cand_rate) + " lower, Fisher p = " + fmt("%.3g", p) +
-                        " < alpha " + fmt("%g", options.alpha));
+      reasons.push_back("the rate is " + points(base_rate - cand_rate) + " lower, Fisher p = " + formatted("%.3g", p) +
+                        " < alpha " + formatted("%g", options.alpha));
   }
   out["p_value"] = p;
   if (options.max_drop && base_rate - cand_rate > *options.max_drop)
-    reasons.push_back("the rate dropped " + fmt("%.1f points", 100 * (base_rate - cand_rate)) + ", more than --max-drop " +
-                      fmt("%.1f points", 100 * *options.max_drop));
+    reasons.push_back("the rate dropped " + formatted("%.1f points", 100 * (base_rate - cand_rate)) + ", more than --max-drop " +
+                      formatted("%.1f points", 100 * *options.max_drop));
   out["regression"] = !reasons.empty();
   out["reasons"] = reasons;
   out["warnings"] = warnings;
@@ -282,8 +276,8 @@ std::string compareText(const json& c) {
              std::to_string(side.at("n").get<int>()) + ")";
     };
     const json& nw = sc.at("newcombe95");
-    const std::string diff = fmt("%+.1f", 100 * sc.at("difference").get<double>()) + " [" +
-                             fmt("%+.1f", 100 * nw[0].get<double>()) + ", " + fmt("%+.1f", 100 * nw[1].get<double>()) +
+    const std::string diff = formatted("%+.1f", 100 * sc.at("difference").get<double>()) + " [" +
+                             formatted("%+.1f", 100 * nw[0].get<double>()) + ", " + formatted("%+.1f", 100 * nw[1].get<double>()) +
                              "] pts";
     std::snprintf(line, sizeof line, "%-22s %5d %-17s %-17s %-26s %9.3g  %s\n", sc.at("scenario").get<std::string>().c_str(),
                   sc.at("seeds_compared").get<int>(), rate(sc.at("baseline")).c_str(), rate(sc.at("candidate")).c_str(),

@@ -24,12 +24,6 @@ constexpr std::size_t kMaxFailureRows = 1000;  // beyond: episodes.jsonl has the
 constexpr std::size_t kMaxThumbnails = 300;    // ~15 kB each keeps the report a few MB
 constexpr std::uintmax_t kMaxThumbnailBytes = 200 * 1024;
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 // Colours by outcome and by layer; fixed, so that reports of different batches compare.
 std::string outcomeColour(const std::string& outcome) {
   static const std::map<std::string, std::string> colours = {
@@ -53,13 +47,13 @@ std::string layerColour(const std::string& layer) {
 // The rate as a dot on a 0-100% scale with its Wilson interval as a bar.
 std::string intervalSvg(double rate, double lo, double hi) {
   const double w = 200, x0 = 4, span = w - 8;
-  const auto x = [&](double p) { return fmt("%.1f", x0 + span * p); };
+  const auto x = [&](double p) { return formatted("%.1f", x0 + span * p); };
   std::ostringstream s;
   s << "<svg class=\"bar\" width=\"" << w << "\" height=\"20\" role=\"img\"><title>" << percent(rate) << ", 95% "
     << percent(lo) << " to " << percent(hi) << "</title>"
     << "<line x1=\"" << x(0) << "\" y1=\"10\" x2=\"" << x(1) << "\" y2=\"10\" stroke=\"#ccc\"/>";
   for (double t : {0.0, 0.5, 1.0}) s << "<line x1=\"" << x(t) << "\" y1=\"5\" x2=\"" << x(t) << "\" y2=\"15\" stroke=\"#ccc\"/>";
-  s << "<rect x=\"" << x(lo) << "\" y=\"5\" width=\"" << fmt("%.1f", std::max(1.0, span * (hi - lo)))
+  s << "<rect x=\"" << x(lo) << "\" y=\"5\" width=\"" << formatted("%.1f", std::max(1.0, span * (hi - lo)))
     << "\" height=\"10\" fill=\"#90caf9\"/><circle cx=\"" << x(rate) << "\" cy=\"10\" r=\"4\" fill=\"#0d47a1\"/></svg>";
   return s.str();
 }
@@ -74,7 +68,7 @@ std::string stackedSvg(const json& counts, std::string (*colour)(const std::stri
   double x = 0;
   for (const auto& [name, n] : counts.items()) {
     const double w = static_cast<double>(width) * n.get<int>() / std::max(1, total);
-    s << "<rect x=\"" << fmt("%.2f", x) << "\" y=\"4\" width=\"" << fmt("%.2f", w) << "\" height=\"12\" fill=\""
+    s << "<rect x=\"" << formatted("%.2f", x) << "\" y=\"4\" width=\"" << formatted("%.2f", w) << "\" height=\"12\" fill=\""
       << colour(name) << "\"><title>" << xmlEscaped(name) << ": " << n.get<int>() << "</title></rect>";
     x += w;
   }
@@ -106,9 +100,9 @@ std::string histogramSvg(std::vector<double> values) {
   const double bw = static_cast<double>(W - left - 10) / bins, plot_h = H - bottom - 10;
   for (int b = 0; b < bins; ++b) {
     const double h = plot_h * counts[b] / std::max(1, peak);
-    s << "<rect x=\"" << fmt("%.1f", left + b * bw) << "\" y=\"" << fmt("%.1f", 10 + plot_h - h) << "\" width=\""
-      << fmt("%.1f", bw - 1) << "\" height=\"" << fmt("%.1f", h) << "\" fill=\"#64b5f6\"><title>"
-      << fmt("%.2f", hi * b / bins) << "-" << fmt("%.2f s", hi * (b + 1) / bins) << ": " << counts[b]
+    s << "<rect x=\"" << formatted("%.1f", left + b * bw) << "\" y=\"" << formatted("%.1f", 10 + plot_h - h) << "\" width=\""
+      << formatted("%.1f", bw - 1) << "\" height=\"" << formatted("%.1f", h) << "\" fill=\"#64b5f6\"><title>"
+      << formatted("%.2f", hi * b / bins) << "-" << formatted("%.2f s", hi * (b + 1) / bins) << ": " << counts[b]
       << "</title></rect>";
   }
   const double y_axis = 10 + plot_h;
@@ -116,17 +110,17 @@ std::string histogramSvg(std::vector<double> values) {
     << "\" stroke=\"#333\"/>";
   for (int t = 0; t <= 4; ++t) {
     const double x = left + (W - left - 10) * t / 4.0;
-    s << "<text x=\"" << fmt("%.1f", x) << "\" y=\"" << H - 12 << "\" text-anchor=\"middle\">"
-      << fmt("%.2f s", hi * t / 4) << "</text>";
+    s << "<text x=\"" << formatted("%.1f", x) << "\" y=\"" << H - 12 << "\" text-anchor=\"middle\">"
+      << formatted("%.2f s", hi * t / 4) << "</text>";
   }
   s << "<text x=\"" << left - 6 << "\" y=\"18\" text-anchor=\"end\">" << peak << "</text>"
     << "<text x=\"" << left - 6 << "\" y=\"" << y_axis << "\" text-anchor=\"end\">0</text>";
   for (const auto& [q, name] : {std::pair{0.5, "p50"}, std::pair{0.95, "p95"}}) {
     const double v = quantile(values, q), x = left + (W - left - 10) * v / hi;
-    s << "<line x1=\"" << fmt("%.1f", x) << "\" y1=\"10\" x2=\"" << fmt("%.1f", x) << "\" y2=\"" << y_axis
-      << "\" stroke=\"#d32f2f\" stroke-dasharray=\"4 3\"/><text x=\"" << fmt("%.1f", x > W - 90 ? x - 3 : x + 3)
+    s << "<line x1=\"" << formatted("%.1f", x) << "\" y1=\"10\" x2=\"" << formatted("%.1f", x) << "\" y2=\"" << y_axis
+      << "\" stroke=\"#d32f2f\" stroke-dasharray=\"4 3\"/><text x=\"" << formatted("%.1f", x > W - 90 ? x - 3 : x + 3)
       << "\" y=\"" << (q < 0.9 ? 22 : 36) << "\" fill=\"#d32f2f\" text-anchor=\"" << (x > W - 90 ? "end" : "start") << "\">"
-      << name << " " << fmt("%.2f s", v) << "</text>";
+      << name << " " << formatted("%.2f s", v) << "</text>";
   }
   s << "</svg>";
   return s.str();
@@ -220,8 +214,8 @@ std::string htmlReport(const json& summary, const Records& records, const fs::pa
   h << "<p><b>" << total.at("successes").get<int>() << " of " << total.at("n").get<int>() << " succeeded</b> ("
     << percent(total.at("rate").get<double>()) << ", 95% interval " << percent(tw[0].get<double>()) << " to "
     << percent(tw[1].get<double>()) << "); wall time per episode p50 "
-    << fmt("%.2f s", total.at("wall_time_s").at("p50").get<double>()) << ", p95 "
-    << fmt("%.2f s", total.at("wall_time_s").at("p95").get<double>()) << ".</p>\n";
+    << formatted("%.2f s", total.at("wall_time_s").at("p50").get<double>()) << ", p95 "
+    << formatted("%.2f s", total.at("wall_time_s").at("p95").get<double>()) << ".</p>\n";
 
   // Per-scenario rates, outcomes and failure layers.
   std::set<std::string> outcomes, layers;
@@ -269,7 +263,7 @@ std::string htmlReport(const json& summary, const Records& records, const fs::pa
     h << "<tr><td><code>" << xmlEscaped(row) << "</code></td>";
     for (const auto& col : columns) {
       const auto it = col.find(row);
-      h << "<td class=\"num\">" << (it != col.end() ? fmt("%.2f", it->second) : "") << "</td>";
+      h << "<td class=\"num\">" << (it != col.end() ? formatted("%.2f", it->second) : "") << "</td>";
     }
     h << "</tr>\n";
   }

@@ -216,6 +216,12 @@ std::string junitXml(const BatchInputs& inputs, const Records& records) {
   return xml.str();
 }
 
+std::string formatted(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
 std::string percent(double fraction) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.1f%%", 100 * fraction);

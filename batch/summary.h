@@ -47,5 +47,6 @@ std::string summaryTable(const nlohmann::json& summary);
 std::string xmlEscaped(const std::string& text);
 
 std::string percent(double fraction);  // 0.473 -> "47.3%"
+std::string formatted(const char* format, double v);  // snprintf of one number: ("%.2f s", 1.5)
 
 }  // namespace graspsim::batch
