@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   if (files.empty()) {
     files = {"scenarios/pick_cylinder.yaml", "scenarios/pick_place_cylinder.yaml", "scenarios/clutter.yaml"};
   }
+  runner::keepFreedMemory();  // as the batch's workers do
   std::printf("| scenario | grasp source | success | outcomes | median wall | p95 wall | median sim | build ms | perceive ms | plan ms | control ms |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   std::vector<std::pair<std::string, Tally>> stage_tallies;

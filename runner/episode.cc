@@ -1,5 +1,7 @@
 #include "runner/episode.h"
 
+#include <malloc.h>
+
 #include <string>
 
 namespace graspsim::runner {
@@ -138,6 +140,13 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
     j["timings_ms"] = r.timings_ms;
   }
   return j;
+}
+
+void keepFreedMemory() {
+  // Fixed thresholds also turn off glibc's adaptive ones. 32 MiB is the largest mmap threshold
+  // glibc allows: larger blocks are mapped and unmapped whatever is set.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
 }  // namespace graspsim::runner

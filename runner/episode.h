@@ -135,6 +135,13 @@ struct EpisodeResult {
 // sim::SampleError or sim::SceneError; a scenario without a camera std::invalid_argument.
 EpisodeResult runEpisode(const sim::Scenario& scenario, uint64_t seed, const EpisodeOptions& options = {});
 
+// For a process that runs many episodes (a batch worker, a benchmark loop): keep freed heap
+// memory instead of returning it to the kernel. Each episode allocates and frees the same large
+// buffers (MuJoCo's arenas, the renderer's frames); with glibc's adaptive defaults some processes
+// give them back and page-fault them in again every episode, which cost up to 40% of an
+// episode's wall time on a VM, varying from one process to the next (bench/RESULTS.md).
+void keepFreedMemory();
+
 // result.json content; with_timings = false drops the wall-clock figures (for comparisons).
 nlohmann::json toJson(const EpisodeResult& result, bool with_timings = true);
 

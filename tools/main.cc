@@ -114,7 +114,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
   injectFault(scenario.name, seed);
   runner::EpisodeResult result;
   try {
-    result = runner::runEpisode(scenario, seed, {.world = world});
+    result = runner::runEpisode(scenario, seed, {.capture = images != Images::kNone, .world = world});
   } catch (const runner::TaskBuildError& e) {
     std::cerr << e.what() << "\n";
     return std::nullopt;
@@ -143,6 +143,7 @@ int worker(const std::string& keep, bool oracle) {
   const runner::WorldSource world = oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
   const Images images = keep == "all" ? Images::kAll : keep == "none" ? Images::kNone : Images::kFailures;
   std::map<std::string, sim::Scenario> scenarios;  // loaded once per worker
+  runner::keepFreedMemory();
   std::string line;
   while (std::getline(std::cin, line)) {
     const std::size_t a = line.find('\t'), b = line.find('\t', a + 1);
