@@ -84,3 +84,7 @@ set_tests_properties(SlurmOneNodeCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 add_test(NAME CorpusOfMalformedFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:graspsim> 2
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(CorpusOfMalformedFiles PROPERTIES TIMEOUT 900)
+if(GRASPSIM_SANITIZE)
+  set_tests_properties(CorpusOfMalformedFiles PROPERTIES
+    ENVIRONMENT "GRASPSIM_SANITIZED=1;${GRASPSIM_TEST_ENVIRONMENT}")
+endif()

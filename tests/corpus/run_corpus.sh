@@ -4,12 +4,20 @@
 # files no repository can hold: a directory, /dev/zero, /dev/urandom and a FIFO without a
 # writer. Prints each mismatch; exits 1 if there is one.
 #   tests/corpus/run_corpus.sh GRASPSIM_BINARY [JOBS]
+# With GRASPSIM_SANITIZED=1 (the asan-ubsan build) the memory limit is ASan's hard RSS limit:
+# ASan reserves terabytes of address space for its shadow, which any ulimit -v refuses. Any
+# sanitizer report fails the case (ASan and UBSan stop the program with exit code 99).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 graspsim="$(realpath "${1:?usage: run_corpus.sh GRASPSIM_BINARY [JOBS]}")"
 jobs="${2:-$(nproc)}"
 memory_kb=$((4 * 1024 * 1024))  # 4 GiB of address space: the renderer maps about 1 GiB
 seconds=60
+sanitized="${GRASPSIM_SANITIZED:-0}"
+if [[ $sanitized == 1 ]]; then
+  export ASAN_OPTIONS="hard_rss_limit_mb=4096:exitcode=99:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=99${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+fi
 tmp="$(mktemp -d /tmp/graspsim-corpus.XXXXXX)"
 trap 'rm -rf "$tmp"' EXIT
 
@@ -20,10 +28,16 @@ run_case() {
   local args=(perceive "$file" --out "$dir")
   [[ "$command" == run ]] && args=(run "$file" --oracle --out "$dir")
   set +e
-  out="$( (ulimit -v "$memory_kb"; timeout -s KILL "$seconds" "$graspsim" "${args[@]}") 2>&1)"
+  if [[ $sanitized == 1 ]]; then
+    out="$(timeout -s KILL "$seconds" "$graspsim" "${args[@]}" 2>&1)"
+  else
+    out="$( (ulimit -v "$memory_kb"; timeout -s KILL "$seconds" "$graspsim" "${args[@]}") 2>&1)"
+  fi
   status=$?
   set -e
-  if [[ $status -eq 137 ]]; then
+  if [[ "$out" == *"Sanitizer"* || "$out" == *"runtime error:"* ]]; then
+    echo "FAIL $file: a sanitizer report: $(echo "$out" | grep -m 3 -E 'Sanitizer|runtime error' | head -c 600)"
+  elif [[ $status -eq 137 ]]; then
     echo "FAIL $file: killed after ${seconds} s (a hang?)"
   elif [[ $status -ne $code ]]; then
     echo "FAIL $file: exit $status, expected $code: $(echo "$out" | head -c 400)"
@@ -36,7 +50,7 @@ run_case() {
   fi
 }
 export -f run_case
-export graspsim memory_kb seconds tmp
+export graspsim memory_kb seconds tmp sanitized
 
 cd "$here/cases"
 mkfifo "$tmp/fifo.pcd"
