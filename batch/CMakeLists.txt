@@ -2,8 +2,6 @@
 # suites, seed sets), the scheduler with crash and timeout isolation, the resumable episodes
 # log, the summary with Wilson intervals, JUnit and the HTML report. Its workers are
 # `graspsim worker` processes, so it needs nothing of the runner but its result.json.
-find_package(OpenSSL REQUIRED)
-
 # Provenance for summary.json: the commit the build was made from, taken at every build.
 set(GRASPSIM_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(graspsim_git_commit
@@ -19,4 +17,4 @@ target_compile_options(graspsim_batch PRIVATE ${GRASPSIM_WARNINGS})
 target_compile_definitions(graspsim_batch PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim_batch
   PUBLIC graspsim_sim nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp OpenSSL::Crypto mujoco::mujoco)
+  PRIVATE yaml-cpp mujoco::mujoco)

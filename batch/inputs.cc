@@ -1,6 +1,5 @@
 #include "batch/inputs.h"
 
-#include <openssl/evp.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <memory>
 
 #include "batch/seed_set.h"
+#include "sim/sha256.h"
 #include "sim/yaml_diagnostics.h"
 
 namespace graspsim::batch {
@@ -48,7 +48,7 @@ struct Collector {
         BatchEntry e;
         e.name = scenario.name;
         e.file = file;
-        e.sha256 = sha256OfFile(file);
+        e.sha256 = sim::sha256OfFile(file);
         it = by_file.emplace(file, std::move(e)).first;
       } catch (const sim::ScenarioError& err) {
         errors.insert(errors.end(), err.errors().begin(), err.errors().end());
@@ -112,28 +112,6 @@ struct Collector {
 
 BatchInputError::BatchInputError(std::vector<std::string> errors)
     : std::runtime_error(join(errors)), errors_(std::move(errors)) {}
-
-std::string sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": error: cannot read the file");
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
-  EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr);
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    EVP_DigestUpdate(ctx.get(), buf, static_cast<std::size_t>(in.gcount()));
-    if (in.eof()) break;
-  }
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int n = 0;
-  EVP_DigestFinal_ex(ctx.get(), digest, &n);
-  static const char* kHex = "0123456789abcdef";
-  std::string hex;
-  for (unsigned int i = 0; i < n; ++i) {
-    hex.push_back(kHex[digest[i] >> 4]);
-    hex.push_back(kHex[digest[i] & 15]);
-  }
-  return hex;
-}
 
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds) {
   Collector c;

@@ -62,8 +62,4 @@ Shard parseShard(const std::string& text);
 // seed are dropped; each kept entry remembers the suite's seeds (suite_seeds).
 BatchInputs selectShard(const BatchInputs& inputs, const Shard& shard);
 
-// SHA-256 of a file's bytes as 64 hex digits (OpenSSL); throws std::runtime_error naming the
-// file when it cannot be read.
-std::string sha256OfFile(const std::string& path);
-
 }  // namespace graspsim::batch

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "perception/pipeline.h"
+#include "runner/observer.h"
 #include "sim/camera.h"
 #include "sim/scenario.h"
 
@@ -97,6 +98,8 @@ struct EpisodeOptions {
   // Fault injection, for tests: a NaN force in this control step of the episode (counted from
   // 1 over all its segments); the episode must end `diverged`, naming the step.
   std::optional<long> fault_nan_step = std::nullopt;
+  // Sees the episode as it runs (record/'s recorder); not owned.
+  EpisodeObserver* observer = nullptr;
 };
 
 struct EpisodeResult {

@@ -12,12 +12,13 @@
 namespace graspsim::runner {
 
 Executor::Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
-                   Clock::time_point wall_start)
-    : world_(world), controller_(controller), sc_(sc), target_(target), wall_start_(wall_start) {}
+                   Clock::time_point wall_start, EpisodeObserver* observer)
+    : world_(world), controller_(controller), sc_(sc), target_(target), observer_(observer), wall_start_(wall_start) {}
 
 SegmentResult Executor::follow(const sim::JointTrajectory& traj, const std::string& stage, double settle) {
   begin(stage);
   controller_.setTrajectory(traj, now());
+  if (observer_) observer_->planned(stage, traj, now());
   const double end = now() + traj.duration() + settle;
   while (now() < end) {
     if (SegmentResult f = step()) return f;
@@ -99,6 +100,7 @@ SegmentResult Executor::checkPlaced(const Eigen::Isometry3d& X_W_place, double t
 void Executor::begin(const std::string& stage) {
   stages_.push_back({stage, true, now(), now(), ""});
   stage_clock_ = Clock::now();
+  if (observer_) observer_->stageBegan(stage, now());
 }
 
 SegmentResult Executor::finish(SegmentResult failure) {
@@ -107,6 +109,7 @@ SegmentResult Executor::finish(SegmentResult failure) {
   s.end_s = now();
   s.comment = failure ? failure->message : "";
   control_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - stage_clock_).count();
+  if (observer_) observer_->stageEnded(s);
   return failure;
 }
 
@@ -121,6 +124,7 @@ SegmentResult Executor::step() {
   } catch (const sim::MujocoError& e) {
     return fail(FailureReason::kDiverged, e.what());
   }
+  if (observer_) observer_->stepped(world_, steps_);
   if (const std::string fault = sim::simulationFault(world_); !fault.empty()) {
     return fail(FailureReason::kDiverged, fmt::format("simulation diverged in control step {}: {}", steps_, fault));
   }

@@ -24,8 +24,9 @@ class Executor {
  public:
   using Clock = std::chrono::steady_clock;
   // `target`: the scene object the fingers may touch and whose grasp is checked.
+  // `observer` (may be null) sees every stage and control step.
   Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
-           Clock::time_point wall_start);
+           Clock::time_point wall_start, EpisodeObserver* observer = nullptr);
 
   // Follows traj to its end plus `settle` seconds; while holding, the target must stay between
   // both pads and within the slip limit.
@@ -65,6 +66,7 @@ class Executor {
   sim::Controller& controller_;
   const sim::Scenario& sc_;
   int target_;
+  EpisodeObserver* observer_;
   Clock::time_point wall_start_, stage_clock_;
   std::vector<ExecutedStage> stages_;
   std::map<std::string, double> metrics_;

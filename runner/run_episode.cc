@@ -178,7 +178,8 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
   }
   const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
-  Executor exec(world, controller, sc, target, wall_start);
+  Executor exec(world, controller, sc, target, wall_start, options.observer);
+  if (options.observer) options.observer->started(world);
   if (options.fault_nan_step) exec.injectNanAtStep(*options.fault_nan_step);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   std::mt19937_64 place_rng(sim::deriveSeed(seed, sim::SeedStream::kPlaceYaw, 0));
@@ -285,6 +286,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
     result.failure = std::move(cause);
   }
   finishEpisode(exec, world, wall_start, result);
+  if (options.observer) options.observer->finished(result);
   return result;
 }
 

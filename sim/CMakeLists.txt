@@ -1,5 +1,7 @@
 # graspsim_sim: scenario -> MuJoCo model, world state, 1 kHz controller, OSMesa RGB-D camera.
 # Depends on nothing else of ours.
+find_package(OpenSSL REQUIRED)
+
 add_library(graspsim_sim
   camera.cc
   checks.cc
@@ -9,6 +11,7 @@ add_library(graspsim_sim
   scenario.cc
   scene.cc
   self_filter.cc
+  sha256.cc
   stage_catalogue.cc
   trajectory.cc
   yaml_diagnostics.cc
@@ -17,4 +20,4 @@ target_include_directories(graspsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_sim PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_sim
   PUBLIC mujoco::mujoco Eigen3::Eigen
-  PRIVATE yaml-cpp PkgConfig::OSMESA)
+  PRIVATE yaml-cpp PkgConfig::OSMESA OpenSSL::Crypto)

@@ -45,19 +45,29 @@ struct Renderer::Gl {
   }
 };
 
-Renderer::Renderer(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)), gl_(new Gl) {
+Renderer::Renderer(std::shared_ptr<const Scene> scene, int min_width, int min_height)
+    : scene_(std::move(scene)), gl_(new Gl) {
   const mjModel* m = scene_->model();
   gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
   if (gl_->context == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
-  gl_->window_w = m->vis.global.offwidth;
-  gl_->window_h = m->vis.global.offheight;
+  gl_->window_w = std::max(m->vis.global.offwidth, min_width);
+  gl_->window_h = std::max(m->vis.global.offheight, min_height);
   gl_->window.resize(static_cast<size_t>(gl_->window_w) * gl_->window_h * 4);
   gl_->makeCurrent();
   mjv_defaultScene(&gl_->scene);
   mjv_defaultOption(&gl_->option);
   mjr_defaultContext(&gl_->context_mjr);
   mjv_makeScene(m, &gl_->scene, 2000);
-  mjr_makeContext(m, &gl_->context_mjr, mjFONTSCALE_100);
+  if (gl_->window_w > m->vis.global.offwidth || gl_->window_h > m->vis.global.offheight) {
+    // mjr_makeContext sizes the offscreen buffer from the model: give it a copy that asks more.
+    mjModel* larger = mj_copyModel(nullptr, m);
+    larger->vis.global.offwidth = gl_->window_w;
+    larger->vis.global.offheight = gl_->window_h;
+    mjr_makeContext(larger, &gl_->context_mjr, mjFONTSCALE_100);
+    mj_deleteModel(larger);
+  } else {
+    mjr_makeContext(m, &gl_->context_mjr, mjFONTSCALE_100);
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->context_mjr);
   if (gl_->context_mjr.currentBuffer != mjFB_OFFSCREEN) {
     throw std::runtime_error("MuJoCo offscreen framebuffer unavailable under OSMesa");
@@ -135,6 +145,45 @@ void Renderer::capture(const World& world, int camera, RgbdFrame& frame, std::mt
   }
   if (noise_rng != nullptr && (cam.noise.depth_sigma > 0 || cam.noise.dropout > 0)) {
     applyDepthNoise(cam.noise, frame.depth, *noise_rng);
+  }
+}
+
+void Renderer::renderColour(const World& world, const ViewCamera& view, int width, int height,
+                            std::vector<uint8_t>& rgb) {
+  if (width < 1 || height < 1 || width > gl_->window_w || height > gl_->window_h) {
+    throw std::invalid_argument("Renderer::renderColour: " + std::to_string(width) + "x" + std::to_string(height) +
+                                " is beyond the " + std::to_string(gl_->window_w) + "x" +
+                                std::to_string(gl_->window_h) + " buffer");
+  }
+  const SceneInstance& inst = scene_->instance();
+  if (view.camera >= static_cast<int>(inst.cameras.size())) {
+    throw std::out_of_range("Renderer::renderColour: no camera " + std::to_string(view.camera));
+  }
+  const mjModel* m = scene_->model();
+  gl_->makeCurrent();
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  if (view.camera >= 0) {
+    cam.type = mjCAMERA_FIXED;
+    cam.fixedcamid = scene_->ids().camera[static_cast<std::size_t>(view.camera)];
+  } else {
+    cam.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) cam.lookat[i] = view.lookat[i];
+    cam.distance = view.distance;
+    cam.azimuth = view.azimuth;
+    cam.elevation = view.elevation;
+  }
+  mjv_updateScene(m, const_cast<mjData*>(world.data()), &gl_->option, nullptr, &cam, mjCAT_ALL, &gl_->scene);
+  gl_->scene.flags[mjRND_SHADOW] = 1;
+  const mjrRect viewport{0, 0, width, height};
+  mjr_render(viewport, &gl_->scene, &gl_->context_mjr);
+  const size_t n = static_cast<size_t>(width) * height;
+  gl_->rgb_raw.resize(3 * n);
+  mjr_readPixels(gl_->rgb_raw.data(), nullptr, viewport, &gl_->context_mjr);
+  rgb.resize(3 * n);
+  for (int row = 0; row < height; ++row) {
+    std::memcpy(&rgb[3 * static_cast<size_t>(row) * width], &gl_->rgb_raw[3 * static_cast<size_t>(height - 1 - row) * width],
+                3 * static_cast<size_t>(width));
   }
 }
 

@@ -34,9 +34,20 @@ struct RgbdFrame {
   double sim_time = 0.0;       // s
 };
 
+// A view for pictures (replay videos, keyframes), not for perception: scene camera `camera`
+// (index into the instance's cameras), or with camera = -1 a free camera that looks at `lookat`
+// from `distance` m, turned `azimuth` and `elevation` degrees.
+struct ViewCamera {
+  int camera = -1;
+  Eigen::Vector3d lookat = Eigen::Vector3d::Zero();
+  double distance = 2.0, azimuth = 135.0, elevation = -25.0;
+};
+
 class Renderer {
  public:
-  explicit Renderer(std::shared_ptr<const Scene> scene);
+  // Frames of up to min_width x min_height (for renderColour), beyond the scene cameras' own
+  // sizes, need a larger offscreen buffer than the model asks for.
+  explicit Renderer(std::shared_ptr<const Scene> scene, int min_width = 0, int min_height = 0);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -46,6 +57,9 @@ class Renderer {
   RgbdFrame capture(const World& world, int camera, std::mt19937_64* noise_rng = nullptr);
   // Same, into an existing frame whose buffers are reused.
   void capture(const World& world, int camera, RgbdFrame& frame, std::mt19937_64* noise_rng);
+  // Colour only, width x height, row 0 on top, with shadows; for pictures of the world's
+  // current state (its kinematics computed). Throws std::invalid_argument beyond the buffer.
+  void renderColour(const World& world, const ViewCamera& view, int width, int height, std::vector<uint8_t>& rgb);
 
  private:
   struct Gl;

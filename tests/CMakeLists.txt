@@ -71,6 +71,8 @@ graspsim_runs_cli(tools_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)
 
 graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch)
+graspsim_add_test(record_recording_test SOURCES record/recording_test.cc
+  LIBS graspsim_record opencv_imgcodecs opencv_videoio)
 graspsim_add_test(tools_batch_cli_test SOURCES tools/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 graspsim_runs_cli(tools_batch_cli_test)
 

@@ -1,6 +1,8 @@
 // graspsim: command-line entry point.
 //
-//   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle] [--explain]
+//   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle] [--explain] [--record [--record-every K]]
+//   graspsim replay DIR [--video FILE] [--frames FILE] [--plot FILE] [--csv FILE] [--camera NAME]
+//                   [--fps F] [--size WxH] [--verify] [--scenario FILE] [--force]
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
@@ -43,6 +45,8 @@
 #include "tools/overlay.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
+#include "tools/replay_command.h"
+#include "record/recorder.h"
 
 namespace {
 
@@ -86,6 +90,8 @@ struct RunArgs {
   std::string out = "out/run";
   bool oracle = false;
   bool explain = false;
+  bool record = false;
+  int record_every = 1;
 };
 
 // Test-only fault injection for `graspsim batch`'s crash and hang isolation: GRASPSIM_FAULT is
@@ -109,12 +115,24 @@ enum class Images { kAll, kFailures, kNone };  // which episodes write rgb.png, 
 
 // Runs one episode and writes DIR/result.json and the images; nullopt, with the reason on stderr,
 // for input the scenario's validation could not catch (a scene that cannot be sampled).
+// With record_every > 0 it also records the episode into DIR/recording, every record_every-th
+// control step.
 std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world,
-                                             const fs::path& dir, Images images) {
+                                             const fs::path& dir, Images images, int record_every = 0) {
   injectFault(scenario.name, seed);
+  fs::create_directories(dir);
   runner::EpisodeResult result;
+  std::optional<record::FileSink> sink;
+  std::optional<record::Recorder> recorder;
+  if (record_every > 0) {
+    sink.emplace((dir / "recording").string());
+    recorder.emplace(*sink, scenario, seed, world, record::RecorderOptions{.stride = record_every});
+  }
   try {
-    result = runner::runEpisode(scenario, seed, {.capture = images != Images::kNone, .world = world});
+    result = runner::runEpisode(scenario, seed,
+                                {.capture = images != Images::kNone,
+                                 .world = world,
+                                 .observer = recorder ? &*recorder : nullptr});
   } catch (const runner::TaskBuildError& e) {
     std::cerr << e.what() << "\n";
     return std::nullopt;
@@ -128,7 +146,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
     std::cerr << e.what() << "\n";
     return std::nullopt;
   }
-  fs::create_directories(dir);
+  if (sink) sink->close();
   writeJson(runner::toJson(result), dir / "result.json");
   if (result.has_frame && (images == Images::kAll || (images == Images::kFailures && !result.success()))) {
     writeFrame(result.frame, result.first_seen ? &*result.first_seen : nullptr, dir);
@@ -183,7 +201,8 @@ int run(const RunArgs& args) {
   const uint64_t seed = args.seed.value_or(scenario.seed);
   const fs::path dir(args.out);
   const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
-  const std::optional<runner::EpisodeResult> ran = runInto(scenario, seed, world, dir, Images::kAll);
+  const std::optional<runner::EpisodeResult> ran =
+      runInto(scenario, seed, world, dir, Images::kAll, args.record ? args.record_every : 0);
   if (!ran) return kExitBadInput;
   const runner::EpisodeResult& result = *ran;
   if (args.explain) {
@@ -235,6 +254,33 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--explain", run_args.explain,
                     "Print the planned task tree (every stage's solutions, failures and comments), or the\n"
                     "failure's cause when nothing was planned");
+  run_cmd->add_flag("--record", run_args.record,
+                    "Also write DIR/recording: the state at every control step, the stages, the planned\n"
+                    "trajectories and the result, for `graspsim replay`");
+  run_cmd->add_option("--record-every", run_args.record_every, "Record every K-th control step (with --record)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+
+  runner::ReplayArgs replay_args;
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay", "Show what a recorded episode (run --record) did, from its recorded states, without\n"
+                "simulating: a video, a keyframe sheet, a plot of planned against executed joint angles,\n"
+                "a CSV of the joint states. --verify simulates it again and compares every state bit for bit.\n"
+                "Exit code: 0 done (verify: identical), 1 verify found a difference, 2 bad input.");
+  replay_cmd->add_option("dir", replay_args.dir, "Episode directory (holding 'recording') or recording file")
+      ->required();
+  replay_cmd->add_option("--video", replay_args.video, "Write a video: FILE.mp4 (H.264) or FILE.webm (VP9)");
+  replay_cmd->add_option("--frames", replay_args.frames, "Write a keyframe sheet (PNG): each stage's start and the end");
+  replay_cmd->add_option("--plot", replay_args.plot, "Write the motion plot (PNG): planned against executed");
+  replay_cmd->add_option("--csv", replay_args.csv, "Write the recorded joint states as CSV");
+  replay_cmd->add_option("--camera", replay_args.camera, "A scene camera's name, or overview")->capture_default_str();
+  replay_cmd->add_option("--fps", replay_args.fps, "Video frames per second of sim time")->capture_default_str();
+  replay_cmd->add_option("--size", replay_args.size, "Video and keyframe size, WxH")->capture_default_str();
+  replay_cmd->add_flag("--verify", replay_args.verify,
+                       "Simulate the episode again from its scenario and seed and compare every recorded state");
+  replay_cmd->add_option("--scenario", replay_args.scenario, "The scenario file (default: the path recorded)");
+  replay_cmd->add_flag("--force", replay_args.force,
+                       "Go on when the scenario or the model differs from the recorded one");
 
   runner::PerceiveArgs perceive_args;
   CLI::App* perceive_cmd = app.add_subcommand(
@@ -345,6 +391,7 @@ int main(int argc, char** argv) {
     if (batch_cmd->parsed()) return runner::batchCommand(batch_args);
     if (compare_cmd->parsed()) return runner::compareCommand(compare_args);
     if (merge_cmd->parsed()) return runner::mergeCommand(merge_args);
+    if (replay_cmd->parsed()) return runner::replayCommand(replay_args);
     if (worker_cmd->parsed()) return worker(worker_keep, worker_oracle);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.

@@ -1,0 +1,145 @@
+#include "tools/replay_command.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "record/recorder.h"
+#include "record/recording.h"
+#include "record/replay.h"
+#include "record/verify.h"
+#include "sim/sha256.h"
+#include "tools/cli_support.h"
+
+namespace graspsim::runner {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kExitDiffers = 1, kExitBadInput = 2;
+
+bool parseSize(const std::string& text, int& w, int& h) {
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    std::size_t a = 0, b = 0;
+    w = std::stoi(text.substr(0, x), &a);
+    h = std::stoi(text.substr(x + 1), &b);
+    return a == x && b == text.size() - x - 1 && w >= 16 && h >= 16 && w <= 4096 && h <= 4096 && w % 2 == 0 &&
+           h % 2 == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+int replayCommand(const ReplayArgs& args) {
+  int width = 0, height = 0;
+  if (!parseSize(args.size, width, height)) {
+    std::cerr << "--size: error: '" << args.size << "' is not WxH with even sides in [16, 4096]\n";
+    return kExitBadInput;
+  }
+  if (!(args.fps >= 1 && args.fps <= 240)) {
+    std::cerr << "--fps: error: " << args.fps << " is not in [1, 240]\n";
+    return kExitBadInput;
+  }
+  const fs::path file = fs::is_directory(args.dir) ? fs::path(args.dir) / "recording" : fs::path(args.dir);
+  record::Recording rec;
+  try {
+    rec = record::readRecording(file.string());
+  } catch (const record::RecordingError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string scenario_file = args.scenario.empty() ? rec.header.value("scenario", "") : args.scenario;
+  if (scenario_file.empty()) {
+    std::cerr << file.string() << ": error: the recording names no scenario; give --scenario\n";
+    return kExitBadInput;
+  }
+  const std::optional<sim::Scenario> scenario = loadScenarioOrReport(scenario_file);
+  if (!scenario) return kExitBadInput;
+  const std::string hash = sim::sha256OfFile(scenario_file), recorded_hash = rec.header.value("scenario_sha256", "");
+  if (hash != recorded_hash) {
+    std::cerr << fmt::format("{}: {}: the scenario differs from the recorded one (sha256 {} recorded, {} here){}\n",
+                             scenario_file, args.force ? "warning" : "error", recorded_hash.substr(0, 12),
+                             hash.substr(0, 12), args.force ? "; going on (--force)" : "; --force replays anyway");
+    if (!args.force) return kExitBadInput;
+  }
+  if (!rec.complete) {
+    std::cerr << file.string() << ": warning: the recording is incomplete (its process died); replaying the "
+              << rec.steps.size() << " states it holds\n";
+  }
+
+  std::unique_ptr<record::Replay> replay;
+  try {
+    replay = std::make_unique<record::Replay>(rec, *scenario, record::ReplayOptions{args.camera, width, height, args.fps});
+  } catch (const std::invalid_argument& e) {
+    std::cerr << file.string() << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const sim::SampleError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const sim::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string model_hash = replay->modelSha256(), recorded_model = rec.header.value("model_sha256", "");
+  if (model_hash != recorded_model) {
+    std::cerr << fmt::format("{}: {}: the model built here differs from the recorded one (sha256 {} recorded, {} "
+                             "here: another robot model, MuJoCo or scenario){}\n",
+                             file.string(), args.force ? "warning" : "error", recorded_model.substr(0, 12),
+                             model_hash.substr(0, 12), args.force ? "; going on (--force)" : "; --force replays anyway");
+    if (!args.force) return kExitBadInput;
+  }
+
+  try {
+    const std::vector<record::StageSpan> spans = record::stageSpans(rec);
+    std::cout << fmt::format("{}: {} seed {}, {} states over {:.3f} s (every {} step), {} stages\n", file.string(),
+                             rec.header.value("scenario_name", ""), rec.header.value("seed", 0), rec.steps.size(),
+                             rec.steps.back().time - rec.steps.front().time, rec.header.value("stride", 1),
+                             spans.size());
+    if (!args.video.empty()) {
+      const auto t = Clock::now();
+      const std::size_t frames = replay->writeVideo(args.video);
+      const double s = std::chrono::duration<double>(Clock::now() - t).count();
+      std::cout << fmt::format("video: {} frames at {}x{}, {:.0f} frames/s rendered and encoded -> {}\n", frames, width,
+                               height, frames / s, args.video);
+    }
+    if (!args.frames.empty()) {
+      replay->writeKeyframes(args.frames);
+      std::cout << "keyframes -> " << args.frames << "\n";
+    }
+    if (!args.plot.empty()) {
+      record::writeMotionPlot(rec, args.plot);
+      std::cout << "motion plot -> " << args.plot << "\n";
+    }
+    if (!args.csv.empty()) {
+      record::writeJointCsv(rec, args.csv);
+      std::cout << "joint states -> " << args.csv << "\n";
+    }
+  } catch (const std::runtime_error& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (args.verify) {
+    const auto t = Clock::now();
+    const record::VerifyResult v = record::verifyRecording(rec, *scenario);
+    const double s = std::chrono::duration<double>(Clock::now() - t).count();
+    if (v.identical) {
+      std::cout << fmt::format("verify: identical: {} states and {} events match bit for bit ({:.1f} s)\n",
+                               v.steps_compared, v.events_compared, s);
+    } else {
+      std::cout << fmt::format("verify: DIFFERS after {} matching states and {} events: {}\n", v.steps_compared,
+                               v.events_compared, v.difference);
+      return kExitDiffers;
+    }
+  }
+  return 0;
+}
+
+}  // namespace graspsim::runner
