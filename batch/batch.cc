@@ -204,8 +204,8 @@ Worker startWorker(const BatchOptions& options) {
     ::dup2(out[1], STDOUT_FILENO);
     ::signal(SIGINT, SIG_IGN);  // Ctrl-C and SIGTERM are the batch's: the episode finishes, or is killed
     ::signal(SIGTERM, SIG_IGN);
-    const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep),
-                          options.oracle ? "--oracle" : nullptr, nullptr};
+    const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep), "--record",
+                          keepName(options.record), options.oracle ? "--oracle" : nullptr, nullptr};
     ::execv(options.program.c_str(), const_cast<char* const*>(argv));
     std::fprintf(stderr, "graspsim batch: cannot run %s: %s\n", options.program.c_str(), std::strerror(errno));
     ::_exit(127);

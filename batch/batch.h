@@ -16,7 +16,7 @@
 
 namespace graspsim::batch {
 
-enum class Keep { kAll, kFailures, kNone };  // which episodes keep their images
+enum class Keep { kAll, kFailures, kNone };  // which episodes keep their images, or recordings
 
 // What a batch or a merge writes beside DIR/summary.json.
 struct OutputFiles {
@@ -31,6 +31,9 @@ struct BatchOptions {
   double timeout_s = 600.0;  // per episode, > 0
   bool resume = false;
   Keep keep = Keep::kFailures;
+  // Which episodes keep a recording (DIR/<scenario>/<seed>/recording, with keyframes.jpg and
+  // video.mp4 for a failure); every episode records, and a success drops it under kFailures.
+  Keep record = Keep::kNone;
   bool quiet = false;   // no progress lines
   OutputFiles files;
   std::string shard;    // "i/N" when the inputs are one shard of a suite (selectShard)

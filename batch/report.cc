@@ -23,6 +23,8 @@ using nlohmann::json;
 constexpr std::size_t kMaxFailureRows = 1000;  // beyond: episodes.jsonl has them
 constexpr std::size_t kMaxThumbnails = 300;    // ~15 kB each keeps the report a few MB
 constexpr std::uintmax_t kMaxThumbnailBytes = 200 * 1024;
+constexpr std::size_t kMaxKeyframeSheets = 100;  // ~150 kB each
+constexpr std::uintmax_t kMaxKeyframeBytes = 400 * 1024;
 
 // Colours by outcome and by layer; fixed, so that reports of different batches compare.
 std::string outcomeColour(const std::string& outcome) {
@@ -151,16 +153,38 @@ std::string href(const fs::path& relative) {
 
 // The thumbnail of an episode's first capture with its overlay (thumb.jpg, written by the
 // worker when the episode kept its images) as an <img> with a data URI, or a note.
-std::string thumbnail(const fs::path& episode_dir) {
-  const fs::path file = episode_dir / "thumb.jpg";
+std::string embeddedJpeg(const fs::path& file, std::uintmax_t max_bytes, const char* css_class, const char* alt) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(file, ec);
-  if (ec || size == 0 || size > kMaxThumbnailBytes) return "<span class=\"dim\">no image</span>";
+  if (ec || size == 0 || size > max_bytes) return "";
   std::ifstream in(file, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  return "<img class=\"thumb\" alt=\"first capture with perception's overlay\" src=\"data:image/jpeg;base64," +
+  return std::string("<img class=\"") + css_class + "\" alt=\"" + alt + "\" src=\"data:image/jpeg;base64," +
          base64(bytes.str()) + "\">";
+}
+
+std::string thumbnail(const fs::path& episode_dir) {
+  const std::string img = embeddedJpeg(episode_dir / "thumb.jpg", kMaxThumbnailBytes, "thumb",
+                                       "first capture with perception's overlay");
+  return img.empty() ? "<span class=\"dim\">no image</span>" : img;
+}
+
+// A recorded failure's keyframe sheet (keyframes.jpg, embedded while `embed`) and a link to
+// its video (video.mp4, written by the worker under --record), or nothing.
+std::string recordingCell(const fs::path& episode_dir, const std::string& link, bool embed) {
+  std::string out;
+  if (embed) {
+    out += embeddedJpeg(episode_dir / "keyframes.jpg", kMaxKeyframeBytes, "keys",
+                        "keyframes: each stage's start and the end");
+  } else if (fs::exists(episode_dir / "keyframes.jpg")) {
+    out += "<a href=\"" + link + "/keyframes.jpg\">keyframes</a> ";
+  }
+  if (fs::exists(episode_dir / "video.mp4")) out += "<br><a href=\"" + link + "/video.mp4\">video</a>";
+  if (fs::exists(episode_dir / "recording")) {
+    out += " <span class=\"dim\">(replay: <code>graspsim replay " + xmlEscaped(link) + "</code>)</span>";
+  }
+  return out.empty() ? "<span class=\"dim\">not recorded</span>" : out;
 }
 
 // What the episode's failure was, as `graspsim run --explain` says it, and how its attempts
@@ -193,7 +217,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 svg text { font-size: 11px; fill: #424242; } svg.bar { vertical-align: middle; }
 .legend span { margin-right: 10px; white-space: nowrap; } .legend i { display: inline-block; width: 10px;
   height: 10px; margin-right: 4px; vertical-align: middle; }
-img.thumb { width: 240px; border: 1px solid #ccc; } pre { max-width: 600px; overflow: auto; font-size: 11px; }
+img.thumb { width: 240px; border: 1px solid #ccc; } img.keys { width: 480px; border: 1px solid #ccc; } pre { max-width: 600px; overflow: auto; font-size: 11px; }
 )";
 
 }  // namespace
@@ -279,20 +303,21 @@ std::string htmlReport(const json& summary, const Records& records, const fs::pa
     h << "<p class=\"dim\">The first " << kMaxFailureRows << " are listed; episodes.jsonl holds them all.</p>\n";
   if (!failures.empty())
     h << "<table><tr><th>scenario</th><th>seed</th><th>outcome</th><th>layer</th><th>cause</th>"
-      << "<th>first capture</th></tr>\n";
+      << "<th>first capture</th><th>recording</th></tr>\n";
   const fs::path report_dir = fs::absolute(report_file).parent_path();
   for (std::size_t i = 0; i < std::min(failures.size(), kMaxFailureRows); ++i) {
     const json& r = *failures[i];
     const fs::path dir = fs::absolute(batch_dir) / r.at("dir").get<std::string>();
     const std::string outcome = r.at("outcome").get<std::string>();
     const json f = r.value("failure", json::object());
+    const std::string link = href(dir.lexically_relative(report_dir));
     h << "<tr><td>" << xmlEscaped(r.at("scenario").get<std::string>()) << "</td><td class=\"num\"><a href=\""
-      << href(dir.lexically_relative(report_dir)) << "/\">" << r.at("seed").get<uint64_t>()
+      << link << "/\">" << r.at("seed").get<uint64_t>()
       << "</a></td><td><i style=\"display:inline-block;width:10px;height:10px;background:" << outcomeColour(outcome)
       << "\"></i> " << xmlEscaped(outcome) << "</td><td>"
       << xmlEscaped(f.is_object() ? f.value("layer", "") : std::string()) << "</td><td>" << explainHtml(r)
       << "</td><td>" << (i < kMaxThumbnails ? thumbnail(dir) : "<span class=\"dim\">(not embedded)</span>")
-      << "</td></tr>\n";
+      << "</td><td>" << recordingCell(dir, link, i < kMaxKeyframeSheets) << "</td></tr>\n";
   }
   if (!failures.empty()) h << "</table>\n";
   h << "</body></html>\n";

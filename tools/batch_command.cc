@@ -18,14 +18,13 @@ int batchCommand(const BatchArgs& args) {
   if (args.workers && *args.workers < 1)
     errors.push_back("--workers: error: must be at least 1, got " + std::to_string(*args.workers));
   if (!(args.timeout_s > 0)) errors.push_back("--timeout-s: error: must be > 0, got " + std::to_string(args.timeout_s));
-  batch::Keep keep = batch::Keep::kFailures;
-  if (args.keep == "all") {
-    keep = batch::Keep::kAll;
-  } else if (args.keep == "none") {
-    keep = batch::Keep::kNone;
-  } else if (args.keep != "failures") {
-    errors.push_back("--keep: error: must be one of: all, failures, none; got '" + args.keep + "'");
-  }
+  const auto which = [&errors](const std::string& option, const std::string& value) {
+    if (value == "all") return batch::Keep::kAll;
+    if (value == "none") return batch::Keep::kNone;
+    if (value != "failures") errors.push_back(option + ": error: must be one of: all, failures, none; got '" + value + "'");
+    return batch::Keep::kFailures;
+  };
+  const batch::Keep keep = which("--keep", args.keep), record = which("--record", args.record);
   std::optional<batch::Shard> shard;
   if (args.shard) {
     try {
@@ -52,6 +51,7 @@ int batchCommand(const BatchArgs& args) {
   options.timeout_s = args.timeout_s;
   options.resume = args.resume;
   options.keep = keep;
+  options.record = record;
   options.quiet = args.quiet;
   options.files = {args.junit, args.html, args.baseline};
   options.oracle = args.oracle;

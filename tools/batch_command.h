@@ -21,6 +21,7 @@ struct BatchArgs {
   double timeout_s = 600.0;
   bool resume = false;
   std::string keep = "failures";
+  std::string record = "none";
   bool quiet = false;
   std::string junit;  // JUnit XML file, or empty
   std::string html;   // HTML report; empty: DIR/report.html

@@ -6,7 +6,8 @@
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
-//                  [--resume] [--keep all|failures|none] [--shard I/N] [--junit FILE] [--html FILE]
+//                  [--resume] [--keep all|failures|none] [--record all|failures|none] [--shard I/N]
+//                  [--junit FILE] [--html FILE]
 //                  [--write-baseline FILE] [--quiet]
 //   graspsim compare BASELINE CANDIDATE [--alpha A] [--max-drop P] [--junit FILE] [--out FILE]
 //   graspsim merge DIR... --out DIR [--allow-missing] [--junit FILE] [--html FILE] [--write-baseline FILE]
@@ -47,6 +48,7 @@
 #include "tools/plan_command.h"
 #include "tools/replay_command.h"
 #include "record/recorder.h"
+#include "record/replay.h"
 
 namespace {
 
@@ -154,12 +156,32 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
   return result;
 }
 
-// `graspsim worker --keep K [--oracle]`, started by `graspsim batch`: reads "SEED<tab>DIR<tab>SCENARIO"
+// After a recorded episode of a batch: a failure's recording gets its keyframe sheet and video
+// for the report; a success's recording is dropped unless every recording is kept. A picture
+// that cannot be made is a warning in the episode's stderr.txt, not a failed episode.
+void keepRecording(const sim::Scenario& scenario, const fs::path& dir, bool success, Images recordings) {
+  const fs::path file = dir / "recording";
+  if (success) {
+    if (recordings != Images::kAll) fs::remove(file);
+    return;
+  }
+  try {
+    const record::Recording rec = record::readRecording(file.string());
+    record::Replay replay(rec, scenario, {});
+    replay.writeKeyframes((dir / "keyframes.jpg").string());
+    replay.writeVideo((dir / "video.mp4").string());
+  } catch (const std::exception& e) {
+    std::cerr << "warning: the recording's pictures were not made: " << e.what() << "\n";
+  }
+}
+
+// `graspsim worker --keep K --record R [--oracle]`, started by `graspsim batch`: reads "SEED<tab>DIR<tab>SCENARIO"
 // lines on stdin, runs each episode into DIR (its stderr into DIR/stderr.txt), answers "done"
 // or "error: ..." a line on stdout, and exits at the end of its input.
-int worker(const std::string& keep, bool oracle) {
+int worker(const std::string& keep, const std::string& record, bool oracle) {
   const runner::WorldSource world = oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
   const Images images = keep == "all" ? Images::kAll : keep == "none" ? Images::kNone : Images::kFailures;
+  const Images recordings = record == "all" ? Images::kAll : record == "none" ? Images::kNone : Images::kFailures;
   std::map<std::string, sim::Scenario> scenarios;  // loaded once per worker
   runner::keepFreedMemory();
   std::string line;
@@ -188,7 +210,10 @@ int worker(const std::string& keep, bool oracle) {
       }
       it = scenarios.emplace(file, std::move(*loaded)).first;
     }
-    const bool ok = runInto(it->second, seed, world, dir, images).has_value();
+    const std::optional<runner::EpisodeResult> ran =
+        runInto(it->second, seed, world, dir, images, recordings == Images::kNone ? 0 : 1);
+    if (ran && recordings != Images::kNone) keepRecording(it->second, dir, ran->success(), recordings);
+    const bool ok = ran.has_value();
     std::cout << (ok ? "done" : "error: the episode could not run (its stderr says why)") << std::endl;
   }
   return kExitSuccess;
@@ -331,6 +356,10 @@ int main(int argc, char** argv) {
   batch_cmd->add_flag("--resume", batch_args.resume, "Continue the batch in DIR: run only the episodes it lacks");
   batch_cmd->add_option("--keep", batch_args.keep, "Which episodes keep their images: all, failures or none")
       ->capture_default_str();
+  batch_cmd->add_option("--record", batch_args.record,
+                        "Which episodes keep a recording (see run --record) and, when they failed, a keyframe\n"
+                        "sheet and a video for the report: all, failures or none")
+      ->capture_default_str();
   batch_cmd->add_option("--junit", batch_args.junit,
                         "Also write JUnit XML: a testsuite per scenario, a testcase per seed");
   batch_cmd->add_option("--html", batch_args.html, "The HTML report (default: DIR/report.html)");
@@ -373,9 +402,10 @@ int main(int argc, char** argv) {
   merge_cmd->add_flag("--quiet", merge_args.quiet, "No final table");
 
   // Started by `graspsim batch` only; not listed in --help.
-  std::string worker_keep = "failures";
+  std::string worker_keep = "failures", worker_record = "none";
   CLI::App* worker_cmd = app.add_subcommand("worker", "")->group("");
   worker_cmd->add_option("--keep", worker_keep)->check(CLI::IsMember({"all", "failures", "none"}));
+  worker_cmd->add_option("--record", worker_record)->check(CLI::IsMember({"all", "failures", "none"}));
   bool worker_oracle = false;
   worker_cmd->add_flag("--oracle", worker_oracle);
 
@@ -392,7 +422,7 @@ int main(int argc, char** argv) {
     if (compare_cmd->parsed()) return runner::compareCommand(compare_args);
     if (merge_cmd->parsed()) return runner::mergeCommand(merge_args);
     if (replay_cmd->parsed()) return runner::replayCommand(replay_args);
-    if (worker_cmd->parsed()) return worker(worker_keep, worker_oracle);
+    if (worker_cmd->parsed()) return worker(worker_keep, worker_record, worker_oracle);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.
     std::cerr << "graspsim: internal error: " << e.what() << "\n";

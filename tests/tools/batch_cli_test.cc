@@ -237,9 +237,10 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 // A can too heavy for its friction (2 mu F = 6.4 N at most against m g >= 7.8 N) fails every
 // seed; each failure keeps its images, overlay and thumbnail and gets a row in the report with
-// the thumbnail inline and a link to its directory; the successes of the other scenario keep
+// the thumbnail inline and a link to its directory; under --record failures it keeps its
+// recording, keyframe sheet (inline too) and video; the successes of the other scenario keep
 // result.json only.
-TEST_F(BatchCliTest, FailuresKeepTheirImagesAndAppearInTheReport) {
+TEST_F(BatchCliTest, FailuresKeepTheirImagesAndRecordingsAndAppearInTheReport) {
   const fs::path slippery = scenarioCopy(dir_, "slippery_can", [](std::string& text) {
     replace(text, "mass: {uniform: [0.2, 0.4]}", "mass: {uniform: [0.8, 1.0]}");
     replace(text, "friction: {uniform: [0.8, 1.2]}", "friction: {uniform: [0.03, 0.08]}");
@@ -247,7 +248,7 @@ TEST_F(BatchCliTest, FailuresKeepTheirImagesAndAppearInTheReport) {
   const fs::path out = dir_ / "b", html = dir_ / "reports" / "report.html";
   fs::create_directories(html.parent_path());
   const CliRun r = runCli("batch " + slippery.string() + " scenarios/pick_cylinder.yaml --seeds 1-3 --workers 2 " +
-                          "--quiet --out " + out.string() + " --html " + html.string());
+                          "--quiet --record failures --out " + out.string() + " --html " + html.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto recs = records(out);
   ASSERT_EQ(recs.size(), 6u);
@@ -256,7 +257,8 @@ TEST_F(BatchCliTest, FailuresKeepTheirImagesAndAppearInTheReport) {
     const fs::path episode = out / rec["dir"].get<std::string>();
     const bool failed = !rec["success"].get<bool>();
     failures += failed ? 1 : 0;
-    for (const char* file : {"rgb.png", "depth.png", "cloud.ply", "overlay.png", "thumb.jpg"}) {
+    for (const char* file : {"rgb.png", "depth.png", "cloud.ply", "overlay.png", "thumb.jpg", "recording",
+                             "keyframes.jpg", "video.mp4"}) {
       EXPECT_EQ(fs::exists(episode / file), failed) << key << ": " << file;
     }
     EXPECT_EQ(rec["success"].get<bool>(), key.rfind("pick_cylinder#", 0) == 0) << key << ": " << rec.dump();
@@ -266,7 +268,9 @@ TEST_F(BatchCliTest, FailuresKeepTheirImagesAndAppearInTheReport) {
   const std::string report = readFile(html);
   EXPECT_EQ(report.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(report.find("<h2>Failures (3)</h2>"), std::string::npos);
-  EXPECT_EQ(count(report, "data:image/jpeg;base64,/9j/"), 3u);  // a JPEG's first bytes, base64
+  EXPECT_EQ(count(report, "data:image/jpeg;base64,/9j/"), 6u);  // a JPEG's first bytes, base64
+  EXPECT_EQ(count(report, "<img class=\"keys\""), 3u);           // each failure's keyframe sheet
+  EXPECT_EQ(count(report, "/video.mp4\">video</a>"), 3u);
   for (int seed = 1; seed <= 3; ++seed) {  // links relative to the report's folder
     EXPECT_NE(report.find("href=\"../b/slippery_can/" + std::to_string(seed) + "/\""), std::string::npos) << seed;
   }

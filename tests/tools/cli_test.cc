@@ -141,6 +141,55 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   EXPECT_EQ(readText(out / "cloud.ply").rfind("ply\n", 0), 0u);
 }
 
+// run --record, then replay: the recording verifies bit for bit and renders; a damaged or
+// foreign recording, or a changed scenario, is refused with exit 2 and says why.
+TEST_F(CliTest, RecordReplayAndVerifyAndTheirBadInput) {
+  const fs::path out = dir_ / "rec";
+  const std::string scenario = (dir_ / "s.yaml").string();
+  std::ofstream(scenario) << bundled_;
+  ASSERT_EQ(runCli("run " + scenario + " --oracle --seed 2 --record --record-every 4 --out " + out.string()).exit_code, 0);
+  ASSERT_TRUE(fs::exists(out / "recording"));
+  CliRun r = runCli("replay " + out.string() + " --verify --frames " + (dir_ / "k.png").string() + " --plot " +
+                    (dir_ / "p.png").string() + " --csv " + (dir_ / "j.csv").string() + " --video " +
+                    (dir_ / "v.webm").string() + " --size 320x240");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("(every 4 step)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verify: identical"), std::string::npos) << r.output;
+  for (const char* f : {"k.png", "p.png", "j.csv", "v.webm"}) EXPECT_GT(fs::file_size(dir_ / f), 1000u) << f;
+
+  // A cut recording: the byte offset. A recording from the future: the version.
+  const std::string bytes = readText(out / "recording");
+  std::ofstream(dir_ / "cut", std::ios::binary) << bytes.substr(0, bytes.size() - 10);
+  r = runCli("replay " + (dir_ / "cut").string() + " --verify");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("error: at byte "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+  std::string future = bytes;
+  future[8] = 9;
+  std::ofstream(dir_ / "future", std::ios::binary) << future;
+  r = runCli("replay " + (dir_ / "future").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("format version 9 is newer"), std::string::npos) << r.output;
+
+  // The scenario changed since (a heavier can): refused, unless --force; then verify differs.
+  std::string heavier = bundled_;
+  replace(heavier, "mass: {uniform: [0.2, 0.4]}", "mass: {uniform: [0.5, 0.6]}");
+  std::ofstream(scenario) << heavier;
+  r = runCli("replay " + out.string() + " --verify");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("the scenario differs from the recorded one"), std::string::npos) << r.output;
+  r = runCli("replay " + out.string() + " --verify --force");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("verify: DIFFERS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the model built here differs"), std::string::npos) << r.output;
+
+  r = runCli("replay " + out.string() + " --camera nowhere --force");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no camera 'nowhere' (it has: overview, "), std::string::npos) << r.output;
+  EXPECT_EQ(runCli("replay " + out.string() + " --size 0x10").exit_code, 2);
+  EXPECT_EQ(runCli("replay " + out.string() + " --video v.avi --force").exit_code, 2);
+}
+
 TEST_F(CliTest, RunPlansWithPerceptionAndExplainsTheTaskTree) {
   const fs::path out = dir_ / "task";
   const CliRun r = runCli("run scenarios/pick_cylinder.yaml --seed 4 --explain --out " + out.string());
