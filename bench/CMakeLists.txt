@@ -48,3 +48,9 @@ target_compile_options(batch_bench PRIVATE ${GRASPSIM_WARNINGS})
 target_compile_definitions(batch_bench PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
 target_link_libraries(batch_bench PRIVATE graspsim_runner)
 add_dependencies(batch_bench graspsim)
+
+# Not a Google Benchmark: the cost of recording an episode, the recording's size, verify on every
+# recording and the replay's frames per second (bench/RESULTS.md).
+add_executable(record_bench record_bench.cc)
+target_compile_options(record_bench PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(record_bench PRIVATE graspsim_record)

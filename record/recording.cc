@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <memory>
 
 namespace graspsim::record {
@@ -153,7 +154,7 @@ class Cursor {
 
  private:
   void need(std::size_t n) const {
-    if (b_.size() - pos_ < n) throw RecordingError(where_ + ": a record is cut short at its byte " + std::to_string(pos_));
+    if (b_.size() - pos_ < n) throw RecordingError(where_ + ": a record is cut short at byte " + std::to_string(pos_) + " of the block");
   }
   const std::string& b_;
   std::size_t pos_;
@@ -166,14 +167,9 @@ std::string at(const std::string& file, uint64_t offset) {
 
 }  // namespace
 
-Recording readRecording(const std::string& file) {
-  struct stat st {};
-  if (::stat(file.c_str(), &st) != 0) {
-    throw RecordingError(file + ": error: cannot read the recording: " + std::strerror(errno));
-  }
-  if (!S_ISREG(st.st_mode)) throw RecordingError(file + ": error: not a regular file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw RecordingError(file + ": error: cannot read the recording");
+namespace {
+
+Recording readFrom(std::istream& in, const std::string& file) {
   const auto readExactly = [&](std::size_t n, uint64_t offset, const char* what) {
     std::string s(n, '\0');
     in.read(s.data(), static_cast<std::streamsize>(n));
@@ -273,8 +269,9 @@ Recording readRecording(const std::string& file) {
       } else if (kind == 'E') {
         const std::size_t at_byte = c.pos();
         const uint32_t size = c.get<uint32_t>();
+        const std::string text = c.take(size);
         try {
-          nlohmann::json e = nlohmann::json::parse(c.take(size));
+          nlohmann::json e = nlohmann::json::parse(text);
           if (!e.is_object() || !e.contains("type") || !e["type"].is_string()) throw std::runtime_error("no type");
           rec.complete = e["type"] == "end";
           rec.events.push_back(std::move(e));
@@ -290,6 +287,24 @@ Recording readRecording(const std::string& file) {
     offset += 8 + compressed_bytes;
   }
   return rec;
+}
+
+}  // namespace
+
+Recording readRecording(const std::string& file) {
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0) {
+    throw RecordingError(file + ": error: cannot read the recording: " + std::strerror(errno));
+  }
+  if (!S_ISREG(st.st_mode)) throw RecordingError(file + ": error: not a regular file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw RecordingError(file + ": error: cannot read the recording");
+  return readFrom(in, file);
+}
+
+Recording parseRecording(const std::string& bytes, const std::string& name) {
+  std::istringstream in(bytes);
+  return readFrom(in, name);
 }
 
 }  // namespace graspsim::record

@@ -86,5 +86,7 @@ class RecordingWriter {
 // An incomplete recording (no end event: the episode's process died) is returned with
 // complete = false.
 Recording readRecording(const std::string& file);
+// The same over bytes in memory; `name` stands for the file in messages.
+Recording parseRecording(const std::string& bytes, const std::string& name);
 
 }  // namespace graspsim::record

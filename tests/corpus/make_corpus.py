@@ -3,7 +3,7 @@
 exit code and a fragment of the message graspsim must give (cases.tsv). The files are committed;
 rerun this after changing it:  tests/corpus/make_corpus.py
 
-cases.tsv columns: file (relative to cases/), command (perceive | run), expected exit code,
+cases.tsv columns: file (relative to cases/), command (perceive | run | replay), expected exit code,
 expected fragment of the output. run_corpus.sh runs them all under memory and time limits.
 """
 import os
@@ -371,6 +371,108 @@ def models():
                "<!ENTITY d '&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;'>]><mujoco model='&d;'/>", "robot")
 
 
+# ---- recordings (graspsim replay) ---------------------------------------------------------------
+
+REC_MAGIC = b"GSREC\r\n\x1a"
+
+
+def zstd_raw_frame(raw):
+    """A zstd frame of raw (stored) blocks: valid zstd without a compressor (RFC 8878)."""
+    out = struct.pack("<I", 0xFD2FB528) + bytes([0xE0]) + struct.pack("<Q", len(raw))  # single segment, 8-byte size
+    chunks = [raw[i:i + 65536] for i in range(0, len(raw), 65536)] or [b""]
+    for i, chunk in enumerate(chunks):
+        last = 1 if i == len(chunks) - 1 else 0
+        header = last | (0 << 1) | (len(chunk) << 3)
+        out += struct.pack("<I", header)[:3] + chunk
+    return out
+
+
+def rec_file(header=None, records=b"", version=1, raw_size=None, body=None):
+    if header is None:
+        header = '{"nq":2,"nv":2,"nu":1,"seed":1,"scenario":"none.yaml"}'
+    head = REC_MAGIC + struct.pack("<II", version, len(header)) + header.encode()
+    if body is None:
+        frame = zstd_raw_frame(records)
+        body = struct.pack("<II", len(records) if raw_size is None else raw_size, len(frame)) + frame
+    return head + body
+
+
+def rec_step(step=1, nq=2, nv=2, nu=1):
+    return b"S" + struct.pack("<qd", step, step * 1e-3) + bytes(8 * (nq + nv + nu)) + bytes(14 * 2)
+
+
+def rec_event(text):
+    return b"E" + struct.pack("<I", len(text)) + text.encode()
+
+
+def recordings():
+    p = "recording/"
+    hdr = '{"nq":2,"nv":2,"nu":1,"seed":1,"scenario":"none.yaml"}'
+    hstart = 16 + len(hdr)  # where the first block starts
+    put(p + "empty.rec", "", "replay", 2, "at byte 0: truncated: the file header needs 16 bytes")
+    put(p + "text.rec", "this is not a recording, it is text\n", "replay", 2, "not a graspsim recording (bad magic)")
+    put(p + "png.rec", b"\x89PNG\r\n\x1a\n" + bytes(32), "replay", 2, "bad magic")
+    put(p + "magic_only.rec", REC_MAGIC, "replay", 2, "at byte 0: truncated")
+    put(p + "version_0.rec", rec_file(version=0), "replay", 2, "format version 0 is not a version")
+    put(p + "version_2.rec", rec_file(version=2), "replay", 2, "format version 2 is newer than this graspsim reads (1)")
+    put(p + "version_huge.rec", rec_file(version=0xFFFFFFFF), "replay", 2, "format version 4294967295 is newer")
+    put(p + "header_huge.rec", REC_MAGIC + struct.pack("<II", 1, 0xFFFFFFFF), "replay", 2,
+        "a header of 4294967295 bytes is beyond the 16777216 allowed")
+    put(p + "header_cut.rec", REC_MAGIC + struct.pack("<II", 1, 400) + b'{"nq":', "replay", 2,
+        "at byte 16: truncated: the JSON header needs 400 bytes, 6 are left")
+    for name, header, msg in [
+            ("header_not_json", "{nq: 2", "the header is not JSON"),
+            ("header_array", "[1,2,3]", "'nq' is missing"),
+            ("header_no_nq", '{"nv":2,"nu":1}', "'nq' is missing"),
+            ("header_nq_negative", '{"nq":-1,"nv":2,"nu":1}', "'nq' is missing or not a count"),
+            ("header_nq_float", '{"nq":2.5,"nv":2,"nu":1}', "'nq' is missing or not a count"),
+            ("header_nq_string", '{"nq":"2","nv":2,"nu":1}', "'nq' is missing or not a count"),
+            ("header_nq_huge", '{"nq":99999999999,"nv":2,"nu":1}', "'nq' is missing or not a count in [0, 1048576]"),
+            ("header_nv_missing", '{"nq":2,"nu":1}', "'nv' is missing"),
+            ("header_nu_null", '{"nq":2,"nv":2,"nu":null}', "'nu' is missing")]:
+        put(p + name + ".rec", rec_file(header=header), "replay", 2, msg)
+    good = rec_step() + rec_event('{"type":"end"}')
+    # Block sizes: declared beyond the limit, beyond zstd's bound, zero; a cut block.
+    put(p + "block_raw_huge.rec", rec_file(records=good, raw_size=0xFFFFFFFF), "replay", 2,
+        f"at byte {hstart}: a block declares 4294967295 bytes")
+    put(p + "block_raw_zero.rec", rec_file(body=struct.pack("<II", 0, 10) + bytes(10)), "replay", 2,
+        "a block declares 0 bytes")
+    put(p + "block_compressed_huge.rec", rec_file(body=struct.pack("<II", 100, 0x7FFFFFFF)), "replay", 2,
+        "beyond what a block can hold")
+    put(p + "block_sizes_cut.rec", rec_file(body=struct.pack("<I", 100)), "replay", 2,
+        f"at byte {hstart}: truncated: a block's sizes needs 8 bytes, 4 are left")
+    frame = zstd_raw_frame(good)
+    put(p + "block_cut.rec", rec_file(body=struct.pack("<II", len(good), len(frame)) + frame[:-5]), "replay", 2,
+        f"at byte {hstart + 8}: truncated: a block needs {len(frame)} bytes")
+    put(p + "block_garbage.rec", rec_file(body=struct.pack("<II", 64, 32) + bytes(range(32))), "replay", 2,
+        f"at byte {hstart}: a corrupt block: zstd:")
+    put(p + "block_raw_mismatch.rec", rec_file(records=good, raw_size=len(good) + 7), "replay", 2,
+        "a corrupt block")
+    bad_magic_frame = bytearray(frame)
+    bad_magic_frame[0] ^= 0xFF
+    put(p + "block_bad_zstd_magic.rec", rec_file(body=struct.pack("<II", len(good), len(frame)) + bytes(bad_magic_frame)),
+        "replay", 2, "a corrupt block: zstd: Unknown frame descriptor")
+    # Records inside a valid block.
+    put(p + "record_unknown_kind.rec", rec_file(records=b"X" + good), "replay", 2, "an unknown record kind at byte 0")
+    put(p + "record_step_cut.rec", rec_file(records=rec_step()[:30]), "replay", 2, "a record is cut short")
+    put(p + "record_event_cut.rec", rec_file(records=b"E" + struct.pack("<I", 1000) + b"{}"), "replay", 2,
+        f"at byte {hstart}: a record is cut short at byte 5 of the block")
+    put(p + "record_event_not_json.rec", rec_file(records=rec_event("{type: end")), "replay", 2,
+        "the event at byte 1 of the block is not an event")
+    put(p + "record_event_no_type.rec", rec_file(records=rec_event('{"t": 1}')), "replay", 2, "is not an event: no type")
+    put(p + "record_event_type_number.rec", rec_file(records=rec_event('{"type": 5}')), "replay", 2, "no type")
+    put(p + "record_after_end.rec", rec_file(records=good + rec_step(2)), "replay", 2, "a record after the end record")
+    put(p + "data_after_end.rec", rec_file(records=good) + rec_file(records=good)[hstart:], "replay", 2,
+        "data after the end record")
+    put(p + "step_dims_bigger.rec", rec_file(records=rec_step(nq=3) + rec_event('{"type":"end"}')), "replay", 2,
+        "an unknown record kind at byte 85")  # a step of another layout: what is left is no record
+    # Well-formed but without what a replay needs.
+    put(p + "no_states.rec", rec_file(records=rec_event('{"type":"end"}')), "replay", 2, "none.yaml")
+    put(p + "no_scenario.rec", rec_file(header='{"nq":2,"nv":2,"nu":1,"seed":1}', records=good), "replay", 2,
+        "the recording names no scenario")
+    put(p + "scenario_missing.rec", rec_file(records=good), "replay", 2, "none.yaml")
+
+
 if __name__ == "__main__":
     if os.path.isdir(OUT):
         shutil.rmtree(OUT)
@@ -379,6 +481,7 @@ if __name__ == "__main__":
     ply()
     scenarios()
     models()
+    recordings()
     with open(os.path.join(HERE, "cases.tsv"), "w") as f:
         f.write("# file\tcommand\texit code\tfragment of the output (written by make_corpus.py)\n")
         for name, command, code, fragment in cases:

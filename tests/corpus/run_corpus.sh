@@ -27,6 +27,7 @@ run_case() {
   local dir="$tmp/$(echo "$file" | tr '/' '_')"
   local args=(perceive "$file" --out "$dir")
   [[ "$command" == run ]] && args=(run "$file" --oracle --out "$dir")
+  [[ "$command" == replay ]] && args=(replay "$file" --verify)
   set +e
   if [[ $sanitized == 1 ]]; then
     out="$(timeout -s KILL "$seconds" "$graspsim" "${args[@]}" 2>&1)"
