@@ -2,7 +2,8 @@
 // episode without a recorder and with one (stride 1, to a file), one right after the other so
 // that the machine's drift hits both; the recording's size per simulated second; --verify on
 // every recording (bit for bit); and the replay's frames per second at 640x480, rendering and
-// encoding H.264, on one recording per scenario.
+// encoding H.264, on one recording per scenario, with shadow maps of 2048 (the scene cameras'),
+// 1024 (replay's default) and none.
 //
 //   build/bin/record_bench [SEEDS=20] [scenario.yaml...]
 #include <algorithm>
@@ -46,13 +47,13 @@ int main(int argc, char** argv) {
   const fs::path dir = fs::temp_directory_path() / "graspsim_record_bench";
   fs::create_directories(dir);
   std::printf("| scenario | seeds | episode without | with recording | cost (median of per-seed ratios) | "
-              "recording per sim second | verify identical | replay frames/s (640x480, H.264) |\n");
+              "recording per sim second | verify identical | replay frames/s (640x480, H.264; shadow map 2048 / 1024 / none) |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const std::string& file : files) {
     const sim::Scenario sc = sim::loadScenario(file);
     std::vector<double> plain, recorded, ratio, bytes_per_s;
     int identical = 0;
-    double fps = 0;
+    std::vector<double> fps_by_shadow;  // shadow maps of 2048, 1024 (the default), none
     for (int seed = 1; seed <= seeds; ++seed) {
       auto t = Clock::now();
       runner::runEpisode(sc, static_cast<uint64_t>(seed), {.capture = false});
@@ -70,16 +71,18 @@ int main(int argc, char** argv) {
       const record::Recording rec = record::readRecording(path);
       identical += record::verifyRecording(rec, sc).identical ? 1 : 0;
       if (seed == 1) {
-        record::Replay replay(rec, sc, {});
-        t = Clock::now();
-        const std::size_t frames = replay.writeVideo((dir / "replay.mp4").string());
-        fps = static_cast<double>(frames) / secondsSince(t);
+        for (int shadow : {2048, 1024, 0}) {
+          record::Replay replay(rec, sc, {.shadow_size = shadow});
+          t = Clock::now();
+          const std::size_t frames = replay.writeVideo((dir / "replay.mp4").string());
+          fps_by_shadow.push_back(static_cast<double>(frames) / secondsSince(t));
+        }
       }
       fs::remove(path);
     }
-    std::printf("| %s | %d | %.0f ms | %.0f ms | %+.1f%% | %.0f kB | %d of %d | %.0f |\n", sc.name.c_str(), seeds,
-                1000 * median(plain), 1000 * median(recorded), 100 * (median(ratio) - 1), median(bytes_per_s) / 1000,
-                identical, seeds, fps);
+    std::printf("| %s | %d | %.0f ms | %.0f ms | %+.1f%% | %.0f kB | %d of %d | %.0f / %.0f / %.0f |\n",
+                sc.name.c_str(), seeds, 1000 * median(plain), 1000 * median(recorded), 100 * (median(ratio) - 1),
+                median(bytes_per_s) / 1000, identical, seeds, fps_by_shadow[0], fps_by_shadow[1], fps_by_shadow[2]);
     std::fflush(stdout);
   }
   fs::remove_all(dir);

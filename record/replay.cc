@@ -111,7 +111,8 @@ Replay::Replay(const Recording& rec, const sim::Scenario& scenario, ReplayOption
     }
   }
   world_ = std::make_unique<sim::World>(scene_);
-  renderer_ = std::make_unique<sim::Renderer>(scene_, options_.width, options_.height);
+  view_.shadows = options_.shadow_size > 0;
+  renderer_ = std::make_unique<sim::Renderer>(scene_, options_.width, options_.height, options_.shadow_size);
   spans_ = stageSpans(rec_);
   if (const nlohmann::json* r = resultEvent(rec_)) {
     outcome_ = r->value("outcome", "");

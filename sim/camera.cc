@@ -45,7 +45,7 @@ struct Renderer::Gl {
   }
 };
 
-Renderer::Renderer(std::shared_ptr<const Scene> scene, int min_width, int min_height)
+Renderer::Renderer(std::shared_ptr<const Scene> scene, int min_width, int min_height, int shadow_size)
     : scene_(std::move(scene)), gl_(new Gl) {
   const mjModel* m = scene_->model();
   gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
@@ -58,13 +58,15 @@ Renderer::Renderer(std::shared_ptr<const Scene> scene, int min_width, int min_he
   mjv_defaultOption(&gl_->option);
   mjr_defaultContext(&gl_->context_mjr);
   mjv_makeScene(m, &gl_->scene, 2000);
-  if (gl_->window_w > m->vis.global.offwidth || gl_->window_h > m->vis.global.offheight) {
-    // mjr_makeContext sizes the offscreen buffer from the model: give it a copy that asks more.
-    mjModel* larger = mj_copyModel(nullptr, m);
-    larger->vis.global.offwidth = gl_->window_w;
-    larger->vis.global.offheight = gl_->window_h;
-    mjr_makeContext(larger, &gl_->context_mjr, mjFONTSCALE_100);
-    mj_deleteModel(larger);
+  if (gl_->window_w > m->vis.global.offwidth || gl_->window_h > m->vis.global.offheight ||
+      (shadow_size > 0 && shadow_size != m->vis.quality.shadowsize)) {
+    // mjr_makeContext sizes its buffers from the model: give it a copy that asks for these.
+    mjModel* copy = mj_copyModel(nullptr, m);
+    copy->vis.global.offwidth = gl_->window_w;
+    copy->vis.global.offheight = gl_->window_h;
+    if (shadow_size > 0) copy->vis.quality.shadowsize = shadow_size;
+    mjr_makeContext(copy, &gl_->context_mjr, mjFONTSCALE_100);
+    mj_deleteModel(copy);
   } else {
     mjr_makeContext(m, &gl_->context_mjr, mjFONTSCALE_100);
   }
@@ -174,7 +176,7 @@ void Renderer::renderColour(const World& world, const ViewCamera& view, int widt
     cam.elevation = view.elevation;
   }
   mjv_updateScene(m, const_cast<mjData*>(world.data()), &gl_->option, nullptr, &cam, mjCAT_ALL, &gl_->scene);
-  gl_->scene.flags[mjRND_SHADOW] = 1;
+  gl_->scene.flags[mjRND_SHADOW] = view.shadows ? 1 : 0;
   const mjrRect viewport{0, 0, width, height};
   mjr_render(viewport, &gl_->scene, &gl_->context_mjr);
   const size_t n = static_cast<size_t>(width) * height;

@@ -41,13 +41,15 @@ struct ViewCamera {
   int camera = -1;
   Eigen::Vector3d lookat = Eigen::Vector3d::Zero();
   double distance = 2.0, azimuth = 135.0, elevation = -25.0;
+  bool shadows = true;
 };
 
 class Renderer {
  public:
   // Frames of up to min_width x min_height (for renderColour), beyond the scene cameras' own
-  // sizes, need a larger offscreen buffer than the model asks for.
-  explicit Renderer(std::shared_ptr<const Scene> scene, int min_width = 0, int min_height = 0);
+  // sizes, need a larger offscreen buffer than the model asks for. shadow_size > 0 replaces the
+  // model's shadow map size (pictures rendered by the CPU are cheaper with a smaller one).
+  explicit Renderer(std::shared_ptr<const Scene> scene, int min_width = 0, int min_height = 0, int shadow_size = 0);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -57,7 +59,7 @@ class Renderer {
   RgbdFrame capture(const World& world, int camera, std::mt19937_64* noise_rng = nullptr);
   // Same, into an existing frame whose buffers are reused.
   void capture(const World& world, int camera, RgbdFrame& frame, std::mt19937_64* noise_rng);
-  // Colour only, width x height, row 0 on top, with shadows; for pictures of the world's
+  // Colour only, width x height, row 0 on top; for pictures of the world's
   // current state (its kinematics computed). Throws std::invalid_argument beyond the buffer.
   void renderColour(const World& world, const ViewCamera& view, int width, int height, std::vector<uint8_t>& rgb);
 

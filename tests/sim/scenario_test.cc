@@ -1352,7 +1352,8 @@ TEST_F(SampleTest, DrawsComeFromTheSceneSampleStreamInTheDocumentedOrder) {
     } while (mass < 0.15 || mass > 0.45);
     const double friction = uniform(0.8, 1.2), y = uniform(-0.4, 0.4), x = uniform(0.1, 0.9);
     const double yaw = uniform(10, 80);
-    const ObjectInstance& a = sample(scenario_, seed).objects.at(0);
+    const SceneInstance instance = sample(scenario_, seed);  // a reference into a temporary dangled
+    const ObjectInstance& a = instance.objects.at(0);
     EXPECT_EQ(a.radius, radius) << seed;
     EXPECT_EQ(a.height, height) << seed;
     EXPECT_EQ(a.mass, mass) << seed;
