@@ -116,6 +116,33 @@ StepState stepState(const sim::World& world, long step) {
   return s;
 }
 
+template <class Write>
+void FileSink::guarded(Write write) {
+  if (!error_.empty()) return;
+  try {
+    write();
+  } catch (const std::runtime_error& e) {
+    error_ = e.what();
+  }
+}
+
+void FileSink::begin(const nlohmann::json& header) {
+  guarded([&] { writer_ = std::make_unique<RecordingWriter>(file_, header); });
+}
+void FileSink::step(const StepState& s) {
+  guarded([&] { writer_->step(s); });
+}
+void FileSink::event(const nlohmann::json& e) {
+  guarded([&] { writer_->event(e); });
+}
+
+void FileSink::close() {
+  guarded([&] {
+    if (writer_) writer_->close();
+  });
+  if (!error_.empty()) throw std::runtime_error(error_);
+}
+
 Recorder::Recorder(RecordSink& sink, const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
                    RecorderOptions options)
     : sink_(sink), scenario_(scenario), seed_(seed), world_source_(world_source), options_(options) {

@@ -38,22 +38,25 @@ class RecordSink {
   virtual void event(const nlohmann::json& e) = 0;
 };
 
-// Writes the records to a recording file, created when the episode starts.
+// Writes the records to a recording file, created when the episode starts. A write that fails
+// (a full disk) stops the recording, not the episode: close() reports it.
 class FileSink : public RecordSink {
  public:
   explicit FileSink(std::string file) : file_(std::move(file)) {}
-  void begin(const nlohmann::json& header) override { writer_ = std::make_unique<RecordingWriter>(file_, header); }
-  void step(const StepState& s) override { writer_->step(s); }
-  void event(const nlohmann::json& e) override { writer_->event(e); }
-  // Writes the end and the last block; throws std::runtime_error on a write error.
-  void close() {
-    if (writer_) writer_->close();
-  }
+  void begin(const nlohmann::json& header) override;
+  void step(const StepState& s) override;
+  void event(const nlohmann::json& e) override;
+  // Writes the end and the last block; throws std::runtime_error naming the file for this or
+  // an earlier write error (what was written before it stays readable).
+  void close();
   std::size_t bytesWritten() const { return writer_ ? writer_->bytesWritten() : 0; }
 
  private:
+  template <class Write>
+  void guarded(Write write);
   std::string file_;
   std::unique_ptr<RecordingWriter> writer_;
+  std::string error_;  // the first write error
 };
 
 class Recorder : public runner::EpisodeObserver {

@@ -19,7 +19,7 @@ static_assert(std::endian::native == std::endian::little, "recordings are writte
 namespace {
 
 constexpr char kMagic[8] = {'G', 'S', 'R', 'E', 'C', '\r', '\n', '\x1a'};
-constexpr std::size_t kBlockBytes = 1 << 20;         // raw bytes per block when writing
+constexpr std::size_t kBlockBytes = 256 << 10;       // raw bytes per block: what a crash may lose
 constexpr uint32_t kMaxBlockBytes = 64u << 20;       // raw bytes per block when reading
 constexpr uint32_t kMaxHeaderBytes = 16u << 20;
 constexpr uint64_t kMaxRecordingBytes = 4ull << 30;  // decoded, over all blocks
@@ -115,7 +115,16 @@ void RecordingWriter::flush() {
   const uint32_t compressed = static_cast<uint32_t>(n);
   std::memcpy(block.data() + 4, &compressed, 4);
   raw_.clear();
-  writeAll(fd_, block, file_);
+  try {
+    writeAll(fd_, block, file_);
+  } catch (const std::runtime_error&) {
+    // Cut a torn block off, so that the file ends after its last whole block: an incomplete
+    // recording that reads, not a corrupt one.
+    if (::ftruncate(fd_, static_cast<off_t>(written_)) != 0) {
+      // Nothing more to do: the reader names the torn block's offset.
+    }
+    throw;
+  }
   written_ += block.size();
 }
 

@@ -141,8 +141,8 @@ EpisodeResult runEpisode(const sim::Scenario& scenario, uint64_t seed, const Epi
 // For a process that runs many episodes (a batch worker, a benchmark loop): keep freed heap
 // memory instead of returning it to the kernel. Each episode allocates and frees the same large
 // buffers (MuJoCo's arenas, the renderer's frames); with glibc's adaptive defaults some processes
-// give them back and page-fault them in again every episode, which cost up to 40% of an
-// episode's wall time on a VM, varying from one process to the next (bench/RESULTS.md).
+// give them back and page-fault them in again every episode, which made episodes up to twice as
+// slow on a VM, varying from one process to the next (bench/RESULTS.md).
 void keepFreedMemory();
 
 // result.json content; with_timings = false drops the wall-clock figures (for comparisons).

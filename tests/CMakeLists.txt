@@ -12,16 +12,26 @@ if(GRASPSIM_SANITIZE)
   set(GRASPSIM_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 
-# graspsim_add_test(NAME src.cc... LIBS lib...): one GoogleTest binary, its tests discovered by
-# ctest. Tests run from the source root so that scenarios/ and models/ resolve.
+# The tests CI also runs under the asan-ubsan preset (tools/sanitize): label `sanitize`, built
+# by the target sanitize_tests. They cover what reads files and what runs threads; an ASan
+# build of everything takes longer than CI may.
+add_custom_target(sanitize_tests)
+
+# graspsim_add_test(NAME src.cc... LIBS lib... [SANITIZE]): one GoogleTest binary, its tests
+# discovered by ctest. Tests run from the source root so that scenarios/ and models/ resolve.
 function(graspsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SANITIZE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${GRASPSIM_WARNINGS})
   target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspsim_test_main)
+  set(labels "")
+  if(ARG_SANITIZE)
+    set(labels sanitize)
+    add_dependencies(sanitize_tests ${name})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}")
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}" LABELS "${labels}")
 endfunction()
 
 # For tests that run the built program: GRASPSIM_BINARY is its path, and it is built first.
@@ -30,20 +40,20 @@ function(graspsim_runs_cli name)
   target_compile_definitions(${name} PRIVATE GRASPSIM_BINARY="$<TARGET_FILE:graspsim>")
 endfunction()
 
-graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim)
-graspsim_add_test(sim_scene_test SOURCES sim/scene_test.cc LIBS graspsim_sim)
+graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim SANITIZE)
+graspsim_add_test(sim_scene_test SOURCES sim/scene_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS graspsim_sim)
-graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim graspsim_perception)
-graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception)
-graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception)
-graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception)
+graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim graspsim_perception SANITIZE)
+graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception SANITIZE)
+graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception SANITIZE)
+graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS graspsim_perception)
-graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
 graspsim_add_test(runner_episode_test SOURCES runner/episode_test.cc LIBS graspsim_runner)
-graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner SANITIZE)
 graspsim_add_test(runner_friction_test SOURCES runner/friction_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_task_builder_test SOURCES runner/task_builder_test.cc LIBS graspsim_runner)
 graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
@@ -60,7 +70,7 @@ if(NOT GRASPSIM_SANITIZE)
   graspsim_add_test(planner_allocation_test SOURCES planner/allocation_test.cc LIBS graspsim_planner)
 endif()
 graspsim_add_test(planner_task_test SOURCES planner/task_test.cc LIBS graspsim_task)
-graspsim_add_test(planner_collision_checker_test SOURCES planner/collision_checker_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_collision_checker_test SOURCES planner/collision_checker_test.cc LIBS graspsim_planner SANITIZE)
 graspsim_add_test(planner_robot_stages_test SOURCES planner/robot_stages_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_cartesian_path_test SOURCES planner/cartesian_path_test.cc LIBS graspsim_planner)
@@ -70,9 +80,9 @@ graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS grasps
 graspsim_runs_cli(tools_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)
 
-graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch)
+graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch SANITIZE)
 graspsim_add_test(record_recording_test SOURCES record/recording_test.cc
-  LIBS graspsim_record opencv_imgcodecs opencv_videoio)
+  LIBS graspsim_record opencv_imgcodecs opencv_videoio SANITIZE)
 graspsim_add_test(tools_batch_cli_test SOURCES tools/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 graspsim_runs_cli(tools_batch_cli_test)
 
@@ -85,7 +95,8 @@ set_tests_properties(SlurmOneNodeCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 # one's exit code and message, under a memory and a time limit.
 add_test(NAME CorpusOfMalformedFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:graspsim> 2
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(CorpusOfMalformedFiles PROPERTIES TIMEOUT 900)
+set_tests_properties(CorpusOfMalformedFiles PROPERTIES TIMEOUT 900 LABELS sanitize)
+add_dependencies(sanitize_tests graspsim)
 if(GRASPSIM_SANITIZE)
   set_tests_properties(CorpusOfMalformedFiles PROPERTIES
     ENVIRONMENT "GRASPSIM_SANITIZED=1;${GRASPSIM_TEST_ENVIRONMENT}")

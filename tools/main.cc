@@ -113,14 +113,14 @@ void injectFault(const std::string& scenario, uint64_t seed) {
   }
 }
 
-enum class Images { kAll, kFailures, kNone };  // which episodes write rgb.png, depth.png, cloud.ply
+enum class Which { kAll, kFailures, kNone };  // which episodes keep their images, or a recording
 
 // Runs one episode and writes DIR/result.json and the images; nullopt, with the reason on stderr,
 // for input the scenario's validation could not catch (a scene that cannot be sampled).
 // With record_every > 0 it also records the episode into DIR/recording, every record_every-th
 // control step.
 std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world,
-                                             const fs::path& dir, Images images, int record_every = 0) {
+                                             const fs::path& dir, Which images, int record_every = 0) {
   injectFault(scenario.name, seed);
   fs::create_directories(dir);
   runner::EpisodeResult result;
@@ -132,7 +132,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
   }
   try {
     result = runner::runEpisode(scenario, seed,
-                                {.capture = images != Images::kNone,
+                                {.capture = images != Which::kNone,
                                  .world = world,
                                  .observer = recorder ? &*recorder : nullptr});
   } catch (const runner::TaskBuildError& e) {
@@ -148,9 +148,15 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
     std::cerr << e.what() << "\n";
     return std::nullopt;
   }
-  if (sink) sink->close();
+  if (sink) {
+    try {
+      sink->close();
+    } catch (const std::runtime_error& e) {
+      std::cerr << e.what() << " (the recording is incomplete; the episode's result stands)\n";
+    }
+  }
   writeJson(runner::toJson(result), dir / "result.json");
-  if (result.has_frame && (images == Images::kAll || (images == Images::kFailures && !result.success()))) {
+  if (result.has_frame && (images == Which::kAll || (images == Which::kFailures && !result.success()))) {
     writeFrame(result.frame, result.first_seen ? &*result.first_seen : nullptr, dir);
   }
   return result;
@@ -159,10 +165,10 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
 // After a recorded episode of a batch: a failure's recording gets its keyframe sheet and video
 // for the report; a success's recording is dropped unless every recording is kept. A picture
 // that cannot be made is a warning in the episode's stderr.txt, not a failed episode.
-void keepRecording(const sim::Scenario& scenario, const fs::path& dir, bool success, Images recordings) {
+void keepRecording(const sim::Scenario& scenario, const fs::path& dir, bool success, Which recordings) {
   const fs::path file = dir / "recording";
   if (success) {
-    if (recordings != Images::kAll) fs::remove(file);
+    if (recordings != Which::kAll) fs::remove(file);
     return;
   }
   try {
@@ -180,8 +186,8 @@ void keepRecording(const sim::Scenario& scenario, const fs::path& dir, bool succ
 // or "error: ..." a line on stdout, and exits at the end of its input.
 int worker(const std::string& keep, const std::string& record, bool oracle) {
   const runner::WorldSource world = oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
-  const Images images = keep == "all" ? Images::kAll : keep == "none" ? Images::kNone : Images::kFailures;
-  const Images recordings = record == "all" ? Images::kAll : record == "none" ? Images::kNone : Images::kFailures;
+  const Which images = keep == "all" ? Which::kAll : keep == "none" ? Which::kNone : Which::kFailures;
+  const Which recordings = record == "all" ? Which::kAll : record == "none" ? Which::kNone : Which::kFailures;
   std::map<std::string, sim::Scenario> scenarios;  // loaded once per worker
   runner::keepFreedMemory();
   std::string line;
@@ -211,8 +217,8 @@ int worker(const std::string& keep, const std::string& record, bool oracle) {
       it = scenarios.emplace(file, std::move(*loaded)).first;
     }
     const std::optional<runner::EpisodeResult> ran =
-        runInto(it->second, seed, world, dir, images, recordings == Images::kNone ? 0 : 1);
-    if (ran && recordings != Images::kNone) keepRecording(it->second, dir, ran->success(), recordings);
+        runInto(it->second, seed, world, dir, images, recordings == Which::kNone ? 0 : 1);
+    if (ran && recordings != Which::kNone) keepRecording(it->second, dir, ran->success(), recordings);
     const bool ok = ran.has_value();
     std::cout << (ok ? "done" : "error: the episode could not run (its stderr says why)") << std::endl;
   }
@@ -227,7 +233,7 @@ int run(const RunArgs& args) {
   const fs::path dir(args.out);
   const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
   const std::optional<runner::EpisodeResult> ran =
-      runInto(scenario, seed, world, dir, Images::kAll, args.record ? args.record_every : 0);
+      runInto(scenario, seed, world, dir, Which::kAll, args.record ? args.record_every : 0);
   if (!ran) return kExitBadInput;
   const runner::EpisodeResult& result = *ran;
   if (args.explain) {

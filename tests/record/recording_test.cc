@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <bit>
 #include <cstring>
@@ -64,7 +67,7 @@ TEST_F(RecordingTest, RoundTripKeepsEveryBitAndEveryEventAcrossBlocks) {
   std::vector<StepState> steps;
   {
     RecordingWriter w(path("rec"), smallHeader());
-    // Enough steps for several 1 MiB blocks.
+    // Enough steps for several blocks.
     for (int i = 1; i <= 30000; ++i) {
       StepState s;
       s.step = i;
@@ -206,6 +209,35 @@ TEST_F(RecordingTest, AnEpisodeRecordsEveryStepItsStagesAndItsResult) {
   bool held = false;
   for (const StepState& s : r.steps) held |= s.pads[0].normal_force > 1.0 && s.pads[1].normal_force > 1.0;
   EXPECT_EQ(held, result.success());
+}
+
+// A disk that fills while recording (a file-size limit fails the write as a full disk does):
+// the episode runs to its end, close() names the file, and what was written stays readable.
+TEST_F(RecordingTest, AFullDiskStopsTheRecordingNotTheEpisode) {
+  rlimit before{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = before;
+  small.rlim_cur = 1000 * 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  FileSink sink(path("rec"));
+  Recorder recorder(sink, pickCylinder(), 4, runner::WorldSource::kGroundTruth);
+  const runner::EpisodeResult r = runner::runEpisode(
+      pickCylinder(), 4, {.capture = false, .world = runner::WorldSource::kGroundTruth, .observer = &recorder});
+  std::string error;
+  try {
+    sink.close();
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_TRUE(r.success()) << r.message();
+  EXPECT_NE(error.find(path("rec") + ": error: cannot write the recording"), std::string::npos) << error;
+  const Recording partial = readRecording(path("rec"));
+  EXPECT_FALSE(partial.complete);
+  EXPECT_GT(partial.steps.size(), 100u);
+  EXPECT_LE(fs::file_size(path("rec")), 1000u * 1024);
 }
 
 TEST_F(RecordingTest, VerifyMatchesARecordingBitForBitAndNamesTheFirstDifference) {
