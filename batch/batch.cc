@@ -516,7 +516,6 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   }
   for (Worker& w : workers) stopWorker(w);
   ::signal(SIGPIPE, SIG_DFL);
-  ::signal(SIGXFSZ, SIG_DFL);
   progress.update(records.size(), successes, true);
   progress.finish();
   sigaction(SIGINT, &previous, nullptr);
@@ -531,6 +530,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
     if (write_error.empty()) write_error = e.what();
     summary = summarise(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}, options.oracle});
   }
+  ::signal(SIGXFSZ, SIG_DFL);  // the summary and the report are written: a full disk failed them, not a signal
   if (!options.quiet) {
     std::cout << summaryTable(summary) << "-> " << log_file.string() << ", " << (out / "summary.json").string() << ", "
               << (options.files.html.empty() ? (out / "report.html").string() : options.files.html) << "\n";

@@ -106,7 +106,10 @@ void injectFault(const std::string& scenario, uint64_t seed) {
   std::string item;
   while (std::getline(list, item, ',')) {
     const std::string suffix = ":" + scenario + ":" + std::to_string(seed);
-    if (item == "crash" + suffix) std::raise(SIGSEGV);
+    if (item == "crash" + suffix) {
+      std::signal(SIGSEGV, SIG_DFL);  // death by the signal, even where a sanitizer handles it
+      std::raise(SIGSEGV);
+    }
     if (item == "hang" + suffix) {
       for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
     }
@@ -255,6 +258,9 @@ int run(const RunArgs& args) {
   std::cout << fmt::format("{} seed {}: {}{}{} ({}) -> {}\n", scenario.name, seed, runner::outcomeName(result.outcome()),
                            result.message().empty() ? "" : ": ", result.message(), figures,
                            (dir / "result.json").string());
+  if (args.record && fs::exists(dir / "recording")) {
+    std::cout << "recording -> " << (dir / "recording").string() << " (graspsim replay " << dir.string() << ")\n";
+  }
   return result.success() ? kExitSuccess : kExitEpisodeFailed;
 }
 

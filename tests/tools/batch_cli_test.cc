@@ -85,12 +85,13 @@ TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
   const auto r2 = records(dir_ / "w2");
   ASSERT_EQ(r2.size(), 10u);
   const json& crashed = r2.at("pick_cylinder#2");
-  EXPECT_EQ(crashed["outcome"], "crashed");
-  EXPECT_EQ(crashed["failure"]["signal"], SIGSEGV);
-  EXPECT_EQ(crashed["failure"]["layer"], "process");
+  // at() and value(), not a const json's operator[], which is undefined for a missing key.
+  EXPECT_EQ(crashed.at("outcome"), "crashed") << crashed.dump();
+  EXPECT_EQ(crashed.at("failure").value("signal", 0), SIGSEGV);
+  EXPECT_EQ(crashed.at("failure").value("layer", ""), "process");
   const json& hung = r2.at("pick_cylinder#3");
-  EXPECT_EQ(hung["outcome"], "hung");
-  EXPECT_EQ(hung["failure"]["reason"], "timeout");
+  EXPECT_EQ(hung.at("outcome"), "hung");
+  EXPECT_EQ(hung.at("failure").value("reason", ""), "timeout");
   for (const char* k : {"pick_cylinder#1", "pick_cylinder#4", "clutter#1", "clutter#5"}) {
     EXPECT_EQ(r2.at(k)["outcome"], "success") << k << ": " << r2.at(k).dump();
     EXPECT_TRUE(fs::exists(dir_ / "w2" / r2.at(k)["dir"].get<std::string>() / "result.json")) << k;
