@@ -3,7 +3,7 @@
 // that the machine's drift hits both; the recording's size per simulated second; --verify on
 // every recording (bit for bit); and the replay's frames per second at 640x480, rendering and
 // encoding H.264, on one recording per scenario, with shadow maps of 2048 (the scene cameras'),
-// 1024 (replay's default) and none.
+// 1024 (replay --shadows) and none (replay's default).
 //
 //   build/bin/record_bench [SEEDS=20] [scenario.yaml...]
 #include <algorithm>

@@ -91,15 +91,15 @@ nlohmann::json recordingHeader(const sim::Scenario& scenario, uint64_t seed, run
           {"cameras", cameras}};
 }
 
-StepState stepState(const sim::World& world, long step) {
+void stepState(const sim::World& world, long step, StepState& s) {
   const mjModel* m = world.model();
   const mjData* d = world.data();
-  StepState s;
   s.step = step;
   s.time = d->time;
   s.qpos.assign(d->qpos, d->qpos + m->nq);
   s.qvel.assign(d->qvel, d->qvel + m->nv);
   s.ctrl.assign(d->ctrl, d->ctrl + m->nu);
+  s.pads = {};
   const int pads[2] = {world.scene().ids().pad_left_geom, world.scene().ids().pad_right_geom};
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
@@ -113,7 +113,6 @@ StepState stepState(const sim::World& world, long step) {
       pad.normal_force += force[0];
     }
   }
-  return s;
 }
 
 template <class Write>
@@ -152,7 +151,7 @@ Recorder::Recorder(RecordSink& sink, const sim::Scenario& scenario, uint64_t see
 void Recorder::started(const sim::World& world) {
   world_ = &world;
   sink_.begin(recordingHeader(scenario_, seed_, world_source_, world, options_.stride));
-  sink_.step(stepState(world, 0));  // the initial state
+  write(0);  // the initial state
 }
 
 void Recorder::stageBegan(const std::string& stage, double sim_time) {
@@ -160,10 +159,7 @@ void Recorder::stageBegan(const std::string& stage, double sim_time) {
 }
 
 void Recorder::stageEnded(const runner::ExecutedStage& stage) {
-  if (last_step_ != last_written_) {  // a stage's last state is always kept
-    sink_.step(stepState(*world_, last_step_));
-    last_written_ = last_step_;
-  }
+  if (last_step_ != last_written_) write(last_step_);  // a stage's last state is always kept
   sink_.event({{"type", "stage_end"},
                   {"t", stage.end_s},
                   {"stage", stage.name},
@@ -183,19 +179,20 @@ void Recorder::planned(const std::string& stage, const sim::JointTrajectory& tra
   sink_.event({{"type", "trajectory"}, {"t", sim_time}, {"stage", stage}, {"points", std::move(points)}});
 }
 
-void Recorder::stepped(const sim::World& world, long step) {
+void Recorder::stepped(const sim::World&, long step) {  // the world started() saw
   last_step_ = step;
-  if (step % options_.stride != 0) return;
-  sink_.step(stepState(world, step));
+  if (step % options_.stride == 0) write(step);
+}
+
+void Recorder::write(long step) {
+  stepState(*world_, step, state_);
+  sink_.step(state_);
   last_written_ = step;
 }
 
 void Recorder::finished(const runner::EpisodeResult& result) {
   if (world_ == nullptr) return;
-  if (last_step_ != last_written_) {
-    sink_.step(stepState(*world_, last_step_));
-    last_written_ = last_step_;
-  }
+  if (last_step_ != last_written_) write(last_step_);
   sink_.event({{"type", "result"},
                   {"t", result.sim_time_s},
                   {"outcome", runner::outcomeName(result.outcome())},

@@ -27,8 +27,8 @@ nlohmann::json recordingHeader(const sim::Scenario& scenario, uint64_t seed, run
                                const sim::World& world, int stride);
 // SHA-256 of the compiled model (MuJoCo's MJB bytes): equal models, equal hashes.
 std::string modelSha256(const mjModel* m);
-// The state of the world after a control step.
-StepState stepState(const sim::World& world, long step);
+// The state of the world after a control step, into `out` (its buffers reused).
+void stepState(const sim::World& world, long step, StepState& out);
 
 class RecordSink {
  public:
@@ -77,8 +77,10 @@ class Recorder : public runner::EpisodeObserver {
   uint64_t seed_;
   runner::WorldSource world_source_;
   RecorderOptions options_;
+  void write(long step);
   const sim::World* world_ = nullptr;
   long last_step_ = 0, last_written_ = 0;
+  StepState state_;  // reused: a step allocates nothing
 };
 
 }  // namespace graspsim::record

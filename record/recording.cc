@@ -102,7 +102,7 @@ void RecordingWriter::event(const nlohmann::json& e) {
 void RecordingWriter::flush() {
   if (raw_.empty()) return;
   std::unique_ptr<ZSTD_CCtx, decltype(&ZSTD_freeCCtx)> cctx(ZSTD_createCCtx(), ZSTD_freeCCtx);
-  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 3);
+  ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, 1);  // fastest: the episode waits for it
   ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_checksumFlag, 1);
   std::string block;
   put<uint32_t>(block, static_cast<uint32_t>(raw_.size()));
@@ -133,9 +133,8 @@ void RecordingWriter::close() {
   event({{"type", "end"}});
   flush();
   closed_ = true;
-  if (::fsync(fd_) != 0 && errno != EINVAL) {
-    throw std::runtime_error(file_ + ": error: cannot write the recording: " + std::strerror(errno));
-  }
+  // No fsync: what a crash of graspsim must not lose is in the kernel already; an fsync cost
+  // more than the rest of the recording on this VM.
 }
 
 namespace {

@@ -20,7 +20,9 @@ struct ReplayOptions {
   std::string camera = "overview";  // a scene camera's name, or "overview": a free camera on the table
   int width = 640, height = 480;
   double fps = 30.0;
-  int shadow_size = 1024;  // the shadow map's side; 0: no shadows
+  // The shadow map's side; 0: no shadows. A CPU renders frames twice as fast without
+  // (bench/RESULTS.md), so shadows are asked for (replay --shadows).
+  int shadow_size = 0;
 };
 
 // A stage as it ran, from the recording's events.

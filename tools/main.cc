@@ -2,7 +2,7 @@
 //
 //   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle] [--explain] [--record [--record-every K]]
 //   graspsim replay DIR [--video FILE] [--frames FILE] [--plot FILE] [--csv FILE] [--camera NAME]
-//                   [--fps F] [--size WxH] [--verify] [--scenario FILE] [--force]
+//                   [--fps F] [--size WxH] [--shadows] [--verify] [--scenario FILE] [--force]
 //   graspsim perceive INPUT [--seed N] [--out DIR]
 //   graspsim plan SCENARIO [--queries N] [--seed S] [--planner NAME] [--budget S] [--out DIR]
 //   graspsim batch SCENARIO_OR_SUITE... [--seeds RANGES] [--workers N] [--out DIR] [--timeout-s T]
@@ -313,6 +313,7 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--camera", replay_args.camera, "A scene camera's name, or overview")->capture_default_str();
   replay_cmd->add_option("--fps", replay_args.fps, "Video frames per second of sim time")->capture_default_str();
   replay_cmd->add_option("--size", replay_args.size, "Video and keyframe size, WxH")->capture_default_str();
+  replay_cmd->add_flag("--shadows", replay_args.shadows, "Cast shadows (a 1024 shadow map; about half the frame rate)");
   replay_cmd->add_flag("--verify", replay_args.verify,
                        "Simulate the episode again from its scenario and seed and compare every recorded state");
   replay_cmd->add_option("--scenario", replay_args.scenario, "The scenario file (default: the path recorded)");

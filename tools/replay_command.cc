@@ -77,7 +77,7 @@ int replayCommand(const ReplayArgs& args) {
 
   std::unique_ptr<record::Replay> replay;
   try {
-    replay = std::make_unique<record::Replay>(rec, *scenario, record::ReplayOptions{args.camera, width, height, args.fps});
+    replay = std::make_unique<record::Replay>(rec, *scenario, record::ReplayOptions{args.camera, width, height, args.fps, args.shadows ? 1024 : 0});
   } catch (const std::invalid_argument& e) {
     std::cerr << file.string() << ": error: " << e.what() << "\n";
     return kExitBadInput;

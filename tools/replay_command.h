@@ -14,6 +14,7 @@ struct ReplayArgs {
   std::string camera = "overview";
   std::string size = "640x480";
   double fps = 30.0;
+  bool shadows = false;
   bool verify = false;
   bool force = false;  // replay even when the scenario or the model differs from the recorded ones
 };
