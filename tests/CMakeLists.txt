@@ -25,13 +25,16 @@ function(graspsim_add_test name)
   target_compile_options(${name} PRIVATE ${GRASPSIM_WARNINGS})
   target_compile_definitions(${name} PRIVATE GRASPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} graspsim_test_main)
-  set(labels "")
+  # An empty value would vanish from the list and shift the property names: add only set ones.
+  set(properties TIMEOUT 600)
+  if(GRASPSIM_TEST_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}")
+  endif()
   if(ARG_SANITIZE)
-    set(labels sanitize)
+    list(APPEND properties LABELS sanitize)
     add_dependencies(sanitize_tests ${name})
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${GRASPSIM_TEST_ENVIRONMENT}" LABELS "${labels}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # For tests that run the built program: GRASPSIM_BINARY is its path, and it is built first.
@@ -53,7 +56,9 @@ graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS gr
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
 graspsim_add_test(runner_episode_test SOURCES runner/episode_test.cc LIBS graspsim_runner)
-graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner SANITIZE)
+graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner)
+# Under ASan its episodes take minutes; tools/sanitize runs only its two-thread test.
+add_dependencies(sanitize_tests runner_task_episode_test)
 graspsim_add_test(runner_friction_test SOURCES runner/friction_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_task_builder_test SOURCES runner/task_builder_test.cc LIBS graspsim_runner)
 graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
