@@ -72,21 +72,37 @@ RecordingWriter::~RecordingWriter() {
 }
 
 void RecordingWriter::step(const StepState& s) {
-  raw_.push_back('S');
-  put<int64_t>(raw_, s.step);
-  put<double>(raw_, s.time);
+  // One resize and plain copies: this runs at every control step.
+  if (s.qpos.size() != nq_ || s.qvel.size() != nv_ || s.ctrl.size() != nu_) {
+    throw std::invalid_argument(file_ + ": a state of " + std::to_string(s.qpos.size()) + "/" +
+                                std::to_string(s.qvel.size()) + "/" + std::to_string(s.ctrl.size()) +
+                                " values for a header of nq/nv/nu " + std::to_string(nq_) + "/" +
+                                std::to_string(nv_) + "/" + std::to_string(nu_));
+  }
+  const std::size_t values = nq_ + nv_ + nu_;
+  std::size_t at = raw_.size();
+  raw_.resize(at + 1 + 16 + 8 * values + 2 * 14);
+  char* out = raw_.data();
+  const auto copy = [&](const void* v, std::size_t n) {
+    std::memcpy(out + at, v, n);
+    at += n;
+  };
+  out[at++] = 'S';
+  copy(&s.step, 8);
+  copy(&s.time, 8);
   std::size_t i = 0;
   for (const std::vector<double>* v : {&s.qpos, &s.qvel, &s.ctrl}) {
     for (double x : *v) {
       const uint64_t bits = std::bit_cast<uint64_t>(x);
-      put<uint64_t>(raw_, bits ^ previous_[i]);
+      const uint64_t delta = bits ^ previous_[i];
       previous_[i++] = bits;
+      copy(&delta, 8);
     }
   }
   for (const PadState& p : s.pads) {
-    put<uint16_t>(raw_, p.contacts);
-    put<int32_t>(raw_, p.geom);
-    put<double>(raw_, p.normal_force);
+    copy(&p.contacts, 2);
+    copy(&p.geom, 4);
+    copy(&p.normal_force, 8);
   }
   if (raw_.size() >= kBlockBytes) flush();
 }

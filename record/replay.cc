@@ -242,7 +242,14 @@ void Replay::writeKeyframes(const std::string& file) {
 void writeMotionPlot(const Recording& rec, const std::string& file) {
   if (rec.steps.empty()) throw std::invalid_argument("the recording holds no state");
   const nlohmann::json& arm = rec.header.at("arm_qpos");
-  const int joints = static_cast<int>(arm.size());
+  const std::size_t nq = rec.steps.front().qpos.size();
+  for (const nlohmann::json& adr : arm) {
+    if (!adr.is_number_unsigned() || adr.get<std::size_t>() >= nq) {
+      throw std::invalid_argument("the header's arm_qpos holds " + adr.dump() + ", not a qpos index below " +
+                                  std::to_string(nq));
+    }
+  }
+  const int joints = std::min(static_cast<int>(arm.size()), sim::kArmDof);
   std::vector<std::string> names;
   for (int j = 0; j < joints; ++j) {
     const int adr = arm[static_cast<std::size_t>(j)].get<int>();

@@ -36,6 +36,8 @@ bool parseSize(const std::string& text, int& w, int& h) {
   }
 }
 
+int replayRecording(const ReplayArgs& args, const record::Recording& rec, const fs::path& file, int width, int height);
+
 }  // namespace
 
 int replayCommand(const ReplayArgs& args) {
@@ -56,6 +58,20 @@ int replayCommand(const ReplayArgs& args) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
+  try {
+    return replayRecording(args, rec, file, width, height);
+  } catch (const nlohmann::json::exception& e) {
+    // The format is readable, but a header field or an event is not what graspsim writes.
+    std::cerr << file.string() << ": error: the recording's header or events are not as graspsim writes them: "
+              << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+namespace {
+
+int replayRecording(const ReplayArgs& args, const record::Recording& rec, const fs::path& file, int width,
+                    int height) {
   const std::string scenario_file = args.scenario.empty() ? rec.header.value("scenario", "") : args.scenario;
   if (scenario_file.empty()) {
     std::cerr << file.string() << ": error: the recording names no scenario; give --scenario\n";
@@ -125,6 +141,9 @@ int replayCommand(const ReplayArgs& args) {
   } catch (const std::runtime_error& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << file.string() << ": error: " << e.what() << "\n";
+    return kExitBadInput;
   }
   if (args.verify) {
     const auto t = Clock::now();
@@ -141,5 +160,7 @@ int replayCommand(const ReplayArgs& args) {
   }
   return 0;
 }
+
+}  // namespace
 
 }  // namespace graspsim::runner
