@@ -13,6 +13,7 @@ endif()
 option(GRASPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRASPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GRASPSIM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GRASPSIM_TSAN "Build with ThreadSanitizer (the tsan preset)" OFF)
 option(GRASPSIM_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 # Every dependency comes from a Debian package (tools/setup installs them).
@@ -35,6 +36,10 @@ if(GRASPSIM_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRASPSIM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 if(GRASPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -10,6 +10,7 @@
 #include "record/recording.h"
 #include "record/replay.h"
 #include "record/verify.h"
+#include "runner/task_builder.h"
 #include "sim/sha256.h"
 #include "tools/cli_support.h"
 
@@ -147,7 +148,22 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
   }
   if (args.verify) {
     const auto t = Clock::now();
-    const record::VerifyResult v = record::verifyRecording(rec, *scenario);
+    record::VerifyResult v;
+    try {
+      v = record::verifyRecording(rec, *scenario);
+    } catch (const std::invalid_argument& e) {  // a stride below 1, a scenario that cannot run
+      std::cerr << file.string() << ": error: cannot verify: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const sim::SampleError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const sim::SceneError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const TaskBuildError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitBadInput;
+    }
     const double s = std::chrono::duration<double>(Clock::now() - t).count();
     if (v.identical) {
       std::cout << fmt::format("verify: identical: {} states and {} events match bit for bit ({:.1f} s)\n",
