@@ -471,6 +471,13 @@ def recordings():
     put(p + "no_scenario.rec", rec_file(header='{"nq":2,"nv":2,"nu":1,"seed":1}', records=good), "replay", 2,
         "the recording names no scenario")
     put(p + "scenario_missing.rec", rec_file(records=good), "replay", 2, "none.yaml")
+    # Not a case: a well-formed recording of several steps and events, a seed for
+    # fuzz/recording_fuzz (tools/fuzz seeds from this folder).
+    seed = b"".join(rec_step(i) for i in range(1, 40)) + rec_event('{"type":"stage_begin","t":0.0,"stage":"a"}') \
+        + rec_event('{"type":"stage_end","t":0.04,"stage":"a","t0":0.0,"ok":true,"comment":""}') \
+        + rec_event('{"type":"end"}')
+    with open(os.path.join(OUT, p, "fuzz_seed_valid.rec"), "wb") as f:
+        f.write(rec_file(records=seed))
 
 
 if __name__ == "__main__":
