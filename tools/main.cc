@@ -119,7 +119,8 @@ void injectFault(const std::string& scenario, uint64_t seed) {
 enum class Which { kAll, kFailures, kNone };  // which episodes keep their images, or a recording
 
 // Runs one episode and writes DIR/result.json and the images; nullopt, with the reason on stderr,
-// for input the scenario's validation could not catch (a scene that cannot be sampled).
+// for input the scenario's validation could not catch (a scene that cannot be sampled) and for
+// results that cannot be written (a full disk).
 // With record_every > 0 it also records the episode into DIR/recording, every record_every-th
 // control step.
 std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world,
@@ -158,9 +159,14 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
       std::cerr << e.what() << " (the recording is incomplete; the episode's result stands)\n";
     }
   }
-  writeJson(runner::toJson(result), dir / "result.json");
-  if (result.has_frame && (images == Which::kAll || (images == Which::kFailures && !result.success()))) {
-    writeFrame(result.frame, result.first_seen ? &*result.first_seen : nullptr, dir);
+  try {
+    writeJson(runner::toJson(result), dir / "result.json");
+    if (result.has_frame && (images == Which::kAll || (images == Which::kFailures && !result.success()))) {
+      writeFrame(result.frame, result.first_seen ? &*result.first_seen : nullptr, dir);
+    }
+  } catch (const std::runtime_error& e) {  // a full disk or an unwritable --out
+    std::cerr << "error: " << e.what() << ": the episode's results are incomplete\n";
+    return std::nullopt;
   }
   return result;
 }
