@@ -96,8 +96,8 @@ void BM_UrIkAllSolutions(benchmark::State& state) {
 BENCHMARK(BM_UrIkAllSolutions);
 
 void BM_DlsIkFromHome(benchmark::State& state) {
-  DlsIk ik(bundledScene());
-  const Eigen::Isometry3d X_WT = ik.tcpPose(kTarget);
+  const DlsIk ik(bundledRobot());
+  const Eigen::Isometry3d X_WT = tcpPose(bundledRobot(), kTarget);
   int iterations = 0;
   bool ok = false;
   for (auto _ : state) {

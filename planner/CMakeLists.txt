@@ -20,6 +20,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 add_library(graspsim_planner
   cartesian_path.cc
   collision_checker.cc
+  arm_ik.cc
   dls_ik.cc
   kinematics.cc
   motion_planner.cc

@@ -125,12 +125,12 @@ CartesianPathResult CartesianPlanner::plan(const ArmVector& q_start,
   for (int k = 1; k <= n; ++k) {
     const double s = static_cast<double>(k) / n, s_done = static_cast<double>(k - 1) / n;
     const ArmVector& q_prev = result.path.back();
-    const IkSolutions solutions = ik_.solveTcp(line.at(s), q_prev);
-    if (solutions.count == 0) {
+    const std::optional<ArmVector> next = ik_.nearestTcp(line.at(s), q_prev);
+    if (!next) {
       return stopped(std::move(result), CartesianStatus::kNoIkSolution,
                      atPercent("no IK solution", s), s_done);
     }
-    const ArmVector& q = solutions.q[0];  // nearest to the previous waypoint
+    const ArmVector q = *next;  // nearest to the previous waypoint
     const std::string jump = jumpOf(q_prev, q, k > 1 ? distance_so_far / (k - 1) : 0.0, options);
     if (!jump.empty()) {
       return stopped(std::move(result), CartesianStatus::kJump, atPercent("IK jump", s) + jump, s_done);

@@ -12,7 +12,7 @@
 
 #include "planner/collision_checker.h"
 #include "planner/robot_model.h"
-#include "planner/ur_ik.h"
+#include "planner/arm_ik.h"
 
 namespace graspsim::planner {
 
@@ -53,7 +53,6 @@ struct CartesianPathResult {
 
 class CartesianPlanner {
  public:
-  // Throws UrIkError if the model is not a UR-type chain (see UrIk).
   explicit CartesianPlanner(const RobotModel& model);
 
   // From q_start (its TCP pose is the line's start) to the TCP pose X_WT_goal.
@@ -64,7 +63,7 @@ class CartesianPlanner {
 
  private:
   RobotModel model_;
-  UrIk ik_;
+  ArmIk ik_;
 };
 
 }  // namespace graspsim::planner

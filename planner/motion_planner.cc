@@ -293,7 +293,7 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
 }
 
 PlanResult MotionPlanner::planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP,
-                                     const UrIk& ik, const PlannerOptions& options) const {
+                                     const ArmIk& ik, const PlannerOptions& options) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
   if (!(options.time_budget_s > 0)) {

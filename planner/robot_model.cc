@@ -50,13 +50,9 @@ Eigen::Isometry3d sitePoseInBody(const mjModel* m, int site, int body) {
          localPose(m->site_pos + 3 * site, m->site_quat + 4 * site);
 }
 
-void requireSimpleHinge(const mjModel* m, int joint) {
+void requireHinge(const mjModel* m, int joint) {
   std::string why;
   if (m->jnt_type[joint] != mjJNT_HINGE) why = "is not a hinge";
-  if (Eigen::Map<const Eigen::Vector3d>(m->jnt_pos + 3 * joint).norm() > 1e-12) {
-    why = "is not at its body's origin";
-  }
-  if (m->qpos0[m->jnt_qposadr[joint]] != 0) why = "has a nonzero reference angle";
   if (m->body_jntnum[m->jnt_bodyid[joint]] != 1) why = "shares its body with another joint";
   if (!why.empty()) {
     std::string message = "robot model: joint '";
@@ -65,6 +61,10 @@ void requireSimpleHinge(const mjModel* m, int joint) {
     message += why;
     throw RobotModelError(message);
   }
+}
+
+Eigen::Isometry3d translation(const mjtNum* p) {
+  return Eigen::Isometry3d(Eigen::Translation3d(p[0], p[1], p[2]));
 }
 
 // ---- URDF ------------------------------------------------------------------------------------
@@ -132,28 +132,35 @@ void setLimits(const urdf::Joint& joint, int i, RobotModel& model) {
 
 }  // namespace
 
+// A MuJoCo hinge at pos p (in its body) with reference angle ref moves its body b as
+// X_parent * X_b * T(p) * R(axis, q - ref) * T(-p). The chain's joint frame is that frame before
+// T(-p), so X_PJ = T(-p_previous) * X_b * T(p) * R(axis, -ref) and the next body hangs at T(-p).
 RobotModel RobotModel::fromMujoco(const sim::Scene& scene) {
   const mjModel* m = scene.model();
   const sim::SceneIds& ids = scene.ids();
   RobotModel model;
   model.X_WB = poseInAncestor(m, ids.base_body, 0, false);
   int parent_body = ids.base_body;
+  Eigen::Isometry3d X_JP = Eigen::Isometry3d::Identity();  // the parent body in its joint frame
   for (int i = 0; i < kArmDof; ++i) {
     const int joint = m->dof_jntid[ids.arm_dof[i]];
     const int body = m->jnt_bodyid[joint];
-    requireSimpleHinge(m, joint);
+    requireHinge(m, joint);
     RevoluteJoint& out = model.joints[i];
     out.name = mj_id2name(m, mjOBJ_JOINT, joint);
-    out.X_PJ = poseInAncestor(m, body, parent_body, true);
     out.axis_J = Eigen::Map<const Eigen::Vector3d>(m->jnt_axis + 3 * joint).normalized();
+    const double ref = m->qpos0[m->jnt_qposadr[joint]];
+    out.X_PJ = X_JP * poseInAncestor(m, body, parent_body, true) * translation(m->jnt_pos + 3 * joint) *
+               Eigen::AngleAxisd(-ref, out.axis_J);
+    X_JP = translation(m->jnt_pos + 3 * joint).inverse();
     const bool limited = m->jnt_limited[joint] != 0;
     const double inf = std::numeric_limits<double>::infinity();
     model.lower_limits[i] = limited ? m->jnt_range[2 * joint] : -inf;
     model.upper_limits[i] = limited ? m->jnt_range[2 * joint + 1] : inf;
     parent_body = body;
   }
-  model.X_JF = sitePoseInBody(m, ids.flange_site, parent_body);
-  model.X_FT = model.X_JF.inverse() * sitePoseInBody(m, ids.tcp_site, parent_body);
+  model.X_JF = X_JP * sitePoseInBody(m, ids.flange_site, parent_body);
+  model.X_FT = model.X_JF.inverse() * X_JP * sitePoseInBody(m, ids.tcp_site, parent_body);
   return model;
 }
 

@@ -42,8 +42,9 @@ struct RobotModel {
   ArmVector acceleration_limits = ArmVector::Constant(sim::kMaxJointAcceleration);  // rad/s^2
 
   // The six arm joints of the scene (SceneIds::arm_dof), the base body's pose in the world and
-  // the flange and tcp sites. Throws RobotModelError if a joint is not a hinge at its body's
-  // origin with zero reference, or a frame hangs off the chain through another joint.
+  // the flange and tcp sites. A hinge may sit anywhere in its body, about any axis, with any
+  // reference angle (q is MuJoCo's qpos). Throws RobotModelError if a joint is not a hinge or
+  // shares its body, or a frame hangs off the chain through another joint.
   static RobotModel fromMujoco(const sim::Scene& scene);
   // The chain from base_link to tip_link (the TCP), which must hold exactly six revolute or
   // continuous joints (any number of fixed ones) and, after the last of them, flange_link.

@@ -31,31 +31,6 @@ std::string notUrType(const std::string& what) {
   return message;
 }
 
-// Reads a and d off a joint's fixed transform Tz(d) Tx(a) Rx(alpha), after checking its form.
-void readDhLink(const RevoluteJoint& joint, double alpha, bool a_is_zero, bool d_is_zero, double& a,
-                double& d) {
-  const Eigen::Vector3d p = joint.X_PJ.translation();
-  const bool form = (joint.axis_J - Eigen::Vector3d::UnitZ()).norm() < kStructureTolerance &&
-                    joint.X_PJ.linear().isApprox(
-                        Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()).toRotationMatrix(),
-                        kStructureTolerance) &&
-                    std::abs(p.y()) < kStructureTolerance &&
-                    !(a_is_zero && std::abs(p.x()) > kStructureTolerance) &&
-                    !(d_is_zero && std::abs(p.z()) > kStructureTolerance);
-  if (!form) {
-    std::string what = "joint '";
-    what += joint.name;
-    what += "' is not at Tz(d) Tx(a) Rx(";
-    what += std::to_string(alpha);
-    what += ") about local +z from the previous one";
-    if (a_is_zero) what += " with a = 0";
-    if (d_is_zero) what += " with d = 0";
-    throw UrIkError(notUrType(what));
-  }
-  a = p.x();
-  d = p.z();
-}
-
 // acos of a cosine that may be a rounding error beyond +-1; NaN if truly beyond.
 double safeAcos(double c) {
   if (std::abs(c) > 1 + kClampTolerance) return NAN;
@@ -76,34 +51,155 @@ bool reproduces(const Eigen::Isometry3d& X_a, const Eigen::Isometry3d& X_b) {
          (X_a.linear() - X_b.linear()).norm() < kPoseTolerance;
 }
 
+// A joint's axis at q = 0 in the base frame: a point on it and its unit direction.
+struct AxisLine {
+  Eigen::Vector3d point, direction;
+};
+
+bool parallel(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return u.cross(v).norm() < kStructureTolerance;
+}
+
+bool perpendicular(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return std::abs(u.dot(v)) < kStructureTolerance;
+}
+
+// The point where two non-parallel lines meet (the middle of their common normal), or NaN if
+// they pass each other at more than the tolerance.
+Eigen::Vector3d intersection(const AxisLine& a, const AxisLine& b) {
+  const Eigen::Vector3d w = a.point - b.point;
+  const double uv = a.direction.dot(b.direction);
+  const double denominator = 1 - uv * uv;  // directions are unit vectors
+  const double s = (uv * b.direction.dot(w) - a.direction.dot(w)) / denominator;
+  const double t = (b.direction.dot(w) - uv * a.direction.dot(w)) / denominator;
+  const Eigen::Vector3d p = a.point + s * a.direction, q = b.point + t * b.direction;
+  if ((p - q).norm() > kStructureTolerance) return Eigen::Vector3d::Constant(NAN);
+  return 0.5 * (p + q);
+}
+
+// The signed angle from x_a to x_b about z (both perpendicular to z).
+double angleAbout(const Eigen::Vector3d& z, const Eigen::Vector3d& x_a, const Eigen::Vector3d& x_b) {
+  return std::atan2(x_a.cross(x_b).dot(z), x_a.dot(x_b));
+}
+
+Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x, const Eigen::Vector3d& z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() << x, z.cross(x), z;
+  X.translation() = origin;
+  return X;
+}
+
+constexpr std::array<double, kArmDof> kAlpha = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
+
+std::string jointWhat(const RobotModel& model, int i, const std::string& what) {
+  std::string out = "joint '";
+  out += model.joints[i].name;
+  out += "' ";
+  out += what;
+  return out;
+}
+
 }  // namespace
 
+// The DH frames are built from the axes' lines at q = 0, so any frame convention of the model
+// (URDF-style axes about y, rotated link frames, flipped axes) gives the same geometry: frame
+// i-1's z is axis i, frame i sits on axis i+1 at the foot of the common normal with axis i, and
+// the choices DH leaves free (along parallel axes, the sense of x) are made so that d2 = d3 = 0,
+// the alphas are UR's and the angle offsets are as small as possible. q_i = sign_i * (theta_i -
+// offset_i) then maps DH angles to the model's.
 UrIk::UrIk(const RobotModel& model) : model_(model) {
-  const RevoluteJoint& first = model.joints[0];
-  if ((first.axis_J - Eigen::Vector3d::UnitZ()).norm() > kStructureTolerance) {
-    std::string what = "joint '";
-    what += first.name;
-    what += "' does not turn about local +z";
-    throw UrIkError(notUrType(what));
+  std::array<AxisLine, kArmDof> axis;
+  Eigen::Isometry3d X_BJ = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < kArmDof; ++i) {
+    X_BJ = X_BJ * model.joints[i].X_PJ;
+    axis[i] = {X_BJ.translation(), (X_BJ.linear() * model.joints[i].axis_J).normalized()};
   }
-  X_W0_ = model.X_WB * first.X_PJ;
-  double unused = 0;
-  readDhLink(model.joints[1], M_PI / 2, true, false, unused, dh_.d1);
-  readDhLink(model.joints[2], 0, false, true, dh_.a2, unused);
-  readDhLink(model.joints[3], 0, false, true, dh_.a3, unused);
-  readDhLink(model.joints[4], M_PI / 2, true, false, unused, dh_.d4);
-  readDhLink(model.joints[5], -M_PI / 2, true, false, unused, dh_.d5);
-  const Eigen::Vector3d p_JF = model.X_JF.translation();
-  if (p_JF.head<2>().norm() > kStructureTolerance) {
-    throw UrIkError(notUrType("the flange is not on the last joint's axis"));
+  const Eigen::Isometry3d X_BF = X_BJ * model.X_JF;
+
+  // The z axes of DH frames 0..5; the parallel axes 3 and 4 take axis 2's sense.
+  std::array<Eigen::Vector3d, kArmDof> z;
+  for (int i = 0; i < kArmDof; ++i) {
+    sign_[i] = 1;
+    if ((i == 2 || i == 3) && axis[i].direction.dot(axis[1].direction) < 0) sign_[i] = -1;
+    z[i] = sign_[i] * axis[i].direction;
   }
-  dh_.d6 = p_JF.z();
-  if (std::abs(dh_.a2) < kStructureTolerance || std::abs(dh_.a3) < kStructureTolerance ||
-      std::abs(dh_.d4) < kStructureTolerance) {
-    throw UrIkError(notUrType("a2, a3 and d4 must be nonzero"));
+  const auto require = [&](bool ok, int i, const std::string& what) {
+    if (!ok) throw UrIkError(notUrType(jointWhat(model, i, what)));
+  };
+  require(perpendicular(z[0], z[1]), 1, "is not perpendicular to the first joint");
+  require(parallel(z[1], z[2]), 2, "is not parallel to the second joint");
+  require(parallel(z[1], z[3]), 3, "is not parallel to the second joint");
+  require(perpendicular(z[3], z[4]), 4, "is not perpendicular to the fourth joint");
+  require(perpendicular(z[4], z[5]), 5, "is not perpendicular to the fifth joint");
+  const Eigen::Vector3d p01 = intersection(axis[0], axis[1]);
+  require(!p01.hasNaN(), 1, "does not meet the first joint's axis");
+  const Eigen::Vector3d p34 = intersection(axis[3], axis[4]);
+  require(!p34.hasNaN(), 4, "does not meet the fourth joint's axis");
+  const Eigen::Vector3d p45 = intersection(axis[4], axis[5]);
+  require(!p45.hasNaN(), 5, "does not meet the fifth joint's axis");
+
+  // Origins and x axes of DH frames 1..6 (frame 0 is frame 1 moved down axis 1 to joint 1).
+  std::array<Eigen::Vector3d, kArmDof + 1> o, x;
+  x[1] = z[0].cross(z[1]).normalized();
+  o[1] = p01;
+  // Frames 2 and 3: the common normal from the previous origin to the next parallel axis, its
+  // sense the one nearer the previous x (UR's negative a2, a3 for the bundled arm).
+  double a[kArmDof + 1] = {};
+  for (int i = 2; i <= 3; ++i) {
+    const Eigen::Vector3d w = axis[i].point - o[i - 1];
+    const Eigen::Vector3d n = w - w.dot(z[i - 1]) * z[i - 1];
+    a[i] = n.norm();
+    require(a[i] > kStructureTolerance, i, "is on the same line as the joint before it");
+    x[i] = n / a[i];
+    if (x[i].dot(x[i - 1]) < 0) {
+      x[i] = -x[i];
+      a[i] = -a[i];
+    }
+    o[i] = o[i - 1] + n;
   }
-  X_F6_ = model.X_JF.inverse() * Eigen::Translation3d(0, 0, dh_.d6);
+  o[4] = p34;
+  x[4] = z[3].cross(z[4]).normalized();
+  o[5] = p45;
+  x[5] = -z[4].cross(z[5]).normalized();
+  dh_.d1 = (o[1] - axis[0].point).dot(z[0]);
+  dh_.a2 = a[2];
+  dh_.a3 = a[3];
+  dh_.d4 = (o[4] - o[3]).dot(z[3]);
+  dh_.d5 = (o[5] - o[4]).dot(z[4]);
+  dh_.d6 = (X_BF.translation() - o[5]).dot(z[5]);
+  x[6] = x[5];
+  o[6] = o[5] + dh_.d6 * z[5];
+  x[0] = x[1];
+  o[0] = axis[0].point;
+  for (int i = 0; i < kArmDof; ++i) offset_[i] = angleAbout(z[i], x[i], x[i + 1]);
+  if (std::abs(dh_.d4) < kStructureTolerance) {
+    throw UrIkError(notUrType("the parallel joints' offset d4 must be nonzero"));
+  }
+  X_W0_ = model.X_WB * frame(o[0], x[0], z[0]);
+  X_F6_ = X_BF.inverse() * frame(o[6], x[6], z[5]);
   X_TF_ = model.X_FT.inverse();
+
+  // The DH form must reproduce the model: a check of the derivation, and of what the tests
+  // above cannot see (an axis that meets the right lines at the wrong place does not exist,
+  // but a fixed offset after a joint that is not along a DH axis does).
+  for (const double scale : {0.0, 0.7, -1.3}) {
+    ArmVector q;
+    for (int i = 0; i < kArmDof; ++i) q[i] = scale * (0.4 + 0.3 * i);
+    if (!reproduces(dhFlange(q), flangePose(model_, q))) {
+      throw UrIkError(notUrType("its links are not in the UR arrangement (the DH form does not reproduce it)"));
+    }
+  }
+}
+
+double UrIk::theta(int i, double q) const { return sign_[i] * q + offset_[i]; }
+double UrIk::jointAngle(int i, double theta) const { return sign_[i] * (theta - offset_[i]); }
+
+Eigen::Isometry3d UrIk::dhFlange(const ArmVector& q) const {
+  const double d[kArmDof] = {dh_.d1, 0, 0, dh_.d4, dh_.d5, dh_.d6};
+  const double a[kArmDof] = {0, dh_.a2, dh_.a3, 0, 0, 0};
+  Eigen::Isometry3d X = X_W0_;
+  for (int i = 0; i < kArmDof; ++i) X = X * dhTransform(theta(i, q[i]), d[i], a[i], kAlpha[i]);
+  return X * X_F6_.inverse();
 }
 
 IkSolutions UrIk::solveTcp(const Eigen::Isometry3d& X_WT, const ArmVector& seed) const {
@@ -120,7 +216,7 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
   const double r = std::hypot(p05.x(), p05.y());
   const double shoulder = safeAcos(dh_.d4 / r);  // 0 where the shoulder is singular
   if (std::isnan(shoulder)) return out;
-  ArmVector q;
+  ArmVector q;  // DH angles theta until addSolution
   for (const double shoulder_sign : {1.0, -1.0}) {
     q[0] = std::atan2(p05.y(), p05.x()) + M_PI / 2 + shoulder_sign * shoulder;
     const Eigen::Vector3d z1(std::sin(q[0]), -std::cos(q[0]), 0);
@@ -132,7 +228,7 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
       const double s5 = std::sin(q[4]);
       // q6: z1 in the tool frame is (s5 c6, -s5 s6, c5).
       q[5] = std::abs(s5) < kWristSingular
-                 ? seed[5]
+                 ? theta(5, seed[5])
                  : std::atan2(-y.dot(z1) * wrist_sign, x.dot(z1) * wrist_sign);
       solveArm(X_06, q, X_WF, seed, out);
     }
@@ -165,11 +261,11 @@ void UrIk::solveArm(const Eigen::Isometry3d& X_06, ArmVector q, const Eigen::Iso
   }
 }
 
-void UrIk::addSolution(const ArmVector& q_raw, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
+void UrIk::addSolution(const ArmVector& theta, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
                        IkSolutions& out) const {
   ArmVector q;
   for (int i = 0; i < kArmDof; ++i) {
-    q[i] = wrapNear(q_raw[i], seed[i], model_.lower_limits[i], model_.upper_limits[i]);
+    q[i] = wrapNear(jointAngle(i, theta[i]), seed[i], model_.lower_limits[i], model_.upper_limits[i]);
     if (std::isnan(q[i])) return;
   }
   for (int k = 0; k < out.count; ++k) {

@@ -32,9 +32,11 @@ struct IkSolutions {
 
 class UrIk {
  public:
-  // Reads the DH parameters off the model; throws UrIkError naming the joint if the chain is not
-  // of that form (every axis local +z, each fixed transform Tz(d) Tx(a) Rx(alpha) as above, the
-  // flange on the last axis). The base pose and the first joint's transform may be anything.
+  // Reads the DH parameters off the geometry of the joint axes at q = 0, whatever the model's
+  // frames (UR's DH frames, URDF-style frames with axes about y, flipped axes); throws UrIkError
+  // naming the joint where the chain is not UR-type: axis 2 meeting axis 1 at a right angle,
+  // axes 2-4 parallel, axis 5 meeting axis 4 and axis 6 meeting axis 5 at right angles, a2, a3
+  // and d4 nonzero. The base, the flange and the TCP may be anywhere.
   explicit UrIk(const RobotModel& model);
 
   const UrDhParameters& dh() const { return dh_; }
@@ -49,13 +51,18 @@ class UrIk {
  private:
   void solveArm(const Eigen::Isometry3d& X_06, ArmVector q, const Eigen::Isometry3d& X_WF,
                 const ArmVector& seed, IkSolutions& out) const;
-  void addSolution(const ArmVector& q_raw, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
+  void addSolution(const ArmVector& theta, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
                    IkSolutions& out) const;
+  double theta(int i, double q) const;       // DH angle of joint i at the model's angle q
+  double jointAngle(int i, double theta) const;  // and back
+  Eigen::Isometry3d dhFlange(const ArmVector& q) const;  // X_WF through the DH form
 
   RobotModel model_;
   UrDhParameters dh_;
-  Eigen::Isometry3d X_W0_;  // DH frame 0 (the first joint's frame at q1 = 0) in the world
-  Eigen::Isometry3d X_F6_;  // DH frame 6 in the flange (a pure rotation)
+  std::array<double, kArmDof> sign_{};    // +-1: the model's axis against the DH z
+  std::array<double, kArmDof> offset_{};  // DH theta at the model's q = 0, rad
+  Eigen::Isometry3d X_W0_;  // DH frame 0 (on axis 1 at joint 1's origin) in the world
+  Eigen::Isometry3d X_F6_;  // DH frame 6 (on axis 6, at the flange's foot) in the flange
   Eigen::Isometry3d X_TF_;  // flange in the TCP
 };
 

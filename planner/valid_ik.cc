@@ -2,7 +2,7 @@
 
 namespace graspsim::planner {
 
-ValidIkResult validIkSolutions(const UrIk& ik, const ValidityChecker& checker,
+ValidIkResult validIkSolutions(const ArmIk& ik, const ValidityChecker& checker,
                                const Eigen::Isometry3d& X_WT, const ArmVector& seed) {
   const IkSolutions kinematic = ik.solveTcp(X_WT, seed);
   ValidIkResult result;

@@ -1,12 +1,12 @@
-// IK that rejects colliding solutions: the analytic UR solutions of a TCP pose that the
-// validity checker accepts, nearest to the seed first.
+// IK that rejects colliding solutions: the IK solutions of a TCP pose (ArmIk: analytic or
+// numeric) that the validity checker accepts, nearest to the seed first.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "planner/collision_checker.h"
-#include "planner/ur_ik.h"
+#include "planner/arm_ik.h"
 
 namespace graspsim::planner {
 
@@ -17,7 +17,7 @@ struct ValidIkResult {
   bool ok() const { return !solutions.empty(); }
 };
 
-ValidIkResult validIkSolutions(const UrIk& ik, const ValidityChecker& checker,
+ValidIkResult validIkSolutions(const ArmIk& ik, const ValidityChecker& checker,
                                const Eigen::Isometry3d& X_WT, const ArmVector& seed);
 
 }  // namespace graspsim::planner

@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "planner/collision_checker.h"
+#include "planner/arm_ik.h"
 #include "planner/dls_ik.h"
 #include "planner/kinematics.h"
 #include "planner/motion_planner.h"
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
-#include "planner/ur_ik.h"
 #include "sim/scenario.h"
 #include "sim/seeds.h"
 #include "tools/cli_support.h"
@@ -59,8 +59,8 @@ CheckTiming timeCollisionChecks(const planner::CollisionChecker& checker, std::m
 nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
                             const std::vector<ArmVector>& goals, const ArmVector& home, uint64_t seed) {
   const planner::RobotModel model = planner::RobotModel::fromMujoco(*scene);
-  const planner::UrIk analytic(model);
-  planner::DlsIk numeric(scene);
+  const planner::ArmIk analytic(model);  // what the planner uses: analytic where UR-type
+  const planner::DlsIk numeric(model);
   std::mt19937_64 rng(seed);
   std::vector<double> analytic_us, numeric_us;
   int solutions = 0, generating_found = 0, converged = 0;
@@ -82,7 +82,7 @@ nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
   }
   const double n = std::max<size_t>(goals.size(), 1);
   return {{"poses", goals.size()},
-          {"analytic", {{"mean_solutions", solutions / n}, {"generating_found", generating_found},
+          {"analytic", {{"kind", analytic.kind()}, {"mean_solutions", solutions / n}, {"generating_found", generating_found},
                         {"median_us", percentile(analytic_us, 0.5)}}},
           {"numeric", {{"converged", converged}, {"success_rate", converged / n},
                        {"median_us", percentile(numeric_us, 0.5)}, {"seed", "home"}}}};

@@ -24,7 +24,7 @@
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
 #include "planner/task/stage.h"
-#include "planner/ur_ik.h"
+#include "planner/arm_ik.h"
 #include "sim/trajectory.h"
 
 namespace graspsim::planner::stages {
@@ -67,7 +67,7 @@ struct Segment {
 struct StageContext {
   StageContext(RobotModel robot_model, int target_object, uint64_t plan_seed);
   RobotModel robot;
-  UrIk ik;
+  ArmIk ik;
   CartesianPlanner cartesian;
   int target = -1;   // planning-scene index of the object to grasp
   uint64_t seed = 1; // OMPL queries are seeded from it and a per-query counter

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "planner/kinematics.h"
 #include "planner/robot_model.h"
 #include "planner_test_util.h"
 
@@ -15,18 +16,18 @@ namespace {
 TEST(DlsIkTest, ConvergesOnAtLeast99PercentOfRandomReachablePoses) {
   const auto scene = testing::robotScene();
   const RobotModel model = RobotModel::fromMujoco(*scene);
-  DlsIk ik(scene);
+  const DlsIk ik(model);
   std::mt19937_64 rng(5);
   int converged = 0, iterations = 0;
   const auto start = std::chrono::steady_clock::now();
   for (int n = 0; n < 1000; ++n) {
-    const Eigen::Isometry3d X_WT = ik.tcpPose(testing::randomConfiguration(model, rng));
+    const Eigen::Isometry3d X_WT = tcpPose(model, testing::randomConfiguration(model, rng));
     const ArmVector seed = testing::randomConfiguration(model, rng);
     const IkResult r = ik.solve(X_WT, seed, rng);
     iterations += r.iterations;
     if (!r.ok) continue;
     ++converged;
-    const Eigen::Isometry3d X = ik.tcpPose(r.q);
+    const Eigen::Isometry3d X = tcpPose(model, r.q);
     EXPECT_LT((X.translation() - X_WT.translation()).norm(), IkOptions{}.position_tolerance);
     EXPECT_LT(testing::rotationDistance(X.linear(), X_WT.linear()), IkOptions{}.rotation_tolerance);
   }

@@ -171,7 +171,7 @@ TEST_F(ClutteredSceneTest, PoseGoalsReportNoIkAndGoalsInCollision) {
   CollisionChecker checker(*scene_);
   MotionPlanner planner(checker);
   const RobotModel robot = RobotModel::fromMujoco(scene_->model());
-  const UrIk ik(robot);
+  const ArmIk ik(robot);
   const ArmVector start = validConfigurations(checker, 1, 4)[0];
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
