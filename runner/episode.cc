@@ -129,6 +129,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
         {{"name", s.name}, {"ok", s.ok}, {"start_s", s.start_s}, {"end_s", s.end_s}, {"comment", s.comment}});
   }
   j["stages"] = stages;
+  if (!r.model_notes.empty()) j["model_notes"] = r.model_notes;
   if (!r.perception.is_null()) j["perception"] = r.perception;
   if (!r.attempts.is_null()) j["attempts"] = r.attempts;
   if (!r.task.is_null()) {

@@ -121,6 +121,9 @@ struct EpisodeResult {
   // each attempt's outcome and failure.
   nlohmann::json task, perception, attempts;
   std::string task_text;
+  // What loading the robot model changed (sim::Scene::notes): printed by the CLI, and in
+  // result.json when there are any.
+  std::vector<std::string> model_notes;
 
   bool success() const { return !failure; }
   EpisodeOutcome outcome() const { return failure ? failure->outcome() : EpisodeOutcome::kSuccess; }

@@ -234,7 +234,7 @@ WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const
   c.confidence = 1.0f;
   c.coverage = 1.0f;
   perception::PointCloud cloud = cloudOf(frame);
-  sim::removeRobotPoints(world, cloud.points);
+  sim::removeRobotPoints(frame, cloud.points);
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const Eigen::Vector3f d = cloud.points[i] - c.center;
     if (!d.allFinite()) continue;
@@ -289,11 +289,11 @@ PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input
   return run;
 }
 
-Look look(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed,
+Look look(const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed,
           int look_index) {
   Look l;
   l.cloud = cloudOf(frame);
-  l.robot_points_removed = sim::removeRobotPoints(world, l.cloud.points);
+  l.robot_points_removed = sim::removeRobotPoints(frame, l.cloud.points);
   l.options = worldFrameOptions(table, frame.X_WC);
   std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
   l.seen = perception::runPipeline(l.cloud, l.options, rng);
@@ -315,7 +315,7 @@ PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
   std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, 0));
   run.frame = renderer.capture(world, 0, &noise_rng);
   run.render_ms = msSince(start);
-  Look first = look(world, *run.frame, scenario.table, seed, 0);
+  Look first = look(*run.frame, scenario.table, seed, 0);
   run.cloud = std::move(first.cloud);
   run.options = first.options;
   run.result = std::move(first.seen);

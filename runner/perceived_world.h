@@ -81,7 +81,7 @@ struct Look {
   perception::PerceptionResult seen;
   int robot_points_removed = 0;
 };
-Look look(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed, int look);
+Look look(const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed, int look);
 
 // The detected cylinder that is the target: the one whose points have the target's colour
 // (chromaticity, which shading scales away), with its colour distance; -1 when none is within

@@ -167,6 +167,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
   Clock::time_point t = Clock::now();
   const sim::SceneInstance instance = sim::sample(sc, seed);
   const auto scene = sim::Scene::compile(instance);
+  result.model_notes = scene->notes();
   sim::World world(scene);
   sim::Renderer renderer(scene);
   result.timings_ms["build"] = msSince(t);
@@ -210,7 +211,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       model = trueWorld(world, frame, sc.table, target);
       result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(model.grasps)}};
     } else {
-      const Look looked = look(world, frame, sc.table, seed, attempt);
+      const Look looked = look(frame, sc.table, seed, attempt);
       if (attempt == 0 && options.capture) result.first_seen = looked.seen;
       double colour_distance = 0;
       model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);

@@ -37,6 +37,7 @@ struct Renderer::Gl {
   mjrContext context_mjr;
   std::vector<float> depth_raw;  // bottom-up, OpenGL [0, 1]
   std::vector<uint8_t> rgb_raw;  // bottom-up
+  std::vector<uint8_t> robot_segment;  // per segmentation colour (scene geom + 1): a robot geom?
 
   void makeCurrent() {
     if (!OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, window_w, window_h)) {
@@ -145,8 +146,44 @@ void Renderer::capture(const World& world, int camera, RgbdFrame& frame, std::mt
       frame.depth[dst + u] = d >= 1.0 ? 0.0f : static_cast<float>(zn * zf / (zf - d * (zf - zn)));
     }
   }
+  robotMask(viewport, frame.robot_mask);
   if (noise_rng != nullptr && (cam.noise.depth_sigma > 0 || cam.noise.dropout > 0)) {
     applyDepthNoise(cam.noise, frame.depth, *noise_rng);
+  }
+}
+
+// The scene as mjv_updateScene left it, rendered again with each geom in the colour of its
+// index in the scene plus one (mjRND_IDCOLOR; 0 is the background), without lights or shadows.
+void Renderer::robotMask(const mjrRect& viewport, std::vector<uint8_t>& mask) {
+  mjvScene& scn = gl_->scene;
+  std::vector<uint8_t>& robot = gl_->robot_segment;
+  robot.assign(static_cast<size_t>(scn.ngeom) + 1, 0);
+  for (int i = 0; i < scn.ngeom; ++i) {
+    const mjvGeom& g = scn.geoms[i];
+    robot[static_cast<size_t>(i) + 1] =
+        g.objtype == mjOBJ_GEOM && scene_->isRobotBody(scene_->model()->geom_bodyid[g.objid]) ? 1 : 0;
+  }
+  const mjtByte segment = scn.flags[mjRND_SEGMENT], idcolor = scn.flags[mjRND_IDCOLOR];
+  const mjtByte shadow = scn.flags[mjRND_SHADOW];
+  scn.flags[mjRND_SEGMENT] = 1;
+  scn.flags[mjRND_IDCOLOR] = 1;
+  scn.flags[mjRND_SHADOW] = 0;
+  mjr_render(viewport, &scn, &gl_->context_mjr);
+  scn.flags[mjRND_SEGMENT] = segment;
+  scn.flags[mjRND_IDCOLOR] = idcolor;
+  scn.flags[mjRND_SHADOW] = shadow;
+  const int W = viewport.width, H = viewport.height;
+  const size_t n = static_cast<size_t>(W) * H;
+  gl_->rgb_raw.resize(3 * n);
+  mjr_readPixels(gl_->rgb_raw.data(), nullptr, viewport, &gl_->context_mjr);
+  mask.resize(n);
+  for (int row = 0; row < H; ++row) {
+    const uint8_t* src = &gl_->rgb_raw[3 * static_cast<size_t>(H - 1 - row) * W];
+    uint8_t* dst = &mask[static_cast<size_t>(row) * W];
+    for (int u = 0; u < W; ++u) {
+      const size_t id = src[3 * u] | (size_t(src[3 * u + 1]) << 8) | (size_t(src[3 * u + 2]) << 16);
+      dst[u] = id < robot.size() ? robot[id] : 0;
+    }
   }
 }
 

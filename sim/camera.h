@@ -32,6 +32,9 @@ struct RgbdFrame {
   std::vector<float> depth;    // height x width, metres along the optical axis, 0 = no return
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  // optical frame in the world
   double sim_time = 0.0;       // s
+  // height x width, 1 where the pixel shows a geom of the robot: MuJoCo's segmentation render
+  // of the same view, so it is exact for any geometry (meshes too). The self filter drops these.
+  std::vector<uint8_t> robot_mask;
 };
 
 // A view for pictures (replay videos, keyframes), not for perception: scene camera `camera`
@@ -55,7 +58,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Renders scene camera `camera` (index into the instance's cameras) of the world's current
-  // state. Applies the camera's noise model when noise_rng is given and the noise is non-zero.
+  // state: colour, depth, and the robot's pixels (a second, segmentation pass). Applies the
+  // camera's noise model when noise_rng is given and the noise is non-zero.
   RgbdFrame capture(const World& world, int camera, std::mt19937_64* noise_rng = nullptr);
   // Same, into an existing frame whose buffers are reused.
   void capture(const World& world, int camera, RgbdFrame& frame, std::mt19937_64* noise_rng);
@@ -64,6 +68,7 @@ class Renderer {
   void renderColour(const World& world, const ViewCamera& view, int width, int height, std::vector<uint8_t>& rgb);
 
  private:
+  void robotMask(const mjrRect& viewport, std::vector<uint8_t>& mask);
   struct Gl;
   std::shared_ptr<const Scene> scene_;
   std::unique_ptr<Gl> gl_;

@@ -112,10 +112,73 @@ void parseModelPath(Parser& p, Fields& f, RobotSpec& robot) {
   robot.model = path.string();
 }
 
+// A name of the model at key (a string), remembered with its place.
+void parseModelName(Parser& p, Fields& f, std::string_view key, std::string& out, RobotNames& names) {
+  if (const std::optional<std::string> v = f.text(key)) {
+    out = *v;
+    names.locs[f.path(key)] = p.loc(f.get(key)->Mark());
+  }
+}
+
+template <size_t N>
+void parseModelNames(Parser& p, Fields& f, std::string_view key, std::array<std::string, N>& out,
+                     RobotNames& names) {
+  const std::optional<YAML::Node> n = f.get(key);
+  if (!n) return;
+  const std::string path = f.path(key);
+  const auto parsed = p.elements<N>(*n, path, "names", [&](const YAML::Node& e, const std::string& ep) {
+    return p.text(e, ep);
+  });
+  if (!parsed) return;
+  for (size_t i = 0; i < N; ++i) {
+    out[i] = (*parsed)[i];
+    names.locs[path + "[" + std::to_string(i) + "]"] = p.loc((*n)[i].Mark());
+  }
+}
+
+// flange / tcp: a site name, or {body: NAME, offset: [x, y, z]}.
+void parseFrame(Parser& p, Fields& f, std::string_view key, RobotFrame& out, RobotNames& names) {
+  const std::optional<YAML::Node> n = f.get(key);
+  if (!n) return;
+  const std::string path = f.path(key);
+  names.locs[path] = p.loc(n->Mark());
+  if (!n->IsMap()) {
+    if (const std::optional<std::string> site = p.text(*n, path)) out = RobotFrame{*site, "", Eigen::Vector3d::Zero()};
+    return;
+  }
+  Fields frame(p, *n, path);
+  frame.allowOnly({"body", "offset"});
+  const std::optional<std::string> body = frame.text("body", kRequired);
+  const auto offset = frame.numbers<3>("offset", kFrameOffset);
+  if (body) out = RobotFrame{"", *body, offset ? Eigen::Vector3d((*offset)[0], (*offset)[1], (*offset)[2]) : Eigen::Vector3d::Zero()};
+}
+
+void parseRobotNames(Parser& p, const YAML::Node& n, RobotNames& names) {
+  Fields f(p, n, "robot.names");
+  if (!f.isMap()) return;
+  f.allowOnly({"joints", "actuators", "base", "flange", "tcp", "gripper"});
+  parseModelNames(p, f, "joints", names.joints, names);
+  parseModelNames(p, f, "actuators", names.actuators, names);
+  parseModelName(p, f, "base", names.base, names);
+  parseFrame(p, f, "flange", names.flange, names);
+  parseFrame(p, f, "tcp", names.tcp, names);
+  if (const std::optional<YAML::Node> g = f.get("gripper")) {
+    Fields gripper(p, *g, "robot.names.gripper");
+    if (!gripper.isMap()) return;
+    gripper.allowOnly({"body", "joints", "bodies", "pads", "actuator"});
+    parseModelName(p, gripper, "body", names.gripper_body, names);
+    parseModelNames(p, gripper, "joints", names.finger_joints, names);
+    parseModelNames(p, gripper, "bodies", names.finger_bodies, names);
+    parseModelNames(p, gripper, "pads", names.pads, names);
+    parseModelName(p, gripper, "actuator", names.gripper_actuator, names);
+  }
+}
+
 void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
   Fields f(p, n, "robot");
   if (!f.isMap()) return;
-  f.allowOnly({"model", "base", "home"});
+  f.allowOnly({"model", "base", "home", "names"});
+  if (const std::optional<YAML::Node> names = f.get("names")) parseRobotNames(p, *names, robot.names);
   robot.loc = p.loc(n.Mark());
   parseModelPath(p, f, robot);
   if (const std::optional<YAML::Node> base_node = f.get("base")) {

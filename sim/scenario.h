@@ -84,12 +84,46 @@ struct CameraSpec {
   SourceLoc loc;
 };
 
+// A frame on the robot: a site of the model, or a body and an offset in it (graspsim adds a
+// site there when it loads the model).
+struct RobotFrame {
+  std::string site;  // empty when given as a body
+  std::string body;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // in the body, m
+};
+
+// The parts of the robot model graspsim drives and checks, by their names in the model
+// (robot.names; every default is the bundled model's name).
+struct RobotNames {
+  std::array<std::string, 6> joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                       "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  std::array<std::string, 6> actuators = {"shoulder_pan", "shoulder_lift", "elbow",
+                                          "wrist_1",      "wrist_2",       "wrist_3"};
+  std::string base = "base_link";  // the body the scenario's base pose moves
+  RobotFrame flange{"flange", "", Eigen::Vector3d::Zero()};
+  RobotFrame tcp{"tcp", "", Eigen::Vector3d::Zero()};
+  std::string gripper_body = "gripper_base";
+  std::array<std::string, 2> finger_joints = {"finger_left_joint", "finger_right_joint"};
+  std::array<std::string, 2> finger_bodies = {"finger_left", "finger_right"};
+  std::array<std::string, 2> pads = {"finger_left_pad", "finger_right_pad"};
+  std::string gripper_actuator = "gripper";
+  // Where each name was given ('robot.names.joints[2]' -> its YAML place); a name not listed
+  // is a default, reported at the robot section.
+  std::map<std::string, SourceLoc> locs;
+};
+
 struct RobotSpec {
   std::string model;                   // absolute path to the MJCF, resolved and checked at load
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world, m
   double base_yaw_deg = 0.0;
   std::array<double, 6> home{};        // joint positions, rad
+  RobotNames names;
   SourceLoc loc;
+  // The YAML place of a name's key (see RobotNames::locs), or of the robot section.
+  const SourceLoc& locOf(const std::string& key) const {
+    const auto it = names.locs.find(key);
+    return it != names.locs.end() ? it->second : loc;
+  }
 };
 
 struct GripperSpec {

@@ -1,5 +1,7 @@
 #include "sim/scene.h"
 
+#include "sim/robot_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,13 +13,20 @@
 namespace graspsim::sim {
 namespace {
 
-constexpr const char* kPadLeftGeom = "finger_left_pad";
-constexpr const char* kPadRightGeom = "finger_right_pad";
 constexpr const char* kTableGeom = "table";
+constexpr const char* kRobotVfsName = "graspsim_robot.xml";
+constexpr const char* kSceneVfsName = "graspsim_scene.xml";
 
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// A number for a message: as short as it reads.
+std::string shortNum(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
@@ -47,7 +56,8 @@ std::string attr(const std::string& text) {
 }
 
 // The parts of the scene that are not the robot: options, lights, table, objects, cameras.
-std::string composeXml(const SceneInstance& inst) {
+// A pad the robot file does not have gets no pairs (resolveIds reports the name).
+std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
   const Scenario& sc = *inst.scenario;
   int off_w = 640, off_h = 480;
   for (const CameraInstance& c : inst.cameras) {
@@ -60,7 +70,7 @@ std::string composeXml(const SceneInstance& inst) {
 
   std::ostringstream x;
   x << "<mujoco model=\"graspsim_" << attr(sc.name) << "\">\n"
-    << "  <include file=\"" << attr(sc.robot.model) << "\"/>\n"
+    << "  <include file=\"" << kRobotVfsName << "\"/>\n"
     // 1 kHz; elliptic cones and noslip iterations keep held objects from creeping.
     << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"3\"/>\n"
     << "  <size nconmax=\"200\" njmax=\"1000\"/>\n"
@@ -116,8 +126,10 @@ std::string composeXml(const SceneInstance& inst) {
     if (o.fixed) continue;
     if (!any) x << "  <contact>\n";
     any = true;
-    for (const char* other : {kPadLeftGeom, kPadRightGeom, kTableGeom}) {
-      x << "    <pair geom1=\"" << other << "\" geom2=\"" << attr(o.name) << "\"/>\n";
+    const RobotNames& names = sc.robot.names;
+    for (const std::string& other : {names.pads[0], names.pads[1], std::string(kTableGeom)}) {
+      if (other != kTableGeom && robot_file.geom_names.count(other) == 0) continue;
+      x << "    <pair geom1=\"" << attr(other) << "\" geom2=\"" << attr(o.name) << "\"/>\n";
     }
   }
   if (any) x << "  </contact>\n";
@@ -146,45 +158,164 @@ void setObjectContactPairs(mjModel* m, const SceneInstance& inst, const SceneIds
   }
 }
 
-int requireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& model_file) {
-  const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) {
-    throw SceneError(model_file + ": error: the robot model has no " + mju_type2Str(type) +
-                     " named '" + name + "'");
+// Looks names up and collects every problem, each at the YAML place of its name.
+class NameResolver {
+ public:
+  NameResolver(const mjModel* m, const RobotSpec& robot) : m_(m), robot_(robot) {}
+
+  // label: the key as the message names it, when it differs (a frame's 'tcp.body').
+  int id(mjtObj type, const std::string& name, const std::string& key, const std::string& label = "") {
+    const int id = mj_name2id(m_, type, name.c_str());
+    if (id < 0) {
+      const bool given = robot_.names.locs.count(key) != 0;
+      const std::string& shown = label.empty() ? key : label;
+      error(key, "the robot model (" + robot_.model + ") has no " + mju_type2Str(type) + " named '" + name + "' (" +
+                     (given ? "'" + shown + "'" : "the default of '" + shown + "'; set it to the model's name") + ")");
+    }
+    return id;
   }
-  return id;
+  void error(const std::string& key, const std::string& message) {
+    errors_.push_back(robot_.locOf(key).str() + ": error: " + message);
+  }
+  void note(const std::string& key, const std::string& message) {
+    notes_.push_back(robot_.locOf(key).str() + ": note: " + message);
+  }
+  void throwIfAny() const {
+    if (errors_.empty()) return;
+    std::string message;
+    for (const std::string& e : errors_) message += (message.empty() ? "" : "\n") + e;
+    throw SceneError(message);
+  }
+  std::vector<std::string> takeNotes() { return std::move(notes_); }
+
+ private:
+  const mjModel* m_;
+  const RobotSpec& robot_;
+  std::vector<std::string> errors_, notes_;
+};
+
+std::string indexed(const char* key, int i) { return std::string(key) + "[" + std::to_string(i) + "]"; }
+
+// The arm's actuators must be torque motors on their joints, as the 1 kHz PD + gravity loop
+// writes torques. A position or velocity servo is converted to a motor with its forcerange as
+// ctrlrange, and a gear folded into the ctrlrange, each with a note; anything else is an error.
+void checkArmActuator(mjModel* m, int a, int joint, const std::string& key, NameResolver& names) {
+  const std::string name = mj_id2name(m, mjOBJ_ACTUATOR, a);
+  const char* joint_name = mj_id2name(m, mjOBJ_JOINT, joint);
+  if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != joint) {
+    names.error(key, "actuator '" + name + "' does not drive joint '" + joint_name + "' directly");
+    return;
+  }
+  if (m->actuator_dyntype[a] != mjDYN_NONE || m->actuator_gaintype[a] != mjGAIN_FIXED) {
+    names.error(key, "actuator '" + name + "' has activation dynamics or a non-constant gain; the arm's actuators must be torque motors (<motor>)");
+    return;
+  }
+  mjtNum* gain = m->actuator_gainprm + mjNGAIN * a;
+  mjtNum* bias = m->actuator_biasprm + mjNBIAS * a;
+  mjtNum* range = m->actuator_ctrlrange + 2 * a;
+  const bool servo = m->actuator_biastype[a] != mjBIAS_NONE;
+  if (servo) {
+    if (!m->actuator_forcelimited[a]) {
+      names.error(key, "actuator '" + name + "' is a servo (position or velocity), not a torque motor, and has no forcerange "
+                       "to take as the torque limit; make it <motor ctrlrange=\"-T T\"> or give it forcerange");
+      return;
+    }
+    range[0] = m->actuator_forcerange[2 * a];
+    range[1] = m->actuator_forcerange[2 * a + 1];
+    m->actuator_ctrllimited[a] = 1;
+    m->actuator_biastype[a] = mjBIAS_NONE;
+    std::fill(bias, bias + mjNBIAS, 0.0);
+    std::fill(gain, gain + mjNGAIN, 0.0);
+    gain[0] = 1;
+    names.note(key, "actuator '" + name + "' is a servo; graspsim drives the arm with torques, so it is used as a motor "
+                    "with ctrlrange = its forcerange [" + shortNum(range[0]) + ", " + shortNum(range[1]) + "] N m");
+  }
+  if (!m->actuator_ctrllimited[a] || range[1] <= 0 || range[0] >= 0) {
+    names.error(key, "actuator '" + name + "' has no torque limit: give it ctrllimited=\"true\" ctrlrange=\"-T T\"");
+    return;
+  }
+  const double gear = m->actuator_gear[6 * a] * gain[0];
+  if (gear != 1.0) {
+    range[0] *= gear;
+    range[1] *= gear;
+    m->actuator_gear[6 * a] = 1;
+    gain[0] = 1;
+    names.note(key, "actuator '" + name + "' has a gear (times gain) of " + shortNum(gear) +
+                    "; folded into its ctrlrange, which is now the joint torque");
+  }
 }
 
-SceneIds resolveIds(const mjModel* m, const SceneInstance& inst) {
-  const std::string& file = inst.scenario->robot.model;
-  SceneIds ids;
-  static constexpr std::array<const char*, kArmDof> kJoints = {
-      "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-      "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
-  static constexpr std::array<const char*, kArmDof> kActuators = {
-      "shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
-  for (int i = 0; i < kArmDof; ++i) {
-    const int j = requireId(m, mjOBJ_JOINT, kJoints[i], file);
-    ids.arm_qpos[i] = m->jnt_qposadr[j];
-    ids.arm_dof[i] = m->jnt_dofadr[j];
-    ids.arm_actuator[i] = requireId(m, mjOBJ_ACTUATOR, kActuators[i], file);
+// Joint armature (reflected rotor inertia) keeps the stiff 1 kHz PD loop stable on light
+// wrist links: an arm joint without any gets the bundled arm's 0.1 kg m^2, with a note.
+constexpr double kDefaultArmature = 0.1;
+
+bool checkArmJoint(mjModel* m, int joint, const std::string& key, NameResolver& names) {
+  const std::string name = mj_id2name(m, mjOBJ_JOINT, joint);
+  if (m->jnt_type[joint] != mjJNT_HINGE) {
+    names.error(key, "joint '" + name + "' is not a hinge; the arm's six joints are revolute");
+    return false;
   }
-  const int fl = requireId(m, mjOBJ_JOINT, "finger_left_joint", file);
-  const int fr = requireId(m, mjOBJ_JOINT, "finger_right_joint", file);
-  ids.finger_left_qpos = m->jnt_qposadr[fl];
-  ids.finger_right_qpos = m->jnt_qposadr[fr];
-  ids.finger_left_dof = m->jnt_dofadr[fl];
-  ids.finger_right_dof = m->jnt_dofadr[fr];
-  ids.gripper_actuator = requireId(m, mjOBJ_ACTUATOR, "gripper", file);
-  ids.tcp_site = requireId(m, mjOBJ_SITE, "tcp", file);
-  ids.flange_site = requireId(m, mjOBJ_SITE, "flange", file);
-  ids.base_body = requireId(m, mjOBJ_BODY, "base_link", file);
-  ids.gripper_body = requireId(m, mjOBJ_BODY, "gripper_base", file);
-  ids.finger_left_body = requireId(m, mjOBJ_BODY, "finger_left", file);
-  ids.finger_right_body = requireId(m, mjOBJ_BODY, "finger_right", file);
-  ids.pad_left_geom = requireId(m, mjOBJ_GEOM, kPadLeftGeom, file);
-  ids.pad_right_geom = requireId(m, mjOBJ_GEOM, kPadRightGeom, file);
-  ids.table_geom = requireId(m, mjOBJ_GEOM, kTableGeom, file);
+  const int dof = m->jnt_dofadr[joint];
+  if (m->dof_armature[dof] <= 0) {
+    m->dof_armature[dof] = kDefaultArmature;
+    names.note(key, "joint '" + name + "' has no armature; set to " + shortNum(kDefaultArmature) +
+                    " kg m^2 (without it the torque loop is unstable on light links and grasps slip)");
+  }
+  return true;
+}
+
+SceneIds resolveIds(mjModel* m, const SceneInstance& inst, const RobotFile& robot_file,
+                    std::vector<std::string>& notes) {
+  const RobotSpec& robot = inst.scenario->robot;
+  const RobotNames& n = robot.names;
+  NameResolver names(m, robot);
+  SceneIds ids;
+  for (int i = 0; i < kArmDof; ++i) {
+    const std::string joint_key = indexed("robot.names.joints", i);
+    int j = names.id(mjOBJ_JOINT, n.joints[i], joint_key);
+    if (j >= 0 && !checkArmJoint(m, j, joint_key, names)) j = -1;
+    if (j >= 0) {
+      ids.arm_qpos[i] = m->jnt_qposadr[j];
+      ids.arm_dof[i] = m->jnt_dofadr[j];
+    }
+    const std::string actuator_key = indexed("robot.names.actuators", i);
+    ids.arm_actuator[i] = names.id(mjOBJ_ACTUATOR, n.actuators[i], actuator_key);
+    if (j >= 0 && ids.arm_actuator[i] >= 0) checkArmActuator(m, ids.arm_actuator[i], j, actuator_key, names);
+  }
+  std::array<int, 2> finger{};
+  for (int k = 0; k < 2; ++k) {
+    const std::string key = indexed("robot.names.gripper.joints", k);
+    finger[k] = names.id(mjOBJ_JOINT, n.finger_joints[k], key);
+    if (finger[k] >= 0 && m->jnt_type[finger[k]] != mjJNT_SLIDE) {
+      names.error(key, "finger joint '" + n.finger_joints[k] + "' is not a slide joint");
+      finger[k] = -1;
+    }
+  }
+  if (finger[0] >= 0 && finger[1] >= 0) {
+    ids.finger_left_qpos = m->jnt_qposadr[finger[0]];
+    ids.finger_right_qpos = m->jnt_qposadr[finger[1]];
+    ids.finger_left_dof = m->jnt_dofadr[finger[0]];
+    ids.finger_right_dof = m->jnt_dofadr[finger[1]];
+  }
+  ids.gripper_actuator = names.id(mjOBJ_ACTUATOR, n.gripper_actuator, "robot.names.gripper.actuator");
+  // A frame given as a body has graspsim's site in it, unless the body does not exist.
+  const auto frameSite = [&](const std::string& key, const RobotFrame& frame, const std::string& site) {
+    if (frame.site.empty() && mj_name2id(m, mjOBJ_BODY, frame.body.c_str()) < 0) {
+      return names.id(mjOBJ_BODY, frame.body, key, key + ".body");
+    }
+    return names.id(mjOBJ_SITE, site, key);
+  };
+  ids.tcp_site = frameSite("robot.names.tcp", n.tcp, robot_file.tcp_site);
+  ids.flange_site = frameSite("robot.names.flange", n.flange, robot_file.flange_site);
+  ids.base_body = names.id(mjOBJ_BODY, n.base, "robot.names.base");
+  ids.gripper_body = names.id(mjOBJ_BODY, n.gripper_body, "robot.names.gripper.body");
+  ids.finger_left_body = names.id(mjOBJ_BODY, n.finger_bodies[0], "robot.names.gripper.bodies[0]");
+  ids.finger_right_body = names.id(mjOBJ_BODY, n.finger_bodies[1], "robot.names.gripper.bodies[1]");
+  ids.pad_left_geom = names.id(mjOBJ_GEOM, n.pads[0], "robot.names.gripper.pads[0]");
+  ids.pad_right_geom = names.id(mjOBJ_GEOM, n.pads[1], "robot.names.gripper.pads[1]");
+  names.throwIfAny();
+  notes = names.takeNotes();
+  ids.table_geom = mj_name2id(m, mjOBJ_GEOM, kTableGeom);
 
   // The robot is included first, so its bodies are ids 1 .. (first object or end) - 1.
   ids.first_robot_body = ids.base_body;
@@ -195,18 +326,41 @@ SceneIds resolveIds(const mjModel* m, const SceneInstance& inst) {
     if (root != ids.base_body) break;
     ids.last_robot_body = b;
   }
+  const auto sceneId = [m](mjtObj type, const std::string& name) {
+    const int id = mj_name2id(m, type, name.c_str());
+    if (id < 0) throw SceneError("internal: the scene has no " + std::string(mju_type2Str(type)) + " '" + name + "'");
+    return id;
+  };
   for (const ObjectInstance& o : inst.objects) {
-    const int b = requireId(m, mjOBJ_BODY, o.name, file);
+    const int b = sceneId(mjOBJ_BODY, o.name);
     const int j = m->body_jntadr[b];
     ids.object_body.push_back(b);
-    ids.object_geom.push_back(requireId(m, mjOBJ_GEOM, o.name, file));
+    ids.object_geom.push_back(sceneId(mjOBJ_GEOM, o.name));
     ids.object_qpos.push_back(o.fixed ? -1 : m->jnt_qposadr[j]);
     ids.object_dof.push_back(o.fixed ? -1 : m->jnt_dofadr[j]);
   }
-  for (const CameraInstance& c : inst.cameras) {
-    ids.camera.push_back(requireId(m, mjOBJ_CAMERA, c.name, file));
-  }
+  for (const CameraInstance& c : inst.cameras) ids.camera.push_back(sceneId(mjOBJ_CAMERA, c.name));
   return ids;
+}
+
+// Compiles MuJoCo XML from memory: the scene (when given) including the prepared robot, or the
+// robot alone. nullptr with MuJoCo's message in error on failure.
+mjModel* compileFromMemory(const RobotFile& robot, const std::string* scene_xml, std::string& error) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const auto add = [&vfs](const char* name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(text.size())) != 0) {
+      throw SceneError("cannot create the MuJoCo virtual file " + std::string(name));
+    }
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], text.data(), text.size());
+  };
+  add(kRobotVfsName, robot.xml);
+  if (scene_xml != nullptr) add(kSceneVfsName, *scene_xml);
+  char buffer[1024] = "";
+  mjModel* m = mj_loadXML(scene_xml != nullptr ? kSceneVfsName : kRobotVfsName, &vfs, buffer, sizeof buffer);
+  mj_deleteVFS(&vfs);
+  error = buffer;
+  return m;
 }
 
 }  // namespace
@@ -216,11 +370,12 @@ namespace {
 // After MuJoCo's "repeated name in ... array" (which names neither the name nor the file): the
 // object or camera whose name the robot model or the scene (the table and floor geoms) already
 // uses, as the scenario's error at that name's YAML line; nullopt when it is none of them.
-std::optional<std::string> nameClash(const SceneInstance& instance, const std::string& error) {
+std::optional<std::string> nameClash(const SceneInstance& instance, const RobotFile& robot_file,
+                                     const std::string& error) {
   if (error.find("repeated name") == std::string::npos) return std::nullopt;
   const Scenario& sc = *instance.scenario;
-  char robot_error[1024] = "";
-  mjModel* robot = mj_loadXML(sc.robot.model.c_str(), nullptr, robot_error, sizeof robot_error);
+  std::string robot_error;
+  mjModel* robot = compileFromMemory(robot_file, nullptr, robot_error);
   if (robot == nullptr) return std::nullopt;
   const auto names = [robot](std::initializer_list<std::pair<mjtObj, int>> types) {
     std::set<std::string> out;
@@ -255,26 +410,22 @@ std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   if (instance.scenario == nullptr) throw SceneError("scene instance has no scenario");
   std::shared_ptr<Scene> scene(new Scene());
   scene->instance_ = instance;
-  scene->xml_ = composeXml(instance);
 
-  // The generated file lives in a VFS; the robot MJCF is included by its absolute path.
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  const char* kName = "graspsim_scene.xml";
-  if (mj_makeEmptyFileVFS(&vfs, kName, static_cast<int>(scene->xml_.size())) != 0) {
-    throw SceneError("cannot create the MuJoCo virtual file for the scene");
-  }
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, kName)], scene->xml_.data(), scene->xml_.size());
-  char error[1024] = "";
-  scene->model_ = mj_loadXML(kName, &vfs, error, sizeof error);
-  mj_deleteVFS(&vfs);
+  // The generated file and the prepared robot live in a VFS (sim/robot_file.h).
+  const RobotFile robot_file = prepareRobotFile(instance.scenario->robot);
+  scene->xml_ = composeXml(instance, robot_file);
+  std::string error;
+  scene->model_ = compileFromMemory(robot_file, &scene->xml_, error);
   if (scene->model_ == nullptr) {
-    if (const std::optional<std::string> clash = nameClash(instance, error)) throw SceneError(*clash);
+    if (const std::optional<std::string> clash = nameClash(instance, robot_file, error)) throw SceneError(*clash);
     throw SceneError(instance.scenario->file + ": error: the scene does not compile (robot model " +
                      instance.scenario->robot.model + "): " + error);
   }
   mjModel* m = scene->model_;
-  scene->ids_ = resolveIds(m, instance);
+  scene->notes_ = robot_file.notes;
+  std::vector<std::string> name_notes;
+  scene->ids_ = resolveIds(m, instance, robot_file, name_notes);
+  scene->notes_.insert(scene->notes_.end(), name_notes.begin(), name_notes.end());
   setObjectContactPairs(m, instance, scene->ids_);
 
   // Base pose from the scenario; then recompute the constants that depend on it.

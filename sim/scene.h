@@ -43,7 +43,8 @@ struct SceneIds {
 class Scene {
  public:
   // Composes the MJCF from the instance and compiles it. Throws SceneError with MuJoCo's
-  // message (and the file names involved) on failure.
+  // message (and the file names involved) on failure, and with every robot part that
+  // robot.names names and the model lacks or has of the wrong kind, at their YAML lines.
   static std::shared_ptr<const Scene> compile(const SceneInstance& instance);
   ~Scene();
   Scene(const Scene&) = delete;
@@ -53,6 +54,9 @@ class Scene {
   const SceneInstance& instance() const { return instance_; }
   const SceneIds& ids() const { return ids_; }
   const std::string& xml() const { return xml_; }  // the generated top-level MJCF
+  // What loading the robot model changed ("file:line: note: ..."): keyframes dropped, servos
+  // used as motors, default armature. The CLI prints them once.
+  const std::vector<std::string>& notes() const { return notes_; }
 
   bool isRobotBody(int body) const {
     return body >= ids_.first_robot_body && body <= ids_.last_robot_body;
@@ -69,6 +73,7 @@ class Scene {
   SceneInstance instance_;
   SceneIds ids_;
   std::string xml_;
+  std::vector<std::string> notes_;
 };
 
 // Episode state. Starts with the arm at the scenario's home configuration, the gripper open and

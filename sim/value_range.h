@@ -44,5 +44,6 @@ inline constexpr Range kFriction{0.0, 10.0, true, false};        // sliding coef
 inline constexpr Range kTableSide{0.05, 10.0, false, false};     // m
 inline constexpr Range kWorldCoordinate{-10.0, 10.0, false, false};  // m: positions in the cell
 inline constexpr Range kAngleDeg{-720.0, 720.0, false, false};       // yaw angles
+inline constexpr Range kFrameOffset{-2.0, 2.0, false, false};        // m: a frame in a robot body
 
 }  // namespace graspsim::sim

@@ -45,6 +45,7 @@ endfunction()
 
 graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(sim_scene_test SOURCES sim/scene_test.cc LIBS graspsim_sim SANITIZE)
+graspsim_add_test(sim_robot_file_test SOURCES sim/robot_file_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS graspsim_sim)
 graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim graspsim_perception SANITIZE)
 graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception SANITIZE)

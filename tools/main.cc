@@ -152,6 +152,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
     std::cerr << e.what() << "\n";
     return std::nullopt;
   }
+  for (const std::string& note : result.model_notes) std::cerr << note << "\n";
   if (sink) {
     try {
       sink->close();

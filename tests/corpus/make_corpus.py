@@ -366,6 +366,44 @@ def models():
     with_model("no_tcp", ur5e.replace('name="tcp"', 'name="tool"'), "tcp")
     with_model("no_actuators", ur5e.split("<actuator>")[0] + ur5e.split("</actuator>")[1], "robot")
     with_model("attribute_typo", ur5e.replace("<joint ", "<joint kv=\"1\" ", 1), "robot")
+    # Users' models (sim/robot_file, the checks of Scene::compile).
+    compiler = '<compiler angle="radian"/>'
+    with_model("newer_implicitfast", ur5e.replace(compiler, compiler + '\n  <option integrator="implicitfast"/>'),
+               "integrator=\"implicitfast\" of <option> is newer than MuJoCo 2.2; use integrator=\"implicit\"")
+    with_model("newer_position_kv", ur5e.replace('<motor name="wrist_3" joint="wrist_3_joint" class="ur5e" ctrlrange="-28 28"/>',
+                                                 '<position name="wrist_3" joint="wrist_3_joint" kp="100" kv="10"/>'),
+               "attribute 'kv' of <position> is newer than MuJoCo 2.2")
+    with_model("newer_frame", ur5e.replace("<worldbody>", "<worldbody>\n    <frame pos=\"0 0 0\"/>"),
+               "<frame> is not an element of MuJoCo 2.2")
+    with_model("include_missing", ur5e.replace(compiler, compiler + '\n  <include file="no_such_part.xml"/>'),
+               "no_such_part.xml: error: not a regular file")
+    with_model("include_self", ur5e.replace(compiler, compiler + '\n  <include file="include_self.xml"/>'),
+               "include_self.xml' includes itself")
+    with_model("servo_without_forcerange",
+               ur5e.replace('<motor name="wrist_3" joint="wrist_3_joint" class="ur5e" ctrlrange="-28 28"/>',
+                            '<position name="wrist_3" joint="wrist_3_joint" kp="100"/>'),
+               "actuator 'wrist_3' is a servo (position or velocity), not a torque motor, and has no forcerange")
+    with_model("motor_without_limit",
+               ur5e.replace('<motor name="wrist_3" joint="wrist_3_joint" class="ur5e" ctrlrange="-28 28"/>',
+                            '<motor name="wrist_3" joint="wrist_3_joint" ctrllimited="false"/>'),
+               "actuator 'wrist_3' has no torque limit")
+    with_model("arm_joint_slide", ur5e.replace('<joint name="elbow_joint" range="-3.141593 3.141593"/>',
+                                               '<joint name="elbow_joint" type="slide" range="-0.1 0.1"/>'),
+               "joint 'elbow_joint' is not a hinge")
+    with_model("arm_actuator_on_tendon",
+               ur5e.replace('<motor name="elbow" joint="elbow_joint" class="ur5e" ctrlrange="-150 150"/>',
+                            '<motor name="elbow" tendon="gripper_width" class="ur5e" ctrlrange="-150 150"/>'),
+               "actuator 'elbow' does not drive joint 'elbow_joint' directly")
+    with_model("mesh_file_missing", ur5e.replace("<worldbody>", '<asset><mesh name="m" file="no_such_mesh.obj"/></asset>\n  <worldbody>'),
+               "no_such_mesh.obj")
+    with open(os.path.join(ROOT, "models", "ur5e.urdf")) as f:
+        with_model("urdf_as_mjcf", f.read(), "got <robot> (a URDF")
+    put(p + "names_missing.yaml",
+        base.replace("  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]   # rad, shoulder_pan .. wrist_3",
+                     "  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"
+                     "  names: {joints: [a, b, c, d, e, f], tcp: {body: nobody, offset: [0, 0, 0.1]}}")
+            .replace("../models/ur5e_gripper.xml", "../../../../models/ur5e_gripper.xml"),
+        "run", 2, "has no joint named 'f' ('robot.names.joints[5]')")
     with_model("doctype_bomb", "<?xml version='1.0'?><!DOCTYPE m [<!ENTITY a 'aaaaaaaaaa'>"
                "<!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'><!ENTITY c '&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;'>"
                "<!ENTITY d '&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;'>]><mujoco model='&d;'/>", "robot")

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "fixture_robots.h"
+#include "planner/arm_ik.h"
 #include "planner/kinematics.h"
 #include "planner_test_util.h"
 
@@ -27,13 +29,14 @@ class UrIkTest : public ::testing::Test {
 
   // Every solution reproduces X_WT; returns the distance of the nearest to q_true.
   double checkSolutions(const IkSolutions& solutions, const Eigen::Isometry3d& X_WT,
-                        const ArmVector& q_true) {
+                        const ArmVector& q_true, const RobotModel* of = nullptr) {
+    const RobotModel& model = of != nullptr ? *of : model_;
     double nearest = INFINITY;
     for (int k = 0; k < solutions.count; ++k) {
       const ArmVector& q = solutions.q[k];
       EXPECT_FALSE(q.hasNaN());
-      EXPECT_TRUE(model_.withinLimits(q)) << q.transpose();
-      const Eigen::Isometry3d X = tcpPose(model_, q);
+      EXPECT_TRUE(model.withinLimits(q)) << q.transpose();
+      const Eigen::Isometry3d X = tcpPose(model, q);
       EXPECT_LT((X.translation() - X_WT.translation()).norm(), 1e-6) << q.transpose();
       EXPECT_LT(rotationDistance(X.linear(), X_WT.linear()), 1e-6) << q.transpose();
       nearest = std::min(nearest, angularDistance(q, q_true));
@@ -148,6 +151,98 @@ TEST_F(UrIkTest, RejectsAChainThatIsNotUrType) {
   } catch (const UrIkError& e) {
     EXPECT_NE(std::string(e.what()).find("'elbow_joint'"), std::string::npos) << e.what();
   }
+}
+
+
+// The same UR5e written with URDF-style frames (joints about local y, rotated link frames, one
+// axis flipped in its frame, a joint off its body's origin): the same kinematics, so the same
+// DH parameters and the same solutions, solution for solution.
+TEST_F(UrIkTest, AUr5eInUrdfStyleFramesGivesTheBundledSolutions) {
+  const auto scene = graspsim::testing::sceneOf(graspsim::testing::yframesScenario());
+  const RobotModel yframes = RobotModel::fromMujoco(*scene);
+  const UrIk ik(yframes);
+  EXPECT_NEAR(ik.dh().d1, 0.1625, 1e-9);
+  EXPECT_NEAR(std::abs(ik.dh().a2), 0.425, 1e-9);
+  EXPECT_NEAR(std::abs(ik.dh().a3), 0.3922, 1e-9);
+  EXPECT_NEAR(std::abs(ik.dh().d4), 0.1333, 1e-9);
+  EXPECT_NEAR(std::abs(ik.dh().d5), 0.0997, 1e-9);
+  int compared = 0;
+  for (int n = 0; n < 200; ++n) {
+    const ArmVector q = testing::randomConfiguration(model_, rng_);
+    const Eigen::Isometry3d X_WT = tcpPose(model_, q);
+    ASSERT_LT((tcpPose(yframes, q).translation() - X_WT.translation()).norm(), 1e-9);
+    const IkSolutions a = ik_.solveTcp(X_WT, q), b = ik.solveTcp(X_WT, q);
+    ASSERT_EQ(a.count, b.count) << q.transpose();
+    // Equal up to 2*pi: a joint exactly pi from the seed (the wrist flip's q6) may wrap either way.
+    for (int k = 0; k < a.count; ++k) {
+      double nearest = INFINITY;
+      for (int l = 0; l < b.count; ++l) nearest = std::min(nearest, angularDistance(a.q[k], b.q[l]));
+      EXPECT_LT(nearest, 1e-7) << k;
+    }
+    compared += a.count;
+  }
+  EXPECT_GT(compared, 200 * 4);
+}
+
+// A joint axis that points the other way reverses that joint's angle; the chain stays UR-type
+// and every solution reproduces the pose.
+TEST_F(UrIkTest, AFlippedAxisStaysAnalytic) {
+  RobotModel flipped = model_;
+  flipped.joints[2].axis_J = -flipped.joints[2].axis_J;
+  flipped.joints[4].axis_J = -flipped.joints[4].axis_J;
+  const UrIk ik(flipped);
+  for (int n = 0; n < 100; ++n) {
+    const ArmVector q = testing::randomConfiguration(flipped, rng_);
+    const Eigen::Isometry3d X_WT = tcpPose(flipped, q);
+    const IkSolutions solutions = ik.solveTcp(X_WT, q);
+    ASSERT_GT(solutions.count, 0) << q.transpose();
+    EXPECT_LT(checkSolutions(solutions, X_WT, q, &flipped), 1e-6);
+  }
+}
+
+// A 6R arm with a spherical wrist is not UR-type: ArmIk says why and solves numerically, from
+// the seed and from fixed restarts, so the answer does not depend on earlier queries.
+TEST(ArmIkTest, NumericForANonUrArmReachesRandomPosesDeterministically) {
+  const auto scene = graspsim::testing::sceneOf(graspsim::testing::generic6rScenario());
+  const RobotModel model = RobotModel::fromMujoco(*scene);
+  EXPECT_THROW(UrIk{model}, UrIkError);
+  const ArmIk ik(model);
+  EXPECT_FALSE(ik.analytic());
+  EXPECT_NE(ik.numericReason().find("joint_4"), std::string::npos) << ik.numericReason();
+  std::mt19937_64 rng(11);
+  int solved = 0, several = 0;
+  const IkOptions tolerances;
+  for (int n = 0; n < 200; ++n) {
+    const ArmVector q_true = testing::randomConfiguration(model, rng);
+    const ArmVector seed = testing::randomConfiguration(model, rng);
+    const Eigen::Isometry3d X_WT = tcpPose(model, q_true);
+    const IkSolutions solutions = ik.solveTcp(X_WT, seed);
+    solved += solutions.count > 0;
+    several += solutions.count > 1;
+    for (int k = 0; k < solutions.count; ++k) {
+      const Eigen::Isometry3d X = tcpPose(model, solutions.q[k]);
+      EXPECT_LT((X.translation() - X_WT.translation()).norm(), tolerances.position_tolerance);
+      EXPECT_LT(testing::rotationDistance(X.linear(), X_WT.linear()), tolerances.rotation_tolerance);
+      EXPECT_TRUE(model.withinLimits(solutions.q[k]));
+      if (k > 0) {
+        EXPECT_LE((solutions.q[k - 1] - seed).norm(), (solutions.q[k] - seed).norm());
+      }
+    }
+    if (n < 10) {
+      const IkSolutions again = ik.solveTcp(X_WT, seed);
+      ASSERT_EQ(again.count, solutions.count);
+      for (int k = 0; k < again.count; ++k) EXPECT_EQ(again.q[k], solutions.q[k]);
+    }
+    // From a seed near the answer, the nearest solution is the answer's branch (path following):
+    // within the tolerances' slack, which near a wrist singularity is some mrad, not the
+    // 0.5-3 rad between branches.
+    const std::optional<ArmVector> near = ik.nearestTcp(X_WT, q_true + ArmVector::Constant(0.01));
+    ASSERT_TRUE(near.has_value());
+    EXPECT_LT((*near - q_true).cwiseAbs().maxCoeff(), 0.02);
+  }
+  std::printf("numeric IK on generic6r: %d of 200 random poses solved, %d with several solutions\n", solved, several);
+  EXPECT_GE(solved, 196);
+  EXPECT_GE(several, 100);
 }
 
 }  // namespace

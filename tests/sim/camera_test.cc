@@ -4,7 +4,9 @@
 
 #include <random>
 
+#include "fixture_robots.h"
 #include "perception/cloud.h"
+#include "sim/self_filter.h"
 #include "test_scenes.h"
 
 namespace graspsim::sim {
@@ -144,6 +146,54 @@ TEST_F(CameraTest, NoiseIsSeededAndDropsTheRequestedFraction) {
   EXPECT_NEAR(dropped / 100000.0, 0.1, 0.01);
   EXPECT_NEAR(std::sqrt(sq / kept), 0.002, 1e-4);
   EXPECT_NEAR(sum / kept, 0.0, 1e-4);
+}
+
+
+// The robot mask is MuJoCo's segmentation of the same view: exact for any geometry. The same
+// arm as primitives (bundled) and as meshes (the yframes fixture), posed the same, reaching into
+// the view: the masks agree but for the meshes' polygon edges, the rest of the depth image is
+// the same, and the self filter removes the mask's points and nothing else.
+TEST(RobotMaskTest, ExactForAMeshedArmAndTheSameAsForItsPrimitives) {
+  const auto bundled = graspsim::testing::sceneOf(graspsim::testing::bundledScenario());
+  const auto meshed = graspsim::testing::sceneOf(graspsim::testing::yframesScenario());
+  const ArmVector q = (ArmVector() << 0.2, -1.1, 1.7, -2.0, -1.57, 0.3).finished();
+  std::vector<RgbdFrame> frames;
+  for (const auto& scene : {bundled, meshed}) {
+    World world(scene);
+    world.setArmQ(q);
+    world.forward();
+    Renderer renderer(scene);
+    frames.push_back(renderer.capture(world, 0));
+  }
+  const RgbdFrame &a = frames[0], &b = frames[1];
+  ASSERT_EQ(a.robot_mask.size(), a.depth.size());
+  int both = 0, either = 0, same_depth = 0, outside = 0;
+  for (size_t i = 0; i < a.depth.size(); ++i) {
+    both += a.robot_mask[i] && b.robot_mask[i];
+    either += a.robot_mask[i] || b.robot_mask[i];
+    if (a.robot_mask[i] || b.robot_mask[i]) continue;
+    ++outside;
+    same_depth += std::abs(a.depth[i] - b.depth[i]) < 1e-4f;
+  }
+  std::printf("robot mask: %d pixels in either, intersection over union %.4f\n", either,
+              static_cast<double>(both) / either);
+  EXPECT_GT(either, 10000);  // the arm fills a good part of the 640x480 view
+  EXPECT_GT(static_cast<double>(both) / either, 0.97);
+  EXPECT_EQ(same_depth, outside);
+
+  const perception::Intrinsics K{b.intrinsics.width, b.intrinsics.height, b.intrinsics.fx, b.intrinsics.fy,
+                                 b.intrinsics.cx, b.intrinsics.cy};
+  perception::PointCloud cloud = perception::cloudFromDepth(b.depth.data(), b.rgb.data(), K, b.X_WC);
+  const perception::PointCloud before = cloud;
+  const int removed = removeRobotPoints(b, cloud.points);
+  int expected = 0;
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    const bool valid = before.points[i].allFinite();
+    expected += valid && b.robot_mask[i];
+    EXPECT_EQ(cloud.points[i].allFinite(), valid && !b.robot_mask[i]) << i;
+  }
+  EXPECT_EQ(removed, expected);
+  EXPECT_GT(removed, 10000);
 }
 
 }  // namespace

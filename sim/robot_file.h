@@ -1,0 +1,36 @@
+// The robot model as the scene includes it. A user's MJCF comes from another project and often
+// from a newer MuJoCo: this reads it with line numbers (tinyxml2) and makes it one self-contained
+// document MuJoCo 2.2 can include from memory:
+//   - <include> files are inlined (their paths relative to the model file's folder, as in
+//     MuJoCo);
+//   - every asset's file becomes an absolute path, resolved as MuJoCo 2.2 does against the
+//     model file's folder and the compiler's meshdir (mesh, skin) or texturedir (texture; an
+//     hfield takes the folder only). A scene compiled from memory has no folder, so relative
+//     paths would otherwise follow the working directory;
+//   - <keyframe> is dropped with a note: the scene adds objects with free joints, which change
+//     qpos's size, and the scenario's robot.home is the start pose;
+//   - a frame given as a body and an offset (robot.names.tcp / flange) becomes a site there;
+//   - keywords newer than MuJoCo 2.2 are errors at their file:line, with the 2.2 replacement
+//     (MuJoCo's own message for them says "line 0" once the file is included).
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace graspsim::sim {
+
+struct RobotFile {
+  std::string xml;                 // a <mujoco> document: the model, prepared as above
+  std::vector<std::string> notes;  // "file:line: note: ..." for each change made
+  std::string tcp_site, flange_site;  // the sites to look up (the named ones, or graspsim's)
+  std::set<std::string> geom_names;   // every name="" of a <geom>: the scene's contact pairs
+                                      // may only name these, or MuJoCo refuses the whole scene
+};
+
+// Throws SceneError with every problem found, one a line, each "file:line: error: ...".
+RobotFile prepareRobotFile(const RobotSpec& robot);
+
+}  // namespace graspsim::sim

@@ -1,0 +1,277 @@
+// Users' robot models: the prepared MJCF (sim/robot_file), robot.names, and the checks of the
+// arm's joints and actuators at scene compile (sim/scene).
+#include "sim/robot_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "fixture_robots.h"
+#include "sim/scene.h"
+
+namespace graspsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class RobotFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "graspsim_robot_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+    return path.string();
+  }
+
+  // scenarios/pick_cylinder.yaml with its robot section replaced, written to DIR/scenario.yaml.
+  std::string scenarioWithRobot(const std::string& robot_section) {
+    std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_cylinder.yaml");
+    const size_t start = text.find("robot:"), end = text.find("gripper:");
+    return write("scenario.yaml", text.substr(0, start) + robot_section + "\n" + text.substr(end));
+  }
+
+  // Scene::compile's error for the scenario, or "" if it compiles.
+  static std::string compileError(const std::string& scenario_path) {
+    const Scenario s = loadScenario(scenario_path);
+    try {
+      Scene::compile(sample(s, 1));
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  // The bundled model with `from` replaced by `to`, in DIR/robot.xml.
+  std::string bundledWith(const std::string& from, const std::string& to) {
+    std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml");
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return write("robot.xml", text);
+  }
+
+  fs::path dir_;
+};
+
+int lineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) + (text.empty() ? 0 : 1);
+}
+
+TEST_F(RobotFileTest, KeywordsNewerThanMujoco22AreErrorsAtTheirLinesWithTheReplacement) {
+  write("inc.xml",
+        "<mujoco>\n"
+        "  <actuator>\n"
+        "    <position joint=\"j\" kp=\"10\" kv=\"1\"/>\n"
+        "  </actuator>\n"
+        "</mujoco>\n");
+  RobotSpec robot;
+  robot.model = write("robot.xml",
+                      "<mujoco>\n"
+                      "  <option integrator=\"implicitfast\"/>\n"
+                      "  <include file=\"inc.xml\"/>\n"
+                      "  <worldbody><frame/></worldbody>\n"
+                      "</mujoco>\n");
+  try {
+    prepareRobotFile(robot);
+    FAIL() << "expected SceneError";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(robot.model + ":2: error: integrator=\"implicitfast\" of <option> is newer than MuJoCo 2.2; "
+                     "use integrator=\"implicit\""),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find((dir_ / "inc.xml").string() + ":3: error: attribute 'kv' of <position> is newer than MuJoCo 2.2"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find(robot.model + ":4: error: <frame> is not an element of MuJoCo 2.2"), std::string::npos) << m;
+    EXPECT_EQ(lineCount(m), 3) << m;
+  }
+}
+
+TEST_F(RobotFileTest, BrokenXmlACycleAndAUrdfAreErrorsNamingTheFile) {
+  RobotSpec robot;
+  robot.model = write("broken.xml", "<mujoco>\n  <worldbody>\n</mujoco>\n");
+  EXPECT_THROW(
+      {
+        try {
+          prepareRobotFile(robot);
+        } catch (const SceneError& e) {
+          EXPECT_NE(std::string(e.what()).find(robot.model + ":"), std::string::npos) << e.what();
+          EXPECT_NE(std::string(e.what()).find("not well-formed XML"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      SceneError);
+  robot.model = write("loop.xml", "<mujoco>\n  <include file=\"loop.xml\"/>\n</mujoco>\n");
+  try {
+    prepareRobotFile(robot);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2: error: '" + robot.model + "' includes itself"), std::string::npos)
+        << e.what();
+  }
+  robot.model = std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e.urdf";
+  try {
+    prepareRobotFile(robot);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("got <robot> (a URDF"), std::string::npos) << e.what();
+  }
+}
+
+// The fixture has a relative meshdir, an include, a keyframe and its TCP as a body and an
+// offset: the prepared document has none of these left, and its mesh paths are the fixture's
+// files whatever the working directory.
+TEST_F(RobotFileTest, IncludesMeshPathsKeyframesAndBodyFramesArePrepared) {
+  const Scenario& s = graspsim::testing::yframesScenario();
+  const RobotFile f = prepareRobotFile(s.robot);
+  EXPECT_EQ(f.xml.find("<include"), std::string::npos);
+  EXPECT_EQ(f.xml.find("<keyframe"), std::string::npos);
+  EXPECT_EQ(f.xml.find("meshdir"), std::string::npos);
+  EXPECT_NE(f.xml.find("file=\"" + graspsim::testing::fixturePath("ur5e_yframes/meshes/wrist_1.obj") + "\""),
+            std::string::npos);
+  EXPECT_NE(f.xml.find("hand_motor"), std::string::npos);  // from hand.xml
+  EXPECT_EQ(f.tcp_site, "graspsim_tcp");
+  EXPECT_EQ(f.flange_site, "graspsim_flange");
+  ASSERT_EQ(f.notes.size(), 1u);
+  EXPECT_NE(f.notes[0].find("ur5e_yframes.xml:"), std::string::npos) << f.notes[0];
+  EXPECT_NE(f.notes[0].find("note: the model's <keyframe> (1 keys) is not used"), std::string::npos) << f.notes[0];
+
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir_);
+  const auto scene = Scene::compile(sample(s, 1));
+  fs::current_path(cwd);
+  const mjModel* m = scene->model();
+  EXPECT_EQ(m->nmesh, 9);  // the base and 8 link meshes
+  // The TCP site is 0.115 m along the hand's z, as the scenario says.
+  const int site = scene->ids().tcp_site;
+  EXPECT_EQ(m->site_bodyid[site], mj_name2id(m, mjOBJ_BODY, "hand"));
+  EXPECT_NEAR(m->site_pos[3 * site + 2], 0.115, 1e-12);
+}
+
+// Servos become motors with their forcerange; the joint without armature gets the default;
+// each change is a note at the scenario line that names the part.
+TEST_F(RobotFileTest, ServosAreUsedAsMotorsAndMissingArmatureIsSetWithNotes) {
+  const auto scene = graspsim::testing::sceneOf(graspsim::testing::yframesScenario());
+  const mjModel* m = scene->model();
+  for (int i = 0; i < kArmDof; ++i) {
+    const int a = scene->ids().arm_actuator[i];
+    EXPECT_EQ(m->actuator_biastype[a], mjBIAS_NONE);
+    EXPECT_EQ(m->actuator_gainprm[mjNGAIN * a], 1.0);
+    EXPECT_EQ(m->dof_armature[scene->ids().arm_dof[i]], 0.1);
+  }
+  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector() << 150, 150, 150, 28, 28, 28).finished());
+  int servo_notes = 0, armature_notes = 0;
+  for (const std::string& n : scene->notes()) {
+    servo_notes += n.find("is a servo; graspsim drives the arm with torques") != std::string::npos;
+    armature_notes += n.find("joint 'joint_6' has no armature; set to 0.1 kg m^2") != std::string::npos;
+  }
+  EXPECT_EQ(servo_notes, 6);
+  EXPECT_EQ(armature_notes, 1);
+  EXPECT_NE(scene->notes().back().find("pick_cylinder_ur5e_yframes.yaml:11:"), std::string::npos)
+      << scene->notes().back();
+}
+
+// Every missing name at once, each at the YAML place of its key, or at the robot section for
+// a default (the bundled name) that the model does not have.
+TEST_F(RobotFileTest, EveryMissingNameIsListedAtItsYamlLine) {
+  const std::string model = graspsim::testing::fixturePath("ur5e_yframes/ur5e_yframes.xml");
+  const std::string path = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + model + "\n"
+      "  base: {position: [0, 0, 0], yaw_deg: 180}\n"
+      "  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"
+      "  names:\n"
+      "    joints: [joint_1, nope, joint_3, joint_4, joint_5, joint_6]\n"
+      "    base: base\n"
+      "    tcp: {body: no_such_body, offset: [0, 0, 0.1]}\n"
+      "    gripper: {body: hand, joints: [left_slide, right_slide], bodies: [left_finger, right_finger],\n"
+      "              pads: [nada, right_pad], actuator: hand_motor}\n");
+  const std::string error = compileError(path);
+  const std::string robot = "the robot model (" + model + ") has no ";
+  EXPECT_NE(error.find(path + ":12:23: error: " + robot + "joint named 'nope' ('robot.names.joints[1]')"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find(path + ":16:22: error: " + robot + "geom named 'nada' ('robot.names.gripper.pads[0]')"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find(path + ":14:10: error: " + robot + "body named 'no_such_body' ('robot.names.tcp.body')"),
+            std::string::npos)
+      << error;
+  for (const char* actuator : {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"}) {
+    EXPECT_NE(error.find(path + ":8:3: error: " + robot + "actuator named '" + actuator +
+                         "' (the default of 'robot.names.actuators["),
+              std::string::npos)
+        << error;
+  }
+  EXPECT_EQ(error.find("site named 'graspsim_tcp'"), std::string::npos) << error;  // the body is the problem
+  EXPECT_NE(error.find("site named 'flange' (the default of 'robot.names.flange'"), std::string::npos) << error;
+  EXPECT_EQ(lineCount(error), 10) << error;
+}
+
+TEST_F(RobotFileTest, WrongKindsOfJointsAndActuatorsAreErrors) {
+  // A finger slide as an arm joint, the gripper's tendon motor as an arm actuator, and a servo
+  // with no forcerange to take as its torque limit.
+  const std::string model = bundledWith("<motor name=\"wrist_3\" joint=\"wrist_3_joint\" class=\"ur5e\" ctrlrange=\"-28 28\"/>",
+                                        "<position name=\"wrist_3\" joint=\"wrist_3_joint\" kp=\"100\"/>");
+  const std::string path = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + model + "\n"
+      "  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"
+      "  names:\n"
+      "    joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, finger_left_joint, wrist_3_joint]\n"
+      "    actuators: [gripper, shoulder_lift, elbow, wrist_1, wrist_2, wrist_3]\n");
+  const std::string error = compileError(path);
+  EXPECT_NE(error.find(":11:83: error: joint 'finger_left_joint' is not a hinge"), std::string::npos) << error;
+  EXPECT_NE(error.find(":12:17: error: actuator 'gripper' does not drive joint 'shoulder_pan_joint' directly"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("actuator 'wrist_3' is a servo (position or velocity), not a torque motor, and has no forcerange"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(lineCount(error), 3) << error;
+}
+
+TEST_F(RobotFileTest, TheNamesSectionIsValidatedWithTheScenario) {
+  const std::string path = scenarioWithRobot(
+      "robot:\n"
+      "  model: " GRASPSIM_SOURCE_DIR "/models/ur5e_gripper.xml\n"
+      "  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"
+      "  names:\n"
+      "    joints: [a, b, c]\n"
+      "    tcp: {bdy: tool0}\n"
+      "    hand: x\n");
+  try {
+    loadScenario(path);
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(":11:13: error: 'robot.names.joints' must be a list of 6 names, got 3 elements"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find(":12:11: error: unknown key 'robot.names.tcp.bdy'"), std::string::npos) << m;
+    EXPECT_NE(m.find(":12:10: error: missing required key 'robot.names.tcp.body'"), std::string::npos) << m;
+    EXPECT_NE(m.find(":13:5: error: unknown key 'robot.names.hand'"), std::string::npos) << m;
+    EXPECT_EQ(lineCount(m), 4) << m;
+  }
+}
+
+}  // namespace
+}  // namespace graspsim::sim
