@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -277,6 +278,38 @@ RobotFile prepareRobotFile(const RobotSpec& robot) {
   out.xml.assign(printer.CStr(), static_cast<size_t>(printer.CStrSize() > 0 ? printer.CStrSize() - 1 : 0));
   out.notes = std::move(cx.notes);
   return out;
+}
+
+namespace {
+
+mjModel* compileFromMemory(const RobotFile& robot, const std::string* scene_xml, std::string& error) {
+  static constexpr const char* kSceneFileName = "graspsim_scene.xml";
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const auto add = [&vfs](const char* name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(text.size())) != 0) {
+      mj_deleteVFS(&vfs);
+      throw SceneError("cannot create the MuJoCo virtual file " + std::string(name));
+    }
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], text.data(), text.size());
+  };
+  add(kRobotFileName, robot.xml);
+  if (scene_xml != nullptr) add(kSceneFileName, *scene_xml);
+  char buffer[1024] = "";
+  mjModel* m = mj_loadXML(scene_xml != nullptr ? kSceneFileName : kRobotFileName, &vfs, buffer, sizeof buffer);
+  mj_deleteVFS(&vfs);
+  error = buffer;
+  return m;
+}
+
+}  // namespace
+
+mjModel* compileRobotAlone(const RobotFile& robot, std::string& error) {
+  return compileFromMemory(robot, nullptr, error);
+}
+
+mjModel* compileScene(const RobotFile& robot, const std::string& scene_xml, std::string& error) {
+  return compileFromMemory(robot, &scene_xml, error);
 }
 
 }  // namespace graspsim::sim

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "sim/scenario.h"
 
 namespace graspsim::sim {
@@ -32,5 +34,13 @@ struct RobotFile {
 
 // Throws SceneError with every problem found, one a line, each "file:line: error: ...".
 RobotFile prepareRobotFile(const RobotSpec& robot);
+
+// The name under which a scene's MJCF includes the prepared robot (both live in a MuJoCo VFS).
+inline constexpr const char* kRobotFileName = "graspsim_robot.xml";
+
+// Compiles from memory the robot alone, or a scene that includes it as kRobotFileName; nullptr
+// with MuJoCo's message in error on failure.
+mjModel* compileRobotAlone(const RobotFile& robot, std::string& error);
+mjModel* compileScene(const RobotFile& robot, const std::string& scene_xml, std::string& error);
 
 }  // namespace graspsim::sim

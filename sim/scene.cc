@@ -14,8 +14,6 @@ namespace graspsim::sim {
 namespace {
 
 constexpr const char* kTableGeom = "table";
-constexpr const char* kRobotVfsName = "graspsim_robot.xml";
-constexpr const char* kSceneVfsName = "graspsim_scene.xml";
 
 std::string num(double v) {
   char buf[32];
@@ -70,7 +68,7 @@ std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
 
   std::ostringstream x;
   x << "<mujoco model=\"graspsim_" << attr(sc.name) << "\">\n"
-    << "  <include file=\"" << kRobotVfsName << "\"/>\n"
+    << "  <include file=\"" << kRobotFileName << "\"/>\n"
     // 1 kHz; elliptic cones and noslip iterations keep held objects from creeping.
     << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"3\"/>\n"
     << "  <size nconmax=\"200\" njmax=\"1000\"/>\n"
@@ -343,26 +341,6 @@ SceneIds resolveIds(mjModel* m, const SceneInstance& inst, const RobotFile& robo
   return ids;
 }
 
-// Compiles MuJoCo XML from memory: the scene (when given) including the prepared robot, or the
-// robot alone. nullptr with MuJoCo's message in error on failure.
-mjModel* compileFromMemory(const RobotFile& robot, const std::string* scene_xml, std::string& error) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  const auto add = [&vfs](const char* name, const std::string& text) {
-    if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(text.size())) != 0) {
-      throw SceneError("cannot create the MuJoCo virtual file " + std::string(name));
-    }
-    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], text.data(), text.size());
-  };
-  add(kRobotVfsName, robot.xml);
-  if (scene_xml != nullptr) add(kSceneVfsName, *scene_xml);
-  char buffer[1024] = "";
-  mjModel* m = mj_loadXML(scene_xml != nullptr ? kSceneVfsName : kRobotVfsName, &vfs, buffer, sizeof buffer);
-  mj_deleteVFS(&vfs);
-  error = buffer;
-  return m;
-}
-
 }  // namespace
 
 namespace {
@@ -375,7 +353,7 @@ std::optional<std::string> nameClash(const SceneInstance& instance, const RobotF
   if (error.find("repeated name") == std::string::npos) return std::nullopt;
   const Scenario& sc = *instance.scenario;
   std::string robot_error;
-  mjModel* robot = compileFromMemory(robot_file, nullptr, robot_error);
+  mjModel* robot = compileRobotAlone(robot_file, robot_error);
   if (robot == nullptr) return std::nullopt;
   const auto names = [robot](std::initializer_list<std::pair<mjtObj, int>> types) {
     std::set<std::string> out;
@@ -415,7 +393,7 @@ std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   const RobotFile robot_file = prepareRobotFile(instance.scenario->robot);
   scene->xml_ = composeXml(instance, robot_file);
   std::string error;
-  scene->model_ = compileFromMemory(robot_file, &scene->xml_, error);
+  scene->model_ = compileScene(robot_file, scene->xml_, error);
   if (scene->model_ == nullptr) {
     if (const std::optional<std::string> clash = nameClash(instance, robot_file, error)) throw SceneError(*clash);
     throw SceneError(instance.scenario->file + ": error: the scene does not compile (robot model " +

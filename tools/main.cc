@@ -37,6 +37,7 @@
 #include "perception/cloud.h"
 #include "perception/ply_io.h"
 #include "sim/mujoco_setup.h"
+#include "sim/robot_lint.h"
 #include "sim/scenario.h"
 #include "sim/scene.h"
 #include "runner/episode.h"
@@ -273,6 +274,27 @@ int run(const RunArgs& args) {
 
 }  // namespace
 
+// `graspsim lint`: findings one a line, then a count; exit 0 / 1 errors / 2 unreadable.
+int lint(const std::string& file, const std::vector<std::string>& packages) {
+  sim::LintOptions options;
+  for (const std::string& p : packages) {
+    const size_t eq = p.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == p.size()) {
+      std::cerr << "graspsim lint: error: --package takes NAME=DIR, got '" << p << "'\n";
+      return kExitBadInput;
+    }
+    options.packages[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  const sim::LintReport report = sim::lintRobotFile(file, options);
+  for (const sim::LintFinding& f : report.findings) std::cout << f.str() << "\n";
+  if (!report.readable) return kExitBadInput;
+  const int errors = report.errors();
+  const int warnings = static_cast<int>(report.findings.size()) - errors;
+  std::cout << file << ": " << report.kind << ", " << errors << " error" << (errors == 1 ? "" : "s") << ", " << warnings
+            << " warning" << (warnings == 1 ? "" : "s") << "\n";
+  return errors > 0 ? 1 : kExitSuccess;
+}
+
 int main(int argc, char** argv) {
   if (const std::string mismatch = sim::mujocoVersionMismatch(); !mismatch.empty()) {
     std::cerr << "graspsim: error: " << mismatch << "\n";
@@ -421,6 +443,18 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--write-baseline", merge_args.baseline, "Also write a baseline file");
   merge_cmd->add_flag("--quiet", merge_args.quiet, "No final table");
 
+  std::string lint_file;
+  std::vector<std::string> lint_packages;
+  CLI::App* lint_cmd = app.add_subcommand(
+      "lint", "Check a robot description (URDF or MJCF) for the known traps, each at its line:\n"
+              "inertials, limits, efforts, collision against visual geometry, mesh files, mimic\n"
+              "joints, non-URDF attributes, the link tree; for MJCF keywords newer than MuJoCo 2.2\n"
+              "and MuJoCo's own compile. Exit code: 0 no errors (warnings allowed), 1 errors,\n"
+              "2 the file is unreadable.");
+  lint_cmd->add_option("file", lint_file, "ROBOT.urdf or ROBOT.xml")->required();
+  lint_cmd->add_option("--package", lint_packages,
+                       "NAME=DIR: where package://NAME/ points (default: an ancestor folder named NAME)");
+
   // Started by `graspsim batch` only; not listed in --help.
   std::string worker_keep = "failures", worker_record = "none";
   CLI::App* worker_cmd = app.add_subcommand("worker", "")->group("");
@@ -443,6 +477,7 @@ int main(int argc, char** argv) {
     if (merge_cmd->parsed()) return runner::mergeCommand(merge_args);
     if (replay_cmd->parsed()) return runner::replayCommand(replay_args);
     if (worker_cmd->parsed()) return worker(worker_keep, worker_record, worker_oracle);
+    if (lint_cmd->parsed()) return lint(lint_file, lint_packages);
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.
     std::cerr << "graspsim: internal error: " << e.what() << "\n";

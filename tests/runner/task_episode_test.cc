@@ -45,6 +45,17 @@ const nlohmann::json* findStage(const nlohmann::json& node, const std::string& n
   return nullptr;
 }
 
+// The fixture arms (tests/fixtures/robots): the UR5e in URDF-style frames with meshes and
+// servos (analytic IK, the segmentation self filter), and a 6R arm that is not UR-type
+// (numeric IK), on the bundled scenario's seeds. 100 seeds: 100, 100 and 99 (bench/RESULTS.md).
+TEST(TaskEpisodeTest, FixtureArmsPickTheBundledSeeds) {
+  const std::string dir = std::string(GRASPSIM_SOURCE_DIR) + "/tests/fixtures/robots/";
+  const sim::Scenario yframes = sim::loadScenario(dir + "pick_cylinder_ur5e_yframes.yaml");
+  const sim::Scenario generic = sim::loadScenario(dir + "pick_cylinder_generic6r.yaml");
+  EXPECT_GE(successes(yframes, 10), 10);
+  EXPECT_GE(successes(generic, 10), 9);
+}
+
 TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
   const sim::Scenario& s = scenario("pick_cylinder");
   EXPECT_GE(successes(s, 20), 19);

@@ -1,0 +1,40 @@
+// `graspsim lint ROBOT.urdf|.xml`: the known traps of robot description files, at their lines.
+// urdfdom gives no line numbers, so URDF is read here with tinyxml2 (which keeps them); an MJCF
+// gets the checks of sim/robot_file (keywords newer than MuJoCo 2.2) and MuJoCo's own compile.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace graspsim::sim {
+
+struct LintFinding {
+  enum class Severity { kWarning, kError };
+  Severity severity = Severity::kError;
+  std::string file;
+  int line = 0;
+  std::string message;
+  std::string str() const;  // "file:line: error: message"
+};
+
+struct LintReport {
+  bool readable = true;  // false: not a regular file, not XML, neither <robot> nor <mujoco>
+  std::string kind;      // "URDF" or "MJCF"
+  std::vector<LintFinding> findings;
+  int errors() const;
+};
+
+struct LintOptions {
+  // package:// URIs: a package's folder by its name. Without an entry, a folder of that name
+  // among the file's ancestors (ROS's layout).
+  std::map<std::string, std::string> packages;
+  // Collision and visual geometry may differ by this much on any bounding-box side (relative
+  // to the visual's side, and at least the absolute margin) before it is a warning.
+  double geometry_tolerance = 0.2;
+  double geometry_margin_m = 0.005;
+};
+
+LintReport lintRobotFile(const std::string& path, const LintOptions& options = {});
+
+}  // namespace graspsim::sim
