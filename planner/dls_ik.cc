@@ -25,8 +25,13 @@ ArmVector DlsIk::nearestEquivalent(const ArmVector& q, const ArmVector& referenc
 ArmVector DlsIk::randomStart(std::mt19937_64& rng) const {
   ArmVector q;
   for (int i = 0; i < kArmDof; ++i) {
-    q[i] = std::uniform_real_distribution<double>(std::max(model_.lower_limits[i], -M_PI),
-                                                  std::min(model_.upper_limits[i], M_PI))(rng);
+    const double lower = model_.lower_limits[i], upper = model_.upper_limits[i];
+    double lo = std::max(lower, -M_PI), hi = std::min(upper, M_PI);
+    if (!(lo < hi)) {  // a range wholly beyond +-pi: one turn of it
+      lo = std::isfinite(lower) ? lower : upper - 2 * M_PI;
+      hi = std::min(upper, lo + 2 * M_PI);
+    }
+    q[i] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : lo;
   }
   return q;
 }
