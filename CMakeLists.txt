@@ -26,6 +26,9 @@ find_package(fmt REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# urdfdom's CMake config in Debian 12 exports no usable targets: its pkg-config file (sim reads
+# URDF robots, the planner URDF chains).
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET GLOBAL urdfdom)
 
 # Strict warnings on our own targets only (not on third-party headers).
 set(GRASPSIM_WARNINGS -Wall -Wextra -Wpedantic -Werror)

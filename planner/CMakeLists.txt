@@ -14,9 +14,6 @@ target_include_directories(graspsim_task PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_task PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_task PUBLIC nlohmann_json::nlohmann_json)
 
-# urdfdom's CMake config in Debian 12 exports no usable targets: use its pkg-config file.
-pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-
 add_library(graspsim_planner
   cartesian_path.cc
   collision_checker.cc

@@ -20,10 +20,11 @@ add_library(graspsim_sim
   sha256.cc
   stage_catalogue.cc
   trajectory.cc
+  urdf_to_mjcf.cc
   yaml_diagnostics.cc
 )
 target_include_directories(graspsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_sim PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_sim
   PUBLIC mujoco::mujoco Eigen3::Eigen
-  PRIVATE yaml-cpp PkgConfig::OSMESA OpenSSL::Crypto tinyxml2::tinyxml2 assimp::assimp)
+  PRIVATE yaml-cpp PkgConfig::OSMESA OpenSSL::Crypto tinyxml2::tinyxml2 assimp::assimp PkgConfig::URDFDOM)

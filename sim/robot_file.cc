@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sim/scene.h"
+#include "sim/urdf_to_mjcf.h"
 
 namespace graspsim::sim {
 namespace {
@@ -122,15 +123,25 @@ bool loadXml(const fs::path& path, XMLDocument& doc, std::vector<std::string>& e
   const XMLElement* root = doc.RootElement();
   if (root == nullptr || std::string(root->Name()) != "mujoco") {
     const std::string got = root == nullptr ? "nothing" : "<" + std::string(root->Name()) + ">";
-    std::string message = at(path.string(), root == nullptr ? 1 : root->GetLineNum()) +
-                          ": error: an MJCF model's root element is <mujoco>, got " + got;
-    if (root != nullptr && std::string(root->Name()) == "robot") {
-      message += " (a URDF: graspsim reads robot models as MJCF; convert the URDF first)";
-    }
-    errors.push_back(message);
+    errors.push_back(at(path.string(), root == nullptr ? 1 : root->GetLineNum()) +
+                     ": error: a robot model's root element is <mujoco> (MJCF) or <robot> (URDF), got " + got);
     return false;
   }
   return true;
+}
+
+// Whether the file is a URDF (its root element is <robot>); anything unreadable is left to
+// loadXml's errors.
+bool isUrdf(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > kMaxModelBytes) return false;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  XMLDocument doc;
+  const std::string s = text.str();
+  return doc.Parse(s.data(), s.size()) == tinyxml2::XML_SUCCESS && doc.RootElement() != nullptr &&
+         std::string(doc.RootElement()->Name()) == "robot";
 }
 
 struct Context {
@@ -257,7 +268,12 @@ RobotFile prepareRobotFile(const RobotSpec& robot) {
   cx.model_dir = path.parent_path();
   cx.open.insert(path.string());
   XMLDocument doc;
-  if (loadXml(path, doc, cx.errors)) {
+  if (isUrdf(path)) {
+    const std::string mjcf = urdfToMjcf(robot, cx.notes);  // throws its errors itself
+    if (doc.Parse(mjcf.data(), mjcf.size()) != tinyxml2::XML_SUCCESS) {
+      throw SceneError(path.string() + ": error: internal: the URDF's MJCF does not parse: " + doc.ErrorStr());
+    }
+  } else if (loadXml(path, doc, cx.errors)) {
     checkKeywords(doc.RootElement(), path.string(), cx.errors);
     inlineIncludes(doc, doc.RootElement(), path.string(), cx, 0);
   }

@@ -1,6 +1,6 @@
 // The robot model as the scene includes it. A user's MJCF comes from another project and often
 // from a newer MuJoCo: this reads it with line numbers (tinyxml2) and makes it one self-contained
-// document MuJoCo 2.2 can include from memory:
+// document MuJoCo 2.2 can include from memory (a URDF is converted first, sim/urdf_to_mjcf):
 //   - <include> files are inlined (their paths relative to the model file's folder, as in
 //     MuJoCo);
 //   - every asset's file becomes an absolute path, resolved as MuJoCo 2.2 does against the

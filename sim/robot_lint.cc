@@ -100,23 +100,8 @@ class Linter {
     }
   }
 
-  // A mesh file name as a path: package://PKG/rest through the options or an ancestor folder
-  // named PKG, file:// and relative names against the URDF's folder.
   std::optional<fs::path> meshPath(const std::string& name) const {
-    const fs::path dir = fs::path(file_).parent_path();
-    if (name.rfind("package://", 0) == 0) {
-      const std::string rest = name.substr(10);
-      const size_t slash = rest.find('/');
-      const std::string package = rest.substr(0, slash), inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-      if (const auto it = options_.packages.find(package); it != options_.packages.end()) return fs::path(it->second) / inside;
-      for (fs::path p = fs::absolute(dir); !p.empty(); p = p.parent_path()) {
-        if (p.filename() == package) return p / inside;
-        if (p == p.parent_path()) break;
-      }
-      return std::nullopt;
-    }
-    if (name.rfind("file://", 0) == 0) return fs::path(name.substr(7));
-    return fs::path(name).is_absolute() ? fs::path(name) : dir / name;
+    return urdfResourcePath(name, file_, options_.packages);
   }
 
   const LintOptions& options() const { return options_; }
@@ -168,6 +153,7 @@ std::optional<Eigen::Vector3d> extents(const XMLElement* geometry, Linter& lint,
     lint.error(mesh, "mesh file '" + path->string() + "' is larger than 64 MiB");
     return std::nullopt;
   }
+  if (!lint.options().compare_geometry) return std::nullopt;
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path->string(), aiProcess_Triangulate);
   if (scene == nullptr || scene->mNumMeshes == 0) {
@@ -391,6 +377,25 @@ void lintMjcf(const std::string& path, Linter& lint, std::vector<LintFinding>& f
 }
 
 }  // namespace
+
+std::optional<fs::path> urdfResourcePath(const std::string& name, const std::string& urdf_file,
+                                         const std::map<std::string, std::string>& packages) {
+  const fs::path dir = fs::path(urdf_file).parent_path();
+  if (name.rfind("package://", 0) == 0) {
+    const std::string rest = name.substr(10);
+    const size_t slash = rest.find('/');
+    const std::string package = rest.substr(0, slash), inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    if (const auto it = packages.find(package); it != packages.end()) return fs::path(it->second) / inside;
+    std::error_code ec;
+    for (fs::path p = fs::absolute(dir, ec); !p.empty(); p = p.parent_path()) {
+      if (p.filename() == package) return p / inside;
+      if (p == p.parent_path()) break;
+    }
+    return std::nullopt;
+  }
+  if (name.rfind("file://", 0) == 0) return fs::path(name.substr(7));
+  return fs::path(name).is_absolute() ? fs::path(name) : dir / name;
+}
 
 std::string LintFinding::str() const {
   if (file.empty()) return message;  // already "file:line: severity: message"

@@ -3,7 +3,9 @@
 // gets the checks of sim/robot_file (keywords newer than MuJoCo 2.2) and MuJoCo's own compile.
 #pragma once
 
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +35,16 @@ struct LintOptions {
   // to the visual's side, and at least the absolute margin) before it is a warning.
   double geometry_tolerance = 0.2;
   double geometry_margin_m = 0.005;
+  // Read mesh files for that comparison (assimp); off, a mesh file is only checked to exist.
+  bool compare_geometry = true;
 };
 
 LintReport lintRobotFile(const std::string& path, const LintOptions& options = {});
+
+// A URDF resource (a mesh filename) as a path: package://NAME/rest through `packages` or an
+// ancestor folder of the URDF named NAME, file:// and relative names against the URDF's
+// folder. nullopt for a package that is nowhere.
+std::optional<std::filesystem::path> urdfResourcePath(const std::string& uri, const std::string& urdf_file,
+                                                      const std::map<std::string, std::string>& packages);
 
 }  // namespace graspsim::sim

@@ -174,11 +174,34 @@ void parseRobotNames(Parser& p, const YAML::Node& n, RobotNames& names) {
   }
 }
 
+// robot.packages: {NAME: FOLDER}, each folder relative to the scenario file and existing.
+void parsePackages(Parser& p, const YAML::Node& n, std::map<std::string, std::string>& packages) {
+  namespace fs = std::filesystem;
+  Fields f(p, n, "robot.packages");
+  if (!f.isMap()) return;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) continue;  // Fields reported it
+    const std::string key = kv.first.Scalar();
+    const std::optional<std::string> dir = f.text(key);
+    if (!dir) continue;
+    fs::path path(*dir);
+    if (path.is_relative()) path = fs::path(p.file()).parent_path() / path;
+    std::error_code ec;
+    path = fs::absolute(path, ec).lexically_normal();
+    if (ec || !fs::is_directory(path, ec)) {
+      p.error(kv.second.Mark(), "'robot.packages." + key + "': folder '" + path.string() + "' does not exist");
+      continue;
+    }
+    packages[key] = path.string();
+  }
+}
+
 void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
   Fields f(p, n, "robot");
   if (!f.isMap()) return;
-  f.allowOnly({"model", "base", "home", "names"});
+  f.allowOnly({"model", "base", "home", "names", "packages"});
   if (const std::optional<YAML::Node> names = f.get("names")) parseRobotNames(p, *names, robot.names);
+  if (const std::optional<YAML::Node> packages = f.get("packages")) parsePackages(p, *packages, robot.packages);
   robot.loc = p.loc(n.Mark());
   parseModelPath(p, f, robot);
   if (const std::optional<YAML::Node> base_node = f.get("base")) {

@@ -113,11 +113,13 @@ struct RobotNames {
 };
 
 struct RobotSpec {
-  std::string model;                   // absolute path to the MJCF, resolved and checked at load
+  std::string model;                   // absolute path to the MJCF or URDF, resolved and checked at load
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world, m
   double base_yaw_deg = 0.0;
   std::array<double, 6> home{};        // joint positions, rad
   RobotNames names;
+  // package://NAME/ of a URDF model: NAME -> folder (absolute; given relative to the scenario).
+  std::map<std::string, std::string> packages;
   SourceLoc loc;
   // The YAML place of a name's key (see RobotNames::locs), or of the robot section.
   const SourceLoc& locOf(const std::string& key) const {

@@ -396,8 +396,12 @@ def models():
                "actuator 'elbow' does not drive joint 'elbow_joint' directly")
     with_model("mesh_file_missing", ur5e.replace("<worldbody>", '<asset><mesh name="m" file="no_such_mesh.obj"/></asset>\n  <worldbody>'),
                "no_such_mesh.obj")
+    # A URDF is converted; the bundled one has no gripper, so the gripper's names are missing.
     with open(os.path.join(ROOT, "models", "ur5e.urdf")) as f:
-        with_model("urdf_as_mjcf", f.read(), "got <robot> (a URDF")
+        with_model("urdf_without_gripper", f.read(), "has no joint named 'finger_left_joint'")
+    with open(os.path.join(ROOT, "tests", "fixtures", "robots", "ur5e_yframes", "lint", "zero_effort.urdf")) as f:
+        with_model("urdf_lint_error", f.read().replace("package://ur5e_yframes/", "../../../fixtures/robots/ur5e_yframes/"),
+                   ":60: error: joint 'joint_4' has a zero or missing effort")
     put(p + "names_missing.yaml",
         base.replace("  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]   # rad, shoulder_pan .. wrist_3",
                      "  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n"

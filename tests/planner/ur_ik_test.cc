@@ -155,10 +155,13 @@ TEST_F(UrIkTest, RejectsAChainThatIsNotUrType) {
 
 
 // The same UR5e written with URDF-style frames (joints about local y, rotated link frames, one
-// axis flipped in its frame, a joint off its body's origin): the same kinematics, so the same
-// DH parameters and the same solutions, solution for solution.
+// axis flipped in its frame, a joint off its body's origin), as MJCF and as URDF (converted on
+// load): the same kinematics, so the same DH parameters and the same solutions.
 TEST_F(UrIkTest, AUr5eInUrdfStyleFramesGivesTheBundledSolutions) {
-  const auto scene = graspsim::testing::sceneOf(graspsim::testing::yframesScenario());
+  static const sim::Scenario urdf = sim::loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  for (const sim::Scenario* s : {&graspsim::testing::yframesScenario(), &urdf}) {
+  SCOPED_TRACE(s->name);
+  const auto scene = graspsim::testing::sceneOf(*s);
   const RobotModel yframes = RobotModel::fromMujoco(*scene);
   const UrIk ik(yframes);
   EXPECT_NEAR(ik.dh().d1, 0.1625, 1e-9);
@@ -182,6 +185,7 @@ TEST_F(UrIkTest, AUr5eInUrdfStyleFramesGivesTheBundledSolutions) {
     compared += a.count;
   }
   EXPECT_GT(compared, 200 * 4);
+  }
 }
 
 // A joint axis that points the other way reverses that joint's angle; the chain stays UR-type

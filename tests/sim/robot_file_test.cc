@@ -127,12 +127,46 @@ TEST_F(RobotFileTest, BrokenXmlACycleAndAUrdfAreErrorsNamingTheFile) {
     EXPECT_NE(std::string(e.what()).find(":2: error: '" + robot.model + "' includes itself"), std::string::npos)
         << e.what();
   }
-  robot.model = std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e.urdf";
+  robot.model = write("sdf.xml", "<sdf version=\"1.6\"/>\n");
   try {
     prepareRobotFile(robot);
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("got <robot> (a URDF"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(":1: error: a robot model's root element is <mujoco> (MJCF) or <robot> (URDF), got <sdf>"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A URDF is converted: motors named after their joints with +-effort, graspsim's gripper drive
+// on the named fingers, the bundled pads' contact on the named pad geoms, a note per default.
+// One with lint errors is refused with them, at their lines.
+TEST_F(RobotFileTest, AUrdfIsConvertedAndOneWithLintErrorsIsRefused) {
+  const Scenario s = loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  const RobotFile f = prepareRobotFile(s.robot);
+  EXPECT_NE(f.xml.find("<motor name=\"joint_1\" joint=\"joint_1\" ctrllimited=\"true\" ctrlrange=\"-150 150\"/>"),
+            std::string::npos)
+      << f.xml;
+  EXPECT_EQ(f.xml.find("<motor name=\"left_slide\""), std::string::npos);
+  EXPECT_NE(f.xml.find("name=\"hand_motor\" tendon=\"graspsim_gripper_width\""), std::string::npos);
+  EXPECT_NE(f.xml.find("<geom name=\"left_pad\" type=\"box\""), std::string::npos);
+  EXPECT_EQ(f.notes.size(), 8u);  // six arm joints and two fingers: armature and damping
+  const auto scene = Scene::compile(sample(s, 1));
+  const mjModel* m = scene->model();
+  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector() << 150, 150, 150, 28, 28, 28).finished());
+  EXPECT_NEAR(scene->maxGripperWidth(), 0.085, 1e-12);
+  EXPECT_EQ(m->geom_condim[scene->ids().pad_left_geom], 4);
+  EXPECT_EQ(m->geom_priority[scene->ids().pad_right_geom], 1);
+
+  RobotSpec bad;
+  bad.model = graspsim::testing::fixturePath("ur5e_yframes/lint/zero_effort.urdf");
+  try {
+    prepareRobotFile(bad);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero_effort.urdf:60: error: joint 'joint_4' has a zero or missing effort"),
+              std::string::npos)
+        << e.what();
   }
 }
 
