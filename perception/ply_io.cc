@@ -1,5 +1,6 @@
 #include "perception/ply_io.h"
 
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -177,14 +178,25 @@ VertexLayout vertexLayout(const Element& vertex, const std::string& path) {
   return layout;
 }
 
-// Appends vertex `values` (one per property; a list's is unused) to the cloud.
-void appendVertex(const std::vector<double>& values, const VertexLayout& layout, PointCloud& cloud) {
+// Appends vertex `values` (one per property; a list's is unused) to the cloud. A colour channel
+// must be a number in [0, 255] (an ascii value or a float property can be anything: converting
+// one beyond uint8_t's range is undefined, found by fuzz/ply_fuzz).
+void appendVertex(const std::vector<double>& values, const VertexLayout& layout, PointCloud& cloud,
+                  const std::string& path, const std::string& where) {
   cloud.points.emplace_back(float(values[size_t(layout.column[0])]), float(values[size_t(layout.column[1])]),
                             float(values[size_t(layout.column[2])]));
-  if (layout.has_color()) {
-    cloud.colors.push_back({uint8_t(values[size_t(layout.column[3])]), uint8_t(values[size_t(layout.column[4])]),
-                            uint8_t(values[size_t(layout.column[5])])});
+  if (!layout.has_color()) return;
+  std::array<uint8_t, 3> rgb{};
+  for (int k = 0; k < 3; ++k) {
+    const double v = values[size_t(layout.column[3 + k])];
+    if (!(v >= 0 && v <= 255)) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", v);
+      fail(path, where, std::string("colour value ") + text + " is outside 0..255");
+    }
+    rgb[size_t(k)] = uint8_t(v);
   }
+  cloud.colors.push_back({rgb[0], rgb[1], rgb[2]});
 }
 
 // A list's length as read from the file: a whole number no larger than what is left to read.
@@ -229,7 +241,7 @@ void readAsciiBody(std::istream& in, const Header& header, const std::string& pa
       }
       std::string extra;
       if (words >> extra) fail(path, where, "vertex " + std::to_string(i) + ": more values than the header declares");
-      appendVertex(values, layout, cloud);
+      appendVertex(values, layout, cloud, path, where);
     }
     if (is_vertex) return;  // later elements (faces ...) are not needed
   }
@@ -263,7 +275,7 @@ void readBinaryBody(std::istream& in, const Header& header, const std::string& p
         const size_t n = listLength(values[c], file_size, path, element.name + " " + std::to_string(i));
         in.seekg(std::streamoff(n * byteSize(p.type)), std::ios::cur);  // past the end: the next read fails
       }
-      if (is_vertex) appendVertex(values, layout, cloud);
+      if (is_vertex) appendVertex(values, layout, cloud, path, element.name + " " + std::to_string(i));
     }
     if (is_vertex) return;
   }

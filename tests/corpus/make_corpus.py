@@ -148,6 +148,15 @@ def ply():
     put(p + "big_endian.ply", ply_header(fmt="binary_big_endian"), "perceive", 2, "unsupported format 'binary_big_endian'")
     put(p + "format_word.ply", ply_header(fmt="text"), "perceive", 2, "unsupported format 'text'")
     put(p + "unknown_keyword.ply", ply_header(extra="colour red\n") + body3, "perceive", 2, "unknown header keyword 'colour'")
+    # Found by fuzz/ply_fuzz (CI, session 6): a colour beyond uint8_t was an undefined conversion.
+    rgb_header = ("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+                  "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n")
+    put(p + "fuzz_colour_out_of_range.ply", rgb_header + "1 2 3 4 5 6\n1 2 3 4 5 728280304404\n", "perceive", 2,
+        ":12: error: colour value 7.2828e+11 is outside 0..255")
+    put(p + "colour_negative.ply", rgb_header + "1 2 3 -1 5 6\n1 2 3 4 5 6\n", "perceive", 2,
+        ":11: error: colour value -1 is outside 0..255")
+    put(p + "colour_float_beyond.ply", rgb_header.replace("property uchar red", "property float red") +
+        "1 2 3 300.5 5 6\n1 2 3 4 5 6\n", "perceive", 2, ":11: error: colour value 300.5 is outside 0..255")
     put(p + "property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", "perceive", 2,
         "property before any element")
     for i, count in enumerate(["1.5", "2300abc", "-1", "", "3 4", "0x10", "1e3", "99999999999999999999999"]):
