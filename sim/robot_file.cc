@@ -10,11 +10,14 @@
 #include <set>
 #include <sstream>
 
+#include "sim/mjcf_text.h"
 #include "sim/scene.h"
 #include "sim/urdf_to_mjcf.h"
 
 namespace graspsim::sim {
 namespace {
+
+using mjcf::num;
 
 namespace fs = std::filesystem;
 using tinyxml2::XMLDocument;
@@ -27,12 +30,6 @@ constexpr const char* kTcpSite = "graspsim_tcp";
 constexpr const char* kFlangeSite = "graspsim_flange";
 
 std::string at(const std::string& file, int line) { return file + ":" + std::to_string(line); }
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // Keywords of MuJoCo releases after 2.2 that users' models carry, and what 2.2 has instead.
 struct NewerKeyword {

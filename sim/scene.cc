@@ -1,5 +1,6 @@
 #include "sim/scene.h"
 
+#include "sim/mjcf_text.h"
 #include "sim/robot_file.h"
 
 #include <algorithm>
@@ -13,20 +14,11 @@
 namespace graspsim::sim {
 namespace {
 
+using mjcf::num;
+using mjcf::shortNum;
+using mjcf::attr;
+
 constexpr const char* kTableGeom = "table";
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// A number for a message: as short as it reads.
-std::string shortNum(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 std::string vec(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 
@@ -36,21 +28,6 @@ std::string quat(const Eigen::Quaterniond& q) {
 
 std::string rgba(const std::array<float, 4>& c) {
   return num(c[0]) + " " + num(c[1]) + " " + num(c[2]) + " " + num(c[3]);
-}
-
-// Text for a double-quoted XML attribute. Names are validated identifiers already; paths are not.
-std::string attr(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out.push_back(c);
-    }
-  }
-  return out;
 }
 
 // The parts of the scene that are not the robot: options, lights, table, objects, cameras.

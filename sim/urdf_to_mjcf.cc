@@ -10,11 +10,16 @@
 #include <set>
 #include <sstream>
 
+#include "sim/mjcf_text.h"
 #include "sim/robot_lint.h"
 #include "sim/scene.h"
 
 namespace graspsim::sim {
 namespace {
+
+using mjcf::num;
+using mjcf::shortNum;
+using mjcf::attr;
 
 namespace fs = std::filesystem;
 
@@ -22,33 +27,6 @@ constexpr double kHingeArmature = 0.1;   // kg m^2, the bundled arm's
 constexpr double kSlideArmature = 0.01;  // kg, the bundled fingers'
 constexpr double kFingerDamping = 100;   // N s/m, the bundled fingers'
 constexpr double kGripperForce = 100;    // N, the gripper motor's limit (the scenario's forces are below)
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string shortNum(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-// Text for a double-quoted attribute.
-std::string attr(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out.push_back(c);
-    }
-  }
-  return out;
-}
 
 std::string posQuat(const urdf::Pose& pose) {
   const urdf::Vector3& p = pose.position;
