@@ -30,6 +30,7 @@ std::string join(const std::vector<std::string>& lines) {
 }
 
 struct Collector {
+  bool perceives = true;  // the episodes perceive: their targets must be perceivable
   std::vector<std::string> errors, notes;
   std::map<std::string, BatchEntry> by_file;  // absolute path -> entry
 
@@ -45,6 +46,13 @@ struct Collector {
     if (it == by_file.end()) {
       try {
         const sim::Scenario scenario = sim::loadScenario(file);
+        if (perceives) {
+          const std::vector<std::string> hazards = sim::targetPerceptionErrors(scenario);
+          if (!hazards.empty()) {
+            errors.insert(errors.end(), hazards.begin(), hazards.end());
+            return;
+          }
+        }
         BatchEntry e;
         e.name = scenario.name;
         e.file = file;
@@ -113,8 +121,10 @@ struct Collector {
 BatchInputError::BatchInputError(std::vector<std::string> errors)
     : std::runtime_error(join(errors)), errors_(std::move(errors)) {}
 
-BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds) {
+BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds,
+                            bool perceives) {
   Collector c;
+  c.perceives = perceives;
   std::optional<SeedSet> scenario_seeds;
   if (seeds) {
     try {

@@ -44,8 +44,11 @@ struct BatchInputs {
 // the seeds of scenario arguments and is required when there is one; suite entries give their
 // own, and `seeds`, when given, keeps of each only the seeds it also lists (a short run of a
 // suite: --seeds 1-10). The same scenario file named twice runs the union of its seeds (with a note); two files
-// with the same scenario name are an error. Throws BatchInputError with all errors.
-BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds);
+// with the same scenario name are an error. When the episodes perceive (not --oracle), every
+// scenario's target must be perceivable (sim::targetPerceptionErrors). Throws BatchInputError
+// with all errors.
+BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds,
+                            bool perceives = true);
 
 // One of `count` disjoint parts of a batch: "i/N" with 0 <= i < N, as Slurm array task ids and
 // Kubernetes completion indices count.

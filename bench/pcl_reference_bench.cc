@@ -155,8 +155,9 @@ Answer runOurs(const graspsim::perception::PointCloud& cloud, Times& times) {
   times.cpu_ms = total.cpu_ms;
   times.normals_ms = r.timings.normals;
   Answer a;
-  if (r.cylinders.empty()) return a;
-  const graspsim::perception::Cylinder& c = r.cylinders.front();  // the most supported cluster
+  // The most supported cluster's object, when it is a cylinder.
+  if (r.detections.empty() || r.detections.front().shape != graspsim::perception::Shape::kCylinder) return a;
+  const graspsim::perception::Cylinder& c = r.detections.front().cylinder;
   a.found = true;
   a.axis_point = c.center.cast<double>();
   a.axis = c.axis.cast<double>();

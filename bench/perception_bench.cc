@@ -21,20 +21,20 @@ const PointCloud& mugCloud() {
 }
 
 // Runs the pipeline once per iteration; the per-step wall times (ms, mean over the iterations)
-// and the number of cylinders found are counters.
+// and the number of objects found are counters.
 void benchmarkPipeline(benchmark::State& state, const PointCloud& cloud, const PipelineOptions& options) {
   PipelineTimings sum;
-  size_t cylinders = 0;
+  size_t objects = 0;
   for (auto _ : state) {
     std::mt19937_64 rng(1);
     const PerceptionResult result = runPipeline(cloud, options, rng);
     benchmark::DoNotOptimize(result.grasps.candidates.data());
-    cylinders = result.cylinders.size();
+    objects = result.detections.size();
     sum.crop += result.timings.crop;
     sum.normals += result.timings.normals;
     sum.plane += result.timings.plane;
     sum.clusters += result.timings.clusters;
-    sum.cylinders += result.timings.cylinders;
+    sum.objects += result.timings.objects;
     sum.grasps += result.timings.grasps;
   }
   const double n = double(state.iterations());
@@ -42,9 +42,9 @@ void benchmarkPipeline(benchmark::State& state, const PointCloud& cloud, const P
   state.counters["normals_ms"] = sum.normals / n;
   state.counters["plane_ms"] = sum.plane / n;
   state.counters["clusters_ms"] = sum.clusters / n;
-  state.counters["cylinders_ms"] = sum.cylinders / n;
+  state.counters["objects_ms"] = sum.objects / n;
   state.counters["grasps_ms"] = sum.grasps / n;
-  state.counters["n_cylinders"] = double(cylinders);
+  state.counters["n_objects"] = double(objects);
 }
 
 void BM_PipelineMug(benchmark::State& state) {

@@ -1,8 +1,9 @@
-# graspsim_perception: point clouds, filters, RANSAC, grasp candidates. Eigen, OpenCV and
+# graspsim_perception: point clouds, filters, RANSAC shapes (planes, cylinders, boxes), grasp candidates. Eigen, OpenCV and
 # nanoflann only, no MuJoCo: it must run on a real sensor's cloud.
 find_package(nanoflann REQUIRED)
 
 add_library(graspsim_perception
+  box.cc
   cloud.cc
   cloud_io_error.cc
   clustering.cc
@@ -10,6 +11,7 @@ add_library(graspsim_perception
   filters.cc
   grasp.cc
   normals.cc
+  outline.cc
   lzf.cc
   pcd_io.cc
   pipeline.cc

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "perception/outline.h"
+
 namespace graspsim::perception {
 namespace {
 
@@ -225,6 +227,33 @@ std::optional<Cylinder> fitCylinder(const PointCloud& cloud, const std::vector<E
   }
   if (int(inliers.size()) < options.min_inliers || !withinLimits(best, options, min_axis_cos)) return std::nullopt;
   return describe(cloud, indices, std::move(inliers), best, options);
+}
+
+std::optional<Cylinder> cylinderFromTop(const Plane& top, const std::vector<Eigen::Vector3f>& outline,
+                                        const Plane& table) {
+  const Eigen::Vector3f up = table.normal;
+  const Eigen::Vector3f u = up.unitOrthogonal(), v = up.cross(u);
+  std::vector<Eigen::Vector2f> flat;
+  for (const Eigen::Vector3f& p : outline) flat.emplace_back(p.dot(u), p.dot(v));
+  const std::optional<Circle> circle = fitCircle(flat);
+  if (!circle || top.inliers.empty()) return std::nullopt;
+  const float pitch = std::sqrt(std::abs(polygonArea(flat)) / float(top.inliers.size()));
+  const float height = table.signedDistance(-top.d * top.normal);
+  if (!(height > 0)) return std::nullopt;
+  Cylinder c;
+  c.axis = up;
+  c.radius = circle->radius + 0.5f * pitch;
+  c.height = height;
+  c.center = circle->center.x() * u + circle->center.y() * v + (0.5f * height - table.d) * up;
+  return c;
+}
+
+float signedDistance(const Cylinder& c, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f w = p - c.center;
+  const float along = w.dot(c.axis);
+  const Eigen::Vector2f q((w - along * c.axis).norm() - c.radius, std::abs(along) - 0.5f * c.height);
+  const float outside = q.cwiseMax(0.0f).norm();
+  return outside > 0 ? outside : q.maxCoeff();
 }
 
 }  // namespace graspsim::perception

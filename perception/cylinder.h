@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "perception/cloud.h"
+#include "perception/plane.h"
 
 namespace graspsim::perception {
 
@@ -44,5 +45,16 @@ struct CylinderOptions {
 std::optional<Cylinder> fitCylinder(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
                                     const std::vector<int>& indices, const CylinderOptions& options,
                                     std::mt19937_64& rng);
+
+// A cylinder standing on `table` from its top disc `top` (a face parallel to the table, as a
+// camera above sees a can): a circle fitted to the disc's outline (the convex hull of its
+// inliers, outlineOf in box.h), widened by half the sampling pitch, and the height of the disc
+// above the table. Inliers, rms and confidence are left for the caller, which judges the fit on
+// the whole cluster. nullopt when the outline has no circle.
+std::optional<Cylinder> cylinderFromTop(const Plane& top, const std::vector<Eigen::Vector3f>& outline,
+                                        const Plane& table);
+
+// Signed distance from p to the closed cylinder's surface (side and both discs): negative inside.
+float signedDistance(const Cylinder& cylinder, const Eigen::Vector3f& p);
 
 }  // namespace graspsim::perception

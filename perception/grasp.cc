@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace graspsim::perception {
 namespace {
@@ -60,51 +61,71 @@ float fingerClearance(const GraspCandidate& grasp, const GripperSpec& gripper,
   return best;
 }
 
-std::string describeStrokeRejection(int index, float width, float max_stroke) {
-  char text[160];
-  std::snprintf(text, sizeof(text),
-                "cylinder %d: width %.1f mm (2 r + minimum clearance) exceeds the gripper stroke %.1f mm", index,
+std::string describeStrokeRejection(const std::string& what, float width, float max_stroke) {
+  char text[120];
+  std::snprintf(text, sizeof(text), ": width %.1f mm (object + minimum clearance) exceeds the gripper stroke %.1f mm",
                 1000 * width, 1000 * max_stroke);
-  return text;
+  return what + text;
 }
 
-}  // namespace
+// Scores and keeps a candidate whose finger boxes hold no foreign point.
+struct Finisher {
+  const GripperSpec& gripper;
+  const GraspOptions& options;
+  const std::vector<Eigen::Vector3f>& obstacles;
+  float confidence;
+  GraspPlan& plan;
+  void operator()(GraspCandidate g, float approach_score) const {
+    g.clearance = fingerClearance(g, gripper, obstacles, options.clearance_for_full_score);
+    if (g.clearance <= 0) return;  // a finger box holds a foreign point (table, other object)
+    g.score = 0.5f * confidence + 0.3f * g.clearance / options.clearance_for_full_score + 0.2f * approach_score;
+    plan.candidates.push_back(g);
+  }
+};
 
-std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperSpec& gripper) {
-  const Eigen::Vector3f half(gripper.finger_width / 2, gripper.finger_thickness / 2, gripper.finger_length / 2);
-  const float z = gripper.finger_tip_beyond_tcp - gripper.finger_length / 2;
-  const float y = grasp.width / 2 + gripper.finger_thickness / 2;
-  return {FingerBox{Eigen::Vector3f(0, y, z), half}, FingerBox{Eigen::Vector3f(0, -y, z), half}};
+// Opening for an object `extent` wide, nullopt when it does not fit the stroke.
+std::optional<float> openingFor(float extent, const GripperSpec& gripper) {
+  const float tightest = extent + gripper.min_clearance;
+  const float width = std::min(extent + gripper.clearance, gripper.max_stroke);
+  if (tightest > gripper.max_stroke || width < gripper.min_stroke) return std::nullopt;
+  return width;
+}
+
+// The reach within which a finger box of a grasp on an object of this half-size can lie.
+float reachOf(float half_size, float width, const GripperSpec& gripper, const GraspOptions& options) {
+  return half_size + width / 2 + gripper.finger_thickness + gripper.finger_length + gripper.finger_width +
+         options.clearance_for_full_score;
+}
+
+// Horizontal direction from the object toward the viewer.
+Eigen::Vector3f towardViewer(const Eigen::Vector3f& viewpoint, const Eigen::Vector3f& center, const Eigen::Vector3f& up) {
+  const Eigen::Vector3f to_viewer = viewpoint - center;
+  return (to_viewer - to_viewer.dot(up) * up).normalized();
 }
 
 void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int index, const std::vector<int>& target,
                        const Eigen::Vector3f& viewpoint, const GraspOptions& options, GraspPlan& plan) {
   const GripperSpec& gripper = options.gripper;
-  const float tightest = 2 * cylinder.radius + gripper.min_clearance;
-  const float width = std::min(2 * cylinder.radius + gripper.clearance, gripper.max_stroke);
-  if (tightest > gripper.max_stroke || width < gripper.min_stroke) {
-    plan.rejections.push_back(describeStrokeRejection(index, tightest, gripper.max_stroke));
+  const std::optional<float> opening = openingFor(2 * cylinder.radius, gripper);
+  if (!opening) {
+    plan.rejections.push_back(describeStrokeRejection("object " + std::to_string(index) + " (cylinder)",
+                                                      2 * cylinder.radius + gripper.min_clearance, gripper.max_stroke));
     return;
   }
+  const float width = *opening;
   const Eigen::Vector3f& axis = cylinder.axis;
   const Eigen::Vector3f top = cylinder.center + 0.5f * cylinder.height * axis;
   // Every finger box lies within this distance of the centre (TCPs are on the axis, inside the
   // extent), so farther points need no check.
-  const float reach = 0.5f * cylinder.height + width / 2 + gripper.finger_thickness + gripper.finger_length +
-                      gripper.finger_width + options.clearance_for_full_score;
-  const std::vector<Eigen::Vector3f> obstacles = obstaclesNear(cloud, target, cylinder.center, reach);
+  const std::vector<Eigen::Vector3f> obstacles =
+      obstaclesNear(cloud, target, cylinder.center, reachOf(0.5f * cylinder.height, width, gripper, options));
   const auto [u, v] = radialBasis(axis);
-  Eigen::Vector3f to_viewer = viewpoint - cylinder.center;
-  to_viewer = (to_viewer - to_viewer.dot(axis) * axis).normalized();
-
-  auto finish = [&](GraspCandidate g, float approach_score) {
-    g.cylinder = index;
-    g.width = width;
-    g.clearance = fingerClearance(g, gripper, obstacles, options.clearance_for_full_score);
-    if (g.clearance <= 0) return;  // a finger box holds a foreign point (table, other object)
-    g.score = 0.5f * cylinder.confidence + 0.3f * g.clearance / options.clearance_for_full_score + 0.2f * approach_score;
-    plan.candidates.push_back(g);
-  };
+  const Eigen::Vector3f to_viewer = towardViewer(viewpoint, cylinder.center, axis);
+  const Finisher finish{gripper, options, obstacles, cylinder.confidence, plan};
+  GraspCandidate base;
+  base.object = index;
+  base.width = width;
+  base.object_width = 2 * cylinder.radius;
 
   // Side: TCP on the axis, tcp_below_top under the top, but the finger tips (which reach below
   // the TCP by finger_width / 2 across the body) stay above the bottom.
@@ -113,7 +134,7 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   for (int k = 0; k < options.side_yaw_samples; ++k) {
     const float yaw = 2 * float(M_PI) * float(k) / float(options.side_yaw_samples);
     const Eigen::Vector3f radial = std::cos(yaw) * u + std::sin(yaw) * v;  // from the axis toward the gripper
-    GraspCandidate g;
+    GraspCandidate g = base;
     g.kind = GraspCandidate::Kind::kSide;
     g.yaw_index = k;
     g.position = top - below_top * axis;
@@ -126,12 +147,85 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   if (cylinder.height < options.top_grasp_depth + gripper.finger_tip_beyond_tcp + options.min_table_clearance) return;
   for (int k = 0; k < options.top_yaw_samples; ++k) {
     const float yaw = float(M_PI) * float(k) / float(options.top_yaw_samples);
-    GraspCandidate g;
+    GraspCandidate g = base;
     g.kind = GraspCandidate::Kind::kTop;
     g.yaw_index = k;
     g.position = top - options.top_grasp_depth * axis;
     g.orientation = tcpOrientation(-axis, std::cos(yaw) * u + std::sin(yaw) * v);
     finish(g, 0.6f);  // top grasps hold less surface of a cylinder than side grasps
+  }
+}
+
+void addBoxGrasps(const PointCloud& cloud, const Box& box, int index, const std::vector<int>& target,
+                  const Eigen::Vector3f& viewpoint, const GraspOptions& options, GraspPlan& plan) {
+  const GripperSpec& gripper = options.gripper;
+  const Eigen::Vector3f up = box.axes.col(2);
+  const Eigen::Vector3f top = box.center + 0.5f * box.size.z() * up;
+  const float max_width = std::min(std::max(box.size.x(), box.size.y()) + gripper.clearance, gripper.max_stroke);
+  const std::vector<Eigen::Vector3f> obstacles =
+      obstaclesNear(cloud, target, box.center, reachOf(0.5f * box.size.norm(), max_width, gripper, options));
+  const Eigen::Vector3f to_viewer = towardViewer(viewpoint, box.center, up);
+  const Finisher finish{gripper, options, obstacles, box.confidence, plan};
+  const float lowest = gripper.finger_width / 2 + options.min_table_clearance;
+  const float below_top = std::clamp(options.tcp_below_top, 0.0f, std::max(0.0f, box.size.z() - lowest));
+  // How far inside the near face the TCP may go: the fingers reach finger_length -
+  // finger_tip_beyond_tcp behind it, and the palm must stay outside.
+  const float palm_margin = 0.005f;
+  const float max_depth = std::max(0.0f, gripper.finger_length - gripper.finger_tip_beyond_tcp - palm_margin);
+  const bool top_fits =
+      box.size.z() >= options.top_grasp_depth + gripper.finger_tip_beyond_tcp + options.min_table_clearance;
+  const char* const kFaces[2] = {"x", "y"};
+  for (int a = 0; a < 2; ++a) {  // closing across the faces normal to axis a
+    const std::optional<float> opening = openingFor(box.size[a], gripper);
+    if (!opening) {
+      plan.rejections.push_back(describeStrokeRejection(
+          "object " + std::to_string(index) + " (box), across its " + kFaces[a] + " faces",
+          box.size[a] + gripper.min_clearance, gripper.max_stroke));
+      continue;
+    }
+    const int b = 1 - a;
+    const Eigen::Vector3f closing = box.axes.col(a), across = box.axes.col(b);
+    GraspCandidate base;
+    base.object = index;
+    base.width = *opening;
+    base.object_width = box.size[a];
+    const float depth = std::min(0.5f * box.size[b], max_depth);
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector3f outward = side == 0 ? across : -across;  // from the centre toward the gripper
+      GraspCandidate g = base;
+      g.kind = GraspCandidate::Kind::kSide;
+      g.yaw_index = 2 * a + side;
+      g.position = top - below_top * up + (0.5f * box.size[b] - depth) * outward;
+      g.orientation = tcpOrientation(-outward, closing);
+      finish(g, 0.75f + 0.25f * std::clamp(outward.dot(to_viewer), -1.0f, 1.0f));
+    }
+    if (!top_fits) continue;
+    GraspCandidate g = base;
+    g.kind = GraspCandidate::Kind::kTop;
+    g.yaw_index = a;
+    g.position = top - options.top_grasp_depth * up;
+    g.orientation = tcpOrientation(-up, closing);
+    finish(g, 0.7f);  // flat faces hold as well from above
+  }
+}
+
+}  // namespace
+
+std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperSpec& gripper) {
+  const Eigen::Vector3f half(gripper.finger_width / 2, gripper.finger_thickness / 2, gripper.finger_length / 2);
+  const float z = gripper.finger_tip_beyond_tcp - gripper.finger_length / 2;
+  const float y = grasp.width / 2 + gripper.finger_thickness / 2;
+  return {FingerBox{Eigen::Vector3f(0, y, z), half}, FingerBox{Eigen::Vector3f(0, -y, z), half}};
+}
+
+const char* toString(Shape shape) { return shape == Shape::kCylinder ? "cylinder" : "box"; }
+
+void addGrasps(const PointCloud& cloud, const Detection& object, int index, const std::vector<int>& target,
+               const Eigen::Vector3f& viewpoint, const GraspOptions& options, GraspPlan& plan) {
+  if (object.shape == Shape::kCylinder) {
+    addCylinderGrasps(cloud, object.cylinder, index, target, viewpoint, options, plan);
+  } else {
+    addBoxGrasps(cloud, object.box, index, target, viewpoint, options, plan);
   }
 }
 
@@ -144,7 +238,7 @@ std::vector<GraspCandidate> GraspTemporalFilter::update(const std::vector<GraspC
   std::vector<GraspCandidate> filtered = current;
   for (GraspCandidate& g : filtered) {
     for (const GraspCandidate& p : previous_) {
-      if (p.cylinder != g.cylinder || p.kind != g.kind || p.yaw_index != g.yaw_index) continue;
+      if (p.object != g.object || p.kind != g.kind || p.yaw_index != g.yaw_index) continue;
       if ((p.position - g.position).norm() > max_jump_) continue;
       g.position = 0.7f * g.position + 0.3f * p.position;
       g.score = 0.7f * g.score + 0.3f * p.score;

@@ -1,4 +1,4 @@
-// Parallel-jaw grasp candidates on detected cylinders.
+// Detected objects and parallel-jaw grasp candidates on them.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -6,10 +6,46 @@
 #include <string>
 #include <vector>
 
+#include "perception/box.h"
 #include "perception/cloud.h"
 #include "perception/cylinder.h"
 
 namespace graspsim::perception {
+
+enum class Shape { kCylinder, kBox };
+const char* toString(Shape shape);  // "cylinder", "box"
+
+// One detected object: the model that explains its cluster best.
+struct Detection {
+  Shape shape = Shape::kCylinder;
+  Cylinder cylinder;   // when shape is kCylinder
+  Box box;             // when shape is kBox (box.from_principal_axes: the fallback)
+  int cluster = -1;    // index into the pipeline's clusters; -1 for a stand-in (the oracle's truth)
+  float explained = 0; // fraction of the cluster's points within the surface tolerance
+  std::string model;   // how it was found: "side fit", "top disc", "faces", "principal axes", "truth"
+  static Detection of(Cylinder c, std::string how) {
+    Detection d;
+    d.cylinder = std::move(c);
+    d.model = std::move(how);
+    return d;
+  }
+  static Detection of(Box b, std::string how) {
+    Detection d;
+    d.shape = Shape::kBox;
+    d.box = std::move(b);
+    d.model = std::move(how);
+    return d;
+  }
+  const std::vector<int>& inliers() const { return shape == Shape::kCylinder ? cylinder.inliers : box.inliers; }
+  float confidence() const { return shape == Shape::kCylinder ? cylinder.confidence : box.confidence; }
+  Eigen::Vector3f center() const { return shape == Shape::kCylinder ? cylinder.center : box.center; }
+  Eigen::Vector3f up() const { return shape == Shape::kCylinder ? cylinder.axis : Eigen::Vector3f(box.axes.col(2)); }
+  // Signed distance from p to the model's surface, negative inside.
+  float signedDistance(const Eigen::Vector3f& p) const {
+    return shape == Shape::kCylinder ? perception::signedDistance(cylinder, p) : perception::signedDistance(box, p);
+  }
+  float height() const { return shape == Shape::kCylinder ? cylinder.height : box.size.z(); }
+};
 
 struct GripperSpec {
   float max_stroke = 0.085f, min_stroke = 0.0f;  // m, opening between the finger pads
@@ -39,11 +75,12 @@ struct GraspOptions {
 struct GraspCandidate {
   enum class Kind { kSide, kTop };
   Kind kind = Kind::kSide;
-  int cylinder = -1;    // index into the cylinders passed in
-  int yaw_index = 0;    // sample index around the axis (stable across frames)
+  int object = -1;      // index into the detections passed in
+  int yaw_index = 0;    // sample index around the axis, or of the box face pair (stable across frames)
   Eigen::Vector3f position = Eigen::Vector3f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  float width = 0;      // m, opening before closing (2 r + clearance)
+  float width = 0;      // m, opening before closing (object width + clearance)
+  float object_width = 0;  // m, the object across the closing direction: the pads' gap once closed
   float clearance = 0;  // m, free space between the finger boxes and non-target points (capped)
   float score = 0;      // [0, 1] from detection confidence, clearance and approach
   Eigen::Vector3f approach() const { return orientation * Eigen::Vector3f::UnitZ(); }
@@ -63,21 +100,24 @@ std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperS
 
 struct GraspPlan {
   std::vector<GraspCandidate> candidates;  // best first
-  std::vector<std::string> rejections;     // why a cylinder or candidate was dropped
+  std::vector<std::string> rejections;     // why an object or candidate was dropped
 };
 
-// Candidates for cylinder `index`: side grasps around the axis and top grasps where the height
-// allows. `target` are the cloud indices of the object's own points (they may touch the
-// fingers); every other finite cloud point, the table included, must stay out of the finger
-// boxes. `viewpoint` prefers approaches from the sensor's side (better-observed surface).
-void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int index, const std::vector<int>& target,
-                       const Eigen::Vector3f& viewpoint, const GraspOptions& options, GraspPlan& plan);
+// Candidates for detection `index`. A cylinder: side grasps around the axis and top grasps
+// where the height allows. A box: across each pair of opposite side faces that fits the stroke,
+// approached horizontally from both other faces and from above. `target` are the cloud indices
+// of the object's own points (they may touch the fingers); every other finite cloud point, the
+// table included, must stay out of the finger boxes. `viewpoint` prefers approaches from the
+// sensor's side (better-observed surface). A candidate's score is 0.5 confidence + 0.3
+// clearance + 0.2 approach: the principal-axes fallback (confidence 0) scores at most 0.5.
+void addGrasps(const PointCloud& cloud, const Detection& object, int index, const std::vector<int>& target,
+               const Eigen::Vector3f& viewpoint, const GraspOptions& options, GraspPlan& plan);
 
 // Sorts candidates by score, best first (stable: equal scores keep generation order).
 void sortCandidates(GraspPlan& plan);
 
 // Temporal smoothing across frames: a candidate matching one of the previous frame (same
-// cylinder slot, kind and yaw sample, TCP within max_jump) becomes 0.7 current + 0.3 previous
+// object slot, kind and yaw sample, TCP within max_jump) becomes 0.7 current + 0.3 previous
 // (position, score, orientation by slerp).
 class GraspTemporalFilter {
  public:

@@ -1,6 +1,8 @@
 #include "perception/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "perception/filters.h"
 
@@ -39,33 +41,182 @@ void snapBottomToTable(Cylinder& c, const Plane& plane, float max_gap) {
 
 std::string note(size_t cluster, const std::string& what) { return "cluster " + std::to_string(cluster) + ": " + what; }
 
-void fitCylinders(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals, const PipelineOptions& options,
-                  std::mt19937_64& rng, PerceptionResult& result) {
+std::string mm(float metres) { return std::to_string(int(std::lround(metres * 1000))) + " mm"; }
+
+// The side-fitted cylinder of a cluster, when it passes the confidence and standing tests
+// (else nullopt, and the reason in `why`).
+std::optional<Cylinder> sideCylinder(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
+                                     const std::vector<int>& cluster, const Plane& table,
+                                     const PipelineOptions& options, std::mt19937_64& rng, std::string& why) {
   CylinderOptions cylinder_options = options.cylinder;
   cylinder_options.viewpoint = options.viewpoint;
-  if (options.upright_only) cylinder_options.axis_direction = result.plane->normal;
-  for (size_t k = 0; k < result.clusters.size(); ++k) {
-    std::optional<Cylinder> fit = fitCylinder(cloud, normals, result.clusters[k], cylinder_options, rng);
-    if (!fit) {
-      result.notes.push_back(note(k, "no cylinder within the radius and axis limits"));
-      continue;
-    }
-    if (fit->confidence < options.min_confidence) {
-      result.notes.push_back(note(k, "cylinder confidence " + std::to_string(fit->confidence) + " below " +
-                                         std::to_string(options.min_confidence)));
-      continue;
-    }
-    // Upright objects stand on the table; a fit ending higher up is something else (a robot link
-    // reaching into the working volume, an object's handle).
-    const float gap = bottomGap(*fit, *result.plane);
-    if (options.upright_only && gap > options.snap_to_table) {
-      result.notes.push_back(note(k, "cylinder bottom " + std::to_string(gap) + " m above the table: not standing on it"));
-      continue;
-    }
-    snapBottomToTable(*fit, *result.plane, options.snap_to_table);
-    result.cylinders.push_back(std::move(*fit));
-    result.cylinder_cluster.push_back(int(k));
+  if (options.upright_only) cylinder_options.axis_direction = table.normal;
+  std::optional<Cylinder> fit = fitCylinder(cloud, normals, cluster, cylinder_options, rng);
+  if (!fit) {
+    why = "no cylinder within the radius and axis limits";
+    return std::nullopt;
   }
+  if (fit->confidence < options.min_confidence) {
+    why = "cylinder confidence " + std::to_string(fit->confidence) + " below " + std::to_string(options.min_confidence);
+    return std::nullopt;
+  }
+  // Upright objects stand on the table; a fit ending higher up is something else (a robot link
+  // reaching into the working volume, an object's handle).
+  const float gap = bottomGap(*fit, table);
+  if (options.upright_only && gap > options.snap_to_table) {
+    why = "cylinder bottom " + mm(gap) + " above the table: not standing on it";
+    return std::nullopt;
+  }
+  snapBottomToTable(*fit, table, options.snap_to_table);
+  return fit;
+}
+
+// Fraction of the cluster within the tolerance of the model's surface.
+float explainedFraction(const PointCloud& cloud, const std::vector<int>& cluster, const Detection& model,
+                        float tolerance) {
+  size_t n = 0;
+  for (int i : cluster) n += std::abs(model.signedDistance(cloud.points[size_t(i)])) <= tolerance;
+  return cluster.empty() ? 0.0f : float(n) / float(cluster.size());
+}
+
+// RMS distance of the top face's outline to the model's footprint boundary (0 without a top).
+float outlineRms(const std::vector<Eigen::Vector3f>& outline, const Detection& d) {
+  double sq = 0;
+  for (const Eigen::Vector3f& p : outline) {
+    float e;
+    if (d.shape == Shape::kBox) {
+      e = footprintDistance(d.box, p);
+    } else {
+      const Eigen::Vector3f w = p - d.cylinder.center;
+      e = (w - w.dot(d.cylinder.axis) * d.cylinder.axis).norm() - d.cylinder.radius;
+    }
+    sq += double(e) * e;
+  }
+  return outline.empty() ? 0.0f : float(std::sqrt(sq / double(outline.size())));
+}
+
+// The cluster's points within the tolerance of a cylinder's closed surface, their RMS distance,
+// and a confidence from both, for a cylinder not found by the side fit.
+void explainCylinder(const PointCloud& cloud, const std::vector<int>& cluster, float tolerance, Cylinder& c) {
+  c.inliers.clear();
+  double sq = 0;
+  for (int i : cluster) {
+    const float d = std::abs(signedDistance(c, cloud.points[size_t(i)]));
+    if (d > tolerance) continue;
+    c.inliers.push_back(i);
+    sq += double(d) * d;
+  }
+  c.rms = c.inliers.empty() ? 0.0f : float(std::sqrt(sq / double(c.inliers.size())));
+  const float explained = cluster.empty() ? 0.0f : float(c.inliers.size()) / float(cluster.size());
+  c.confidence = std::clamp(explained * (1 - c.rms / tolerance), 0.0f, 1.0f);
+}
+
+// Table points inside the model's footprint shrunk by 5 mm: none when it stands there.
+int tableSeenUnder(const PointCloud& cloud, const Plane& table, const Detection& d) {
+  constexpr float kMargin = 0.005f;
+  int seen = 0;
+  for (int i : table.inliers) {
+    const Eigen::Vector3f& p = cloud.points[size_t(i)];
+    if (d.shape == Shape::kBox) {
+      const Eigen::Vector3f q = d.box.axes.transpose() * (p - d.box.center);
+      seen += std::abs(q.x()) < 0.5f * d.box.size.x() - kMargin && std::abs(q.y()) < 0.5f * d.box.size.y() - kMargin;
+    } else {
+      const Eigen::Vector3f w = p - d.cylinder.center;
+      seen += (w - w.dot(d.cylinder.axis) * d.cylinder.axis).norm() < d.cylinder.radius - kMargin;
+    }
+  }
+  return seen;
+}
+
+float lowestHeight(const PointCloud& cloud, const std::vector<int>& cluster, const Plane& table) {
+  float lowest = INFINITY;
+  for (int i : cluster) lowest = std::min(lowest, table.signedDistance(cloud.points[size_t(i)]));
+  return lowest;
+}
+
+// Every model that might explain cluster k, scored; the best one becomes its detection. A side
+// fit (the most surface evidence) is replaced only by a clearly better model.
+void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals, size_t k,
+                  const PipelineOptions& options, std::mt19937_64& rng, PerceptionResult& result) {
+  constexpr float kClearlyBetter = 0.03f;
+  constexpr int kMaxTableUnder = 20;  // table points seen inside a footprint (noise, mixed pixels)
+  const std::vector<int>& cluster = result.clusters[k];
+  const Plane& table = *result.plane;
+  const float tolerance = options.boxes.surface_tolerance;
+  std::vector<std::string> why;
+
+  std::vector<Detection> candidates;
+  std::string reason;
+  if (std::optional<Cylinder> side = sideCylinder(cloud, normals, cluster, table, options, rng, reason)) {
+    candidates.push_back(Detection::of(std::move(*side), "side fit"));
+  } else {
+    why.push_back(reason);
+  }
+  const Faces faces = findFaces(cloud, normals, cluster, table, options.boxes, rng);
+  std::vector<Eigen::Vector3f> outline;
+  if (faces.top) outline = outlineOf(cloud, *faces.top);
+  if (std::optional<Box> box = boxFromFaces(cloud, cluster, faces, table, options.boxes, reason)) {
+    candidates.push_back(Detection::of(std::move(*box), "faces"));
+  } else {
+    why.push_back("no box: " + reason);
+  }
+  // The lid only stands in for a side fit (seen from above, the side is a thin ring).
+  if (faces.top && (candidates.empty() || candidates.front().shape != Shape::kCylinder)) {
+    std::optional<Cylinder> lid = cylinderFromTop(*faces.top, outline, table);
+    if (lid && lid->radius >= options.cylinder.min_radius && lid->radius <= options.cylinder.max_radius) {
+      explainCylinder(cloud, cluster, tolerance, *lid);
+      candidates.push_back(Detection::of(std::move(*lid), "top disc"));
+    }
+  }
+  // Models built from the table up stand on it by construction; what says they do not is the
+  // table seen where they stand (a link or a handle above it, seen from the side).
+  const bool reaches_down =
+      lowestHeight(cloud, cluster, table) <= options.min_height_above_plane + options.snap_to_table;
+  if (options.upright_only && !reaches_down) {
+    std::erase_if(candidates, [&](const Detection& d) {
+      if (d.model == "side fit") return false;  // judged by its own bottom
+      const int seen = tableSeenUnder(cloud, table, d);
+      if (seen > kMaxTableUnder) {
+        why.push_back(std::string(toString(d.shape)) + " (" + d.model + "): the table is seen under it (" +
+                      std::to_string(seen) + " points): not standing on it");
+      }
+      return seen > kMaxTableUnder;
+    });
+  }
+  const bool standing = reaches_down || !candidates.empty();
+  int best = -1;
+  float best_score = -INFINITY;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    Detection& d = candidates[c];
+    d.cluster = int(k);
+    d.explained = explainedFraction(cloud, cluster, d, tolerance);
+    const float score = d.explained - options.outline_weight * outlineRms(outline, d);
+    const float margin = best >= 0 && candidates[size_t(best)].model == "side fit" ? kClearlyBetter : 0.0f;
+    if (best < 0 || score > best_score + margin) best = int(c), best_score = score;
+  }
+  if (best >= 0 && candidates[size_t(best)].explained >= options.min_explained) {
+    Detection& d = candidates[size_t(best)];
+    result.notes.push_back(note(k, std::string(toString(d.shape)) + " (" + d.model + "), explains " +
+                                       std::to_string(int(std::lround(100 * d.explained))) + "% of its points"));
+    result.detections.push_back(std::move(d));
+    return;
+  }
+  if (best >= 0) {
+    const Detection& d = candidates[size_t(best)];
+    why.push_back("the best model, " + std::string(toString(d.shape)) + " (" + d.model + "), explains only " +
+                  std::to_string(int(std::lround(100 * d.explained))) + "% of its points");
+  }
+  std::string all;
+  for (const std::string& w : why) all += (all.empty() ? "" : "; ") + w;
+  if (!options.fallback || !standing) {
+    result.notes.push_back(note(k, all));
+    return;
+  }
+  Detection fallback = Detection::of(principalAxesBox(cloud, cluster, table), "principal axes");
+  fallback.cluster = int(k);
+  fallback.explained = 0;
+  result.notes.push_back(note(k, "unknown shape, its principal-axes bounds (" + all + ")"));
+  result.detections.push_back(std::move(fallback));
 }
 
 }  // namespace
@@ -88,11 +239,12 @@ PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& opt
                                                   options.max_height_above_plane);
   result.clusters = euclideanClusters(cloud, above, options.clusters);
   result.timings.clusters = step.lap();
-  fitCylinders(cloud, normals, options, rng, result);
-  result.timings.cylinders = step.lap();
-  for (size_t c = 0; c < result.cylinders.size(); ++c) {
-    addCylinderGrasps(cloud, result.cylinders[c], int(c), result.clusters[size_t(result.cylinder_cluster[c])],
-                      options.viewpoint, options.grasps, result.grasps);
+  for (size_t k = 0; k < result.clusters.size(); ++k) detectObject(cloud, normals, k, options, rng, result);
+  result.timings.objects = step.lap();
+  for (size_t d = 0; d < result.detections.size(); ++d) {
+    const Detection& object = result.detections[d];
+    addGrasps(cloud, object, int(d), result.clusters[size_t(object.cluster)], options.viewpoint, options.grasps,
+              result.grasps);
   }
   sortCandidates(result.grasps);
   result.timings.grasps = step.lap();

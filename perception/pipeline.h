@@ -1,5 +1,7 @@
-// The perception pipeline: cloud -> table plane -> clusters above it -> one cylinder per
-// cluster -> scored grasp candidates, with per-step timings.
+// The perception pipeline: cloud -> table plane -> clusters above it -> one object per cluster
+// (the model that explains it best: a cylinder fitted to its side or to its top disc, a box
+// bounded by its faces, else the bounds along its principal axes) -> scored grasp candidates,
+// with per-step timings.
 #pragma once
 
 #include <optional>
@@ -7,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/box.h"
 #include "perception/cloud.h"
 #include "perception/clustering.h"
 #include "perception/cylinder.h"
@@ -26,10 +29,20 @@ struct PipelineOptions {
   float max_height_above_plane = 0.5f;
   ClusterOptions clusters;
   CylinderOptions cylinder;    // axis_direction is set to the table normal for each fit
+  BoxOptions boxes;            // faces, boxes, and the tolerance that scores every model
   // Objects stand on the table: cylinder axes are constrained to the table normal, and a fit
-  // whose bottom ends more than snap_to_table above the table is dropped (with a note).
+  // whose bottom ends more than snap_to_table above the table is dropped (with a note), as is a
+  // cluster whose lowest point is that far above the cut (min_height_above_plane).
   bool upright_only = true;
   float min_confidence = 0.2f; // weaker cylinder fits are dropped (with a note)
+  // The best model must explain this fraction of its cluster's points (within
+  // boxes.surface_tolerance of its surface); otherwise the cluster gets the principal-axes
+  // fallback (when allowed), whose grasps score lower.
+  float min_explained = 0.6f;
+  bool fallback = true;
+  // A model's score is its explained fraction less this weight times the RMS distance (m) of the
+  // top face's outline to the model's: what tells a box's lid from a can's seen from above.
+  float outline_weight = 20.0f;
   // A standing object's bottom is on the table, but the points near the table were cut: extend
   // the extent down to the plane when the lowest surface point is this close above it.
   float snap_to_table = 0.03f;
@@ -37,16 +50,15 @@ struct PipelineOptions {
 };
 
 struct PipelineTimings {  // wall-clock milliseconds per step
-  double crop = 0, normals = 0, plane = 0, clusters = 0, cylinders = 0, grasps = 0, total = 0;
+  double crop = 0, normals = 0, plane = 0, clusters = 0, objects = 0, grasps = 0, total = 0;
 };
 
 struct PerceptionResult {
   std::optional<Plane> plane;
   std::vector<std::vector<int>> clusters;  // cloud indices, largest first
-  std::vector<Cylinder> cylinders;
-  std::vector<int> cylinder_cluster;       // cluster index of each cylinder
-  GraspPlan grasps;                        // candidates of all cylinders, best first
-  std::vector<std::string> notes;          // why clusters yielded no cylinder
+  std::vector<Detection> detections;       // at most one per cluster, in cluster order
+  GraspPlan grasps;                        // candidates of all detections, best first
+  std::vector<std::string> notes;          // how each cluster was explained, or why not
   PipelineTimings timings;
 };
 

@@ -8,6 +8,7 @@
 
 #include "perception/clustering.h"
 #include "perception/grasp.h"
+#include "sim/colour.h"
 #include "sim/scene.h"
 #include "sim/seeds.h"
 #include "sim/self_filter.h"
@@ -15,11 +16,9 @@
 namespace graspsim::runner {
 namespace {
 
-using perception::Cylinder;
 using perception::GraspCandidate;
 
 constexpr std::size_t kMaxGrasps = 24;             // best perception candidates handed to the planner
-constexpr double kMaxTargetColourDistance = 0.12;  // chromaticity, see matchTarget
 
 double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -29,36 +28,93 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
 }
 
-GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<Cylinder>& cylinders) {
+// The true object as the detection it should have been (no inliers).
+perception::Detection asDetection(const sim::ObjectInstance& truth) {
+  if (truth.shape == sim::ShapeKind::kCylinder) {
+    perception::Cylinder c;
+    c.center = truth.X_WO.translation().cast<float>();
+    c.axis = truth.X_WO.linear().col(2).cast<float>();
+    c.radius = static_cast<float>(truth.radius);
+    c.height = static_cast<float>(truth.height);
+    c.confidence = 1.0f;
+    c.coverage = 1.0f;
+    return perception::Detection::of(std::move(c), "truth");
+  }
+  perception::Box b;
+  b.center = truth.X_WO.translation().cast<float>();
+  b.axes = truth.X_WO.linear().cast<float>();
+  b.size = truth.size.cast<float>();
+  b.confidence = 1.0f;
+  return perception::Detection::of(std::move(b), "truth");
+}
+
+double footprintRadiusOf(const sim::ObjectInstance& o) {
+  return o.shape == sim::ShapeKind::kCylinder ? o.radius : 0.5 * std::min(o.size.x(), o.size.y());
+}
+
+// A box's errors: the detected axis nearest to the true x (by the yaw, modulo 90 degrees)
+// decides which detected extent is compared with which true one.
+void boxErrors(const perception::Box& found, const sim::ObjectInstance& truth, GroundTruthError& e) {
+  const Eigen::Matrix3d R_true = truth.X_WO.linear();
+  const Eigen::Matrix3d R_found = found.axes.cast<double>();
+  int match_x = 0;
+  double best = -1;
+  for (int a = 0; a < 2; ++a) {
+    const double c = std::abs(R_found.col(a).dot(R_true.col(0)));
+    if (c > best) best = c, match_x = a;
+  }
+  const Eigen::Vector3d size(found.size[match_x], found.size[1 - match_x], found.size.z());
+  e.size_err_m = (size - truth.size).cwiseAbs().maxCoeff();
+  e.axis_err_deg = std::max(angleDeg(R_found.col(match_x), R_true.col(0)), angleDeg(R_found.col(2), R_true.col(2)));
+}
+
+GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<perception::Detection>& detections) {
   GroundTruthError e;
   e.object = truth.name;
+  e.shape = truth.shape;
   const Eigen::Vector3d true_center = truth.X_WO.translation();
   double nearest = INFINITY;
-  for (size_t c = 0; c < cylinders.size(); ++c) {
-    const double distance = (cylinders[c].center.cast<double>() - true_center).norm();
+  for (size_t d = 0; d < detections.size(); ++d) {
+    const double distance = (detections[d].center().cast<double>() - true_center).norm();
     if (distance < nearest) {
       nearest = distance;
-      e.cylinder = int(c);
+      e.detection = int(d);
     }
   }
   // A nearest detection whose centre is outside the true body belongs to something else.
-  e.detected = nearest < truth.radius;
+  e.detected = nearest < footprintRadiusOf(truth);
   if (!e.detected) {
-    e.cylinder = -1;
+    e.detection = -1;
     return e;
   }
-  const Cylinder& found = cylinders[size_t(e.cylinder)];
-  e.radius_err_m = found.radius - truth.radius;
-  e.axis_err_deg = angleDeg(found.axis.cast<double>(), truth.X_WO.linear().col(2));
+  const perception::Detection& found = detections[size_t(e.detection)];
   e.center_err_m = nearest;
+  e.shape_ok = (found.shape == perception::Shape::kCylinder) == (truth.shape == sim::ShapeKind::kCylinder);
+  if (!e.shape_ok) return e;
+  if (found.shape == perception::Shape::kCylinder) {
+    e.radius_err_m = found.cylinder.radius - truth.radius;
+    e.axis_err_deg = angleDeg(found.cylinder.axis.cast<double>(), truth.X_WO.linear().col(2));
+  } else {
+    boxErrors(found.box, truth, e);
+  }
   return e;
 }
 
 nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::json cylinderJson(const Cylinder& c) {
-  return {{"center", vec(c.center)}, {"axis", vec(c.axis)},         {"radius", c.radius},
-          {"height", c.height},      {"inliers", c.inliers.size()}, {"confidence", c.confidence}};
+nlohmann::json detectionJson(const perception::Detection& d) {
+  nlohmann::json j = {{"shape", perception::toString(d.shape)}, {"model", d.model},
+                      {"center", vec(d.center())},              {"inliers", d.inliers().size()},
+                      {"explained", d.explained},               {"confidence", d.confidence()}};
+  if (d.shape == perception::Shape::kCylinder) {
+    j["axis"] = vec(d.cylinder.axis);
+    j["radius"] = d.cylinder.radius;
+    j["height"] = d.cylinder.height;
+  } else {
+    j["axes"] = {vec(d.box.axes.col(0)), vec(d.box.axes.col(1)), vec(d.box.axes.col(2))};
+    j["size"] = vec(d.box.size);
+  }
+  return j;
 }
 
 nlohmann::json graspJson(const GraspCandidate& g) {
@@ -68,42 +124,38 @@ nlohmann::json graspJson(const GraspCandidate& g) {
           {"approach", vec(g.approach())},
           {"width", g.width},
           {"score", g.score},
-          {"object", g.cylinder}};
+          {"object", g.object}};
 }
 
 nlohmann::json timingsJson(const perception::PipelineTimings& t, std::optional<double> render_ms) {
-  nlohmann::json j = {{"crop", t.crop},           {"normals", t.normals}, {"plane", t.plane}, {"clusters", t.clusters},
-                      {"cylinders", t.cylinders}, {"grasps", t.grasps},   {"total", t.total}};
+  nlohmann::json j = {{"crop", t.crop},       {"normals", t.normals}, {"plane", t.plane}, {"clusters", t.clusters},
+                      {"objects", t.objects}, {"grasps", t.grasps},   {"total", t.total}};
   if (render_ms) j["render"] = *render_ms;  // not part of total
   return j;
 }
 
-Eigen::Vector3d chromaticity(double r, double g, double b) {
-  const double sum = std::max(r + g + b, 1e-9);
-  return Eigen::Vector3d(r, g, b) / sum;
-}
 
 }  // namespace
 
-int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Cylinder>& cylinders,
+int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Detection>& detections,
                 const std::array<float, 4>& rgba, double& distance) {
-  const Eigen::Vector3d want = chromaticity(rgba[0], rgba[1], rgba[2]);
+  const Eigen::Vector3d want(rgba[0], rgba[1], rgba[2]);
   int best = -1;
   distance = INFINITY;
   if (cloud.colors.size() != cloud.points.size()) return -1;  // a depth-only cloud
-  for (std::size_t c = 0; c < cylinders.size(); ++c) {
+  for (std::size_t c = 0; c < detections.size(); ++c) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int i : cylinders[c].inliers) {
+    for (int i : detections[c].inliers()) {
       const auto& rgb = cloud.colors[static_cast<std::size_t>(i)];
       sum += Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
     }
-    const double d = (chromaticity(sum.x(), sum.y(), sum.z()) - want).norm();
+    const double d = sim::colourDistance(sum, want);
     if (d < distance) {
       distance = d;
       best = static_cast<int>(c);
     }
   }
-  return distance <= kMaxTargetColourDistance ? best : -1;
+  return distance <= sim::kMaxSameColourDistance ? best : -1;
 }
 
 namespace {
@@ -137,17 +189,14 @@ sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::ve
   return o;
 }
 
-// Points of a cylinder's cluster that the cylinder does not explain: a neighbour that touched
+// Points of a detection's cluster that its model does not explain: a neighbour that touched
 // it in the image and was clustered with it.
 std::vector<int> unexplained(const perception::PointCloud& cloud, const std::vector<int>& cluster,
-                             const perception::Cylinder& c) {
-  constexpr float kSurfaceBand = 0.015f;  // m beyond the radius and the extent
+                             const perception::Detection& d) {
+  constexpr float kSurfaceBand = 0.015f;  // m beyond the surface
   std::vector<int> rest;
   for (int i : cluster) {
-    const Eigen::Vector3f d = cloud.points[static_cast<std::size_t>(i)] - c.center;
-    const float along = d.dot(c.axis);
-    const float radial = (d - along * c.axis).norm();
-    if (radial > c.radius + kSurfaceBand || std::abs(along) > 0.5f * c.height + kSurfaceBand) rest.push_back(i);
+    if (d.signedDistance(cloud.points[static_cast<std::size_t>(i)]) > kSurfaceBand) rest.push_back(i);
   }
   return rest;
 }
@@ -158,48 +207,56 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
                                                   const perception::PerceptionResult& p, double table_height) {
   constexpr int kMinObstaclePoints = 50;
   std::vector<sim::ObjectInstance> objects;
-  for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
-    const perception::Cylinder& cyl = p.cylinders[c];
+  for (std::size_t d = 0; d < p.detections.size(); ++d) {
+    const perception::Detection& found = p.detections[d];
     sim::ObjectInstance o;
-    o.name = "cylinder_" + std::to_string(c);
-    o.shape = sim::ShapeKind::kCylinder;
-    o.radius = cyl.radius;
-    o.height = cyl.height;
-    o.X_WO.translation() = cyl.center.cast<double>();
-    o.X_WO.linear() =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
+    o.name = std::string(perception::toString(found.shape)) + "_" + std::to_string(d);
+    if (found.shape == perception::Shape::kCylinder) {
+      const perception::Cylinder& cyl = found.cylinder;
+      o.shape = sim::ShapeKind::kCylinder;
+      o.radius = cyl.radius;
+      o.height = cyl.height;
+      o.X_WO.translation() = cyl.center.cast<double>();
+      o.X_WO.linear() =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
+    } else {
+      o.shape = sim::ShapeKind::kBox;
+      o.size = found.box.size.cast<double>();
+      o.height = o.size.z();
+      o.X_WO.translation() = found.box.center.cast<double>();
+      o.X_WO.linear() = found.box.axes.cast<double>();
+    }
     objects.push_back(o);
   }
-  for (std::size_t c = 0; c < p.cylinders.size(); ++c) {
-    // Each group of them apart: one box around points on both sides would cover the cylinder.
+  std::vector<uint8_t> explained(p.clusters.size(), 0);
+  for (std::size_t d = 0; d < p.detections.size(); ++d) {
+    const perception::Detection& found = p.detections[d];
+    explained[static_cast<std::size_t>(found.cluster)] = 1;
+    // Each group of them apart: one box around points on both sides would cover the detection.
     perception::ClusterOptions groups;
     groups.min_size = kMinObstaclePoints;
     const std::vector<std::vector<int>> rest = perception::euclideanClusters(
-        cloud, unexplained(cloud, p.clusters[static_cast<std::size_t>(p.cylinder_cluster[c])], p.cylinders[c]), groups);
+        cloud, unexplained(cloud, p.clusters[static_cast<std::size_t>(found.cluster)], found), groups);
     for (std::size_t k = 0; k < rest.size(); ++k) {
       objects.push_back(
-          boxAround(cloud, rest[k], table_height, "beside_cylinder_" + std::to_string(c) + "_" + std::to_string(k)));
+          boxAround(cloud, rest[k], table_height, "beside_" + objects[d].name + "_" + std::to_string(k)));
     }
   }
   for (std::size_t k = 0; k < p.clusters.size(); ++k) {
-    if (std::find(p.cylinder_cluster.begin(), p.cylinder_cluster.end(), static_cast<int>(k)) ==
-        p.cylinder_cluster.end()) {
-      objects.push_back(boxAround(cloud, p.clusters[k], table_height, "cluster_" + std::to_string(k)));
-    }
+    if (!explained[k]) objects.push_back(boxAround(cloud, p.clusters[k], table_height, "cluster_" + std::to_string(k)));
   }
   return objects;
 }
 
-std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int cylinder) {
-  const perception::GraspPlan& plan = seen.grasps;
+std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int detection) {
   std::vector<planner::stages::GraspOption> out;
-  for (const perception::GraspCandidate& g : plan.candidates) {
-    if (g.cylinder != cylinder || out.size() >= kMaxGrasps) continue;
+  for (const perception::GraspCandidate& g : seen.grasps.candidates) {
+    if (g.object != detection || out.size() >= kMaxGrasps) continue;
     planner::stages::GraspOption o;
     o.X_W_TCP.translation() = g.position.cast<double>();
     o.X_W_TCP.linear() = g.orientation.cast<double>().toRotationMatrix();
     o.score = g.score;
-    o.width = 2.0 * seen.cylinders[static_cast<std::size_t>(cylinder)].radius;
+    o.width = g.object_width;
     out.push_back(o);
   }
   return out;
@@ -209,7 +266,7 @@ WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_r
                           double& colour_distance) {
   WorldModel m;
   m.objects = perceivedObjects(look.cloud, look.seen, table_height);
-  m.target = matchTarget(look.cloud, look.seen.cylinders, target_rgba, colour_distance);
+  m.target = matchTarget(look.cloud, look.seen.detections, target_rgba, colour_distance);
   if (m.target >= 0) m.grasps = graspsFor(look.seen, m.target);
   return m;
 }
@@ -225,40 +282,39 @@ WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const
   }
   m.target = target;
   const sim::ObjectInstance& truth = m.objects[static_cast<std::size_t>(target)];
-  if (truth.shape != sim::ShapeKind::kCylinder) return m;  // no grasp generator for boxes yet
-  perception::Cylinder c;
-  c.center = truth.X_WO.translation().cast<float>();
-  c.axis = truth.X_WO.linear().col(2).cast<float>();
-  c.radius = static_cast<float>(truth.radius);
-  c.height = static_cast<float>(truth.height);
-  c.confidence = 1.0f;
-  c.coverage = 1.0f;
+  perception::Detection d = asDetection(truth);
   perception::PointCloud cloud = cloudOf(frame);
   sim::removeRobotPoints(frame, cloud.points);
+  std::vector<int>& inliers = d.shape == perception::Shape::kCylinder ? d.cylinder.inliers : d.box.inliers;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    const Eigen::Vector3f d = cloud.points[i] - c.center;
-    if (!d.allFinite()) continue;
-    const float along = d.dot(c.axis);
-    if ((d - along * c.axis).norm() <= c.radius + kSurfaceBand && std::abs(along) <= 0.5f * c.height + kSurfaceBand) {
-      c.inliers.push_back(static_cast<int>(i));
-    }
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!p.allFinite()) continue;
+    if (d.signedDistance(p) <= kSurfaceBand) inliers.push_back(static_cast<int>(i));
   }
   const perception::PipelineOptions options = worldFrameOptions(table, frame.X_WC);
   perception::PerceptionResult seen;
-  perception::addCylinderGrasps(cloud, c, 0, c.inliers, options.viewpoint, options.grasps, seen.grasps);
+  perception::addGrasps(cloud, d, 0, d.inliers(), options.viewpoint, options.grasps, seen.grasps);
   perception::sortCandidates(seen.grasps);
-  seen.cylinders.push_back(std::move(c));
+  seen.detections.push_back(std::move(d));
   m.grasps = graspsFor(seen, 0);
   return m;
 }
 
 nlohmann::json gtErrorJson(const GroundTruthError& e) {
-  nlohmann::json j = {{"object", e.object}, {"detected", e.detected}};
+  nlohmann::json j = {{"object", e.object},
+                      {"shape", e.shape == sim::ShapeKind::kCylinder ? "cylinder" : "box"},
+                      {"detected", e.detected}};
   if (!e.detected) return j;
-  j["cylinder"] = e.cylinder;
-  j["radius_err_m"] = e.radius_err_m;
-  j["axis_err_deg"] = e.axis_err_deg;
+  j["detection"] = e.detection;
+  j["shape_ok"] = e.shape_ok;
   j["center_err_m"] = e.center_err_m;
+  if (!e.shape_ok) return j;
+  if (e.shape == sim::ShapeKind::kCylinder) {
+    j["radius_err_m"] = e.radius_err_m;
+  } else {
+    j["size_err_m"] = e.size_err_m;
+  }
+  j["axis_err_deg"] = e.axis_err_deg;
   return j;
 }
 
@@ -319,16 +375,14 @@ PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
   run.cloud = std::move(first.cloud);
   run.options = first.options;
   run.result = std::move(first.seen);
-  run.gt_errors = groundTruthErrors(instance, run.result.cylinders);
+  run.gt_errors = groundTruthErrors(instance, run.result.detections);
   return run;
 }
 
 std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
-                                                const std::vector<Cylinder>& cylinders) {
+                                                const std::vector<perception::Detection>& detections) {
   std::vector<GroundTruthError> errors;
-  for (const sim::ObjectInstance& object : instance.objects) {
-    if (object.shape == sim::ShapeKind::kCylinder) errors.push_back(errorOf(object, cylinders));
-  }
+  for (const sim::ObjectInstance& object : instance.objects) errors.push_back(errorOf(object, detections));
   return errors;
 }
 
@@ -337,8 +391,8 @@ nlohmann::json toJson(const PerceiveRun& run) {
   j["input"] = run.input;
   j["seed"] = run.seed;
   j["frame"] = run.frame ? "world" : "camera";
-  j["cylinders"] = nlohmann::json::array();
-  for (const Cylinder& c : run.result.cylinders) j["cylinders"].push_back(cylinderJson(c));
+  j["detections"] = nlohmann::json::array();
+  for (const perception::Detection& d : run.result.detections) j["detections"].push_back(detectionJson(d));
   j["grasps"] = nlohmann::json::array();
   for (const GraspCandidate& g : run.result.grasps.candidates) j["grasps"].push_back(graspJson(g));
   j["notes"] = run.result.notes;

@@ -21,13 +21,19 @@
 
 namespace graspsim::runner {
 
-// How well one true cylinder object was found: errors against the nearest detected cylinder.
+// How well one true object was found: errors against the nearest detection.
 struct GroundTruthError {
   std::string object;       // the scenario object's name
-  bool detected = false;    // a detected centre lies within the true radius of the true centre
-  int cylinder = -1;        // index of the matched detection, when detected
-  double radius_err_m = 0;  // detected - true
-  double axis_err_deg = 0;  // angle between the axes, sign ignored
+  sim::ShapeKind shape = sim::ShapeKind::kCylinder;  // the true shape
+  bool detected = false;    // a detected centre lies within the true footprint radius of the true centre
+  int detection = -1;       // index of the matched detection, when detected
+  bool shape_ok = false;    // the detection has the true shape
+  double radius_err_m = 0;  // cylinders detected as cylinders: detected - true
+  // Boxes detected as boxes: the largest |detected - true| extent, axes matched by the yaw.
+  double size_err_m = 0;
+  // Cylinders: angle between the axes, sign ignored. Boxes: the angle between the nearest
+  // axes (yaw error modulo 90 degrees, tilt included).
+  double axis_err_deg = 0;
   double center_err_m = 0;  // distance between the centres (middle of the height)
 };
 
@@ -39,7 +45,7 @@ struct PerceiveRun {
   perception::PerceptionResult result;
   std::optional<sim::RgbdFrame> frame;      // scenario input: the rendered image
   std::optional<double> render_ms;          // scenario input: rendering
-  std::vector<GroundTruthError> gt_errors;  // scenario input: one per true cylinder object
+  std::vector<GroundTruthError> gt_errors;  // scenario input: one per true object
 };
 
 // The organized, coloured cloud of a frame, in the world frame.
@@ -61,15 +67,15 @@ PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input
 // when the scenario has no camera.
 PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed);
 
-// Each true cylinder of the instance matched to its nearest detected cylinder.
+// Each true object of the instance matched to its nearest detection.
 std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
-                                                const std::vector<perception::Cylinder>& cylinders);
+                                                const std::vector<perception::Detection>& detections);
 
-// One error as JSON: object, detected, and when detected the cylinder and the errors.
+// One error as JSON: object, shape, detected, and when detected the detection and the errors.
 nlohmann::json gtErrorJson(const GroundTruthError& error);
 
-// perception.json content: cylinders, grasps (best first), timings_ms, and gt_errors for a
-// scenario.
+// perception.json content: detections, grasps (best first), notes, timings_ms, and gt_errors
+// for a scenario.
 nlohmann::json toJson(const PerceiveRun& run);
 
 // One look at the scene: a frame's cloud without the robot's own points (at the world's joint
@@ -83,21 +89,21 @@ struct Look {
 };
 Look look(const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed, int look);
 
-// The detected cylinder that is the target: the one whose points have the target's colour
-// (chromaticity, which shading scales away), with its colour distance; -1 when none is within
-// 0.12 or the cloud has no colour.
-int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Cylinder>& cylinders,
+// The detection that is the target: the one whose points have the target's colour
+// (sim/colour.h: shading, highlights and a clipped channel aside), with its colour distance;
+// -1 when none is within sim::kMaxSameColourDistance or the cloud has no colour.
+int matchTarget(const perception::PointCloud& cloud, const std::vector<perception::Detection>& detections,
                 const std::array<float, 4>& rgba, double& distance);
 
-// What the planner knows: each detected cylinder, every other cluster as the box that bounds
-// it, and what a cylinder's cluster holds beside the cylinder as a box too. Names are the
-// detections', never the scenario's; object i < cylinders.size() is cylinder i.
+// What the planner knows: each detection (a cylinder or a box), every cluster without one as
+// the box that bounds it, and what a detection's cluster holds beside it as a box too. Names
+// are the detections', never the scenario's; object i < detections.size() is detection i.
 std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
                                                   const perception::PerceptionResult& seen, double table_height);
 
 // The target's grasp candidates (at most 24), best first; the width between the pads once
-// closed is the detected diameter.
-std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int cylinder);
+// closed is the detected object's width across the closing direction.
+std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int detection);
 
 // What the planner is told about the world, by perception or by the truth: the objects
 // (obstacles and the target), which one is the target, and the target's grasp options.
@@ -113,8 +119,8 @@ WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_r
                           double& colour_distance);
 
 // The oracle's world model: the true objects where they are now and the true target, with grasp
-// candidates generated on the true cylinder exactly as perception generates them on a detected
-// one (same candidates, clearance test and score; the cloud of `frame` without the robot's
+// candidates generated on the true cylinder or box exactly as perception generates them on a
+// detected one (same candidates, clearance test and score; the cloud of `frame` without the robot's
 // points gives the neighbours the fingers must miss). The same stage machine then plans and
 // executes: the oracle differs from perception only in what it is told.
 WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, int target);

@@ -109,10 +109,10 @@ nlohmann::json perceptionRecord(const Look& looked, const WorldModel& model, dou
   for (std::size_t i = 0; i < now_true.objects.size(); ++i)
     now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
   nlohmann::json errors = nlohmann::json::array();
-  for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.cylinders)) errors.push_back(gtErrorJson(e));
+  for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.detections)) errors.push_back(gtErrorJson(e));
   return {{"world_model", "perception"},
           {"robot_points_removed", looked.robot_points_removed},
-          {"cylinders", looked.seen.cylinders.size()},
+          {"detections", looked.seen.detections.size()},
           {"clusters", looked.seen.clusters.size()},
           {"target_detection", model.target},
           {"target_colour_distance", colour_distance},
@@ -218,9 +218,9 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       result.perception = perceptionRecord(looked, model, colour_distance, world);
       if (model.target < 0) {
         endAttempt(FailureCause{FailureReason::kNoTargetDetected, "perceive",
-                                looked.seen.cylinders.empty()
-                                    ? "no cylinder detected"
-                                    : "no detected cylinder has the colour of '" + sc.task.target + "'"});
+                                looked.seen.detections.empty()
+                                    ? "no object detected"
+                                    : "no detected object has the colour of '" + sc.task.target + "'"});
         result.timings_ms["perceive"] += msSince(t);
         if (attempt == sc.task.retries) break;
         continue;  // look again: a new capture (new sensor noise) and a new RANSAC seed may find it

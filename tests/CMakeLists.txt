@@ -55,6 +55,7 @@ graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS 
 graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_cylinder_test SOURCES perception/cylinder_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_box_test SOURCES perception/box_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
 graspsim_add_test(runner_episode_test SOURCES runner/episode_test.cc LIBS graspsim_runner)

@@ -35,7 +35,7 @@ int batchCommand(const BatchArgs& args) {
   }
   batch::BatchInputs inputs;
   try {
-    inputs = batch::loadBatchInputs(args.inputs, args.seeds);
+    inputs = batch::loadBatchInputs(args.inputs, args.seeds, !args.oracle);
   } catch (const batch::BatchInputError& e) {
     errors.insert(errors.end(), e.errors().begin(), e.errors().end());
   }

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/scenario.h"
 
@@ -18,6 +19,14 @@ inline std::optional<sim::Scenario> loadScenarioOrReport(const std::string& path
     for (const std::string& err : e.errors()) std::cerr << err << "\n";
     return std::nullopt;
   }
+}
+
+// Prints why perception could not find the scenario's target (sim::targetPerceptionErrors) to
+// stderr; true when there is a reason (the caller exits with 2).
+inline bool reportPerceptionErrors(const sim::Scenario& scenario) {
+  const std::vector<std::string> errors = sim::targetPerceptionErrors(scenario);
+  for (const std::string& err : errors) std::cerr << err << "\n";
+  return !errors.empty();
 }
 
 }  // namespace graspsim::runner

@@ -240,6 +240,7 @@ int run(const RunArgs& args) {
   const std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
   if (!loaded) return kExitBadInput;
   const sim::Scenario& scenario = *loaded;
+  if (!args.oracle && runner::reportPerceptionErrors(scenario)) return kExitBadInput;
   const uint64_t seed = args.seed.value_or(scenario.seed);
   const fs::path dir(args.out);
   const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
@@ -351,7 +352,7 @@ int main(int argc, char** argv) {
 
   runner::PerceiveArgs perceive_args;
   CLI::App* perceive_cmd = app.add_subcommand(
-      "perceive", "Find cylinders and grasps in a point cloud or in a scenario's rendered camera.\n"
+      "perceive", "Find objects (cylinders, boxes) and grasps in a point cloud or in a scenario's rendered camera.\n"
                   "INPUT is a .pcd/.ply cloud in the camera frame, or a scenario .yaml whose first\n"
                   "camera renders the sampled scene (world frame, scored against the true objects).\n"
                   "Writes DIR/perception.json, and DIR/overlay.png for a scenario.\n"

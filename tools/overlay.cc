@@ -11,7 +11,6 @@
 namespace graspsim::runner {
 namespace {
 
-using perception::Cylinder;
 using perception::GraspCandidate;
 
 const std::array<cv::Scalar, 6> kPalette = {cv::Scalar(0, 255, 255), cv::Scalar(255, 0, 255), cv::Scalar(255, 255, 0),
@@ -32,9 +31,22 @@ void drawSegment(cv::Mat& image, const sim::RgbdFrame& f, const Eigen::Vector3f&
   if (pa && pb) cv::line(image, *pa, *pb, color, thickness, cv::LINE_AA);
 }
 
+// The twelve edges of a box.
+void drawBox(cv::Mat& image, const sim::RgbdFrame& f, const perception::Box& box, const cv::Scalar& color) {
+  const auto corner = [&](int k) {
+    const Eigen::Vector3f sign(k & 1 ? 0.5f : -0.5f, k & 2 ? 0.5f : -0.5f, k & 4 ? 0.5f : -0.5f);
+    return Eigen::Vector3f(box.center + box.axes * sign.cwiseProduct(box.size));
+  };
+  for (int k = 0; k < 8; ++k) {
+    for (int bit : {1, 2, 4}) {
+      if (!(k & bit)) drawSegment(image, f, corner(k), corner(k | bit), color, 1);
+    }
+  }
+}
+
 // Inliers are cloud indices of the organized cloud, i.e. pixel indices.
-void tintInliers(cv::Mat& image, const Cylinder& c, const cv::Scalar& color) {
-  for (int i : c.inliers) {
+void tintInliers(cv::Mat& image, const std::vector<int>& inliers, const cv::Scalar& color) {
+  for (int i : inliers) {
     cv::Vec3b& px = image.at<cv::Vec3b>(i / image.cols, i % image.cols);
     for (int ch = 0; ch < 3; ++ch) px[ch] = cv::saturate_cast<uint8_t>(0.4 * px[ch] + 0.6 * color[ch]);
   }
@@ -54,16 +66,20 @@ cv::Mat overlayImage(const sim::RgbdFrame& f, const perception::PerceptionResult
   cv::Mat rgb(f.intrinsics.height, f.intrinsics.width, CV_8UC3, const_cast<uint8_t*>(f.rgb.data())), image;
   cv::cvtColor(rgb, image, cv::COLOR_RGB2BGR);
   if (seen == nullptr) return image;
-  const std::vector<Cylinder>& cylinders = seen->cylinders;
-  for (size_t c = 0; c < cylinders.size(); ++c) {
-    const cv::Scalar& color = kPalette[c % kPalette.size()];
-    tintInliers(image, cylinders[c], color);
-    const Eigen::Vector3f half_axis = 0.5f * cylinders[c].height * cylinders[c].axis;
-    drawSegment(image, f, cylinders[c].center - half_axis, cylinders[c].center + half_axis, color, 2);
+  for (size_t d = 0; d < seen->detections.size(); ++d) {
+    const perception::Detection& object = seen->detections[d];
+    const cv::Scalar& color = kPalette[d % kPalette.size()];
+    tintInliers(image, object.inliers(), color);
+    if (object.shape == perception::Shape::kBox) {
+      drawBox(image, f, object.box, color);
+    } else {
+      const Eigen::Vector3f half_axis = 0.5f * object.cylinder.height * object.cylinder.axis;
+      drawSegment(image, f, object.cylinder.center - half_axis, object.cylinder.center + half_axis, color, 2);
+    }
   }
   const std::vector<GraspCandidate>& grasps = seen->grasps.candidates;
   for (size_t g = 0; g < std::min(grasps.size(), size_t(std::max(0, max_grasps))); ++g) {
-    drawGrasp(image, f, grasps[g], kPalette[size_t(grasps[g].cylinder) % kPalette.size()]);
+    drawGrasp(image, f, grasps[g], kPalette[size_t(grasps[g].object) % kPalette.size()]);
   }
   return image;
 }

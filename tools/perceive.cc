@@ -23,7 +23,6 @@ namespace graspsim::runner {
 namespace {
 
 namespace fs = std::filesystem;
-using perception::Cylinder;
 using perception::GraspCandidate;
 
 constexpr int kExitRan = 0, kExitBadInput = 2;
@@ -43,24 +42,43 @@ void writeJson(const nlohmann::json& j, const fs::path& file) {
 }
 
 void printSummary(const PerceiveRun& run, const fs::path& json_file) {
-  const std::vector<Cylinder>& cylinders = run.result.cylinders;
-  for (size_t c = 0; c < cylinders.size(); ++c) {
-    const Cylinder& y = cylinders[c];
-    std::cout << fmt::format(
-        "cylinder {}: centre ({:.4f}, {:.4f}, {:.4f}) m, axis ({:.3f}, {:.3f}, {:.3f}), radius {:.2f} mm, "
-        "height {:.1f} mm, {} inliers, confidence {:.2f}\n",
-        c, y.center.x(), y.center.y(), y.center.z(), y.axis.x(), y.axis.y(), y.axis.z(), y.radius * 1000,
-        y.height * 1000, y.inliers.size(), y.confidence);
+  const std::vector<perception::Detection>& detections = run.result.detections;
+  for (size_t c = 0; c < detections.size(); ++c) {
+    const perception::Detection& d = detections[c];
+    const Eigen::Vector3f& p = d.center();
+    if (d.shape == perception::Shape::kCylinder) {
+      const perception::Cylinder& y = d.cylinder;
+      std::cout << fmt::format(
+          "object {}: cylinder ({}), centre ({:.4f}, {:.4f}, {:.4f}) m, axis ({:.3f}, {:.3f}, {:.3f}), radius "
+          "{:.2f} mm, height {:.1f} mm, {} inliers, confidence {:.2f}\n",
+          c, d.model, p.x(), p.y(), p.z(), y.axis.x(), y.axis.y(), y.axis.z(), y.radius * 1000, y.height * 1000,
+          y.inliers.size(), y.confidence);
+    } else {
+      const perception::Box& b = d.box;
+      std::cout << fmt::format(
+          "object {}: box ({}), centre ({:.4f}, {:.4f}, {:.4f}) m, x axis ({:.3f}, {:.3f}, {:.3f}), size {:.1f} x "
+          "{:.1f} x {:.1f} mm, {} inliers, confidence {:.2f}\n",
+          c, d.model, p.x(), p.y(), p.z(), b.axes(0, 0), b.axes(1, 0), b.axes(2, 0), b.size.x() * 1000,
+          b.size.y() * 1000, b.size.z() * 1000, b.inliers.size(), b.confidence);
+    }
   }
   for (const GroundTruthError& e : run.gt_errors) {
     if (!e.detected) {
       std::cout << fmt::format("object {}: not detected\n", e.object);
       continue;
     }
-    std::cout << fmt::format("object {}: cylinder {}, radius error {:+.2f} mm, axis {:.2f} deg, centre {:.2f} mm\n",
-                             e.object, e.cylinder, e.radius_err_m * 1000, e.axis_err_deg, e.center_err_m * 1000);
+    if (!e.shape_ok) {
+      std::cout << fmt::format("truth {}: detection {} has the wrong shape, centre {:.2f} mm off\n", e.object,
+                               e.detection, e.center_err_m * 1000);
+    } else if (e.shape == sim::ShapeKind::kCylinder) {
+      std::cout << fmt::format("truth {}: object {}, radius error {:+.2f} mm, axis {:.2f} deg, centre {:.2f} mm\n",
+                               e.object, e.detection, e.radius_err_m * 1000, e.axis_err_deg, e.center_err_m * 1000);
+    } else {
+      std::cout << fmt::format("truth {}: object {}, size error {:.2f} mm, axes {:.2f} deg, centre {:.2f} mm\n",
+                               e.object, e.detection, e.size_err_m * 1000, e.axis_err_deg, e.center_err_m * 1000);
+    }
   }
-  std::cout << fmt::format("{}: {} cylinders, {} grasps, pipeline {:.1f} ms -> {}\n", run.input, cylinders.size(),
+  std::cout << fmt::format("{}: {} objects, {} grasps, pipeline {:.1f} ms -> {}\n", run.input, detections.size(),
                            run.result.grasps.candidates.size(), run.result.timings.total, json_file.string());
 }
 
@@ -81,6 +99,7 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
     const std::optional<sim::Scenario> loaded = loadScenarioOrReport(args.input);
     if (!loaded) return std::nullopt;
     const sim::Scenario& scenario = *loaded;
+    if (reportPerceptionErrors(scenario)) return std::nullopt;
     try {
       return perceiveScenario(scenario, args.seed.value_or(scenario.seed));
     } catch (const sim::SampleError& e) {

@@ -219,7 +219,7 @@ def ply():
             "property list uchar int v\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
             "end_header\n")
     put(p + "fuzz_empty_element_huge.ply", ehdr.encode() + bytes([0, 0]) + struct.pack("<3f", 1, 2, 3), "perceive", 0,
-        "0 cylinders")
+        "0 objects")
     put(p + "binary_faces_first_huge.ply", fhdr.encode() + bytes(16), "perceive", 2,
         "element 'face' declares 100000000 records, more than the file's")
 

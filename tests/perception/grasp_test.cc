@@ -36,7 +36,7 @@ TEST(Grasp, UprightCylinderBestCandidateOnAxisAndFingersClearOfTable) {
   spec.height = 0.12;
   spec.base = Eigen::Vector3d(-0.02, 0.03, 0);
   const PerceptionResult r = perceive(spec);
-  ASSERT_EQ(r.cylinders.size(), 1u);
+  ASSERT_EQ(r.detections.size(), 1u);
   ASSERT_FALSE(r.grasps.candidates.empty());
   const GripperSpec gripper;
   const GraspCandidate& best = r.grasps.candidates.front();
@@ -70,7 +70,7 @@ TEST(Grasp, ShortCylinderKeepsFingersAboveTheTable) {
   spec.radius = 0.03;
   spec.height = 0.045;  // shorter than the 5 cm default TCP depth: the TCP must be clamped
   const PerceptionResult r = perceive(spec);
-  ASSERT_EQ(r.cylinders.size(), 1u);
+  ASSERT_EQ(r.detections.size(), 1u);
   ASSERT_FALSE(r.grasps.candidates.empty());
   for (const GraspCandidate& g : r.grasps.candidates) EXPECT_GT(lowestFingerZ(g, GripperSpec{}), 0.0f);
 }
@@ -80,8 +80,8 @@ TEST(Grasp, WideCylinderIsRejectedForTheStroke) {
   spec.radius = 0.06;
   spec.height = 0.1;
   const PerceptionResult r = perceive(spec);
-  ASSERT_EQ(r.cylinders.size(), 1u);
-  EXPECT_NEAR(r.cylinders[0].radius, 0.06, 0.002);
+  ASSERT_EQ(r.detections.size(), 1u);
+  EXPECT_NEAR(r.detections[0].cylinder.radius, 0.06, 0.002);
   EXPECT_TRUE(r.grasps.candidates.empty());
   ASSERT_EQ(r.grasps.rejections.size(), 1u);
   EXPECT_NE(r.grasps.rejections[0].find("exceeds the gripper stroke 85.0 mm"), std::string::npos)
@@ -93,7 +93,7 @@ TEST(Grasp, CylinderNearTheStrokeIsApproachedFullyOpen) {
   spec.radius = 0.0405;  // 81 mm: less than the 6 mm clearance left, more than the 3 mm minimum
   spec.height = 0.12;
   const PerceptionResult r = perceive(spec);
-  ASSERT_EQ(r.cylinders.size(), 1u);
+  ASSERT_EQ(r.detections.size(), 1u);
   ASSERT_FALSE(r.grasps.candidates.empty()) << (r.grasps.rejections.empty() ? "" : r.grasps.rejections[0]);
   for (const GraspCandidate& g : r.grasps.candidates) EXPECT_FLOAT_EQ(g.width, GripperSpec{}.max_stroke);
   spec.radius = 0.042;  // 84 mm + 3 mm > 85 mm
@@ -103,7 +103,7 @@ TEST(Grasp, CylinderNearTheStrokeIsApproachedFullyOpen) {
 
 TEST(Grasp, TemporalFilterBlendsMatchingCandidates) {
   GraspCandidate previous;
-  previous.cylinder = 0;
+  previous.object = 0;
   previous.position = Eigen::Vector3f(0, 0, 0);
   previous.score = 1.0f;
   GraspCandidate current = previous;

@@ -24,8 +24,8 @@ TEST(Pipeline, RealMugMatchesPclReference) {
   ASSERT_TRUE(r.plane);
   EXPECT_LT(angleDeg(r.plane->normal, Eigen::Vector3f(0.016223f, -0.83761f, -0.546028f)), 2.0);
   EXPECT_NEAR(r.plane->d, 0.528923, 0.005);
-  ASSERT_EQ(r.cylinders.size(), 1u);
-  const Cylinder& mug = r.cylinders[0];
+  ASSERT_EQ(r.detections.size(), 1u);
+  const Cylinder& mug = r.detections[0].cylinder;
   EXPECT_NEAR(mug.radius, 0.0387646, 0.0015);
   EXPECT_LT(angleDeg(mug.axis, Eigen::Vector3f(0.0229f, -0.8367f, -0.5471f)), 3.0);
   // PCL's axis passes through (0.0519707, 0.172656, 0.834861); ours must pass within 3 mm.
@@ -44,13 +44,13 @@ TEST(Pipeline, SameSeedTwiceGivesIdenticalOutput) {
   std::mt19937_64 rng_a(99), rng_b(99);
   const PerceptionResult a = runPipeline(scene.cloud, options, rng_a);
   const PerceptionResult b = runPipeline(scene.cloud, options, rng_b);
-  ASSERT_EQ(a.cylinders.size(), 1u);
-  ASSERT_EQ(b.cylinders.size(), 1u);
+  ASSERT_EQ(a.detections.size(), 1u);
+  ASSERT_EQ(b.detections.size(), 1u);
   EXPECT_EQ(a.plane->inliers, b.plane->inliers);
   EXPECT_EQ(a.clusters, b.clusters);
-  EXPECT_EQ(a.cylinders[0].axis, b.cylinders[0].axis);
-  EXPECT_EQ(a.cylinders[0].center, b.cylinders[0].center);
-  EXPECT_EQ(a.cylinders[0].radius, b.cylinders[0].radius);
+  EXPECT_EQ(a.detections[0].cylinder.axis, b.detections[0].cylinder.axis);
+  EXPECT_EQ(a.detections[0].cylinder.center, b.detections[0].cylinder.center);
+  EXPECT_EQ(a.detections[0].cylinder.radius, b.detections[0].cylinder.radius);
   ASSERT_EQ(a.grasps.candidates.size(), b.grasps.candidates.size());
   for (size_t i = 0; i < a.grasps.candidates.size(); ++i) {
     EXPECT_EQ(a.grasps.candidates[i].position, b.grasps.candidates[i].position);
@@ -58,7 +58,7 @@ TEST(Pipeline, SameSeedTwiceGivesIdenticalOutput) {
     EXPECT_EQ(a.grasps.candidates[i].score, b.grasps.candidates[i].score);
   }
   // The bottom was snapped to the table: centre at half the true height.
-  EXPECT_NEAR(a.cylinders[0].center.z(), spec.height / 2, 0.003);
+  EXPECT_NEAR(a.detections[0].cylinder.center.z(), spec.height / 2, 0.003);
 }
 
 // A cylinder hanging 10 cm above the table (like a robot link reaching into the working volume)
@@ -73,7 +73,7 @@ TEST(Pipeline, FloatingCylinderIsNotAnObjectOnTheTable) {
   options.crop = Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, -0.1f), Eigen::Vector3f(1, 1, 1));
   std::mt19937_64 rng(1);
   const PerceptionResult r = runPipeline(scene.cloud, options, rng);
-  EXPECT_TRUE(r.cylinders.empty());
+  EXPECT_TRUE(r.detections.empty());
   ASSERT_FALSE(r.notes.empty());
   EXPECT_NE(r.notes[0].find("not standing on it"), std::string::npos) << r.notes[0];
 }

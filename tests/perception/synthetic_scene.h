@@ -1,7 +1,8 @@
-// Ray-cast RGB-D view of an upright cylinder standing on a finite table, with depth noise and
+// Ray-cast RGB-D view of an upright cylinder or box standing on a finite table, with depth noise and
 // outliers, for perception tests. World frame: table top z = 0, z up.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -12,8 +13,12 @@
 namespace graspsim::perception::testing {
 
 struct SceneSpec {
-  double radius = 0.04, height = 0.12;           // m
-  Eigen::Vector3d base = Eigen::Vector3d::Zero();  // centre of the cylinder's bottom disk
+  bool box = false;                               // a box of box_size (x, y) instead of the cylinder
+  bool sphere = false;                            // a ball of `radius` resting on the table instead
+  double radius = 0.04, height = 0.12;           // m; height is the box's too
+  Eigen::Vector2d box_size = Eigen::Vector2d(0.06, 0.09);  // m, along its yawed x and y
+  double yaw = 0.0;                               // rad, of the box about z
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();  // centre of the object's bottom face
   Eigen::Vector3d camera = Eigen::Vector3d(0.05, -0.55, 0.45);
   Eigen::Vector3d look_at = Eigen::Vector3d(0, 0, 0.06);
   double depth_noise = 0.001;     // m, Gaussian sigma along the ray
@@ -37,8 +42,29 @@ inline Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3
   return X;
 }
 
-// Smallest ray parameter t > 0 hitting the table (|x| <= 0.5, -0.4 <= y <= 0.6), the cylinder's
-// side or its top disk; the ray is o + t d with d's optical z = 1, so t is the depth.
+// Entry parameter of the ray o + t d into the box (slabs in its frame), nullopt on a miss.
+inline std::optional<double> castBox(const SceneSpec& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d half(s.box_size.x() / 2, s.box_size.y() / 2, s.height / 2);
+  const Eigen::Vector3d centre = s.base + Eigen::Vector3d(0, 0, s.height / 2);
+  const Eigen::Vector3d ol = R.transpose() * (o - centre), dl = R.transpose() * d;
+  double t_in = -INFINITY, t_out = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(dl[a]) < 1e-12) {
+      if (std::abs(ol[a]) > half[a]) return std::nullopt;
+      continue;
+    }
+    const double t1 = (-half[a] - ol[a]) / dl[a], t2 = (half[a] - ol[a]) / dl[a];
+    t_in = std::max(t_in, std::min(t1, t2));
+    t_out = std::min(t_out, std::max(t1, t2));
+  }
+  if (t_in > t_out || t_out < 0) return std::nullopt;
+  return t_in;
+}
+
+// Smallest ray parameter t > 0 hitting the table (|x| <= 0.5, -0.4 <= y <= 0.6), the object (the
+// cylinder's side or its top disk, or the box); the ray is o + t d with d's optical z = 1, so t
+// is the depth.
 inline std::optional<double> castRay(const SceneSpec& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
   std::optional<double> best;
   auto offer = [&](double t) {
@@ -48,6 +74,16 @@ inline std::optional<double> castRay(const SceneSpec& s, const Eigen::Vector3d& 
     const double t = -o.z() / d.z();
     const Eigen::Vector3d p = o + t * d;
     if (std::abs(p.x()) <= 0.5 && p.y() >= -0.4 && p.y() <= 0.6) offer(t);
+  }
+  if (s.box) {
+    if (const std::optional<double> t = castBox(s, o, d)) offer(*t);
+    return best;
+  }
+  if (s.sphere) {
+    const Eigen::Vector3d oc = o - (s.base + Eigen::Vector3d(0, 0, s.radius));
+    const double a = d.squaredNorm(), b = 2 * oc.dot(d), c = oc.squaredNorm() - s.radius * s.radius;
+    if (const double disc = b * b - 4 * a * c; disc >= 0) offer((-b - std::sqrt(disc)) / (2 * a));
+    return best;
   }
   const Eigen::Vector2d oc = (o - s.base).head<2>(), dxy = d.head<2>();
   const double a = dxy.squaredNorm(), b = 2 * oc.dot(dxy), c = oc.squaredNorm() - s.radius * s.radius;

@@ -482,6 +482,43 @@ TEST_F(ScenarioFileTest, UnknownTaskTypeListsTheValidOnes) {
                "custom"));
 }
 
+// A target perception cannot find is refused before any episode: too flat to stand out of the
+// table cut, coloured like another object, or able to stand outside the camera's view.
+TEST_F(ScenarioFileTest, ATargetPerceptionCannotFindIsRefused) {
+  // The episodes that perceive check it (the oracle needs none of it): the file itself is valid.
+  const auto errorsOf = [&](const std::string& text) {
+    std::vector<std::string> errors = this->errorsOf(text);
+    if (errors.empty()) errors = targetPerceptionErrors(parseScenario(text, file()));
+    return errors;
+  };
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("    height: 0.1\n", "    height: 0.02\n")), "9:5",
+                           {"the target 'can' may be 20 mm tall", "15 mm of the table top"}));
+  // A second object of the target's colour at another brightness.
+  const std::string twin = edited("task:\n",
+                                  "  - {name: twin, shape: box, size: [0.05, 0.05, 0.1], mass: 0.3, position: [0.2, 0.3],\n"
+                                  "     color: [0.5, 0.125, 0.125, 1]}\n"
+                                  "task:\n");
+  EXPECT_TRUE(hasErrorWith(errorsOf(twin), "9:5", {"the target 'can' has nearly the colour of object 'twin'"}));
+  std::string green = twin;
+  green.replace(green.find("[0.5, 0.125, 0.125, 1]"), 22, "[0.2, 0.7, 0.3, 1]    ");
+  EXPECT_TRUE(errorsOf(green).empty()) << joined(errorsOf(green));
+
+  const std::string camera = "cameras:\n"          // 18
+                             "  - name: side\n"    // 19
+                             "    resolution: [640, 480]\n"
+                             "    fovy_deg: 58\n"
+                             "    position: [0.5, -1.0, 0.4]\n"
+                             "    look_at: [0.5, 0.0, 0.1]\n";
+  EXPECT_TRUE(errorsOf(std::string(kValid) + camera).empty()) << joined(errorsOf(std::string(kValid) + camera));
+  std::string away = std::string(kValid) + camera;
+  away.replace(away.find("[0.5, 0.0, 0.1]"), 15, "[2.5, -1.0, 0.1]");
+  EXPECT_TRUE(hasErrorWith(errorsOf(away), "19:5", {"may stand outside the view of camera 'side'", "behind the camera"}));
+  std::string narrow = std::string(kValid) + camera;
+  narrow.replace(narrow.find("position: [0.5, 0.0]"), 20, "position: [{uniform: [0.1, 0.9]}, 0.0]");
+  narrow.replace(narrow.find("fovy_deg: 58"), 12, "fovy_deg: 20");
+  EXPECT_TRUE(hasErrorWith(errorsOf(narrow), "19:5", {"outside the view of camera 'side'", "projects to pixel"}));
+}
+
 TEST_F(ScenarioFileTest, TargetNamingNoObject) {
   const auto errors = errorsOf(edited("target: can", "target: cup"));
   ASSERT_EQ(errors.size(), 1u) << joined(errors);

@@ -101,17 +101,30 @@ TEST_F(CliTest, ObjectOffTheTableNamesFileLineAndKey) {
 
 // When nothing was planned, --explain gives the failure's layer, reason and stage instead.
 TEST_F(CliTest, ExplainWithoutAPlanGivesTheCause) {
-  // The camera looks away from the table.
-  const std::string path = edited("look_at: [0.45, 0.0, 0.0]", "look_at: [0.45, 3.0, 0.0]").first;
+  // A can wider than the gripper's stroke: perception finds it and rejects every grasp.
+  const std::string path = edited("radius: {uniform: [0.025, 0.040]}", "radius: 0.046").first;
   const CliRun r = runCli("run " + path + " --explain --out " + (dir_ / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("no task was planned: perception failure (no_target_detected) at 'perceive'"),
+  EXPECT_NE(r.output.find("no task was planned: grasp failure (no_grasp_candidate) at 'perceive'"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("exceeds the gripper stroke 85.0 mm"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readText(dir_ / "out" / "result.json"));
+  EXPECT_EQ(j["outcome"], "no_grasp");
+  EXPECT_EQ(j["failure"]["reason"], "no_grasp_candidate");
+}
+
+// A target the camera may not see is refused before the episode (exit 2, at the camera's line),
+// not run into a perception miss; the oracle, told the truth, needs no camera and runs.
+TEST_F(CliTest, ATargetOutOfViewIsRefusedBeforeTheEpisode) {
+  const std::string path = edited("look_at: [0.45, 0.0, 0.0]", "look_at: [0.45, 3.0, 0.0]").first;
+  const CliRun r = runCli("run " + path + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(":33:5: error: the target 'can' may stand outside the view of camera 'front'"),
             std::string::npos)
       << r.output;
-  const nlohmann::json j = nlohmann::json::parse(readText(dir_ / "out" / "result.json"));
-  EXPECT_EQ(j["outcome"], "perception_miss");
-  EXPECT_EQ(j["failure"]["layer"], "perception");
-  EXPECT_EQ(j["failure"]["reason"], "no_target_detected");
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "result.json"));
+  EXPECT_EQ(runCli("run " + path + " --oracle --out " + (dir_ / "oracle").string()).exit_code, 0);
+  EXPECT_EQ(runCli("perceive " + path + " --out " + (dir_ / "p").string()).exit_code, 2);
 }
 
 TEST_F(CliTest, RunWritesResultImagesAndCloud) {

@@ -27,11 +27,12 @@ void expectAccurate(const std::string& scenario_file, const Limits& limits) {
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PerceiveRun run = perceiveScenario(scenario, seed);
-    EXPECT_EQ(run.result.cylinders.size(), 3u);
+    EXPECT_EQ(run.result.detections.size(), 3u);
     ASSERT_EQ(run.gt_errors.size(), 3u);
     for (const GroundTruthError& e : run.gt_errors) {
       SCOPED_TRACE(e.object);
       ASSERT_TRUE(e.detected);
+      EXPECT_TRUE(e.shape_ok) << "a cylinder detected as a box";
       EXPECT_LT(std::abs(e.radius_err_m), limits.radius_m);
       EXPECT_LT(e.axis_err_deg, limits.axis_deg);
       EXPECT_LT(e.center_err_m, limits.center_m);
@@ -54,7 +55,7 @@ TEST(Perceive, RobotArmInViewIsNotMistakenForACylinder) {
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PerceiveRun run = perceiveScenario(scenario, seed);
-    EXPECT_EQ(run.result.cylinders.size(), 1u);
+    EXPECT_EQ(run.result.detections.size(), 1u);
     ASSERT_EQ(run.gt_errors.size(), 1u);
     EXPECT_TRUE(run.gt_errors[0].detected);
   }
@@ -70,23 +71,25 @@ TEST(Perceive, MissingObjectIsReportedUndetected) {
   perception::Cylinder elsewhere;
   elsewhere.center = instance.objects[0].X_WO.translation().cast<float>() + Eigen::Vector3f(0.05f, 0, 0);
   elsewhere.radius = 0.03f;
-  for (const GroundTruthError& e : groundTruthErrors(instance, {elsewhere})) EXPECT_FALSE(e.detected);
+  for (const GroundTruthError& e : groundTruthErrors(instance, {perception::Detection::of(elsewhere, "test")})) {
+    EXPECT_FALSE(e.detected);
+  }
   EXPECT_EQ(toJson(PerceiveRun{}).count("gt_errors"), 0u);  // a cloud file has no truth
 }
 
-TEST(Perceive, JsonHasCylindersGraspsTimingsAndTruth) {
+TEST(Perceive, JsonHasDetectionsGraspsTimingsAndTruth) {
   const PerceiveRun run = perceiveScenario(sim::loadScenario("scenarios/three_cylinders.yaml"), 2);
   const nlohmann::json j = toJson(run);
-  ASSERT_EQ(j["cylinders"].size(), run.result.cylinders.size());
-  for (const char* key : {"center", "axis", "radius", "height", "inliers", "confidence"}) {
-    EXPECT_TRUE(j["cylinders"][0].contains(key)) << key;
+  ASSERT_EQ(j["detections"].size(), run.result.detections.size());
+  for (const char* key : {"shape", "model", "center", "axis", "radius", "height", "inliers", "explained", "confidence"}) {
+    EXPECT_TRUE(j["detections"][0].contains(key)) << key;
   }
   ASSERT_FALSE(j["grasps"].empty());
   for (const char* key : {"position", "quaternion", "approach", "width", "score", "object"}) {
     EXPECT_TRUE(j["grasps"][0].contains(key)) << key;
   }
   EXPECT_EQ(j["grasps"][0]["quaternion"].size(), 4u);
-  for (const char* key : {"crop", "normals", "plane", "clusters", "cylinders", "grasps", "total"}) {
+  for (const char* key : {"crop", "normals", "plane", "clusters", "objects", "grasps", "total"}) {
     EXPECT_TRUE(j["timings_ms"].contains(key)) << key;
   }
   ASSERT_EQ(j["gt_errors"].size(), 3u);
@@ -129,8 +132,8 @@ TEST(PerceiveCli, RealMugCloud) {
   const Outcome outcome = runPerceive(kMugPcd, out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
   const nlohmann::json j = nlohmann::json::parse(readText(out / "perception.json"));
-  ASSERT_EQ(j["cylinders"].size(), 1u);
-  EXPECT_NEAR(j["cylinders"][0]["radius"].get<double>(), kMugRadiusPcl, 0.0015);
+  ASSERT_EQ(j["detections"].size(), 1u);
+  EXPECT_NEAR(j["detections"][0]["radius"].get<double>(), kMugRadiusPcl, 0.0015);
   EXPECT_FALSE(fs::exists(out / "overlay.png"));  // no image behind a cloud file
 }
 
