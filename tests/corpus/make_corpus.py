@@ -276,6 +276,12 @@ def scenarios():
     edit("camera_near_far", "near: 0.1", "near: 5.0", "near")
     edit("camera_noise_key", "noise: {depth_sigma: 0.0, dropout: 0.0}", "noise: {sigma: 0.0}", "unknown key")
     edit("camera_dropout_one", "dropout: 0.0}", "dropout: 1.0}", "dropout")
+    # Targets perception could not find: refused before the episode, never a perception miss.
+    edit("target_flat", "height: {uniform: [0.08, 0.15]}", "height: {uniform: [0.01, 0.15]}", "may be 10 mm tall")
+    edit("target_camera_away", "look_at: [0.45, 0.0, 0.0]", "look_at: [0.45, 3.0, 0.0]", "outside the view of camera 'front'")
+    edit("target_camera_narrow", "fovy_deg: 58", "fovy_deg: 5", "projects to pixel")
+    edit("target_colour_twin", "cameras:\n", "  - {name: twin, shape: box, size: [0.05, 0.05, 0.1], mass: 0.3, "
+         "position: [0.3, 0.4], color: [0.425, 0.125, 0.1, 1]}\ncameras:\n", "nearly the colour of object 'twin'")
     edit("task_type", "type: pick ", "type: grab ", "unknown task type 'grab'")
     edit("task_target", "target: can ", "target: cup ", "target")
     edit("task_retries_negative", "retries: 2 ", "retries: -1 ", "'task.retries'")
