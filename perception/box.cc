@@ -43,25 +43,12 @@ std::vector<Eigen::Vector2f> project(const std::vector<Eigen::Vector3f>& points,
   return out;
 }
 
-// The box's extent along an axis from the face inliers' coordinates, widened by half the
-// sampling pitch on each side: the outermost samples lie up to a pitch inside the edges.
+// The box's extent along an axis from the face inliers' coordinates, widened by a quarter of
+// the sampling pitch on each side: the outermost samples lie about that far inside the edges
+// (cylinderFromTop says how it was measured).
 std::pair<float, float> extent(const std::vector<float>& along, float pitch) {
   auto [lo, hi] = trimmedRange(along, 0.005f);
-  return {lo - 0.5f * pitch, hi + 0.5f * pitch};
-}
-
-void explain(const PointCloud& cloud, const std::vector<int>& cluster, float tolerance, Box& box) {
-  box.inliers.clear();
-  double sq = 0;
-  for (int i : cluster) {
-    const float d = std::abs(signedDistance(box, cloud.points[size_t(i)]));
-    if (d > tolerance) continue;
-    box.inliers.push_back(i);
-    sq += double(d) * d;
-  }
-  box.rms = box.inliers.empty() ? 0.0f : float(std::sqrt(sq / double(box.inliers.size())));
-  const float explained = cluster.empty() ? 0.0f : float(box.inliers.size()) / float(cluster.size());
-  box.confidence = std::clamp(explained * (1 - box.rms / tolerance), 0.0f, 1.0f);
+  return {lo - 0.25f * pitch, hi + 0.25f * pitch};
 }
 
 }  // namespace
@@ -149,14 +136,14 @@ std::optional<Box> boxFromFaces(const PointCloud& cloud, const std::vector<int>&
   const auto [y_lo, y_hi] = extent(ys, pitch);
   // Standing on the table: from it up to the top face, or to the highest side point.
   const float top = faces.top ? table.signedDistance(-faces.top->d * faces.top->normal)
-                              : trimmedRange(heights, 0.005f).second + 0.5f * pitch;
+                              : trimmedRange(heights, 0.005f).second + 0.25f * pitch;
   box.size = Eigen::Vector3f(x_hi - x_lo, y_hi - y_lo, top);
   if (box.size.minCoeff() < options.min_size) {
     why = "an extent under " + std::to_string(int(options.min_size * 1000)) + " mm was not observed (one face seen edge-on)";
     return std::nullopt;
   }
   box.center = pointAt(box.axes, table, {0.5f * (x_lo + x_hi), 0.5f * (y_lo + y_hi), 0.5f * top});
-  explain(cloud, cluster, options.surface_tolerance, box);
+  explainByDistance(cloud, cluster, options.surface_tolerance, box);
   return box;
 }
 

@@ -2,6 +2,8 @@
 // themselves (a standing object's top face is also what a camera above sees of a can).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <random>
 #include <string>
@@ -62,6 +64,24 @@ Box principalAxesBox(const PointCloud& cloud, const std::vector<int>& cluster, c
 
 // Signed distance from p to the box's surface (its faces, the bottom included): negative inside.
 float signedDistance(const Box& box, const Eigen::Vector3f& p);
+
+// Fills a model's inliers (the cluster points within `tolerance` of its surface), rms and
+// confidence (explained fraction x (1 - rms / tolerance)): how the models no RANSAC scored
+// (boxes, lids) are judged on their cluster. Model: Box or Cylinder (its signedDistance).
+template <typename Model>
+void explainByDistance(const PointCloud& cloud, const std::vector<int>& cluster, float tolerance, Model& model) {
+  model.inliers.clear();
+  double sq = 0;
+  for (int i : cluster) {
+    const float d = std::abs(signedDistance(model, cloud.points[size_t(i)]));
+    if (d > tolerance) continue;
+    model.inliers.push_back(i);
+    sq += double(d) * d;
+  }
+  model.rms = model.inliers.empty() ? 0.0f : float(std::sqrt(sq / double(model.inliers.size())));
+  const float explained = cluster.empty() ? 0.0f : float(model.inliers.size()) / float(cluster.size());
+  model.confidence = std::clamp(explained * (1 - model.rms / tolerance), 0.0f, 1.0f);
+}
 
 // Distance in the table plane from p to the boundary of the box's footprint.
 float footprintDistance(const Box& box, const Eigen::Vector3f& p);

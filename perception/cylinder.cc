@@ -242,7 +242,7 @@ std::optional<Cylinder> cylinderFromTop(const Plane& top, const std::vector<Eige
   if (!(height > 0)) return std::nullopt;
   Cylinder c;
   c.axis = up;
-  c.radius = circle->radius + 0.5f * pitch;
+  c.radius = circle->radius + 0.25f * pitch;
   c.height = height;
   c.center = circle->center.x() * u + circle->center.y() * v + (0.5f * height - table.d) * up;
   return c;

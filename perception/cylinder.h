@@ -48,8 +48,9 @@ std::optional<Cylinder> fitCylinder(const PointCloud& cloud, const std::vector<E
 
 // A cylinder standing on `table` from its top disc `top` (a face parallel to the table, as a
 // camera above sees a can): a circle fitted to the disc's outline (the convex hull of its
-// inliers, outlineOf in box.h), widened by half the sampling pitch, and the height of the disc
-// above the table. Inliers, rms and confidence are left for the caller, which judges the fit on
+// inliers, outlineOf in box.h), widened by a quarter of the sampling pitch (how far inside the
+// edge the outermost samples lie on average: half a pitch overshot by 0.66 mm on 100 lids,
+// bench/RESULTS.md), and the height of the disc above the table. Inliers, rms and confidence are left for the caller, which judges the fit on
 // the whole cluster. nullopt when the outline has no circle.
 std::optional<Cylinder> cylinderFromTop(const Plane& top, const std::vector<Eigen::Vector3f>& outline,
                                         const Plane& table);

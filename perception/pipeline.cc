@@ -95,22 +95,6 @@ float outlineRms(const std::vector<Eigen::Vector3f>& outline, const Detection& d
   return outline.empty() ? 0.0f : float(std::sqrt(sq / double(outline.size())));
 }
 
-// The cluster's points within the tolerance of a cylinder's closed surface, their RMS distance,
-// and a confidence from both, for a cylinder not found by the side fit.
-void explainCylinder(const PointCloud& cloud, const std::vector<int>& cluster, float tolerance, Cylinder& c) {
-  c.inliers.clear();
-  double sq = 0;
-  for (int i : cluster) {
-    const float d = std::abs(signedDistance(c, cloud.points[size_t(i)]));
-    if (d > tolerance) continue;
-    c.inliers.push_back(i);
-    sq += double(d) * d;
-  }
-  c.rms = c.inliers.empty() ? 0.0f : float(std::sqrt(sq / double(c.inliers.size())));
-  const float explained = cluster.empty() ? 0.0f : float(c.inliers.size()) / float(cluster.size());
-  c.confidence = std::clamp(explained * (1 - c.rms / tolerance), 0.0f, 1.0f);
-}
-
 // Table points inside the model's footprint shrunk by 5 mm: none when it stands there.
 int tableSeenUnder(const PointCloud& cloud, const Plane& table, const Detection& d) {
   constexpr float kMargin = 0.005f;
@@ -164,26 +148,24 @@ void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
   if (faces.top && (candidates.empty() || candidates.front().shape != Shape::kCylinder)) {
     std::optional<Cylinder> lid = cylinderFromTop(*faces.top, outline, table);
     if (lid && lid->radius >= options.cylinder.min_radius && lid->radius <= options.cylinder.max_radius) {
-      explainCylinder(cloud, cluster, tolerance, *lid);
+      explainByDistance(cloud, cluster, tolerance, *lid);
       candidates.push_back(Detection::of(std::move(*lid), "top disc"));
     }
   }
   // Models built from the table up stand on it by construction; what says they do not is the
-  // table seen where they stand (a link or a handle above it, seen from the side).
+  // table seen where they stand (a link or a handle above it, seen from the side). A side fit is
+  // judged by its own bottom.
   const bool reaches_down =
       lowestHeight(cloud, cluster, table) <= options.min_height_above_plane + options.snap_to_table;
-  if (options.upright_only && !reaches_down) {
-    std::erase_if(candidates, [&](const Detection& d) {
-      if (d.model == "side fit") return false;  // judged by its own bottom
-      const int seen = tableSeenUnder(cloud, table, d);
-      if (seen > kMaxTableUnder) {
-        why.push_back(std::string(toString(d.shape)) + " (" + d.model + "): the table is seen under it (" +
-                      std::to_string(seen) + " points): not standing on it");
-      }
-      return seen > kMaxTableUnder;
-    });
-  }
-  const bool standing = reaches_down || !candidates.empty();
+  const auto stands = [&](const Detection& d) {
+    if (reaches_down || !options.upright_only || d.model == "side fit") return true;
+    const int seen = tableSeenUnder(cloud, table, d);
+    if (seen <= kMaxTableUnder) return true;
+    why.push_back(std::string(toString(d.shape)) + " (" + d.model + "): the table is seen under it (" +
+                  std::to_string(seen) + " points): not standing on it");
+    return false;
+  };
+  std::erase_if(candidates, [&](const Detection& d) { return !stands(d); });
   int best = -1;
   float best_score = -INFINITY;
   for (size_t c = 0; c < candidates.size(); ++c) {
@@ -206,28 +188,28 @@ void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
     why.push_back("the best model, " + std::string(toString(d.shape)) + " (" + d.model + "), explains only " +
                   std::to_string(int(std::lround(100 * d.explained))) + "% of its points");
   }
+  // The fallback needs the cluster to reach the table: a shape no model explains, ending above
+  // the table, is more likely an arm or a hand than an object to grasp.
   std::string all;
   for (const std::string& w : why) all += (all.empty() ? "" : "; ") + w;
-  if (!options.fallback || !standing) {
+  if (!options.fallback || !reaches_down) {
     result.notes.push_back(note(k, all));
     return;
   }
   Detection fallback = Detection::of(principalAxesBox(cloud, cluster, table), "principal axes");
   fallback.cluster = int(k);
-  fallback.explained = 0;
   result.notes.push_back(note(k, "unknown shape, its principal-axes bounds (" + all + ")"));
   result.detections.push_back(std::move(fallback));
 }
 
 }  // namespace
 
-PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& options, std::mt19937_64& rng) {
-  PerceptionResult result;
-  Stopwatch total, step;
-  const std::vector<int> selected = cropBox(cloud, options.crop);
-  result.timings.crop = step.lap();
-  const std::vector<Eigen::Vector3f> normals = estimateNormals(cloud, selected, options.viewpoint, options.normals);
-  result.timings.normals = step.lap();
+namespace {
+
+// The pipeline from the plane on; the timer runs since the crop.
+PerceptionResult fromPlane(const PointCloud& cloud, const std::vector<int>& selected,
+                           const std::vector<Eigen::Vector3f>& normals, const PipelineOptions& options,
+                           std::mt19937_64& rng, PerceptionResult result, Stopwatch& total, Stopwatch& step) {
   result.plane = fitPlane(cloud, normals, selected, options.viewpoint, options.plane, rng);
   result.timings.plane = step.lap();
   if (!result.plane) {
@@ -250,6 +232,27 @@ PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& opt
   result.timings.grasps = step.lap();
   result.timings.total = total.lap();
   return result;
+}
+
+}  // namespace
+
+PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& options, std::mt19937_64& rng) {
+  PerceptionResult result;
+  Stopwatch total, step;
+  const std::vector<int> selected = cropBox(cloud, options.crop);
+  result.timings.crop = step.lap();
+  const std::vector<Eigen::Vector3f> normals = estimateNormals(cloud, selected, options.viewpoint, options.normals);
+  result.timings.normals = step.lap();
+  return fromPlane(cloud, selected, normals, options, rng, std::move(result), total, step);
+}
+
+PerceptionResult runPipeline(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
+                             const PipelineOptions& options, std::mt19937_64& rng) {
+  PerceptionResult result;
+  Stopwatch total, step;
+  const std::vector<int> selected = cropBox(cloud, options.crop);
+  result.timings.crop = step.lap();
+  return fromPlane(cloud, selected, normals, options, rng, std::move(result), total, step);
 }
 
 }  // namespace graspsim::perception

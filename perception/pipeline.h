@@ -65,4 +65,9 @@ struct PerceptionResult {
 // Same cloud, options and generator state -> same result (timings aside).
 PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& options, std::mt19937_64& rng);
 
+// The same with the normals given (one per cloud point, NaN where unknown): for clouds fused from several sensors, each point's normal estimated in its own
+// sensor's organized image and oriented toward that sensor.
+PerceptionResult runPipeline(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
+                             const PipelineOptions& options, std::mt19937_64& rng);
+
 }  // namespace graspsim::perception

@@ -7,7 +7,9 @@
 #include <random>
 
 #include "perception/clustering.h"
+#include "perception/filters.h"
 #include "perception/grasp.h"
+#include "perception/normals.h"
 #include "sim/colour.h"
 #include "sim/scene.h"
 #include "sim/seeds.h"
@@ -356,6 +358,42 @@ Look look(const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t see
   return l;
 }
 
+Look look(const std::vector<sim::RgbdFrame>& frames, const sim::TableSpec& table, uint64_t seed, int look_index) {
+  if (frames.size() == 1) return look(frames.front(), table, seed, look_index);
+  Look l;
+  l.cameras = static_cast<int>(frames.size());
+  l.options = worldFrameOptions(table, frames.front().X_WC);
+  std::vector<Eigen::Vector3f> normals;
+  for (const sim::RgbdFrame& frame : frames) {
+    perception::PointCloud c = cloudOf(frame);
+    l.robot_points_removed += sim::removeRobotPoints(frame, c.points);
+    const std::vector<Eigen::Vector3f> n = perception::estimateNormals(
+        c, perception::cropBox(c, l.options.crop), frame.X_WC.translation().cast<float>(), l.options.normals);
+    l.cloud.points.insert(l.cloud.points.end(), c.points.begin(), c.points.end());
+    l.cloud.colors.insert(l.cloud.colors.end(), c.colors.begin(), c.colors.end());
+    normals.insert(normals.end(), n.begin(), n.end());
+  }
+  l.cloud.width = static_cast<int>(l.cloud.points.size());
+  l.cloud.height = 1;
+  if (l.cloud.colors.size() != l.cloud.points.size()) l.cloud.colors.clear();
+  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
+  l.seen = perception::runPipeline(l.cloud, normals, l.options, rng);
+  return l;
+}
+
+std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world, const sim::Scenario& scenario,
+                                       sim::RgbdFrame first, uint64_t seed, int capture, bool noise) {
+  std::vector<sim::RgbdFrame> frames;
+  frames.push_back(std::move(first));
+  if (!scenario.perception.fuse_cameras) return frames;
+  const uint64_t capture_seed = sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, static_cast<uint64_t>(capture));
+  for (std::size_t c = 1; c < scenario.cameras.size(); ++c) {
+    std::mt19937_64 rng(sim::deriveSeed(capture_seed, sim::SeedStream::kCameraNoise, c));
+    frames.push_back(renderer.capture(world, static_cast<int>(c), noise ? &rng : nullptr));
+  }
+  return frames;
+}
+
 PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
   if (scenario.cameras.empty()) {
     throw std::invalid_argument(scenario.file + ": error: perceive needs a camera; the scenario has none");
@@ -370,8 +408,9 @@ PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
   sim::Renderer renderer(scene);
   std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, 0));
   run.frame = renderer.capture(world, 0, &noise_rng);
+  const std::vector<sim::RgbdFrame> frames = lookFrames(renderer, world, scenario, *run.frame, seed, 0, true);
   run.render_ms = msSince(start);
-  Look first = look(*run.frame, scenario.table, seed, 0);
+  Look first = look(frames, scenario.table, seed, 0);
   run.cloud = std::move(first.cloud);
   run.options = first.options;
   run.result = std::move(first.seen);

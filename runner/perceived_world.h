@@ -86,8 +86,21 @@ struct Look {
   perception::PipelineOptions options;
   perception::PerceptionResult seen;
   int robot_points_removed = 0;
+  int cameras = 1;  // frames fused
 };
 Look look(const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed, int look);
+
+// One look through several cameras (frames of the same instant, the first camera's first):
+// each frame's cloud without its robot pixels, its normals estimated in its own image and
+// oriented toward its camera, then one unorganized cloud in the world frame, whose first
+// points are the first frame's pixels in image order. One frame is look(frame).
+Look look(const std::vector<sim::RgbdFrame>& frames, const sim::TableSpec& table, uint64_t seed, int look);
+
+// The frames a look takes: `first` (the first camera's capture number `capture`), and when the
+// scenario fuses its cameras (perception.fuse_cameras), a capture of every other camera, its
+// noise (when `noise`) drawn from the capture's seed derived again with the camera index.
+std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world, const sim::Scenario& scenario,
+                                       sim::RgbdFrame first, uint64_t seed, int capture, bool noise);
 
 // The detection that is the target: the one whose points have the target's colour
 // (sim/colour.h: shading, highlights and a clipped channel aside), with its colour distance;

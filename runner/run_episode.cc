@@ -112,6 +112,7 @@ nlohmann::json perceptionRecord(const Look& looked, const WorldModel& model, dou
   for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.detections)) errors.push_back(gtErrorJson(e));
   return {{"world_model", "perception"},
           {"robot_points_removed", looked.robot_points_removed},
+          {"cameras", looked.cameras},
           {"detections", looked.seen.detections.size()},
           {"clusters", looked.seen.clusters.size()},
           {"target_detection", model.target},
@@ -211,7 +212,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
       model = trueWorld(world, frame, sc.table, target);
       result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(model.grasps)}};
     } else {
-      const Look looked = look(frame, sc.table, seed, attempt);
+      const Look looked = look(lookFrames(renderer, world, sc, frame, seed, attempt, true), sc.table, seed, attempt);
       if (attempt == 0 && options.capture) result.first_seen = looked.seen;
       double colour_distance = 0;
       model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);

@@ -720,8 +720,8 @@ std::optional<uint64_t> parseSeed(Parser& p, const YAML::Node& n) {
 void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   Fields f(p, root, "");
   if (!f.isMap()) return;
-  f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "task", "success",
-               "budgets"});
+  f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "perception", "task",
+               "success", "budgets"});
   s.name = std::filesystem::path(p.file()).stem().string();
   assign(s.name, f.name("name"));
   if (const auto n = f.get("seed")) assign(s.seed, parseSeed(p, *n));
@@ -739,6 +739,13 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
     parseObjects(p, *n, table_ok ? &s.table : nullptr, s.objects);
   }
   if (const auto n = f.get("cameras")) parseCameras(p, *n, s.cameras);
+  if (const auto n = f.get("perception")) {
+    Fields pf(p, *n, "perception");
+    if (pf.isMap()) {
+      pf.allowOnly({"fuse_cameras"});
+      assign(s.perception.fuse_cameras, pf.boolean("fuse_cameras"));
+    }
+  }
   if (const auto n = f.get("task", kRequired)) {
     parseTask(p, *n, s.objects, table_ok ? &s.table : nullptr, s.task);
   }

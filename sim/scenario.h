@@ -239,6 +239,14 @@ struct BudgetSpec {
   double wall_time_s = 120.0;  // wall-clock time for the whole episode
 };
 
+// How the episodes perceive (the optional `perception:` section).
+struct PerceptionSpec {
+  // Every camera captures at each look and perception runs once on their clouds fused in the
+  // world frame (each camera's normals oriented toward it, its robot pixels removed); otherwise
+  // only the first camera looks.
+  bool fuse_cameras = false;
+};
+
 struct Scenario {
   std::string file;            // the path it was loaded from
   std::string name;
@@ -248,6 +256,7 @@ struct Scenario {
   TableSpec table;
   std::vector<ObjectSpec> objects;
   std::vector<CameraSpec> cameras;
+  PerceptionSpec perception;
   TaskSpec task;
   SuccessSpec success;
   BudgetSpec budgets;

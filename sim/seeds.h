@@ -13,7 +13,9 @@ namespace graspsim::sim {
 // What a stream draws, and what its index counts.
 enum class SeedStream : uint64_t {
   kSceneSample = 1,    // sim::sample: counts, sizes, masses, frictions, poses, cameras; index 0
-  kCameraNoise = 2,    // depth noise of one capture; index: the episode's capture number
+  // Depth noise of one capture; index: the episode's capture number (the first camera's). A
+  // look that fuses cameras draws camera c > 0 from that seed derived again with index c.
+  kCameraNoise = 2,
   kPerception = 3,     // RANSAC of one look at the scene; index: the look (attempt) number
   kTaskPlan = 4,       // one Task::plan (its stage context); index: the attempt number
   kMotionQuery = 5,    // one OMPL query; derived from its plan's seed; index: the query number

@@ -44,9 +44,11 @@ void drawBox(cv::Mat& image, const sim::RgbdFrame& f, const perception::Box& box
   }
 }
 
-// Inliers are cloud indices of the organized cloud, i.e. pixel indices.
+// Inliers are cloud indices of the organized cloud, i.e. pixel indices; a cloud fused from
+// several cameras starts with this frame's pixels, and its other points are not in the image.
 void tintInliers(cv::Mat& image, const std::vector<int>& inliers, const cv::Scalar& color) {
   for (int i : inliers) {
+    if (i >= image.rows * image.cols) continue;
     cv::Vec3b& px = image.at<cv::Vec3b>(i / image.cols, i % image.cols);
     for (int ch = 0; ch < 3; ++ch) px[ch] = cv::saturate_cast<uint8_t>(0.4 * px[ch] + 0.6 * color[ch]);
   }

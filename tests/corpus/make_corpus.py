@@ -231,9 +231,9 @@ def scenarios():
     with open(os.path.join(ROOT, "scenarios", "pick_cylinder.yaml")) as f:
         base = f.read().replace("../models/", "../../../../models/")
 
-    def edit(name, old, new, fragment, count=1, code=2):
+    def edit(name, old, new, fragment, count=1, code=2, command="run"):
         assert old in base, old
-        put(p + name + ".yaml", base.replace(old, new, count), "run", code, fragment)
+        put(p + name + ".yaml", base.replace(old, new, count), command, code, fragment)
 
     edit("unknown_key", "    radius:", "    radus:", "unknown key 'objects[0].radus'")
     edit("unknown_top_key", "seed: 1\n", "seed: 1\nseeds: 2\n", "unknown key 'seeds'")
@@ -276,12 +276,13 @@ def scenarios():
     edit("camera_near_far", "near: 0.1", "near: 5.0", "near")
     edit("camera_noise_key", "noise: {depth_sigma: 0.0, dropout: 0.0}", "noise: {sigma: 0.0}", "unknown key")
     edit("camera_dropout_one", "dropout: 0.0}", "dropout: 1.0}", "dropout")
-    # Targets perception could not find: refused before the episode, never a perception miss.
-    edit("target_flat", "height: {uniform: [0.08, 0.15]}", "height: {uniform: [0.01, 0.15]}", "may be 10 mm tall")
-    edit("target_camera_away", "look_at: [0.45, 0.0, 0.0]", "look_at: [0.45, 3.0, 0.0]", "outside the view of camera 'front'")
-    edit("target_camera_narrow", "fovy_deg: 58", "fovy_deg: 5", "projects to pixel")
+    # Targets perception could not find: refused before an episode that perceives (the corpus
+    # runs `run` with --oracle, which needs none of it), never a perception miss.
+    edit("target_flat", "height: {uniform: [0.08, 0.15]}", "height: {uniform: [0.01, 0.15]}", "may be 10 mm tall", command="perceive")
+    edit("target_camera_away", "look_at: [0.45, 0.0, 0.0]", "look_at: [0.45, 3.0, 0.0]", "outside the view of camera 'front'", command="perceive")
+    edit("target_camera_narrow", "fovy_deg: 58", "fovy_deg: 5", "projects to pixel", command="perceive")
     edit("target_colour_twin", "cameras:\n", "  - {name: twin, shape: box, size: [0.05, 0.05, 0.1], mass: 0.3, "
-         "position: [0.3, 0.4], color: [0.425, 0.125, 0.1, 1]}\ncameras:\n", "nearly the colour of object 'twin'")
+         "position: [0.3, 0.4], color: [0.425, 0.125, 0.1, 1]}\ncameras:\n", "nearly the colour of object 'twin'", command="perceive")
     edit("task_type", "type: pick ", "type: grab ", "unknown task type 'grab'")
     edit("task_target", "target: can ", "target: cup ", "target")
     edit("task_retries_negative", "retries: 2 ", "retries: -1 ", "'task.retries'")

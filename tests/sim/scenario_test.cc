@@ -519,6 +519,15 @@ TEST_F(ScenarioFileTest, ATargetPerceptionCannotFindIsRefused) {
   EXPECT_TRUE(hasErrorWith(errorsOf(narrow), "19:5", {"outside the view of camera 'side'", "projects to pixel"}));
 }
 
+TEST_F(ScenarioFileTest, PerceptionSectionFusesCameras) {
+  EXPECT_FALSE(parseScenario(kValid, file()).perception.fuse_cameras);
+  EXPECT_TRUE(parseScenario(std::string(kValid) + "perception: {fuse_cameras: true}\n", file()).perception.fuse_cameras);
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "perception: {fuse: true}\n"), "18:14",
+                           {"unknown key 'perception.fuse'", "fuse_cameras"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "perception: {fuse_cameras: maybe}\n"), "18:28",
+                           {"'perception.fuse_cameras'"}));
+}
+
 TEST_F(ScenarioFileTest, TargetNamingNoObject) {
   const auto errors = errorsOf(edited("target: can", "target: cup"));
   ASSERT_EQ(errors.size(), 1u) << joined(errors);

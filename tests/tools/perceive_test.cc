@@ -61,6 +61,40 @@ TEST(Perceive, RobotArmInViewIsNotMistakenForACylinder) {
   }
 }
 
+// scenarios/clutter_two_cameras.yaml fuses a second camera's cloud into the first's: every true
+// object is still found with its shape, the fused cloud holds both frames, and each object is
+// fitted on more points than one camera gives it. Fusing is as deterministic as one camera.
+TEST(Perceive, TwoFusedCamerasSeeMoreOfEachObject) {
+  const sim::Scenario fused = sim::loadScenario("scenarios/clutter_two_cameras.yaml");
+  const sim::Scenario single = sim::loadScenario("scenarios/clutter.yaml");
+  ASSERT_TRUE(fused.perception.fuse_cameras);
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PerceiveRun two = perceiveScenario(fused, seed), one = perceiveScenario(single, seed);
+    EXPECT_EQ(two.cloud.size(), 2u * 640 * 480);
+    EXPECT_FALSE(two.cloud.organized());
+    for (const GroundTruthError& e : two.gt_errors) {
+      SCOPED_TRACE(e.object);
+      EXPECT_TRUE(e.detected);
+      EXPECT_TRUE(e.shape_ok);
+      EXPECT_LT(e.center_err_m, 0.005);
+    }
+    for (std::size_t i = 0; i < one.gt_errors.size(); ++i) {
+      const GroundTruthError &a = one.gt_errors[i], &b = two.gt_errors[i];
+      if (!a.detected || !b.detected) continue;
+      EXPECT_GT(two.result.detections[size_t(b.detection)].inliers().size(),
+                one.result.detections[size_t(a.detection)].inliers().size())
+          << a.object;
+    }
+    const PerceiveRun again = perceiveScenario(fused, seed);
+    ASSERT_EQ(again.result.detections.size(), two.result.detections.size());
+    for (std::size_t d = 0; d < two.result.detections.size(); ++d) {
+      EXPECT_EQ(again.result.detections[d].center(), two.result.detections[d].center());
+      EXPECT_EQ(again.result.detections[d].inliers(), two.result.detections[d].inliers());
+    }
+  }
+}
+
 TEST(Perceive, MissingObjectIsReportedUndetected) {
   const sim::Scenario scenario = sim::loadScenario("scenarios/three_cylinders.yaml");
   const sim::SceneInstance instance = sim::sample(scenario, 1);
