@@ -25,7 +25,9 @@ namespace graspsim::runner {
 struct GroundTruthError {
   std::string object;       // the scenario object's name
   sim::ShapeKind shape = sim::ShapeKind::kCylinder;  // the true shape
-  bool detected = false;    // a detected centre lies within the true footprint radius of the true centre
+  // The nearest detected centre lies within the true body's inscribed radius of the true centre
+  // (a cylinder's radius, half a box's shorter side).
+  bool detected = false;
   int detection = -1;       // index of the matched detection, when detected
   bool shape_ok = false;    // the detection has the true shape
   double radius_err_m = 0;  // cylinders detected as cylinders: detected - true
