@@ -115,6 +115,7 @@ nlohmann::json detectionJson(const perception::Detection& d) {
   } else {
     j["axes"] = {vec(d.box.axes.col(0)), vec(d.box.axes.col(1)), vec(d.box.axes.col(2))};
     j["size"] = vec(d.box.size);
+    j["faces_seen"] = {{"sides", d.box.side_faces}, {"top", d.box.top_face}};
   }
   return j;
 }

@@ -128,6 +128,15 @@ TEST(Perceive, JsonHasDetectionsGraspsTimingsAndTruth) {
   }
   ASSERT_EQ(j["gt_errors"].size(), 3u);
   EXPECT_EQ(j["gt_errors"][0]["object"], "left");
+  // A box says which faces it was bounded by: the front camera sees one or two sides and the top.
+  const nlohmann::json b = toJson(perceiveScenario(sim::loadScenario("scenarios/pick_box.yaml"), 2));
+  ASSERT_EQ(b["detections"].size(), 1u);
+  EXPECT_EQ(b["detections"][0]["shape"], "box");
+  for (const char* key : {"axes", "size", "faces_seen"}) EXPECT_TRUE(b["detections"][0].contains(key)) << key;
+  EXPECT_GE(b["detections"][0]["faces_seen"]["sides"].get<int>(), 1);
+  EXPECT_TRUE(b["detections"][0]["faces_seen"]["top"].get<bool>());
+  EXPECT_TRUE(b["gt_errors"][0]["shape_ok"].get<bool>());
+  EXPECT_LT(b["gt_errors"][0]["size_err_m"].get<double>(), 0.004);
 }
 
 // ---- the built program --------------------------------------------------------------------
