@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "perception/outline.h"
 
@@ -65,9 +66,11 @@ Faces findFaces(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& nor
   for (int k = 0; k < options.max_faces && remaining.size() >= min_points; ++k) {
     std::optional<Plane> face = fitPlane(cloud, normals, remaining, above, options.face, rng);
     if (!face || face->inliers.size() < min_points) break;
-    std::vector<uint8_t> used(cloud.size(), 0);
-    for (int i : face->inliers) used[size_t(i)] = 1;
-    std::erase_if(remaining, [&](int i) { return used[size_t(i)] != 0; });
+    // Both ascending (inliers are collected in the order of `remaining`).
+    std::vector<int> rest;
+    std::set_difference(remaining.begin(), remaining.end(), face->inliers.begin(), face->inliers.end(),
+                        std::back_inserter(rest));
+    remaining = std::move(rest);
     const float cos_up = std::abs(face->normal.dot(table.normal));
     if (cos_up >= std::cos(tilt)) {
       if (face->normal.dot(table.normal) < 0) face->normal = -face->normal, face->d = -face->d;
