@@ -53,6 +53,7 @@ struct Collector {
             return;
           }
         }
+        notes.insert(notes.end(), scenario.warnings.begin(), scenario.warnings.end());
         BatchEntry e;
         e.name = scenario.name;
         e.file = file;

@@ -68,16 +68,53 @@ std::string describeStrokeRejection(const std::string& what, float width, float 
   return what + text;
 }
 
-// Scores and keeps a candidate whose finger boxes hold no foreign point.
+bool anyInside(const GraspCandidate& grasp, const std::array<FingerBox, 2>& boxes,
+               const std::vector<Eigen::Vector3f>& points) {
+  const Eigen::Matrix3f to_tcp = grasp.orientation.conjugate().toRotationMatrix();
+  for (const Eigen::Vector3f& p : points) {
+    const Eigen::Vector3f q = to_tcp * (p - grasp.position);
+    for (const FingerBox& box : boxes) {
+      if (((q - box.center).cwiseAbs() - box.half_extent).maxCoeff() <= 0) return true;
+    }
+  }
+  return false;
+}
+
+// The foreign points near an object: within `finger_reach` of its centre for the finger
+// boxes, and those farther than kForeignBeyondModel outside its model (`distance`, signed) within
+// `palm_reach` for the palm boxes.
+struct NearPoints {
+  std::vector<Eigen::Vector3f> fingers, beyond;
+};
+
+template <class Distance>
+NearPoints pointsNear(const PointCloud& cloud, const std::vector<int>& target, const Eigen::Vector3f& center,
+                      float finger_reach, float palm_reach, Distance distance) {
+  NearPoints out;
+  const float sq_finger = finger_reach * finger_reach;
+  for (const Eigen::Vector3f& p : obstaclesNear(cloud, target, center, std::max(finger_reach, palm_reach))) {
+    if ((p - center).squaredNorm() <= sq_finger) out.fingers.push_back(p);
+    if (distance(p) > kForeignBeyondModel && (p - center).norm() <= palm_reach) out.beyond.push_back(p);
+  }
+  return out;
+}
+
+float palmReachOf(float half_size, const GripperSpec& gripper) {
+  return half_size + std::hypot(gripper.palm_behind_tcp + gripper.palm_depth, 0.5f * gripper.palm_span);
+}
+
+// Scores and keeps a candidate whose finger boxes hold no foreign point and whose gap and palm
+// hold no point beyond the object's surface.
 struct Finisher {
   const GripperSpec& gripper;
   const GraspOptions& options;
-  const std::vector<Eigen::Vector3f>& obstacles;
+  const NearPoints& near;
   float confidence;
   GraspPlan& plan;
   void operator()(GraspCandidate g, float approach_score) const {
-    g.clearance = fingerClearance(g, gripper, obstacles, options.clearance_for_full_score);
+    g.clearance = fingerClearance(g, gripper, near.fingers, options.clearance_for_full_score);
     if (g.clearance <= 0) return;  // a finger box holds a foreign point (table, other object)
+    if (anyInside(g, palmBoxes(g, gripper), near.beyond)) return;
     g.score = 0.5f * confidence + 0.3f * g.clearance / options.clearance_for_full_score + 0.2f * approach_score;
     plan.candidates.push_back(g);
   }
@@ -117,11 +154,13 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   const Eigen::Vector3f top = cylinder.center + 0.5f * cylinder.height * axis;
   // Every finger box lies within this distance of the centre (TCPs are on the axis, inside the
   // extent), so farther points need no check.
-  const std::vector<Eigen::Vector3f> obstacles =
-      obstaclesNear(cloud, target, cylinder.center, reachOf(0.5f * cylinder.height, width, gripper, options));
+  const float half_size = std::max(0.5f * cylinder.height, cylinder.radius);
+  const NearPoints near =
+      pointsNear(cloud, target, cylinder.center, reachOf(0.5f * cylinder.height, width, gripper, options),
+                 palmReachOf(half_size, gripper), [&](const Eigen::Vector3f& p) { return signedDistance(cylinder, p); });
   const auto [u, v] = radialBasis(axis);
   const Eigen::Vector3f to_viewer = towardViewer(viewpoint, cylinder.center, axis);
-  const Finisher finish{gripper, options, obstacles, cylinder.confidence, plan};
+  const Finisher finish{gripper, options, near, cylinder.confidence, plan};
   GraspCandidate base;
   base.object = index;
   base.width = width;
@@ -162,10 +201,11 @@ void addBoxGrasps(const PointCloud& cloud, const Box& box, int index, const std:
   const Eigen::Vector3f up = box.axes.col(2);
   const Eigen::Vector3f top = box.center + 0.5f * box.size.z() * up;
   const float max_width = std::min(std::max(box.size.x(), box.size.y()) + gripper.clearance, gripper.max_stroke);
-  const std::vector<Eigen::Vector3f> obstacles =
-      obstaclesNear(cloud, target, box.center, reachOf(0.5f * box.size.norm(), max_width, gripper, options));
+  const NearPoints near =
+      pointsNear(cloud, target, box.center, reachOf(0.5f * box.size.norm(), max_width, gripper, options),
+                 palmReachOf(0.5f * box.size.norm(), gripper), [&](const Eigen::Vector3f& p) { return signedDistance(box, p); });
   const Eigen::Vector3f to_viewer = towardViewer(viewpoint, box.center, up);
-  const Finisher finish{gripper, options, obstacles, box.confidence, plan};
+  const Finisher finish{gripper, options, near, box.confidence, plan};
   const float lowest = gripper.finger_width / 2 + options.min_table_clearance;
   const float below_top = std::clamp(options.tcp_below_top, 0.0f, std::max(0.0f, box.size.z() - lowest));
   // How far inside the near face the TCP may go: the fingers reach finger_length -
@@ -216,6 +256,15 @@ std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperS
   const float z = gripper.finger_tip_beyond_tcp - gripper.finger_length / 2;
   const float y = grasp.width / 2 + gripper.finger_thickness / 2;
   return {FingerBox{Eigen::Vector3f(0, y, z), half}, FingerBox{Eigen::Vector3f(0, -y, z), half}};
+}
+
+std::array<FingerBox, 2> palmBoxes(const GraspCandidate& grasp, const GripperSpec& gripper) {
+  const float tip = gripper.finger_tip_beyond_tcp, palm = gripper.palm_behind_tcp;
+  const FingerBox gap{Eigen::Vector3f(0, 0, 0.5f * (tip - palm)),
+                      Eigen::Vector3f(gripper.finger_width / 2, grasp.width / 2, 0.5f * (tip + palm))};
+  const FingerBox body{Eigen::Vector3f(0, 0, -palm - gripper.palm_depth / 2),
+                       Eigen::Vector3f(gripper.palm_width / 2, gripper.palm_span / 2, gripper.palm_depth / 2)};
+  return {gap, body};
 }
 
 const char* toString(Shape shape) { return shape == Shape::kCylinder ? "cylinder" : "box"; }

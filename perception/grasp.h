@@ -58,6 +58,12 @@ struct GripperSpec {
   float finger_tip_beyond_tcp = 0.01f;  // m the tips reach past the TCP along the approach
   float finger_width = 0.02f;      // m, along the TCP x axis
   float finger_thickness = 0.01f;  // m, along the closing direction
+  // The palm the fingers stand on (the bundled gripper_palm): its face this far behind the TCP
+  // along the approach, this deep, this wide along x and this long along the closing direction.
+  float palm_behind_tcp = 0.045f;
+  float palm_depth = 0.04f;
+  float palm_width = 0.05f;
+  float palm_span = 0.13f;
 };
 
 struct GraspOptions {
@@ -97,6 +103,12 @@ struct FingerBox {
 
 // The two finger boxes of a candidate opened to its width, in the TCP frame.
 std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperSpec& gripper);
+// The rest of the gripper near the object, in the TCP frame: the gap between the fingers from
+// their tips back to the palm, and the palm. A candidate is dropped when a point more than
+// kForeignBeyondModel outside the object's model lies in one (a mug's handle between the
+// fingers, a bottle's neck under the palm of a grasp from above).
+std::array<FingerBox, 2> palmBoxes(const GraspCandidate& grasp, const GripperSpec& gripper);
+inline constexpr float kForeignBeyondModel = 0.008f;  // m
 
 struct GraspPlan {
   std::vector<GraspCandidate> candidates;  // best first

@@ -11,6 +11,7 @@
 #include "perception/grasp.h"
 #include "perception/normals.h"
 #include "sim/colour.h"
+#include "sim/object_mesh.h"
 #include "sim/scene.h"
 #include "sim/seeds.h"
 #include "sim/self_filter.h"
@@ -54,6 +55,27 @@ double footprintRadiusOf(const sim::ObjectInstance& o) {
   return o.shape == sim::ShapeKind::kCylinder ? o.radius : 0.5 * std::min(o.size.x(), o.size.y());
 }
 
+}  // namespace
+
+sim::ObjectInstance primitiveOf(const sim::ObjectInstance& o) {
+  if (o.shape != sim::ShapeKind::kMesh) return o;
+  const sim::ObjectMesh& mesh = *o.mesh;
+  sim::ObjectInstance p = o;
+  p.mesh = nullptr;
+  Eigen::Vector3d centre = mesh.bounds.center() * o.scale;
+  if (mesh.round) {
+    p.shape = sim::ShapeKind::kCylinder;
+    p.radius = mesh.body_radius * o.scale;
+    centre.head<2>().setZero();  // about the mesh's z axis
+  } else {
+    p.shape = sim::ShapeKind::kBox;
+  }
+  p.X_WO = o.X_WO * Eigen::Translation3d(centre);
+  return p;
+}
+
+namespace {
+
 // A box's errors: the detected axis nearest to the true x (by the yaw, modulo 90 degrees)
 // decides which detected extent is compared with which true one.
 void boxErrors(const perception::Box& found, const sim::ObjectInstance& truth, GroundTruthError& e) {
@@ -70,14 +92,19 @@ void boxErrors(const perception::Box& found, const sim::ObjectInstance& truth, G
   e.axis_err_deg = std::max(angleDeg(R_found.col(match_x), R_true.col(0)), angleDeg(R_found.col(2), R_true.col(2)));
 }
 
-GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<perception::Detection>& detections) {
+GroundTruthError errorOf(const sim::ObjectInstance& object, const std::vector<perception::Detection>& detections) {
   GroundTruthError e;
-  e.object = truth.name;
-  e.shape = truth.shape;
+  e.object = object.name;
+  e.shape = object.shape;
+  const sim::ObjectInstance truth = primitiveOf(object);
+  e.compared_as = truth.shape;
   const Eigen::Vector3d true_center = truth.X_WO.translation();
+  const bool horizontal = object.shape == sim::ShapeKind::kMesh;
   double nearest = INFINITY;
   for (size_t d = 0; d < detections.size(); ++d) {
-    const double distance = (detections[d].center().cast<double>() - true_center).norm();
+    Eigen::Vector3d offset = detections[d].center().cast<double>() - true_center;
+    if (horizontal) offset.z() = 0;
+    const double distance = offset.norm();
     if (distance < nearest) {
       nearest = distance;
       e.detection = int(d);
@@ -92,6 +119,7 @@ GroundTruthError errorOf(const sim::ObjectInstance& truth, const std::vector<per
   const perception::Detection& found = detections[size_t(e.detection)];
   e.center_err_m = nearest;
   e.shape_ok = (found.shape == perception::Shape::kCylinder) == (truth.shape == sim::ShapeKind::kCylinder);
+
   if (!e.shape_ok) return e;
   if (found.shape == perception::Shape::kCylinder) {
     e.radius_err_m = found.cylinder.radius - truth.radius;
@@ -193,15 +221,34 @@ sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::ve
 }
 
 // Points of a detection's cluster that its model does not explain: a neighbour that touched
-// it in the image and was clustered with it.
-std::vector<int> unexplained(const perception::PointCloud& cloud, const std::vector<int>& cluster,
-                             const perception::Detection& d) {
+// it in the image and was clustered with it (`beside`), or the object's own upper part, which
+// stands on the model's top within its footprint (a bottle's shoulder and neck above the body
+// the cylinder fits): the latter raise the model's top (`top_above`, m above the model's top)
+// rather than become an obstacle wrapping the object.
+struct Unexplained {
+  std::vector<int> beside;
+  float top_above = 0;
+};
+
+Unexplained unexplained(const perception::PointCloud& cloud, const std::vector<int>& cluster,
+                        const perception::Detection& d) {
   constexpr float kSurfaceBand = 0.015f;  // m beyond the surface
-  std::vector<int> rest;
+  constexpr float kFootprintMargin = 0.005f;
+  const Eigen::Vector3f up = d.up();
+  const Eigen::Vector3f top = d.center() + 0.5f * d.height() * up;
+  Unexplained out;
   for (int i : cluster) {
-    if (d.signedDistance(cloud.points[static_cast<std::size_t>(i)]) > kSurfaceBand) rest.push_back(i);
+    const Eigen::Vector3f& p = cloud.points[static_cast<std::size_t>(i)];
+    if (d.signedDistance(p) <= kSurfaceBand) continue;
+    const float above = (p - top).dot(up);
+    // Within the footprint: the distance to the model of the point moved down onto the top.
+    if (above > 0 && d.signedDistance(p - above * up) <= kFootprintMargin) {
+      out.top_above = std::max(out.top_above, above);
+    } else {
+      out.beside.push_back(i);
+    }
   }
-  return rest;
+  return out;
 }
 
 }  // namespace
@@ -210,8 +257,10 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
                                                   const perception::PerceptionResult& p, double table_height) {
   constexpr int kMinObstaclePoints = 50;
   std::vector<sim::ObjectInstance> objects;
+  std::vector<Unexplained> rest;
   for (std::size_t d = 0; d < p.detections.size(); ++d) {
     const perception::Detection& found = p.detections[d];
+    rest.push_back(unexplained(cloud, p.clusters[static_cast<std::size_t>(found.cluster)], found));
     sim::ObjectInstance o;
     o.name = std::string(perception::toString(found.shape)) + "_" + std::to_string(d);
     if (found.shape == perception::Shape::kCylinder) {
@@ -229,6 +278,11 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
       o.X_WO.translation() = found.box.center.cast<double>();
       o.X_WO.linear() = found.box.axes.cast<double>();
     }
+    // Its upper part raises the top; the bottom stays.
+    const double raise = rest.back().top_above;
+    o.height += raise;
+    o.size.z() += raise;
+    o.X_WO.translation() += 0.5 * raise * found.up().cast<double>();
     objects.push_back(o);
   }
   std::vector<uint8_t> explained(p.clusters.size(), 0);
@@ -238,11 +292,10 @@ std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& 
     // Each group of them apart: one box around points on both sides would cover the detection.
     perception::ClusterOptions groups;
     groups.min_size = kMinObstaclePoints;
-    const std::vector<std::vector<int>> rest = perception::euclideanClusters(
-        cloud, unexplained(cloud, p.clusters[static_cast<std::size_t>(found.cluster)], found), groups);
-    for (std::size_t k = 0; k < rest.size(); ++k) {
+    const std::vector<std::vector<int>> beside = perception::euclideanClusters(cloud, rest[d].beside, groups);
+    for (std::size_t k = 0; k < beside.size(); ++k) {
       objects.push_back(
-          boxAround(cloud, rest[k], table_height, "beside_" + objects[d].name + "_" + std::to_string(k)));
+          boxAround(cloud, beside[k], table_height, "beside_" + objects[d].name + "_" + std::to_string(k)));
     }
   }
   for (std::size_t k = 0; k < p.clusters.size(); ++k) {
@@ -281,7 +334,7 @@ WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const
   for (std::size_t i = 0; i < instance.objects.size(); ++i) {
     sim::ObjectInstance o = instance.objects[i];
     o.X_WO = world.objectPose(static_cast<int>(i));
-    m.objects.push_back(std::move(o));
+    m.objects.push_back(primitiveOf(o));  // the planner's obstacles are primitives
   }
   m.target = target;
   const sim::ObjectInstance& truth = m.objects[static_cast<std::size_t>(target)];
@@ -304,15 +357,14 @@ WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const
 }
 
 nlohmann::json gtErrorJson(const GroundTruthError& e) {
-  nlohmann::json j = {{"object", e.object},
-                      {"shape", e.shape == sim::ShapeKind::kCylinder ? "cylinder" : "box"},
-                      {"detected", e.detected}};
+  nlohmann::json j = {{"object", e.object}, {"shape", sim::shapeName(e.shape)}, {"detected", e.detected}};
+  if (e.shape != e.compared_as) j["compared_as"] = sim::shapeName(e.compared_as);
   if (!e.detected) return j;
   j["detection"] = e.detection;
   j["shape_ok"] = e.shape_ok;
   j["center_err_m"] = e.center_err_m;
   if (!e.shape_ok) return j;
-  if (e.shape == sim::ShapeKind::kCylinder) {
+  if (e.compared_as == sim::ShapeKind::kCylinder) {
     j["radius_err_m"] = e.radius_err_m;
   } else {
     j["size_err_m"] = e.size_err_m;

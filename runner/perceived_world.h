@@ -25,6 +25,9 @@ namespace graspsim::runner {
 struct GroundTruthError {
   std::string object;       // the scenario object's name
   sim::ShapeKind shape = sim::ShapeKind::kCylinder;  // the true shape
+  // What the detection is compared with: the shape itself, or a mesh's primitive (primitiveOf):
+  // a cylinder for a round mesh, else its bounding box.
+  sim::ShapeKind compared_as = sim::ShapeKind::kCylinder;
   // The nearest detected centre lies within the true body's inscribed radius of the true centre
   // (a cylinder's radius, half a box's shorter side).
   bool detected = false;
@@ -36,8 +39,16 @@ struct GroundTruthError {
   // Cylinders: angle between the axes, sign ignored. Boxes: the angle between the nearest
   // axes (yaw error modulo 90 degrees, tilt included).
   double axis_err_deg = 0;
-  double center_err_m = 0;  // distance between the centres (middle of the height)
+  // Distance between the centres (middle of the height); a mesh's only horizontally (a bottle's
+  // body is lower than its bounds).
+  double center_err_m = 0;
 };
+
+// A mesh object as the primitive its perception and the oracle are measured against (see
+// sim::ObjectMesh::round): an upright cylinder of the body radius about the mesh's z axis over
+// its full height, or its bounding box; same pose, mass and friction. Other shapes are returned
+// as they are.
+sim::ObjectInstance primitiveOf(const sim::ObjectInstance& o);
 
 struct PerceiveRun {
   std::string input;  // file the cloud or the scenario came from

@@ -11,6 +11,7 @@ add_library(graspsim_sim
   checks.cc
   controller.cc
   mujoco_setup.cc
+  object_mesh.cc
   robot_file.cc
   robot_lint.cc
   sample.cc

@@ -17,12 +17,15 @@ std::string geomName(const mjModel* m, int geom) {
 PadContacts padContacts(const World& world, int object) {
   const mjData* d = world.data();
   const SceneIds& ids = world.scene().ids();
-  const int target = ids.object_geom[object];
+  // By body: a mesh object touches through its convex parts.
+  const mjModel* m = world.model();
+  const int target = ids.object_body[object];
   PadContacts out;
   for (int c = 0; c < d->ncon; ++c) {
     const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
-    if (g1 != target && g2 != target) continue;
-    const int other = g1 == target ? g2 : g1;
+    const bool first = m->geom_bodyid[g1] == target;
+    if (!first && m->geom_bodyid[g2] != target) continue;
+    const int other = first ? g2 : g1;
     out.left |= other == ids.pad_left_geom;
     out.right |= other == ids.pad_right_geom;
   }
@@ -36,14 +39,14 @@ std::string unexpectedRobotContact(const World& world, int grasp_object) {
 std::string unexpectedRobotContact(const Scene& scene, const mjData* d, int grasp_object) {
   const mjModel* m = scene.model();
   const SceneIds& ids = scene.ids();
-  const int target_geom = grasp_object >= 0 ? ids.object_geom[grasp_object] : -2;
+  const int target_body = grasp_object >= 0 ? ids.object_body[grasp_object] : -2;
   auto isFinger = [&](int body) { return body == ids.finger_left_body || body == ids.finger_right_body; };
   for (int c = 0; c < d->ncon; ++c) {
     const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
     const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
     const bool r1 = scene.isRobotBody(b1), r2 = scene.isRobotBody(b2);
     if (!r1 && !r2) continue;
-    if ((g2 == target_geom && isFinger(b1)) || (g1 == target_geom && isFinger(b2))) continue;
+    if ((b2 == target_body && isFinger(b1)) || (b1 == target_body && isFinger(b2))) continue;
     // Built by appending: GCC 12 -O3 warns falsely (-Wrestrict) on a chain of '+'.
     std::string pair = "'";
     pair += geomName(m, g1);

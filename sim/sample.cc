@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/object_mesh.h"
 #include "sim/scenario.h"
 #include "sim/seeds.h"
 
@@ -47,18 +48,29 @@ ObjectInstance drawObjectShape(const ObjectSpec& spec, std::mt19937_64& rng) {
   if (spec.shape == ShapeKind::kCylinder) {
     o.radius = draw(spec.radius, rng);
     o.height = draw(spec.height, rng);
-  } else {
+  } else if (spec.shape == ShapeKind::kBox) {
     const double x = draw(spec.size_xy[0], rng), y = draw(spec.size_xy[1], rng);
     o.height = draw(spec.height, rng);
     o.size = Eigen::Vector3d(x, y, o.height);
+  } else {
+    o.mesh = spec.mesh;
+    o.scale = draw(spec.scale, rng);
+    o.size = spec.mesh->bounds.sizes() * o.scale;
+    o.height = o.size.z();
   }
-  o.mass = draw(spec.mass, rng);
+  if (spec.density) {
+    const double s = o.scale;
+    o.mass = draw(*spec.density, rng) * spec.mesh->solid.volume * s * s * s;
+  } else {
+    o.mass = draw(spec.mass, rng);
+  }
   o.friction = draw(spec.friction, rng);
   return o;
 }
 
 double footprintRadius(const ObjectInstance& o) {
   if (o.shape == ShapeKind::kCylinder) return o.radius;
+  if (o.shape == ShapeKind::kMesh) return o.mesh->radial_extent * o.scale;
   return 0.5 * std::hypot(o.size.x(), o.size.y());
 }
 
@@ -94,9 +106,10 @@ Footprint placeOnTable(const Scenario& s, const ObjectSpec& spec, const std::str
   throw SampleError(message);
 }
 
-Eigen::Isometry3d uprightPose(const Footprint& f, double table_height, double height, double yaw_deg) {
+// The body frame `above` the table top at the footprint's centre, turned by yaw.
+Eigen::Isometry3d uprightPose(const Footprint& f, double table_height, double above, double yaw_deg) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translate(Eigen::Vector3d(f.centre.x(), f.centre.y(), table_height + height / 2));
+  X.translate(Eigen::Vector3d(f.centre.x(), f.centre.y(), table_height + above));
   X.rotate(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
   return X;
 }
@@ -177,7 +190,9 @@ SceneInstance sample(const Scenario& scenario, uint64_t seed) {
       if (spec.count) o.name = spec.name + "_" + std::to_string(k);
       const Footprint f = placeOnTable(scenario, spec, o.name, footprintRadius(o), placed, rng);
       placed.push_back(f);
-      o.X_WO = uprightPose(f, scenario.table.height, o.height, draw(spec.yaw_deg, rng));
+      // A mesh's frame is its file's origin: its lowest vertex goes on the table.
+      const double centre_z = o.mesh ? -o.mesh->bounds.min().z() * o.scale : o.height / 2;
+      o.X_WO = uprightPose(f, scenario.table.height, centre_z, draw(spec.yaw_deg, rng));
       inst.objects.push_back(std::move(o));
     }
   }

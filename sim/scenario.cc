@@ -19,6 +19,7 @@
 
 #include "sim/camera.h"
 #include "sim/colour.h"
+#include "sim/object_mesh.h"
 #include "sim/stage_parser.h"
 #include "sim/yaml_diagnostics.h"
 
@@ -42,6 +43,15 @@ double Distribution::lo() const {
 }
 double Distribution::hi() const {
   return kind == Kind::kFixed ? a : kind == Kind::kUniform ? b : a + 3.0 * b;
+}
+
+const char* shapeName(ShapeKind shape) {
+  switch (shape) {
+    case ShapeKind::kCylinder: return "cylinder";
+    case ShapeKind::kBox: return "box";
+    case ShapeKind::kMesh: return "mesh";
+  }
+  return "cylinder";
 }
 
 const char* taskTypeName(TaskType type) {
@@ -263,8 +273,9 @@ std::optional<ShapeKind> parseShape(Parser& p, Fields& f) {
   if (!shape) return std::nullopt;
   if (*shape == "cylinder") return ShapeKind::kCylinder;
   if (*shape == "box") return ShapeKind::kBox;
+  if (*shape == "mesh") return ShapeKind::kMesh;
   p.error(f.get("shape")->Mark(),
-          keyName(f.path("shape")) + " must be one of: cylinder, box; got '" + *shape + "'");
+          keyName(f.path("shape")) + " must be one of: cylinder, box, mesh; got '" + *shape + "'");
   return std::nullopt;
 }
 
@@ -276,22 +287,141 @@ std::vector<std::string_view> objectKeys(std::optional<ShapeKind> shape) {
   if (shape == ShapeKind::kBox) {
     return {"name", "shape", "size", "mass", "friction", "position", "yaw_deg", "color", "count"};
   }
+  if (shape == ShapeKind::kMesh) {
+    return {"name",     "shape",    "mesh",    "scale", "collision", "mass",
+            "density",  "friction", "position", "yaw_deg", "color",   "count"};
+  }
   // Shape unknown: accept the keys of every shape rather than guess which ones are wrong.
-  return {"name", "shape",    "radius",   "height",  "size", "mass",
+  return {"name", "shape",    "radius",   "height",  "size", "mesh", "scale", "collision", "mass", "density",
           "friction", "position", "yaw_deg", "color", "count"};
 }
 
 Misplaced misplacedShapeKeys(std::optional<ShapeKind> shape) {
+  Misplaced out;
+  if (shape != ShapeKind::kMesh) {
+    const std::string why = std::string("is only valid for shape mesh (this object is a ") +
+                            (shape ? shapeName(*shape) : "primitive") + ")";
+    for (const char* key : {"mesh", "scale", "collision", "density"}) out.emplace_back(key, why);
+  }
   if (shape == ShapeKind::kCylinder) {
-    return {{"size",
-             "is only valid for shape box (this object is a cylinder: give radius and "
-             "height)"}};
+    out.emplace_back("size", "is only valid for shape box (this object is a cylinder: give radius and height)");
   }
   if (shape == ShapeKind::kBox) {
-    return {{"radius", "is only valid for shape cylinder (this object is a box: give size)"},
-            {"height", "is only valid for shape cylinder (a box's height is size[2])"}};
+    out.emplace_back("radius", "is only valid for shape cylinder (this object is a box: give size)");
+    out.emplace_back("height", "is only valid for shape cylinder (a box's height is size[2])");
   }
-  return {};
+  if (shape == ShapeKind::kMesh) {
+    const std::string why = "is not for shape mesh: its size is the mesh file's times 'scale'";
+    for (const char* key : {"radius", "height", "size"}) out.emplace_back(key, why);
+  }
+  return out;
+}
+
+// A file named by key `path` (relative to the scenario file), absolute; nullopt (reported) when
+// it is not a regular file.
+std::optional<std::string> scenarioFile(Parser& p, const YAML::Node& n, const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::optional<std::string> text = p.text(n, path);
+  if (!text) return std::nullopt;
+  fs::path file(*text);
+  if (file.is_relative()) file = fs::path(p.file()).parent_path() / file;
+  std::error_code ec;
+  file = fs::absolute(file, ec).lexically_normal();
+  if (ec || !fs::exists(file, ec)) {
+    p.error(n.Mark(), keyName(path) + ": file '" + file.string() + "' does not exist");
+    return std::nullopt;
+  }
+  if (!fs::is_regular_file(file, ec)) {
+    p.error(n.Mark(), keyName(path) + ": '" + file.string() + "' is not a regular file");
+    return std::nullopt;
+  }
+  return file.string();
+}
+
+constexpr Range kMeshScale{0.0, 100.0, true, false};
+constexpr Range kDensity{1.0, 50000.0, false, false};  // kg/m^3: foam to tungsten
+constexpr double kMaxHullToMeshVolume = 1.2;
+
+// mesh, collision, scale, mass | density of a mesh object; its geometry is read here, so that a
+// bad file is an error at its key, before any episode.
+void parseMeshObject(Parser& p, Fields& f, ObjectSpec& o) {
+  const std::optional<YAML::Node> mesh_node = f.get("mesh", kRequired);
+  const std::optional<std::string> mesh = mesh_node ? scenarioFile(p, *mesh_node, f.path("mesh")) : std::nullopt;
+  std::vector<std::string> parts;
+  bool parts_ok = true;
+  if (const std::optional<YAML::Node> list = f.get("collision")) {
+    if (!list->IsSequence() || list->size() == 0 || list->size() > 64) {
+      p.error(list->Mark(), keyName(f.path("collision")) +
+                                " must be a list of 1 to 64 mesh files (convex parts), got " + describe(*list));
+      parts_ok = false;
+    } else {
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        const auto part = scenarioFile(p, (*list)[i], f.path("collision") + "[" + std::to_string(i) + "]");
+        parts_ok = parts_ok && part.has_value();
+        if (part) parts.push_back(*part);
+      }
+    }
+  }
+  assign(o.scale, f.distribution("scale", kMeshScale));
+  const bool has_mass = f.get("mass").has_value(), has_density = f.get("density").has_value();
+  if (has_mass == has_density) {
+    p.error(f.node().Mark(), keyName(f.path("mass")) + " or " + keyName(f.path("density")) +
+                                 ": a mesh object needs exactly one of them, got " + (has_mass ? "both" : "neither"));
+  }
+  if (has_mass) assign(o.mass, f.distribution("mass", kObjectMass, kRequired));
+  if (has_density) {
+    if (const auto d = f.distribution("density", kDensity)) o.density = *d;
+  }
+  if (!mesh || !parts_ok) return;
+  try {
+    o.mesh = loadObjectMesh(*mesh, parts);
+  } catch (const MeshError& e) {
+    // Which file failed: the visual mesh or one part.
+    std::string key = f.path("mesh");
+    YAML::Mark mark = mesh_node->Mark();
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (std::string(e.what()).find("'" + parts[i] + "'") != std::string::npos) {
+        key = f.path("collision") + "[" + std::to_string(i) + "]";
+        mark = (*f.get("collision"))[i].Mark();
+      }
+    }
+    p.error(mark, keyName(key) + ": " + e.what());
+    return;
+  }
+  const ObjectMesh& m = *o.mesh;
+  const Eigen::Vector3d extent = m.bounds.sizes();
+  const double lo = o.scale.lo(), hi = o.scale.hi();
+  const YAML::Mark scale_mark = f.get("scale") ? f.get("scale")->Mark() : mesh_node->Mark();
+  if (lo <= 0 || extent.minCoeff() * lo < kObjectLength.min || extent.maxCoeff() * hi > kObjectLength.max) {
+    std::ostringstream m2;
+    m2 << keyName(f.path("mesh")) << " scaled by " << fmtNumber(lo) << " to " << fmtNumber(hi) << " is "
+       << extent.x() * lo << " x " << extent.y() * lo << " x " << extent.z() * lo << " m to " << extent.x() * hi
+       << " x " << extent.y() * hi << " x " << extent.z() * hi << " m; every extent must be in "
+       << kObjectLength.str() << " (is the file in millimetres? give scale: 0.001)";
+    p.error(scale_mark, m2.str());
+    return;
+  }
+  o.height = lo == hi ? Distribution::fixed(extent.z() * lo)
+                      : Distribution{Distribution::Kind::kUniform, extent.z() * lo, extent.z() * hi, p.loc(scale_mark)};
+  if (o.density) {
+    const double mass_lo = o.density->lo() * m.solid.volume * lo * lo * lo;
+    const double mass_hi = o.density->hi() * m.solid.volume * hi * hi * hi;
+    if (!kObjectMass.contains(mass_lo) || !kObjectMass.contains(mass_hi)) {
+      p.error(f.get("density")->Mark(), keyName(f.path("density")) + " gives a mass of " + fmtNumber(mass_lo) +
+                                            " to " + fmtNumber(mass_hi) + " kg; it must be " + kObjectMass.str());
+    }
+  }
+  if (m.parts.empty() && m.closed && m.hull_volume > kMaxHullToMeshVolume * m.mesh_volume) {
+    std::ostringstream w;
+    w << std::setprecision(3) << keyName(f.path("mesh")) << ": the mesh collides as its convex hull (MuJoCo's rule), "
+      << m.hull_volume / m.mesh_volume << " times its own volume; give 'collision:' convex parts for a concave object";
+    p.warning(mesh_node->Mark(), w.str());
+  }
+  if (!m.closed) {
+    p.warning(mesh_node->Mark(), keyName(f.path("mesh")) +
+                                     ": the mesh is not closed (an edge without its opposite face), so its mass "
+                                     "and inertia come from its convex hull");
+  }
 }
 
 void parseObjectSize(Fields& f, std::optional<ShapeKind> shape, ObjectSpec& o) {
@@ -306,9 +436,11 @@ void parseObjectSize(Fields& f, std::optional<ShapeKind> shape, ObjectSpec& o) {
   }
 }
 
-// The largest footprint radius over the support: a box's is its half-diagonal.
+// The largest footprint radius over the support: a box's is its half-diagonal, a mesh's its
+// farthest vertex from the z axis through its origin.
 double maxFootprintRadius(const ObjectSpec& o) {
   if (o.shape == ShapeKind::kCylinder) return o.radius.hi();
+  if (o.shape == ShapeKind::kMesh) return o.mesh ? o.mesh->radial_extent * o.scale.hi() : 0.0;
   return 0.5 * std::hypot(o.size_xy[0].hi(), o.size_xy[1].hi());
 }
 
@@ -355,8 +487,12 @@ void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const 
   const std::optional<ShapeKind> shape = parseShape(p, f);
   f.allowOnly(objectKeys(shape), misplacedShapeKeys(shape));
   if (shape) o.shape = *shape;
-  parseObjectSize(f, shape, o);
-  assign(o.mass, f.distribution("mass", kObjectMass, kRequired));
+  if (shape == ShapeKind::kMesh) {
+    parseMeshObject(p, f, o);
+  } else {
+    parseObjectSize(f, shape, o);
+    assign(o.mass, f.distribution("mass", kObjectMass, kRequired));
+  }
   o.friction = Distribution::fixed(1.0);
   assign(o.friction, f.distribution("friction", kFriction));
   assign(o.xy, f.distributions<2>("position", kWorldCoordinate, kRequired));
@@ -841,6 +977,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file_nam
     p.error(e.mark, "cannot read the scenario: " + e.msg);
   }
   if (p.errorCount() > 0) throw ScenarioError(p.sortedErrors());
+  s.warnings = p.warnings();
   return s;
 }
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -50,15 +51,23 @@ struct CameraNoise {
   double dropout = 0.0;      // fraction of pixels whose depth is lost (set to 0), [0, 1)
 };
 
-enum class ShapeKind { kCylinder, kBox };
+enum class ShapeKind { kCylinder, kBox, kMesh };
+const char* shapeName(ShapeKind shape);  // "cylinder", "box", "mesh"
+
+struct ObjectMesh;  // sim/object_mesh.h
 
 struct ObjectSpec {
   std::string name;
   ShapeKind shape = ShapeKind::kCylinder;
   Distribution radius;                 // cylinder, m
-  Distribution height;                 // cylinder and box (z extent), m
+  // z extent, m: given for a cylinder and a box; a mesh's follows from its file and scale
+  Distribution height;
   std::array<Distribution, 2> size_xy; // box x and y extent, m
-  Distribution mass;                   // kg
+  // mesh: its geometry (read and checked at load) and a uniform scale from file units to metres
+  std::shared_ptr<const ObjectMesh> mesh;
+  Distribution scale = Distribution::fixed(1.0);
+  Distribution mass;                   // kg; a mesh's may instead come from `density`
+  std::optional<Distribution> density; // mesh, kg/m^3: mass = density x the solid's volume
   Distribution friction;               // sliding friction of its contacts with the pads and the table
   std::array<Distribution, 2> xy;      // position of the base centre on the table top, world m
   Distribution yaw_deg;                // rotation about world z
@@ -260,6 +269,9 @@ struct Scenario {
   TaskSpec task;
   SuccessSpec success;
   BudgetSpec budgets;
+  // "file:line:column: warning: ..." for what loads but may not be what the author meant (a
+  // mesh that collides as a hull much larger than itself); the CLI prints them.
+  std::vector<std::string> warnings;
 };
 
 // All validation errors of one file, each "file:line:column: error: message".
@@ -294,11 +306,15 @@ struct ObjectInstance {
   int spec = -1;      // index of its ObjectSpec in scenario.objects
   ShapeKind shape = ShapeKind::kCylinder;
   double radius = 0.0;                                     // cylinder, m
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();          // box full extents x, y, z, m
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();          // box full extents x, y, z; mesh bounds, m
   double height = 0.0;                                     // z extent, m
+  std::shared_ptr<const ObjectMesh> mesh;                  // mesh
+  double scale = 1.0;                                      // mesh: file units to m
   double mass = 0.0;
   double friction = 1.0;  // sliding, of its contacts with the pads and the table (sim::Scene)
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // body frame at the geometric centre
+  // The body frame: a cylinder's and a box's at the geometric centre, a mesh's at the file's
+  // origin (scaled), so that its lowest vertex rests on the table.
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   std::array<float, 4> rgba{};
   // Welded to the world (no free joint). A planner's static obstacles are fixed: MuJoCo never
   // tests two bodies welded to the world against each other, so object-table pairs cost nothing.
@@ -339,7 +355,8 @@ class SampleError : public std::runtime_error {
 // (sim/seeds.h). Draw order: each object in file order: first, for an object with a count
 // [lo, hi], the number of copies n (std::uniform_int_distribution<int>(lo, hi); nothing when
 // lo == hi); then for each of its n copies (the one object when it has no count): radius and
-// height (cylinder) or size x, y, z (box), mass, friction, then y, x (in this order) per
+// height (cylinder), size x, y, z (box) or scale (mesh), mass (or a mesh's density), friction,
+// then y, x (in this order) per
 // placement try, then yaw; then each camera in file order: position x, y, z, then look_at x,
 // y, z. A normal is truncated to its validated support (mean +- 3 sigma) by redrawing; fixed
 // values draw nothing.

@@ -1,6 +1,7 @@
 #include "sim/scene.h"
 
 #include "sim/mjcf_text.h"
+#include "sim/object_mesh.h"
 #include "sim/robot_file.h"
 
 #include <algorithm>
@@ -30,6 +31,60 @@ std::string rgba(const std::array<float, 4>& c) {
   return num(c[0]) + " " + num(c[1]) + " " + num(c[2]) + " " + num(c[3]);
 }
 
+// Mesh objects. Each instance has its own assets (copies draw their own scale), given inline:
+// MuJoCo 2.2 reads only OBJ and STL files, assimp read the rest.
+std::string meshAsset(std::size_t object, int part) {
+  return "graspsim_object_" + std::to_string(object) + (part < 0 ? "" : "_part_" + std::to_string(part));
+}
+
+std::string collisionGeomName(const ObjectInstance& o, std::size_t part) {
+  return o.name + "_part_" + std::to_string(part);
+}
+
+// The geoms of an object that touch others: the object's own, or a mesh's convex parts.
+std::vector<std::string> collisionGeomNames(const ObjectInstance& o) {
+  if (o.shape != ShapeKind::kMesh || o.mesh->parts.empty()) return {o.name};
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < o.mesh->parts.size(); ++k) out.push_back(collisionGeomName(o, k));
+  return out;
+}
+
+std::string inlineMesh(const std::string& name, const TriangleMesh& mesh, double scale) {
+  std::string text = "    <mesh name=\"" + name + "\" vertex=\"";
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    for (int k = 0; k < 3; ++k) text += num(v[k] * scale) + " ";
+  }
+  text += "\" face=\"";
+  for (const Eigen::Vector3i& f : mesh.faces) {
+    for (int k = 0; k < 3; ++k) text += std::to_string(f[k]) + " ";
+  }
+  return text + "\"/>\n";
+}
+
+std::string meshAssets(const SceneInstance& inst) {
+  std::string text;
+  for (std::size_t i = 0; i < inst.objects.size(); ++i) {
+    const ObjectInstance& o = inst.objects[i];
+    if (o.shape != ShapeKind::kMesh) continue;
+    text += inlineMesh(meshAsset(i, -1), o.mesh->visual, o.scale);
+    for (std::size_t k = 0; k < o.mesh->parts.size(); ++k) {
+      text += inlineMesh(meshAsset(i, static_cast<int>(k)), o.mesh->parts[k], o.scale);
+    }
+  }
+  return text.empty() ? text : "  <asset>\n" + text + "  </asset>\n";
+}
+
+// The body's mass properties from the mesh's solid (object_mesh.h), scaled: the geoms' own are
+// MuJoCo 2.2's, which overcount a concave mesh's volume.
+std::string meshInertial(const ObjectInstance& o) {
+  const MassProperties& solid = o.mesh->solid;
+  const double s = o.scale;
+  const Eigen::Matrix3d I = o.mass / solid.volume * s * s * solid.inertia;
+  return "      <inertial pos=\"" + vec(solid.centroid * s) + "\" mass=\"" + num(o.mass) + "\" fullinertia=\"" +
+         num(I(0, 0)) + " " + num(I(1, 1)) + " " + num(I(2, 2)) + " " + num(I(0, 1)) + " " + num(I(0, 2)) + " " +
+         num(I(1, 2)) + "\"/>\n";
+}
+
 // The parts of the scene that are not the robot: options, lights, table, objects, cameras.
 // A pad the robot file does not have gets no pairs (resolveIds reports the name).
 std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
@@ -46,6 +101,7 @@ std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
   std::ostringstream x;
   x << "<mujoco model=\"graspsim_" << attr(sc.name) << "\">\n"
     << "  <include file=\"" << kRobotFileName << "\"/>\n"
+    << meshAssets(inst)
     // 1 kHz; elliptic cones and noslip iterations keep held objects from creeping.
     << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"3\"/>\n"
     << "  <size nconmax=\"200\" njmax=\"1000\"/>\n"
@@ -66,21 +122,35 @@ std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
     << num(sc.table.size[0] / 2) << " " << num(sc.table.size[1] / 2) << " "
     << num(table_thickness / 2) << "\" rgba=\"0.78 0.72 0.62 1\"/>\n";
 
-  for (const ObjectInstance& o : inst.objects) {
+  for (std::size_t i = 0; i < inst.objects.size(); ++i) {
+    const ObjectInstance& o = inst.objects[i];
     const Eigen::Quaterniond q(o.X_WO.rotation());
     x << "    <body name=\"" << attr(o.name) << "\" pos=\"" << vec(o.X_WO.translation()) << "\" quat=\""
       << quat(q) << "\">\n";
     if (!o.fixed) x << "      <freejoint name=\"" << attr(o.name) << "\"/>\n";
-    x << "      <geom name=\"" << attr(o.name) << "\" ";
-    if (o.shape == ShapeKind::kCylinder) {
-      x << "type=\"cylinder\" size=\"" << num(o.radius) << " " << num(o.height / 2) << "\"";
+    const std::string material = " condim=\"4\" friction=\"" + num(o.friction) + " 0.01 0.001\" rgba=\"" + rgba(o.rgba) + "\"";
+    if (o.shape == ShapeKind::kMesh) {
+      x << meshInertial(o) << "      <geom name=\"" << attr(o.name) << "\" type=\"mesh\" mesh=\"" << meshAsset(i, -1)
+        << "\"" << material;
+      // With convex parts the visual mesh only shows: the parts collide, unseen (group 3 is
+      // not drawn by default).
+      if (!o.mesh->parts.empty()) x << " contype=\"0\" conaffinity=\"0\"";
+      x << "/>\n";
+      for (std::size_t k = 0; k < o.mesh->parts.size(); ++k) {
+        x << "      <geom name=\"" << attr(collisionGeomName(o, k)) << "\" type=\"mesh\" mesh=\""
+          << meshAsset(i, static_cast<int>(k)) << "\" group=\"3\"" << material << "/>\n";
+      }
     } else {
-      x << "type=\"box\" size=\"" << num(o.size.x() / 2) << " " << num(o.size.y() / 2) << " "
-        << num(o.size.z() / 2) << "\"";
+      x << "      <geom name=\"" << attr(o.name) << "\" ";
+      if (o.shape == ShapeKind::kCylinder) {
+        x << "type=\"cylinder\" size=\"" << num(o.radius) << " " << num(o.height / 2) << "\"";
+      } else {
+        x << "type=\"box\" size=\"" << num(o.size.x() / 2) << " " << num(o.size.y() / 2) << " "
+          << num(o.size.z() / 2) << "\"";
+      }
+      x << " mass=\"" << num(o.mass) << "\"" << material << "/>\n";
     }
-    x << " mass=\"" << num(o.mass) << "\" condim=\"4\" friction=\"" << num(o.friction)
-      << " 0.01 0.001\" rgba=\"" << rgba(o.rgba) << "\"/>\n"
-      << "    </body>\n";
+    x << "    </body>\n";
   }
 
   for (const CameraInstance& c : inst.cameras) {
@@ -102,9 +172,11 @@ std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
     if (!any) x << "  <contact>\n";
     any = true;
     const RobotNames& names = sc.robot.names;
-    for (const std::string& other : {names.pads[0], names.pads[1], std::string(kTableGeom)}) {
-      if (other != kTableGeom && robot_file.geom_names.count(other) == 0) continue;
-      x << "    <pair geom1=\"" << attr(other) << "\" geom2=\"" << attr(o.name) << "\"/>\n";
+    for (const std::string& geom : collisionGeomNames(o)) {
+      for (const std::string& other : {names.pads[0], names.pads[1], std::string(kTableGeom)}) {
+        if (other != kTableGeom && robot_file.geom_names.count(other) == 0) continue;
+        x << "    <pair geom1=\"" << attr(other) << "\" geom2=\"" << attr(geom) << "\"/>\n";
+      }
     }
   }
   if (any) x << "  </contact>\n";
@@ -119,9 +191,9 @@ std::string composeXml(const SceneInstance& inst, const RobotFile& robot_file) {
 void setObjectContactPairs(mjModel* m, const SceneInstance& inst, const SceneIds& ids) {
   for (int p = 0; p < m->npair; ++p) {
     const int other = m->pair_geom1[p], object_geom = m->pair_geom2[p];
-    const auto it = std::find(ids.object_geom.begin(), ids.object_geom.end(), object_geom);
-    if (it == ids.object_geom.end()) continue;  // a pair of the robot model's own
-    const double mu = inst.objects[static_cast<std::size_t>(it - ids.object_geom.begin())].friction;
+    const auto it = std::find(ids.object_body.begin(), ids.object_body.end(), m->geom_bodyid[object_geom]);
+    if (it == ids.object_body.end()) continue;  // a pair of the robot model's own
+    const double mu = inst.objects[static_cast<std::size_t>(it - ids.object_body.begin())].friction;
     m->pair_dim[p] = std::max(m->geom_condim[other], m->geom_condim[object_geom]);
     for (int k = 0; k < mjNREF; ++k) m->pair_solref[mjNREF * p + k] = m->geom_solref[mjNREF * other + k];
     for (int k = 0; k < mjNIMP; ++k) m->pair_solimp[mjNIMP * p + k] = m->geom_solimp[mjNIMP * other + k];

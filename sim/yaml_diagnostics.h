@@ -70,6 +70,11 @@ class Parser {
     errors_.push_back({l.line, l.column, l.str() + ": error: " + message});
   }
 
+  void warning(const YAML::Mark& m, const std::string& message) {
+    warnings_.push_back(loc(m).str() + ": warning: " + message);
+  }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
   // In file order, so that the first message is the first problem a reader meets.
   std::vector<std::string> sortedErrors() const {
     std::vector<Diagnostic> sorted = errors_;
@@ -202,6 +207,7 @@ class Parser {
   std::string file_;
   std::string_view source_;
   std::vector<Diagnostic> errors_;
+  std::vector<std::string> warnings_;
 };
 
 // Keys that belong to the schema but not to this map, each with the reason.

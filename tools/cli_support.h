@@ -11,10 +11,12 @@
 namespace graspsim::runner {
 
 // Loads a scenario; on validation errors prints every one of them to stderr and returns nullopt
-// (the caller exits with 2).
+// (the caller exits with 2). Its warnings go to stderr too.
 inline std::optional<sim::Scenario> loadScenarioOrReport(const std::string& path) {
   try {
-    return sim::loadScenario(path);
+    sim::Scenario scenario = sim::loadScenario(path);
+    for (const std::string& warning : scenario.warnings) std::cerr << warning << "\n";
+    return scenario;
   } catch (const sim::ScenarioError& e) {
     for (const std::string& err : e.errors()) std::cerr << err << "\n";
     return std::nullopt;

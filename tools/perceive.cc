@@ -70,7 +70,7 @@ void printSummary(const PerceiveRun& run, const fs::path& json_file) {
     if (!e.shape_ok) {
       std::cout << fmt::format("truth {}: detection {} has the wrong shape, centre {:.2f} mm off\n", e.object,
                                e.detection, e.center_err_m * 1000);
-    } else if (e.shape == sim::ShapeKind::kCylinder) {
+    } else if (e.compared_as == sim::ShapeKind::kCylinder) {
       std::cout << fmt::format("truth {}: object {}, radius error {:+.2f} mm, axis {:.2f} deg, centre {:.2f} mm\n",
                                e.object, e.detection, e.radius_err_m * 1000, e.axis_err_deg, e.center_err_m * 1000);
     } else {
