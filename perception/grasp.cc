@@ -68,43 +68,47 @@ std::string describeStrokeRejection(const std::string& what, float width, float 
   return what + text;
 }
 
-bool anyInside(const GraspCandidate& grasp, const std::array<FingerBox, 2>& boxes,
-               const std::vector<Eigen::Vector3f>& points) {
+// Whether a point lies within `margin` of one of the boxes.
+bool anyNear(const GraspCandidate& grasp, const std::array<FingerBox, 2>& boxes, const std::vector<Eigen::Vector3f>& points,
+             float margin) {
   const Eigen::Matrix3f to_tcp = grasp.orientation.conjugate().toRotationMatrix();
   for (const Eigen::Vector3f& p : points) {
     const Eigen::Vector3f q = to_tcp * (p - grasp.position);
     for (const FingerBox& box : boxes) {
-      if (((q - box.center).cwiseAbs() - box.half_extent).maxCoeff() <= 0) return true;
+      if (((q - box.center).cwiseAbs() - box.half_extent).maxCoeff() <= margin) return true;
     }
   }
   return false;
 }
 
-// The foreign points near an object: within `finger_reach` of its centre for the finger
-// boxes, and those farther than kForeignBeyondModel outside its model (`distance`, signed) within
-// `palm_reach` for the palm boxes.
+// The points near an object that may touch the gripper: for the finger boxes, the foreign ones
+// within `finger_reach` of its centre; for the gap and palm boxes, the object's own (`target`,
+// its cluster) that lie farther than kForeignBeyondModel outside its model (`distance`, signed):
+// a part the model leaves out, like a handle. Each of those stands for the column below it down
+// to kHiddenBelow (along -up): the camera sees a handle's top, not what hangs under it.
 struct NearPoints {
   std::vector<Eigen::Vector3f> fingers, beyond;
 };
 
+constexpr float kHiddenBelow = 0.03f;  // m
+constexpr int kColumnSteps = 6;        // points per column below the seen one
+
 template <class Distance>
 NearPoints pointsNear(const PointCloud& cloud, const std::vector<int>& target, const Eigen::Vector3f& center,
-                      float finger_reach, float palm_reach, Distance distance) {
-  NearPoints out;
-  const float sq_finger = finger_reach * finger_reach;
-  for (const Eigen::Vector3f& p : obstaclesNear(cloud, target, center, std::max(finger_reach, palm_reach))) {
-    if ((p - center).squaredNorm() <= sq_finger) out.fingers.push_back(p);
-    if (distance(p) > kForeignBeyondModel && (p - center).norm() <= palm_reach) out.beyond.push_back(p);
+                      const Eigen::Vector3f& up, float finger_reach, Distance distance) {
+  NearPoints out{obstaclesNear(cloud, target, center, finger_reach), {}};
+  for (int i : target) {
+    const Eigen::Vector3f& p = cloud.points[size_t(i)];
+    if (!isFinite(p) || distance(p) <= kForeignBeyondModel) continue;
+    for (int k = 0; k <= kColumnSteps; ++k) out.beyond.push_back(p - (kHiddenBelow * float(k) / kColumnSteps) * up);
   }
   return out;
 }
 
-float palmReachOf(float half_size, const GripperSpec& gripper) {
-  return half_size + std::hypot(gripper.palm_behind_tcp + gripper.palm_depth, 0.5f * gripper.palm_span);
-}
+constexpr float kPalmMargin = 0.005f;  // m
 
-// Scores and keeps a candidate whose finger boxes hold no foreign point and whose gap and palm
-// hold no point beyond the object's surface.
+// Scores and keeps a candidate whose finger boxes hold no foreign point and whose fingers, gap
+// and palm hold no part of the object beyond its model.
 struct Finisher {
   const GripperSpec& gripper;
   const GraspOptions& options;
@@ -114,7 +118,8 @@ struct Finisher {
   void operator()(GraspCandidate g, float approach_score) const {
     g.clearance = fingerClearance(g, gripper, near.fingers, options.clearance_for_full_score);
     if (g.clearance <= 0) return;  // a finger box holds a foreign point (table, other object)
-    if (anyInside(g, palmBoxes(g, gripper), near.beyond)) return;
+    if (anyNear(g, palmBoxes(g, gripper), near.beyond, kPalmMargin)) return;
+    if (anyNear(g, fingerBoxes(g, gripper), near.beyond, kPalmMargin)) return;
     g.score = 0.5f * confidence + 0.3f * g.clearance / options.clearance_for_full_score + 0.2f * approach_score;
     plan.candidates.push_back(g);
   }
@@ -154,10 +159,9 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   const Eigen::Vector3f top = cylinder.center + 0.5f * cylinder.height * axis;
   // Every finger box lies within this distance of the centre (TCPs are on the axis, inside the
   // extent), so farther points need no check.
-  const float half_size = std::max(0.5f * cylinder.height, cylinder.radius);
   const NearPoints near =
-      pointsNear(cloud, target, cylinder.center, reachOf(0.5f * cylinder.height, width, gripper, options),
-                 palmReachOf(half_size, gripper), [&](const Eigen::Vector3f& p) { return signedDistance(cylinder, p); });
+      pointsNear(cloud, target, cylinder.center, axis, reachOf(0.5f * cylinder.height, width, gripper, options),
+                 [&](const Eigen::Vector3f& p) { return signedDistance(cylinder, p); });
   const auto [u, v] = radialBasis(axis);
   const Eigen::Vector3f to_viewer = towardViewer(viewpoint, cylinder.center, axis);
   const Finisher finish{gripper, options, near, cylinder.confidence, plan};
@@ -202,8 +206,8 @@ void addBoxGrasps(const PointCloud& cloud, const Box& box, int index, const std:
   const Eigen::Vector3f top = box.center + 0.5f * box.size.z() * up;
   const float max_width = std::min(std::max(box.size.x(), box.size.y()) + gripper.clearance, gripper.max_stroke);
   const NearPoints near =
-      pointsNear(cloud, target, box.center, reachOf(0.5f * box.size.norm(), max_width, gripper, options),
-                 palmReachOf(0.5f * box.size.norm(), gripper), [&](const Eigen::Vector3f& p) { return signedDistance(box, p); });
+      pointsNear(cloud, target, box.center, up, reachOf(0.5f * box.size.norm(), max_width, gripper, options),
+                 [&](const Eigen::Vector3f& p) { return signedDistance(box, p); });
   const Eigen::Vector3f to_viewer = towardViewer(viewpoint, box.center, up);
   const Finisher finish{gripper, options, near, box.confidence, plan};
   const float lowest = gripper.finger_width / 2 + options.min_table_clearance;

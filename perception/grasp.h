@@ -104,9 +104,10 @@ struct FingerBox {
 // The two finger boxes of a candidate opened to its width, in the TCP frame.
 std::array<FingerBox, 2> fingerBoxes(const GraspCandidate& grasp, const GripperSpec& gripper);
 // The rest of the gripper near the object, in the TCP frame: the gap between the fingers from
-// their tips back to the palm, and the palm. A candidate is dropped when a point more than
-// kForeignBeyondModel outside the object's model lies in one (a mug's handle between the
-// fingers, a bottle's neck under the palm of a grasp from above).
+// their tips back to the palm, and the palm. A candidate is dropped when a point of the object's
+// cluster more than kForeignBeyondModel outside its model, or the 3 cm below it that the camera
+// cannot see, lies in one of these or a finger box or within 5 mm of it: a mug's handle between
+// the fingers, a bottle's neck under the palm of a grasp from above.
 std::array<FingerBox, 2> palmBoxes(const GraspCandidate& grasp, const GripperSpec& gripper);
 inline constexpr float kForeignBeyondModel = 0.008f;  // m
 

@@ -101,7 +101,12 @@ TriangleMesh readMesh(const std::string& path) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_PreTransformVertices | aiProcess_SortByPType);
-  if (scene == nullptr) fail(path, std::string("cannot be read: ") + importer.GetErrorString());
+  if (scene == nullptr) {
+    const std::string why = importer.GetErrorString();
+    // What assimp says of a file of vertices only.
+    if (why.find("No output meshes") != std::string::npos) fail(path, "has no triangles (assimp: " + why + ")");
+    fail(path, "cannot be read: " + why);
+  }
   TriangleMesh mesh;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh& in = *scene->mMeshes[m];

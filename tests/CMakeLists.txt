@@ -44,6 +44,7 @@ function(graspsim_runs_cli name)
 endfunction()
 
 graspsim_add_test(sim_colour_test SOURCES sim/colour_test.cc LIBS graspsim_sim SANITIZE)
+graspsim_add_test(sim_object_mesh_test SOURCES sim/object_mesh_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(sim_scenario_test SOURCES sim/scenario_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(sim_scene_test SOURCES sim/scene_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(sim_robot_file_test SOURCES sim/robot_file_test.cc LIBS graspsim_sim SANITIZE)

@@ -1,5 +1,7 @@
 #include "tools/perceive.h"
 
+#include "sim/object_mesh.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -91,6 +93,88 @@ TEST(Perceive, TwoFusedCamerasSeeMoreOfEachObject) {
     for (std::size_t d = 0; d < two.result.detections.size(); ++d) {
       EXPECT_EQ(again.result.detections[d].center(), two.result.detections[d].center());
       EXPECT_EQ(again.result.detections[d].inliers(), two.result.detections[d].inliers());
+    }
+  }
+}
+
+// scenarios/pick_mug.yaml: the cup is a cylinder of its outer radius, and no candidate has the
+// handle (the mesh's vertices out beyond the cup, where they are in this episode) between its
+// fingers, under its palm or in a finger.
+TEST(Perceive, AMugIsItsCupAndNoGraspHasItsHandleInTheGripper) {
+  const sim::Scenario scenario = sim::loadScenario("scenarios/pick_mug.yaml");
+  const perception::GripperSpec gripper;
+  int checked = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PerceiveRun run = perceiveScenario(scenario, seed);
+    ASSERT_EQ(run.gt_errors.size(), 1u);
+    const GroundTruthError& e = run.gt_errors[0];
+    ASSERT_TRUE(e.detected);
+    EXPECT_EQ(e.compared_as, sim::ShapeKind::kCylinder);
+    EXPECT_TRUE(e.shape_ok);
+    EXPECT_LT(std::abs(e.radius_err_m), 0.003);
+    EXPECT_LT(e.center_err_m, 0.004);
+    const sim::ObjectInstance& mug = sim::sample(scenario, seed).objects[0];
+    std::vector<Eigen::Vector3f> handle;
+    for (const Eigen::Vector3d& v : mug.mesh->visual.vertices) {
+      if (v.head<2>().norm() > mug.mesh->body_radius + 0.003) handle.push_back((mug.X_WO * (v * mug.scale)).cast<float>());
+    }
+    ASSERT_GT(handle.size(), 50u);
+    // A handle that faces away from the camera is hidden by the cup: perception cannot avoid
+    // what it does not see (a palm corner grazed it by 3 mm on seed 3). Checked when it faces
+    // the camera's side.
+    Eigen::Vector3f handle_centre = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& p : handle) handle_centre += p / float(handle.size());
+    const Eigen::Vector3f centre = mug.X_WO.translation().cast<float>();
+    const Eigen::Vector3f eye(scenario.cameras[0].position[0].a, scenario.cameras[0].position[1].a,
+                              scenario.cameras[0].position[2].a);
+    const bool seen = (handle_centre - centre).head<2>().dot((eye - centre).head<2>()) > 0;
+    checked += seen;
+    int sides = 0;
+    for (const perception::GraspCandidate& g : run.result.grasps.candidates) {
+      sides += g.kind == perception::GraspCandidate::Kind::kSide;
+      const Eigen::Matrix3f to_tcp = g.orientation.conjugate().toRotationMatrix();
+      std::vector<perception::FingerBox> boxes;
+      for (const auto& b : perception::fingerBoxes(g, gripper)) boxes.push_back(b);
+      for (const auto& b : perception::palmBoxes(g, gripper)) boxes.push_back(b);
+      for (const Eigen::Vector3f& p : seen ? handle : std::vector<Eigen::Vector3f>{}) {
+        const Eigen::Vector3f q = to_tcp * (p - g.position);
+        for (const perception::FingerBox& b : boxes) {
+          ASSERT_GT(((q - b.center).cwiseAbs() - b.half_extent).maxCoeff(), 0.0f)
+              << "grasp at " << g.position.transpose() << " has the handle point " << p.transpose() << " in box "
+              << (&b - boxes.data()) << " (fingers 0, 1; gap 2; palm 3)";
+        }
+      }
+    }
+    // The handle takes some bearings, not all: side grasps from the other ones remain.
+    EXPECT_GE(sides, 4);
+  }
+  EXPECT_GE(checked, 2);
+}
+
+// scenarios/pick_bottle.yaml: the cylinder fits the body, and the shoulder and neck above it
+// raise the planner's object to the bottle's top instead of becoming an obstacle around it.
+TEST(Perceive, ABottleIsItsBodyAndItsNeckIsNoObstacle) {
+  const sim::Scenario scenario = sim::loadScenario("scenarios/pick_bottle.yaml");
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PerceiveRun run = perceiveScenario(scenario, seed);
+    ASSERT_EQ(run.gt_errors.size(), 1u);
+    const GroundTruthError& e = run.gt_errors[0];
+    ASSERT_TRUE(e.detected);
+    EXPECT_TRUE(e.shape_ok);
+    EXPECT_LT(std::abs(e.radius_err_m), 0.002);
+    EXPECT_LT(e.center_err_m, 0.003);
+    const sim::ObjectInstance& bottle = sim::sample(scenario, seed).objects[0];
+    const std::vector<sim::ObjectInstance> objects = perceivedObjects(run.cloud, run.result, scenario.table.height);
+    ASSERT_EQ(objects.size(), 1u) << objects.back().name;
+    const double top = objects[0].X_WO.translation().z() + objects[0].height / 2;
+    EXPECT_NEAR(top, scenario.table.height + bottle.height, 0.01);
+    // Side grasps close on the body, below the shoulder (130 mm up the unscaled bottle).
+    for (const perception::GraspCandidate& g : run.result.grasps.candidates) {
+      if (g.kind == perception::GraspCandidate::Kind::kSide) {
+        EXPECT_LT(g.position.z(), 0.13 * bottle.scale);
+      }
     }
   }
 }
