@@ -396,7 +396,7 @@ void parseMeshObject(Parser& p, Fields& f, ObjectSpec& o) {
     std::ostringstream m2;
     m2 << keyName(f.path("mesh")) << " scaled by " << fmtNumber(lo) << " to " << fmtNumber(hi) << " is "
        << extent.x() * lo << " x " << extent.y() * lo << " x " << extent.z() * lo << " m to " << extent.x() * hi
-       << " x " << extent.y() * hi << " x " << extent.z() * hi << " m; every extent must be in "
+       << " x " << extent.y() * hi << " x " << extent.z() * hi << " m; every extent must be "
        << kObjectLength.str() << " (is the file in millimetres? give scale: 0.001)";
     p.error(scale_mark, m2.str());
     return;

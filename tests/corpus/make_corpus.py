@@ -538,6 +538,78 @@ def recordings():
         f.write(rec_file(records=seed))
 
 
+# ---- mesh objects ------------------------------------------------------------------------------
+
+def data(name, content):
+    """A file a case refers to, not a case itself."""
+    path = os.path.join(OUT, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(content if isinstance(content, bytes) else content.encode())
+
+
+def meshes():
+    p = "mesh/"
+    with open(os.path.join(ROOT, "scenarios", "pick_bottle.yaml")) as f:
+        base = f.read().replace("../models/", "../../../../models/")
+    mesh_line = "mesh: ../../../../models/objects/bottle.obj"
+    assert mesh_line in base
+
+    def bad_mesh(name, file_name, content, fragment):
+        """A scenario whose bottle is `file_name` (written with `content` unless None)."""
+        if content is not None:
+            data(p + file_name, content)
+        put(p + name + ".yaml", base.replace(mesh_line, "mesh: " + file_name), "run", 2, fragment)
+
+    def edit(name, old, new, fragment):
+        assert old in base, old
+        put(p + name + ".yaml", base.replace(old, new), "run", 2, fragment)
+
+    tetra = "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.1\n"
+    faces = "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+    bad_mesh("empty_obj", "empty.obj", "", "is empty")
+    bad_mesh("vertices_only", "vertices_only.obj", tetra, "has no triangles")
+    bad_mesh("nan_vertex", "nan_vertex.obj", tetra.replace("0.05 0 0", "nan 0 0") + faces, "is not finite")
+    bad_mesh("flat", "flat.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0.1 0.1 0\nf 1 2 3\nf 2 4 3\n", "is flat")
+    bad_mesh("text_as_stl", "text.stl", "solid x\nnot an STL at all\n", "has no triangles")
+    bad_mesh("text_as_glb", "text.glb", '{"asset": "no"}', "cannot be read")
+    bad_mesh("binary_garbage", "garbage.dae", bytes(range(256)) * 8, "cannot be read")
+    bad_mesh("unknown_format", "points.xyz123", "1 2 3\n4 5 6\n", "cannot be read")
+    stl_header = b"graspsim corpus".ljust(80, b" ")
+    bad_mesh("stl_truncated", "truncated.stl", stl_header + struct.pack("<I", 1000) + bytes(50 * 2), "mesh file")
+    bad_mesh("stl_count_wraps", "count_wraps.stl", stl_header + struct.pack("<I", 0xFFFFFFFF) + bytes(50), "mesh file")
+    bad_mesh("face_index_out_of_range", "bad_index.obj", tetra + "f 1 2 99\n", "mesh file")
+    bad_mesh("ply_face_out_of_range", "bad_face.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+             "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+             "mesh file")
+    bad_mesh("missing", "no_such_mesh.obj", None, "does not exist")
+    bad_mesh("directory", "a_folder.obj", None, "is not a regular file")
+    os.makedirs(os.path.join(OUT, p, "a_folder.obj"), exist_ok=True)
+    data(p + "a_folder.obj/.keep", "")
+    bad_mesh("device", "/dev/zero", None, "is not a regular file")
+    data(p + "tetra.obj", tetra + faces)  # a valid part for the collision cases
+    edit("mm_units", "scale: {uniform: [0.9, 1.05]}", "scale: 1000", "'objects[0].scale' must be in (0, 100]")
+    edit("too_large", "scale: {uniform: [0.9, 1.05]}", "scale: 20", "every extent must be in [0.002, 2]")
+    edit("scale_zero", "scale: {uniform: [0.9, 1.05]}", "scale: 0", "'objects[0].scale' must be in (0, 100]")
+    edit("mass_and_density", "mass: {uniform: [0.3, 0.6]}", "mass: 0.3\n    density: 1000", "exactly one of them, got both")
+    edit("neither_mass_nor_density", "    mass: {uniform: [0.3, 0.6]}          # kg (a part-filled bottle)\n", "",
+         "exactly one of them, got neither")
+    edit("density_huge", "mass: {uniform: [0.3, 0.6]}", "density: 1e7", "'objects[0].density' must be in [1, 50000]")
+    put(p + "density_heavy.yaml", base.replace("mass: {uniform: [0.3, 0.6]}", "density: 49000").replace(
+        "scale: {uniform: [0.9, 1.05]}", "scale: 4"), "run", 2, "'objects[0].density' gives a mass of")
+    edit("collision_not_list", "    mass:", "    collision: tetra.obj\n    mass:", "must be a list of 1 to 64 mesh files")
+    edit("collision_empty", "    mass:", "    collision: []\n    mass:", "must be a list of 1 to 64 mesh files")
+    edit("collision_missing", "    mass:", "    collision: [tetra.obj, nothing.stl]\n    mass:",
+         "'objects[0].collision[1]': file")
+    edit("collision_bad_part", "    mass:", "    collision: [tetra.obj, empty.obj]\n    mass:",
+         "'objects[0].collision[1]': mesh file")
+    edit("radius_on_mesh", "    mass:", "    radius: 0.03\n    mass:", "'objects[0].radius' is not for shape mesh")
+    edit("mesh_on_cylinder", "shape: mesh", "shape: cylinder\n    radius: 0.03\n    height: 0.1",
+         "'objects[0].mesh' is only valid for shape mesh")
+    edit("shape_unknown", "shape: mesh", "shape: torus", "must be one of: cylinder, box, mesh")
+
+
 if __name__ == "__main__":
     if os.path.isdir(OUT):
         shutil.rmtree(OUT)
@@ -547,6 +619,7 @@ if __name__ == "__main__":
     scenarios()
     models()
     recordings()
+    meshes()
     with open(os.path.join(HERE, "cases.tsv"), "w") as f:
         f.write("# file\tcommand\texit code\tfragment of the output (written by make_corpus.py)\n")
         for name, command, code, fragment in cases:
