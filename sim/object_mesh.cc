@@ -93,6 +93,15 @@ void measureOutline(ObjectMesh& m) {
   m.round = seen.size() == kBins && at(0.1) >= 0.93 * at(0.9);
 }
 
+// Formats with an up axis of their own: glTF is y-up by its specification, and assimp turns
+// Collada's and FBX's declared up axis into its own y-up. They are turned z-up (graspsim's
+// world), +y onto +z; OBJ, STL, PLY and the rest have no convention and are taken as written.
+bool isYUpFormat(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".fbx";
+}
+
 }  // namespace
 
 TriangleMesh readMesh(const std::string& path) {
@@ -134,6 +143,9 @@ TriangleMesh readMesh(const std::string& path) {
     }
   }
   if (mesh.faces.empty()) fail(path, "has no triangles");
+  if (isYUpFormat(path)) {
+    for (Eigen::Vector3d& v : mesh.vertices) v = Eigen::Vector3d(v.x(), -v.z(), v.y());
+  }
   weld(mesh);
   Eigen::AlignedBox3d bounds;
   for (const Eigen::Vector3d& v : mesh.vertices) bounds.extend(v);

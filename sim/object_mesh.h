@@ -40,8 +40,10 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = 64u << 20;
 inline constexpr std::size_t kMaxMeshVertices = 200000;
 inline constexpr std::size_t kMaxMeshFaces = 400000;
 
-// Reads every mesh of the file with its node transforms applied, triangulated, identical
-// vertices joined, points and lines dropped. Throws MeshError naming the file when it is not a
+// Reads every mesh of the file with its node transforms applied (a Collada file's unit too),
+// triangulated, identical vertices joined, points and lines dropped. The result is z up: glTF
+// (y up by its specification), Collada and FBX (their declared up axis) are turned so that their
+// up is +z; OBJ, STL, PLY and other formats without a convention are taken as written. Throws MeshError naming the file when it is not a
 // regular file, larger than kMaxMeshFileBytes, unreadable by assimp, has no triangles, has a
 // vertex that is not finite, exceeds the limits, or is flat (no volume).
 TriangleMesh readMesh(const std::string& path);

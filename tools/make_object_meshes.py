@@ -9,7 +9,8 @@ another file format so that the assimp path is exercised by the bundled scenario
 
   bottle.obj        body, shoulder, neck and cap: one surface of revolution (nearly convex: it
                     collides as its hull)
-  mug.glb           a cup (hollow, 4 mm wall) with a handle; glTF binary, z up
+  mug.glb           a cup (hollow, 4 mm wall) with a handle; glTF binary, y up as glTF
+                    requires (graspsim turns it z up)
   mug_body.stl,     its pre-decomposed convex collision parts: the cup as a solid cylinder and
   mug_handle_N.stl  the handle in 6 segments (binary STL)
   cereal_box.ply    a box, ascii PLY
@@ -154,6 +155,7 @@ def write_stl(path, mesh, comment):
 
 def write_glb(path, mesh):
     verts, faces = mesh
+    verts = [(x, z, -y) for x, y, z in verts]  # glTF is y up
     positions = b"".join(struct.pack("<3f", *v) for v in verts)
     indices = b"".join(struct.pack("<3I", *f) for f in faces)
     lo = [min(v[i] for v in verts) for i in range(3)]

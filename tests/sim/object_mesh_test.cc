@@ -122,6 +122,34 @@ TEST_F(MeshFiles, BadMeshesAreRefusedNamingTheFile) {
   expect((dir_ / "folder.obj").string(), "not a regular file");
 }
 
+// A Collada box 40 x 60 x 100 in millimetres: its unit applies, and its declared up axis becomes
+// graspsim's +z (glTF, always y up, is turned the same way: the bundled mug.glb).
+TEST_F(MeshFiles, ColladaUnitsAndUpAxisAreHonoured) {
+  const auto dae = [](const std::string& up) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">"
+           "<asset><unit name=\"millimetre\" meter=\"0.001\"/><up_axis>" + up + "</up_axis></asset>"
+           "<library_geometries><geometry id=\"b\"><mesh><source id=\"p\"><float_array id=\"pa\" count=\"24\">"
+           "0 0 0 40 0 0 0 60 0 40 60 0 0 0 100 40 0 100 0 60 100 40 60 100</float_array><technique_common>"
+           "<accessor source=\"#pa\" count=\"8\" stride=\"3\"><param name=\"X\" type=\"float\"/>"
+           "<param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common>"
+           "</source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>"
+           "<triangles count=\"12\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 2 3 0 3 1 4 5 7 4 7 6 "
+           "0 1 5 0 5 4 2 6 7 2 7 3 0 4 6 0 6 2 1 3 7 1 7 5</p></triangles></mesh></geometry></library_geometries>"
+           "<library_visual_scenes><visual_scene id=\"s\"><node id=\"n\"><instance_geometry url=\"#b\"/></node>"
+           "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+  };
+  const auto z_up = loadObjectMesh(write("z_up.dae", dae("Z_UP")), {});
+  EXPECT_TRUE(z_up->bounds.min().isZero(1e-9)) << z_up->bounds.min().transpose();
+  EXPECT_TRUE(z_up->bounds.max().isApprox(Eigen::Vector3d(0.04, 0.06, 0.1), 1e-6)) << z_up->bounds.max().transpose();
+  EXPECT_TRUE(z_up->closed);
+  EXPECT_NEAR(z_up->mesh_volume, 0.04 * 0.06 * 0.1, 1e-9);  // float vertices
+  // Written y up, the file's y (60 mm) is the height.
+  const auto y_up = loadObjectMesh(write("y_up.dae", dae("Y_UP")), {});
+  EXPECT_NEAR(y_up->bounds.sizes().z(), 0.06, 1e-6);
+  EXPECT_NEAR(y_up->bounds.sizes().x(), 0.04, 1e-6);
+  EXPECT_NEAR(y_up->bounds.sizes().y(), 0.1, 1e-6);
+}
+
 TEST_F(MeshFiles, AnOpenMeshIsNotClosedAndMeasuresByItsHull) {
   // A cube without its top face.
   const std::string path =
