@@ -13,6 +13,8 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <mutex>
+#include <tuple>
 #include <sstream>
 #include <utility>
 
@@ -96,17 +98,23 @@ void measureOutline(ObjectMesh& m) {
 // Formats with an up axis of their own: glTF is y-up by its specification, and assimp turns
 // Collada's and FBX's declared up axis into its own y-up. They are turned z-up (graspsim's
 // world), +y onto +z; OBJ, STL, PLY and the rest have no convention and are taken as written.
-bool isYUpFormat(const std::string& path) {
+std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool isYUpFormat(const std::string& path) {
+  const std::string ext = lowerExtension(path);
   return ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".fbx";
 }
 
 }  // namespace
 
-TriangleMesh readMesh(const std::string& path) {
+TriangleMesh readMesh(const std::string& path, MeshAxes axes) {
   checkRegularFile(path);
   Assimp::Importer importer;
+  if (axes == MeshAxes::kAsWritten) importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_PreTransformVertices | aiProcess_SortByPType);
@@ -143,7 +151,7 @@ TriangleMesh readMesh(const std::string& path) {
     }
   }
   if (mesh.faces.empty()) fail(path, "has no triangles");
-  if (isYUpFormat(path)) {
+  if (axes == MeshAxes::kZUp && isYUpFormat(path)) {
     for (Eigen::Vector3d& v : mesh.vertices) v = Eigen::Vector3d(v.x(), -v.z(), v.y());
   }
   weld(mesh);
@@ -157,6 +165,53 @@ TriangleMesh readMesh(const std::string& path) {
     fail(path, why.str());
   }
   return mesh;
+}
+
+std::shared_ptr<const TriangleMesh> readMeshCached(const std::string& path, MeshAxes axes) {
+  struct Key {
+    std::string path;
+    MeshAxes axes;
+    std::uintmax_t size;
+    fs::file_time_type time;
+    bool operator<(const Key& o) const {
+      return std::tie(path, axes, size, time) < std::tie(o.path, o.axes, o.size, o.time);
+    }
+  };
+  std::error_code ec;
+  Key key{path, axes, fs::file_size(path, ec), fs::last_write_time(path, ec)};
+  if (ec) return std::make_shared<const TriangleMesh>(readMesh(path, axes));  // reports why
+  static std::mutex mutex;
+  static std::map<Key, std::shared_ptr<const TriangleMesh>> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  auto mesh = std::make_shared<const TriangleMesh>(readMesh(path, axes));
+  std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(std::move(key), std::move(mesh)).first->second;
+}
+
+bool mujocoReadsMesh(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".stl" || ext == ".obj" || ext == ".msh";
+}
+
+InlineMesh inlineMesh(const TriangleMesh& mesh, double scale) {
+  InlineMesh out;
+  out.vertex.reserve(mesh.vertices.size() * 60);
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    for (int k = 0; k < 3; ++k) {
+      if (!out.vertex.empty()) out.vertex += ' ';
+      out.vertex += mjcf::num(v[k] * scale);
+    }
+  }
+  for (const Eigen::Vector3i& f : mesh.faces) {
+    for (int k = 0; k < 3; ++k) {
+      if (!out.face.empty()) out.face += ' ';
+      out.face += std::to_string(f[k]);
+    }
+  }
+  return out;
 }
 
 bool isClosed(const TriangleMesh& mesh) {
@@ -207,14 +262,7 @@ MassProperties massProperties(const std::vector<Eigen::Vector3d>& vertices, cons
 }
 
 std::vector<Eigen::Vector3i> convexHullFaces(const TriangleMesh& mesh, const std::string& file) {
-  std::string vertex;
-  vertex.reserve(mesh.vertices.size() * 3 * 20);
-  for (const Eigen::Vector3d& v : mesh.vertices) {
-    for (int k = 0; k < 3; ++k) {
-      vertex += mjcf::num(v[k]);
-      vertex += ' ';
-    }
-  }
+  const std::string vertex = inlineMesh(mesh).vertex;
   // MuJoCo builds the hull of a mesh given by vertices alone; its graph lists the hull's faces
   // by the indices of the vertices it was given.
   const std::string xml = "<mujoco><asset><mesh name=\"m\" vertex=\"" + vertex +

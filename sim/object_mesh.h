@@ -46,7 +46,24 @@ inline constexpr std::size_t kMaxMeshFaces = 400000;
 // up is +z; OBJ, STL, PLY and other formats without a convention are taken as written. Throws MeshError naming the file when it is not a
 // regular file, larger than kMaxMeshFileBytes, unreadable by assimp, has no triangles, has a
 // vertex that is not finite, exceeds the limits, or is flat (no volume).
-TriangleMesh readMesh(const std::string& path);
+// `axes`: kAsWritten keeps the file's coordinates whatever its format declares (a robot link's
+// mesh is in the link's frame, as ROS tools read it).
+enum class MeshAxes { kZUp, kAsWritten };
+TriangleMesh readMesh(const std::string& path, MeshAxes axes = MeshAxes::kZUp);
+
+// readMesh once per file (path, size and modification time) in this process, shared: a robot's
+// meshes are read at every scene compile.
+std::shared_ptr<const TriangleMesh> readMeshCached(const std::string& path, MeshAxes axes);
+
+// Whether MuJoCo 2.2 reads the file itself (STL, OBJ, MSH by extension); the others are given
+// to it inline.
+bool mujocoReadsMesh(const std::string& path);
+
+// The mesh as MJCF's inline data: the values of a <mesh>'s `vertex` (times scale) and `face`.
+struct InlineMesh {
+  std::string vertex, face;
+};
+InlineMesh inlineMesh(const TriangleMesh& mesh, double scale = 1.0);
 
 // Whether every edge is shared by exactly two faces that run it in opposite directions: a
 // closed, consistently oriented surface, whose enclosed volume is meaningful.

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sim/mjcf_text.h"
+#include "sim/object_mesh.h"
 #include "sim/scene.h"
 #include "sim/urdf_to_mjcf.h"
 
@@ -186,8 +187,23 @@ void inlineIncludes(XMLDocument& doc, XMLElement* parent, const std::string& fil
   }
 }
 
-// The compiler's meshdir and texturedir (removed from the document: the paths become absolute).
-void absoluteAssetPaths(XMLElement* root, Context& cx) {
+// A mesh MuJoCo 2.2 cannot read (.dae, .glb, .ply, ...: it reads STL, OBJ and MSH) read through
+// assimp as written (a link's mesh is in its frame) and given inline; its scale stays.
+void inlineForeignMesh(XMLElement* mesh, const std::string& file, const std::string& model_file, Context& cx) {
+  try {
+    const std::shared_ptr<const TriangleMesh> data = readMeshCached(file, MeshAxes::kAsWritten);
+    const InlineMesh text = inlineMesh(*data);
+    mesh->DeleteAttribute("file");
+    mesh->SetAttribute("vertex", text.vertex.c_str());
+    mesh->SetAttribute("face", text.face.c_str());
+  } catch (const MeshError& e) {
+    cx.errors.push_back(at(model_file, mesh->GetLineNum()) + ": error: " + e.what());
+  }
+}
+
+// The compiler's meshdir and texturedir (removed from the document: the paths become absolute);
+// meshes MuJoCo cannot read given inline.
+void absoluteAssetPaths(XMLElement* root, const std::string& model_file, Context& cx) {
   std::string meshdir, texturedir;
   for (XMLElement* c = root->FirstChildElement("compiler"); c != nullptr; c = c->NextSiblingElement("compiler")) {
     if (const char* v = c->Attribute("meshdir")) meshdir = v;
@@ -210,7 +226,9 @@ void absoluteAssetPaths(XMLElement* root, Context& cx) {
           if (const char* f = a->Attribute(attribute)) a->SetAttribute(attribute, absolute(texturedir, f).c_str());
         }
       } else if (const char* f = a->Attribute("file")) {
-        a->SetAttribute("file", absolute(kind == "mesh" || kind == "skin" ? meshdir : "", f).c_str());
+        const std::string file = absolute(kind == "mesh" || kind == "skin" ? meshdir : "", f);
+        a->SetAttribute("file", file.c_str());
+        if (kind == "mesh" && !mujocoReadsMesh(file)) inlineForeignMesh(a, file, model_file, cx);
       }
     }
   }
@@ -280,7 +298,12 @@ RobotFile prepareRobotFile(const RobotSpec& robot) {
     throw SceneError(message);
   }
   XMLElement* root = doc.RootElement();
-  absoluteAssetPaths(root, cx);
+  absoluteAssetPaths(root, path.string(), cx);
+  if (!cx.errors.empty()) {
+    std::string message;
+    for (const std::string& e : cx.errors) message += (message.empty() ? "" : "\n") + e;
+    throw SceneError(message);
+  }
   dropKeyframes(root, path.string(), cx);
   RobotFile out;
   out.tcp_site = frameSite(doc, robot.names.tcp, kTcpSite);

@@ -49,16 +49,9 @@ std::vector<std::string> collisionGeomNames(const ObjectInstance& o) {
   return out;
 }
 
-std::string inlineMesh(const std::string& name, const TriangleMesh& mesh, double scale) {
-  std::string text = "    <mesh name=\"" + name + "\" vertex=\"";
-  for (const Eigen::Vector3d& v : mesh.vertices) {
-    for (int k = 0; k < 3; ++k) text += num(v[k] * scale) + " ";
-  }
-  text += "\" face=\"";
-  for (const Eigen::Vector3i& f : mesh.faces) {
-    for (int k = 0; k < 3; ++k) text += std::to_string(f[k]) + " ";
-  }
-  return text + "\"/>\n";
+std::string meshElement(const std::string& name, const TriangleMesh& mesh, double scale) {
+  const InlineMesh data = inlineMesh(mesh, scale);
+  return "    <mesh name=\"" + name + "\" vertex=\"" + data.vertex + "\" face=\"" + data.face + "\"/>\n";
 }
 
 std::string meshAssets(const SceneInstance& inst) {
@@ -66,9 +59,9 @@ std::string meshAssets(const SceneInstance& inst) {
   for (std::size_t i = 0; i < inst.objects.size(); ++i) {
     const ObjectInstance& o = inst.objects[i];
     if (o.shape != ShapeKind::kMesh) continue;
-    text += inlineMesh(meshAsset(i, -1), o.mesh->visual, o.scale);
+    text += meshElement(meshAsset(i, -1), o.mesh->visual, o.scale);
     for (std::size_t k = 0; k < o.mesh->parts.size(); ++k) {
-      text += inlineMesh(meshAsset(i, static_cast<int>(k)), o.mesh->parts[k], o.scale);
+      text += meshElement(meshAsset(i, static_cast<int>(k)), o.mesh->parts[k], o.scale);
     }
   }
   return text.empty() ? text : "  <asset>\n" + text + "  </asset>\n";

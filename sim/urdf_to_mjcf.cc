@@ -186,12 +186,7 @@ class Converter {
       error("mesh '" + mesh.filename + "': no folder for its package; give it in robot.packages");
       return "";
     }
-    std::string ext = path->extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".stl" && ext != ".obj") {
-      error("mesh '" + mesh.filename + "': MuJoCo 2.2 reads STL and OBJ meshes only; convert it");
-      return "";
-    }
+    // (A format MuJoCo 2.2 cannot read is given to it inline by prepareRobotFile.)
     const std::string key = path->lexically_normal().string() + " " + num(mesh.scale.x) + " " + num(mesh.scale.y) + " " +
                             num(mesh.scale.z);
     auto it = meshes_.find(key);

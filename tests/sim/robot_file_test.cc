@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fixture_robots.h"
+#include "sim/object_mesh.h"
 #include "sim/scene.h"
 
 namespace graspsim::sim {
@@ -198,6 +199,118 @@ TEST_F(RobotFileTest, IncludesMeshPathsKeyframesAndBodyFramesArePrepared) {
   const int site = scene->ids().tcp_site;
   EXPECT_EQ(m->site_bodyid[site], mj_name2id(m, mjOBJ_BODY, "hand"));
   EXPECT_NEAR(m->site_pos[3 * site + 2], 0.115, 1e-12);
+}
+
+// Meshes MuJoCo 2.2 cannot read (PLY, Collada here) are read through assimp as written and
+// given inline: the arm compiles with the same geometry as with its OBJ files, from an MJCF and
+// from a URDF.
+std::string asPly(const TriangleMesh& m) {
+  std::ostringstream x;
+  x.precision(9);
+  x << "ply\nformat ascii 1.0\nelement vertex " << m.vertices.size()
+    << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << m.faces.size()
+    << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Eigen::Vector3d& v : m.vertices) x << v.x() << " " << v.y() << " " << v.z() << "\n";
+  for (const Eigen::Vector3i& f : m.faces) x << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return x.str();
+}
+
+// Declared y up: read as written all the same (a link's mesh is in the link's frame).
+std::string asCollada(const TriangleMesh& m) {
+  std::ostringstream x;
+  x.precision(9);
+  x << "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">"
+    << "<asset><up_axis>Y_UP</up_axis></asset><library_geometries><geometry id=\"g\"><mesh><source id=\"p\">"
+    << "<float_array id=\"pa\" count=\"" << 3 * m.vertices.size() << "\">";
+  for (const Eigen::Vector3d& v : m.vertices) x << v.x() << " " << v.y() << " " << v.z() << " ";
+  x << "</float_array><technique_common><accessor source=\"#pa\" count=\"" << m.vertices.size()
+    << "\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+    << "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source><vertices id=\"v\">"
+    << "<input semantic=\"POSITION\" source=\"#p\"/></vertices><triangles count=\"" << m.faces.size()
+    << "\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>";
+  for (const Eigen::Vector3i& f : m.faces) x << f[0] << " " << f[1] << " " << f[2] << " ";
+  x << "</p></triangles></mesh></geometry></library_geometries><library_visual_scenes><visual_scene id=\"s\">"
+    << "<node id=\"n\"><instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes>"
+    << "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+  return x.str();
+}
+
+TEST_F(RobotFileTest, MeshFormatsMuJoCoCannotReadAreGivenInline) {
+  const fs::path fixture = graspsim::testing::fixturePath("ur5e_yframes");
+  const fs::path copy = dir_ / "ur5e_yframes";
+  fs::copy(fixture, copy, fs::copy_options::recursive);
+  const TriangleMesh wrist = readMesh((copy / "meshes/wrist_1.obj").string(), MeshAxes::kAsWritten);
+  const TriangleMesh upper = readMesh((copy / "meshes/upper_arm.obj").string(), MeshAxes::kAsWritten);
+  const TriangleMesh shoulder = readMesh((copy / "meshes/shoulder.obj").string(), MeshAxes::kAsWritten);
+  write("ur5e_yframes/meshes/wrist_1.ply", asPly(wrist));
+  write("ur5e_yframes/meshes/upper_arm.dae", asCollada(upper));
+  write("ur5e_yframes/meshes/shoulder.ply", asPly(shoulder));
+  const auto edit = [&](const std::string& file, const std::vector<std::pair<std::string, std::string>>& changes) {
+    std::ifstream in(copy / file);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    for (const auto& [from, to] : changes) {
+      for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+        s.replace(at, from.size(), to);
+      }
+    }
+    std::ofstream(copy / file) << s;
+  };
+  edit("ur5e_yframes.xml", {{"wrist_1.obj", "wrist_1.ply"}, {"upper_arm.obj", "upper_arm.dae"}});
+  edit("ur5e_yframes.urdf", {{"shoulder.obj", "shoulder.ply"}});
+
+  const Scenario& original = graspsim::testing::yframesScenario();
+  Scenario mjcf = original;
+  mjcf.robot.model = (copy / "ur5e_yframes.xml").string();
+  const RobotFile prepared = prepareRobotFile(mjcf.robot);
+  EXPECT_EQ(prepared.xml.find("wrist_1.ply"), std::string::npos);
+  EXPECT_EQ(prepared.xml.find("upper_arm.dae"), std::string::npos);
+  EXPECT_NE(prepared.xml.find("vertex=\""), std::string::npos);
+  const auto bound = [](const Scene& scene, const char* geom) {
+    return scene.model()->geom_rbound[mj_name2id(scene.model(), mjOBJ_GEOM, geom)];
+  };
+  const auto before = Scene::compile(sample(original, 1));
+  const auto after = Scene::compile(sample(mjcf, 1));
+  for (const char* geom : {"wrist_1", "upper_arm"}) {
+    SCOPED_TRACE(geom);
+    EXPECT_GT(bound(*before, geom), 0.03);
+    EXPECT_NEAR(bound(*after, geom), bound(*before, geom), 1e-5);
+  }
+
+  const Scenario urdf_original = loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  Scenario urdf = urdf_original;
+  urdf.robot.model = (copy / "ur5e_yframes.urdf").string();
+  urdf.robot.packages["ur5e_yframes"] = copy.string();
+  const auto urdf_before = Scene::compile(sample(urdf_original, 1));
+  const auto urdf_after = Scene::compile(sample(urdf, 1));
+  EXPECT_EQ(urdf_after->model()->nmesh, urdf_before->model()->nmesh);
+  for (int g = 0; g < urdf_before->model()->ngeom; ++g) {
+    EXPECT_NEAR(urdf_after->model()->geom_rbound[g], urdf_before->model()->geom_rbound[g], 1e-5) << g;
+  }
+}
+
+// A mesh assimp cannot read is an error at the model's line, naming the file.
+TEST_F(RobotFileTest, AnUnreadableForeignMeshNamesTheModelLineAndTheFile) {
+  const fs::path copy = dir_ / "ur5e_yframes";
+  fs::copy(graspsim::testing::fixturePath("ur5e_yframes"), copy, fs::copy_options::recursive);
+  write("ur5e_yframes/meshes/wrist_1.glb", "not a glTF file");
+  std::ifstream in(copy / "ur5e_yframes.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("wrist_1.obj"), 11, "wrist_1.glb");
+  std::ofstream(copy / "ur5e_yframes.xml") << s;
+  Scenario scenario = graspsim::testing::yframesScenario();
+  scenario.robot.model = (copy / "ur5e_yframes.xml").string();
+  try {
+    prepareRobotFile(scenario.robot);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ur5e_yframes.xml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("wrist_1.glb': cannot be read"), std::string::npos) << what;
+  }
 }
 
 // Servos become motors with their forcerange; the joint without armature gets the default;
