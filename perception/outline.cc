@@ -33,6 +33,18 @@ std::vector<Eigen::Vector2f> convexHull(std::vector<Eigen::Vector2f> points) {
   return hull;
 }
 
+bool insideConvex(const std::vector<Eigen::Vector2f>& hull, const Eigen::Vector2f& p, float margin) {
+  if (hull.size() < 3) return false;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2f& a = hull[i];
+    const Eigen::Vector2f edge = hull[(i + 1) % hull.size()] - a;
+    const Eigen::Vector2f w = p - a;
+    // Distance to the left of the edge (inside for a counter-clockwise polygon).
+    if (edge.x() * w.y() - edge.y() * w.x() < margin * edge.norm()) return false;
+  }
+  return true;
+}
+
 float polygonArea(const std::vector<Eigen::Vector2f>& polygon) {
   double twice = 0;
   for (size_t i = 0; i < polygon.size(); ++i) {

@@ -11,6 +11,9 @@ namespace graspsim::perception {
 // Convex hull, counter-clockwise, without collinear points (Andrew's monotone chain).
 std::vector<Eigen::Vector2f> convexHull(std::vector<Eigen::Vector2f> points);
 
+// Whether p lies inside a counter-clockwise convex polygon, at least `margin` from every edge.
+bool insideConvex(const std::vector<Eigen::Vector2f>& hull, const Eigen::Vector2f& p, float margin = 0.0f);
+
 // Area of a simple polygon (positive when counter-clockwise).
 float polygonArea(const std::vector<Eigen::Vector2f>& polygon);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "perception/filters.h"
+#include "perception/outline.h"
 
 namespace graspsim::perception {
 namespace {
@@ -112,6 +113,21 @@ int tableSeenUnder(const PointCloud& cloud, const Plane& table, const Detection&
   return seen;
 }
 
+// Table points inside the cluster's own outline (its convex hull on the table, shrunk by 5 mm):
+// for the fallback, whose bounding box has corners beside a round object.
+int tableSeenUnderCluster(const PointCloud& cloud, const Plane& table, const std::vector<int>& cluster) {
+  constexpr float kMargin = 0.005f;
+  const Eigen::Vector3f u = table.normal.unitOrthogonal(), v = table.normal.cross(u);
+  const auto flat = [&](const Eigen::Vector3f& p) { return Eigen::Vector2f(p.dot(u), p.dot(v)); };
+  std::vector<Eigen::Vector2f> projected;
+  projected.reserve(cluster.size());
+  for (int i : cluster) projected.push_back(flat(cloud.points[size_t(i)]));
+  const std::vector<Eigen::Vector2f> hull = convexHull(std::move(projected));
+  int seen = 0;
+  for (int i : table.inliers) seen += insideConvex(hull, flat(cloud.points[size_t(i)]), kMargin);
+  return seen;
+}
+
 float lowestHeight(const PointCloud& cloud, const std::vector<int>& cluster, const Plane& table) {
   float lowest = INFINITY;
   for (int i : cluster) lowest = std::min(lowest, table.signedDistance(cloud.points[size_t(i)]));
@@ -188,13 +204,22 @@ void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
     why.push_back("the best model, " + std::string(toString(d.shape)) + " (" + d.model + "), explains only " +
                   std::to_string(int(std::lround(100 * d.explained))) + "% of its points");
   }
-  // The fallback needs the cluster to reach the table: a shape no model explains, ending above
-  // the table, is more likely an arm or a hand than an object to grasp.
+  // The fallback, bounds from the table up, needs the cluster to stand on the table: to reach it,
+  // or to hide it (seen from above, an object shows only its upper part). A shape no model
+  // explains above a table seen under it is more likely an arm or a hand than an object.
   std::string all;
   for (const std::string& w : why) all += (all.empty() ? "" : "; ") + w;
-  if (!options.fallback || !reaches_down) {
+  if (!options.fallback) {
     result.notes.push_back(note(k, all));
     return;
+  }
+  if (!reaches_down && options.upright_only) {
+    const int seen = tableSeenUnderCluster(cloud, table, cluster);
+    if (seen > kMaxTableUnder) {
+      result.notes.push_back(note(k, all + "; no fallback: it ends above the table, which is seen under it (" +
+                                         std::to_string(seen) + " points)"));
+      return;
+    }
   }
   Detection fallback = Detection::of(principalAxesBox(cloud, cluster, table), "principal axes");
   fallback.cluster = int(k);

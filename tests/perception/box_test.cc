@@ -158,6 +158,34 @@ TEST(BoxDetection, AnUnknownShapeGetsItsPrincipalAxesBoundsScoredLower) {
   for (const GraspCandidate& g : r.grasps.candidates) EXPECT_LE(g.score, 0.5f);
 }
 
+// Seen from straight above, a ball shows its upper half only: a 10 cm ball's cluster ends at
+// its equator, 5 cm above the table (beyond the 4.5 cm that count as reaching down), yet the
+// table is hidden under it, so it stands there. The fallback bounds it from the table up; a
+// 7 cm ball, which reaches down, gets grasps from above scored below any fitted model's.
+TEST(BoxDetection, AnUnknownShapeSeenOnlyFromAboveGetsTheFallbackToo) {
+  for (const double radius : {0.05, 0.035}) {
+    SCOPED_TRACE("radius " + std::to_string(radius));
+    testing::SceneSpec spec;
+    spec.sphere = true;
+    spec.radius = radius;
+    spec.camera = Eigen::Vector3d(0.0, 0.001, 1.2);
+    spec.look_at = Eigen::Vector3d(0, 0, 0);
+    const PerceptionResult r = perceive(spec);
+    ASSERT_EQ(r.detections.size(), 1u) << (r.notes.empty() ? "" : r.notes[0]);
+    const Detection& d = r.detections[0];
+    ASSERT_EQ(d.shape, Shape::kBox) << r.notes[0];
+    EXPECT_TRUE(d.box.from_principal_axes) << r.notes[0];
+    EXPECT_NEAR(d.box.size.z(), 2 * radius, 0.004);
+    EXPECT_NEAR(std::max(d.box.size.x(), d.box.size.y()), 2 * radius, 0.006);
+    for (const GraspCandidate& g : r.grasps.candidates) EXPECT_LE(g.score, 0.5f);
+    if (radius < 0.04) {
+      EXPECT_FALSE(r.grasps.candidates.empty());
+    } else {
+      EXPECT_TRUE(r.grasps.candidates.empty());  // 100 mm: wider than the stroke
+    }
+  }
+}
+
 TEST(BoxDetection, SameSeedSameBox) {
   testing::SceneSpec spec;
   spec.box = true;

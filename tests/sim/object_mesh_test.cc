@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "sim/scenario.h"
@@ -216,7 +215,10 @@ TEST(MeshScenarioTest, AConcaveMeshWithoutPartsWarnsWithTheHullRatio) {
   // An unknown key is an error; the warning is tested on a scenario without the parts.
   EXPECT_TRUE(anyContains(errors, {"unknown key 'objects[0].colision'"})) << joined(errors);
   std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_mug.yaml");
-  text = std::regex_replace(text, std::regex("    collision: \\[[^\\]]*\\]\\n"), "");
+  // Without its `collision:` list (up to the closing bracket and its line end).
+  const std::size_t from = text.find("    collision: [");
+  ASSERT_NE(from, std::string::npos);
+  text.erase(from, text.find("]\n", from) + 2 - from);
   const Scenario s = parseScenario(text, std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_mug_edited.yaml");
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].find("pick_mug_edited.yaml:"), std::string::npos) << s.warnings[0];
