@@ -205,8 +205,9 @@ void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
                   std::to_string(int(std::lround(100 * d.explained))) + "% of its points");
   }
   // The fallback, bounds from the table up, needs the cluster to stand on the table: to reach it,
-  // or to hide it (seen from above, an object shows only its upper part). A shape no model
-  // explains above a table seen under it is more likely an arm or a hand than an object.
+  // or to hide it from a camera above (seen from above, an object shows only its upper part). A
+  // shape no model explains above the table otherwise is more likely an arm or a hand, or beyond
+  // the table's edge, than an object.
   std::string all;
   for (const std::string& w : why) all += (all.empty() ? "" : "; ") + w;
   if (!options.fallback) {
@@ -214,10 +215,18 @@ void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
     return;
   }
   if (!reaches_down && options.upright_only) {
-    const int seen = tableSeenUnderCluster(cloud, table, cluster);
-    if (seen > kMaxTableUnder) {
-      result.notes.push_back(note(k, all + "; no fallback: it ends above the table, which is seen under it (" +
-                                         std::to_string(seen) + " points)"));
+    // Hidden by the object, not beyond the table's edge: only a camera looking down steeply
+    // (60 degrees or more) hides the table under what it sees.
+    constexpr float kMinElevationDeg = 60.0f;
+    Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+    for (int i : cluster) centroid += cloud.points[size_t(i)] / float(cluster.size());
+    const Eigen::Vector3f to_eye = (options.viewpoint - centroid).normalized();
+    const float elevation = std::asin(std::clamp(to_eye.dot(table.normal), -1.0f, 1.0f)) * 180.0f / float(M_PI);
+    const int seen = elevation >= kMinElevationDeg ? tableSeenUnderCluster(cloud, table, cluster) : -1;
+    if (seen < 0 || seen > kMaxTableUnder) {
+      result.notes.push_back(note(k, all + "; no fallback: it ends above the table" +
+                                         (seen < 0 ? std::string(", seen from the side")
+                                                   : ", which is seen under it (" + std::to_string(seen) + " points)")));
       return;
     }
   }
