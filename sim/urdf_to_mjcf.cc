@@ -88,11 +88,19 @@ class Converter {
     x << ">\n";
     if (parent != nullptr) joint(*parent, x, pad + "  ");
     if (link.inertial != nullptr && link.inertial->mass > 0) inertial(*link.inertial, x, pad + "  ");
+    // What the camera sees is the visual geometry when the link has some, else the collision.
+    const bool has_visual = std::any_of(link.visual_array.begin(), link.visual_array.end(),
+                                        [](const urdf::VisualSharedPtr& v) { return v != nullptr && v->geometry != nullptr; });
     int unnamed = 0;
     for (const urdf::CollisionSharedPtr& c : link.collision_array) {
       if (c == nullptr || c->geometry == nullptr) continue;
       const std::string name = !c->name.empty() ? c->name : link.name + "_collision_" + std::to_string(unnamed++);
-      geom(*c, name, x, pad + "  ");
+      geom(*c, name, has_visual, x, pad + "  ");
+    }
+    int visuals = 0;
+    for (const urdf::VisualSharedPtr& v : link.visual_array) {
+      if (v == nullptr || v->geometry == nullptr) continue;
+      visual(*v, link.name + "_visual_" + std::to_string(visuals++), x, pad + "  ");
     }
     for (const urdf::JointSharedPtr& j : link.child_joints) {
       const urdf::LinkConstSharedPtr child = model_.getLink(j->child_link_name);
@@ -144,37 +152,53 @@ class Converter {
       << num(B(0, 2)) << " " << num(B(1, 2)) << "\"/>\n";
   }
 
-  void geom(const urdf::Collision& c, const std::string& name, std::ostringstream& x, const std::string& pad) {
-    std::string shape;
-    const urdf::Geometry& g = *c.geometry;
+  // The MJCF type and size of a URDF geometry; "" after an error.
+  std::string shapeOf(const urdf::Geometry& g) {
     switch (g.type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(g);
-        shape = "type=\"box\" size=\"" + num(b.dim.x / 2) + " " + num(b.dim.y / 2) + " " + num(b.dim.z / 2) + "\"";
-        break;
+        return "type=\"box\" size=\"" + num(b.dim.x / 2) + " " + num(b.dim.y / 2) + " " + num(b.dim.z / 2) + "\"";
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cy = static_cast<const urdf::Cylinder&>(g);
-        shape = "type=\"cylinder\" size=\"" + num(cy.radius) + " " + num(cy.length / 2) + "\"";
-        break;
+        return "type=\"cylinder\" size=\"" + num(cy.radius) + " " + num(cy.length / 2) + "\"";
       }
       case urdf::Geometry::SPHERE:
-        shape = "type=\"sphere\" size=\"" + num(static_cast<const urdf::Sphere&>(g).radius) + "\"";
-        break;
+        return "type=\"sphere\" size=\"" + num(static_cast<const urdf::Sphere&>(g).radius) + "\"";
       case urdf::Geometry::MESH: {
         const std::string mesh = meshAsset(static_cast<const urdf::Mesh&>(g));
-        if (mesh.empty()) return;
-        shape = "type=\"mesh\" mesh=\"" + attr(mesh) + "\"";
-        break;
+        return mesh.empty() ? "" : "type=\"mesh\" mesh=\"" + attr(mesh) + "\"";
       }
     }
+    return "";
+  }
+
+  // A collision geom collides and, when its link has visual geometry, is not drawn (group 3).
+  void geom(const urdf::Collision& c, const std::string& name, bool hidden, std::ostringstream& x,
+            const std::string& pad) {
+    const std::string shape = shapeOf(*c.geometry);
+    if (shape.empty()) return;
     x << pad << "<geom name=\"" << attr(name) << "\" " << shape << " " << posQuat(c.origin)
-      << " contype=\"1\" conaffinity=\"1\" group=\"0\"";
+      << " contype=\"1\" conaffinity=\"1\" group=\"" << (hidden ? 3 : 0) << "\"";
     if (pads_.count(name)) {
       // The bundled pads' material (models/ur5e_gripper.xml, class pad).
       x << " condim=\"4\" friction=\"1.0 0.01 0.001\" solref=\"0.002 1\" solimp=\"0.95 0.99 0.001\" priority=\"1\"";
     } else {
       x << " condim=\"3\" friction=\"0.8 0.005 0.0001\"";
+    }
+    x << "/>\n";
+  }
+
+  // A visual geom is drawn (group 1) and touches nothing; it has no mass (the link's inertial,
+  // or its collision geoms, have it).
+  void visual(const urdf::Visual& v, const std::string& name, std::ostringstream& x, const std::string& pad) {
+    const std::string shape = shapeOf(*v.geometry);
+    if (shape.empty()) return;
+    x << pad << "<geom name=\"" << attr(name) << "\" " << shape << " " << posQuat(v.origin)
+      << " contype=\"0\" conaffinity=\"0\" group=\"1\" density=\"0\"";
+    if (v.material != nullptr) {
+      const urdf::Color& c = v.material->color;
+      x << " rgba=\"" << num(c.r) << " " << num(c.g) << " " << num(c.b) << " " << num(c.a) << "\"";
     }
     x << "/>\n";
   }

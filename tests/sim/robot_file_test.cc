@@ -290,6 +290,34 @@ TEST_F(RobotFileTest, MeshFormatsMuJoCoCannotReadAreGivenInline) {
   }
 }
 
+// A URDF's <visual> geometry is what the camera draws (group 1, touching nothing, massless);
+// its <collision> geometry collides unseen (group 3) where the link has a visual.
+TEST_F(RobotFileTest, UrdfVisualsAreDrawnAndItsCollisionsCollideUnseen) {
+  const Scenario urdf = loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  const auto scene = Scene::compile(sample(urdf, 1));
+  const mjModel* m = scene->model();
+  int visuals = 0, hidden = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!scene->isRobotBody(m->geom_bodyid[g])) continue;
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name != nullptr && std::string(name).find("_visual_") != std::string::npos) {
+      ++visuals;
+      EXPECT_EQ(m->geom_contype[g], 0) << name;
+      EXPECT_EQ(m->geom_conaffinity[g], 0) << name;
+      EXPECT_EQ(m->geom_group[g], 1) << name;
+    } else if (m->geom_group[g] == 3) {
+      ++hidden;
+      EXPECT_EQ(m->geom_contype[g], 1) << (name ? name : "");
+    }
+  }
+  EXPECT_EQ(visuals, 9);  // the base and the arm links; the hand and fingers have collision boxes only, drawn
+  EXPECT_GE(hidden, 9);
+  // The masses are the links' inertials, whatever the visuals.
+  const int forearm = mj_name2id(m, mjOBJ_BODY, "link_3");
+  ASSERT_GE(forearm, 0);
+  EXPECT_GT(m->body_mass[forearm], 0.5);
+}
+
 // A mesh assimp cannot read is an error at the model's line, naming the file.
 TEST_F(RobotFileTest, AnUnreadableForeignMeshNamesTheModelLineAndTheFile) {
   const fs::path copy = dir_ / "ur5e_yframes";
