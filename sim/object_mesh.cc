@@ -6,9 +6,9 @@
 #include <assimp/scene.h>
 #include <mujoco/mujoco.h>
 
-#include <assimp/Importer.hpp>
-#include <array>
 #include <algorithm>
+#include <array>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -23,9 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void fail(const std::string& file, const std::string& why) {
-  throw MeshError("mesh file '" + file + "': " + why);
-}
+[[noreturn]] void fail(const std::string& file, const std::string& why) { throw MeshError(file, why); }
 
 void checkRegularFile(const std::string& path) {
   std::error_code ec;
@@ -303,7 +301,6 @@ std::vector<Eigen::Vector3i> convexHullFaces(const TriangleMesh& mesh, const std
 
 std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const std::vector<std::string>& part_files) {
   auto out = std::make_shared<ObjectMesh>();
-  out->file = file;
   out->visual = readMesh(file);
   out->closed = isClosed(out->visual);
   const std::vector<Eigen::Vector3i> hull = convexHullFaces(out->visual, file);
@@ -321,7 +318,6 @@ std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const 
     out->radial_extent = std::max(out->radial_extent, v.head<2>().norm());
   }
   measureOutline(*out);
-  out->part_files = part_files;
   for (const std::string& part : part_files) {
     out->parts.push_back(readMesh(part));
     convexHullFaces(out->parts.back(), part);  // MuJoCo must find its hull when the scene compiles

@@ -13,13 +13,20 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace graspsim::sim {
 
+// "mesh file 'F': why", and F, the file that failed.
 class MeshError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  MeshError(std::string file, const std::string& why)
+      : std::runtime_error("mesh file '" + file + "': " + why), file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
 };
 
 struct TriangleMesh {
@@ -80,10 +87,8 @@ std::vector<Eigen::Vector3i> convexHullFaces(const TriangleMesh& mesh, const std
 
 // A mesh object's geometry, shared by every instance of its spec.
 struct ObjectMesh {
-  std::string file;            // the visual (and, without parts, collision) mesh, absolute
-  TriangleMesh visual;
-  std::vector<std::string> part_files;  // the convex collision parts, absolute
-  std::vector<TriangleMesh> parts;
+  TriangleMesh visual;                  // what is drawn (and, without parts, what collides)
+  std::vector<TriangleMesh> parts;      // the convex collision parts
   bool closed = false;         // of the visual mesh
   // Of the solid the mass comes from: the visual mesh when it is closed, else its hull.
   MassProperties solid;

@@ -380,7 +380,7 @@ void parseMeshObject(Parser& p, Fields& f, ObjectSpec& o) {
     std::string key = f.path("mesh");
     YAML::Mark mark = mesh_node->Mark();
     for (std::size_t i = 0; i < parts.size(); ++i) {
-      if (std::string(e.what()).find("'" + parts[i] + "'") != std::string::npos) {
+      if (e.file() == parts[i]) {
         key = f.path("collision") + "[" + std::to_string(i) + "]";
         mark = (*f.get("collision"))[i].Mark();
       }

@@ -53,7 +53,7 @@ def revolve(profile):
     return verts, faces
 
 
-def orient_outward(verts, faces, inside=None):
+def orient_outward(verts, faces):
     """Flips every face when the signed volume is negative (the profile ran the other way)."""
     vol = 0.0
     for a, b, c in faces:
