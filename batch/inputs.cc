@@ -146,14 +146,9 @@ BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std
     }
     std::ifstream in(arg, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (const auto hazard = sim::yaml::yamlCppHazard(text)) {
-      c.errors.push_back(arg + ":" + std::to_string(hazard->first) + ":" + std::to_string(hazard->second) +
-                         ": error: YAML syntax error: a ',' outside [ ] or { } at the start of a line or after a closed [ ] or { }");
-      continue;
-    }
     YAML::Node root;
     try {
-      root = YAML::Load(text);
+      root = sim::yaml::loadOneDocument(text);
     } catch (const YAML::Exception& e) {
       c.errors.push_back(where(arg, e.mark) + ": error: " + e.msg);
       continue;

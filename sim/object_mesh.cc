@@ -11,6 +11,7 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -24,6 +25,49 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void fail(const std::string& file, const std::string& why) { throw MeshError(file, why); }
+
+// A value made from one file (`variant` tells apart the ways of making it), kept for the
+// process while the file's size and modification time are unchanged. A MeshError is kept too:
+// a scenario that names one file for many objects reads it once, a bad file as well.
+template <typename T, typename Make>
+std::shared_ptr<const T> cachedForFile(const std::string& path, int variant, Make make) {
+  struct Key {
+    std::string path;
+    int variant;
+    std::uintmax_t size;
+    fs::file_time_type time;
+    bool operator<(const Key& o) const {
+      return std::tie(path, variant, size, time) < std::tie(o.path, o.variant, o.size, o.time);
+    }
+  };
+  struct Entry {
+    std::shared_ptr<const T> value;
+    std::exception_ptr error;
+  };
+  std::error_code ec;
+  Key key{path, variant, fs::file_size(path, ec), {}};
+  if (!ec) key.time = fs::last_write_time(path, ec);
+  if (ec) return std::make_shared<const T>(make());  // make() reports why the file cannot be read
+  static std::mutex mutex;
+  static std::map<Key, Entry> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(key); it != cache.end()) {
+      if (it->second.error) std::rethrow_exception(it->second.error);
+      return it->second.value;
+    }
+  }
+  Entry entry;
+  try {
+    entry.value = std::make_shared<const T>(make());
+  } catch (const MeshError&) {
+    entry.error = std::current_exception();
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  const Entry& kept = cache.emplace(std::move(key), std::move(entry)).first->second;
+  if (kept.error) std::rethrow_exception(kept.error);
+  return kept.value;
+}
 
 void checkRegularFile(const std::string& path) {
   std::error_code ec;
@@ -166,27 +210,7 @@ TriangleMesh readMesh(const std::string& path, MeshAxes axes) {
 }
 
 std::shared_ptr<const TriangleMesh> readMeshCached(const std::string& path, MeshAxes axes) {
-  struct Key {
-    std::string path;
-    MeshAxes axes;
-    std::uintmax_t size;
-    fs::file_time_type time;
-    bool operator<(const Key& o) const {
-      return std::tie(path, axes, size, time) < std::tie(o.path, o.axes, o.size, o.time);
-    }
-  };
-  std::error_code ec;
-  Key key{path, axes, fs::file_size(path, ec), fs::last_write_time(path, ec)};
-  if (ec) return std::make_shared<const TriangleMesh>(readMesh(path, axes));  // reports why
-  static std::mutex mutex;
-  static std::map<Key, std::shared_ptr<const TriangleMesh>> cache;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = cache.find(key); it != cache.end()) return it->second;
-  }
-  auto mesh = std::make_shared<const TriangleMesh>(readMesh(path, axes));
-  std::lock_guard<std::mutex> lock(mutex);
-  return cache.emplace(std::move(key), std::move(mesh)).first->second;
+  return cachedForFile<TriangleMesh>(path, static_cast<int>(axes), [&] { return readMesh(path, axes); });
 }
 
 bool mujocoReadsMesh(const std::string& path) {
@@ -300,27 +324,34 @@ std::vector<Eigen::Vector3i> convexHullFaces(const TriangleMesh& mesh, const std
 }
 
 std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const std::vector<std::string>& part_files) {
-  auto out = std::make_shared<ObjectMesh>();
-  out->visual = readMesh(file);
-  out->closed = isClosed(out->visual);
-  const std::vector<Eigen::Vector3i> hull = convexHullFaces(out->visual, file);
-  const MassProperties of_hull = massProperties(out->visual.vertices, hull);
-  out->hull_volume = of_hull.volume;
-  if (out->closed) {
-    out->solid = massProperties(out->visual.vertices, out->visual.faces);
-    out->mesh_volume = out->solid.volume;
-  } else {
-    out->solid = of_hull;
-  }
-  if (!(out->solid.volume > 0)) fail(file, "encloses no volume");
-  for (const Eigen::Vector3d& v : out->visual.vertices) {
-    out->bounds.extend(v);
-    out->radial_extent = std::max(out->radial_extent, v.head<2>().norm());
-  }
-  measureOutline(*out);
+  const std::shared_ptr<const ObjectMesh> measured = cachedForFile<ObjectMesh>(file, 0, [&] {
+    ObjectMesh m;
+    m.visual = readMesh(file);
+    m.closed = isClosed(m.visual);
+    const std::vector<Eigen::Vector3i> hull = convexHullFaces(m.visual, file);
+    const MassProperties of_hull = massProperties(m.visual.vertices, hull);
+    m.hull_volume = of_hull.volume;
+    if (m.closed) {
+      m.solid = massProperties(m.visual.vertices, m.visual.faces);
+      m.mesh_volume = m.solid.volume;
+    } else {
+      m.solid = of_hull;
+    }
+    if (!(m.solid.volume > 0)) fail(file, "encloses no volume");
+    for (const Eigen::Vector3d& v : m.visual.vertices) {
+      m.bounds.extend(v);
+      m.radial_extent = std::max(m.radial_extent, v.head<2>().norm());
+    }
+    measureOutline(m);
+    return m;
+  });
+  auto out = std::make_shared<ObjectMesh>(*measured);
   for (const std::string& part : part_files) {
-    out->parts.push_back(readMesh(part));
-    convexHullFaces(out->parts.back(), part);  // MuJoCo must find its hull when the scene compiles
+    out->parts.push_back(*cachedForFile<TriangleMesh>(part, 0, [&] {
+      TriangleMesh m = readMesh(part);
+      convexHullFaces(m, part);  // MuJoCo must find its hull when the scene compiles
+      return m;
+    }));
   }
   return out;
 }

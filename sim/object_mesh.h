@@ -106,7 +106,8 @@ struct ObjectMesh {
   double body_radius = 0.0;
 };
 
-// Reads and measures the visual mesh and the collision parts (each read with readMesh).
+// Reads and measures the visual mesh and the collision parts (each read with readMesh). Each
+// file is read and measured once per process while it is unchanged, its failure included.
 std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const std::vector<std::string>& part_files);
 
 }  // namespace graspsim::sim

@@ -960,16 +960,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file_nam
   Scenario s;
   s.file = file_name;
   try {
-    if (const auto hazard = yaml::yamlCppHazard(yaml_text)) {
-      p.error(SourceLoc{file_name, hazard->first, hazard->second},
-              "YAML syntax error: a ',' outside [ ] or { } at the start of a line or after a closed [ ] or { }");
-      throw ScenarioError(p.sortedErrors());
-    }
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (documents.size() > 1) {
-      p.error(documents[1].Mark(), "a second YAML document ('---'); a scenario is one document");
-    }
-    parseRoot(p, documents.empty() ? YAML::Node() : documents[0], s);
+    parseRoot(p, yaml::loadOneDocument(yaml_text), s);
   } catch (const YAML::ParserException& e) {
     p.error(e.mark, "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -1,5 +1,7 @@
 #include "sim/yaml_diagnostics.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -47,54 +49,44 @@ std::string Range::str() const {
 
 namespace graspsim::sim::yaml {
 
-std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text) {
-  int line = 1, column = 0, depth = 0;  // depth: open flow collections ([ {) outside strings
-  bool line_start = true;               // only blanks so far on this line
-  bool after_flow = false;              // only blanks since a ] or } that closed the last flow
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    ++column;
-    if (c == '\n') {
-      ++line;
-      column = 0;
-      line_start = true;
-      continue;
+namespace {
+
+// Sees only where each document starts.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+YAML::Node loadOneDocument(const std::string& text) {
+  // Two documents at most: yaml-cpp 0.7 starts an empty document at a token that no node can
+  // start with (a ',' outside [ ] or { }, after a tag, a closed flow or a dedent) and does not
+  // consume it, so YAML::LoadAll never ends on such text (yaml-cpp issues 1040 and 1319; found
+  // by fuzz/scenario_fuzz three times over in three forms).
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  for (int documents = 0; documents < 2 && parser.HandleNextDocument(starts);) ++documents;
+  if (starts.marks.size() > 1) {
+    const YAML::Mark& m = starts.marks[1];
+    const std::size_t at = std::min(text.size(), m.pos >= 0 ? static_cast<std::size_t>(m.pos) : text.size());
+    if (text.compare(at, 3, "---") == 0) throw YAML::ParserException(m, "a second YAML document ('---'); one file is one document");
+    if (at < text.size() && text[at] == ',') {
+      throw YAML::ParserException(m, "a ',' outside [ ] or { }, where no value can start");
     }
-    if (c == ' ' || c == '\t' || c == '\r') continue;
-    const bool first = line_start;
-    line_start = false;
-    if (depth == 0 && c == ',' && (first || after_flow)) return std::pair{line, column};
-    after_flow = false;
-    if (first && (text.substr(i, 3) == "---" || text.substr(i, 3) == "...")) depth = 0;  // a new document
-    if (c == '#' && (first || text[i - 1] == ' ' || text[i - 1] == '\t')) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // a comment
-    } else if (c == '"' || c == '\'') {
-      for (++i; i < text.size(); ++i) {  // a quoted string, which may span lines
-        if (text[i] == '\n') {
-          ++line;
-          column = 0;
-        } else {
-          ++column;
-        }
-        if (c == '"' && text[i] == '\\') {
-          ++i;
-          ++column;
-        } else if (text[i] == c) {
-          if (c == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
-            ++i;
-            ++column;
-          } else {
-            break;
-          }
-        }
-      }
-    } else if (c == '[' || c == '{') {
-      ++depth;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      after_flow = --depth == 0;
-    }
+    throw YAML::ParserException(m, "text after the end of the document");
   }
-  return std::nullopt;
+  return YAML::Load(text);
 }
 
 std::string describe(const YAML::Node& n) {

@@ -34,12 +34,10 @@ inline constexpr Need kRequired = Need::kRequired;
 // What a node is, for "got ..." in messages.
 std::string describe(const YAML::Node& n);
 
-// Text that yaml-cpp 0.7 cannot be given: a ',' outside a flow collection that starts a line or
-// follows a closed [ ] or { } (invalid YAML either way) makes it loop and allocate without end
-// (found by fuzz/scenario_fuzz). Returns the 1-based line and column of the first such ',', or
-// nullopt; check before YAML::Load. Commas inside [ ] and { }, in plain scalars ("a, b"), in
-// quoted strings and in comments are fine.
-std::optional<std::pair<int, int>> yamlCppHazard(std::string_view text);
+// The first and only YAML document of `text`. Throws YAML::ParserException at a second
+// document, or at a token after the first that cannot start one; never loops (YAML::LoadAll does
+// on such text in yaml-cpp 0.7).
+YAML::Node loadOneDocument(const std::string& text);
 // A plain (unquoted) finite number; quoted scalars are strings in the schema.
 std::optional<double> scalarNumber(const YAML::Node& n);
 std::optional<int64_t> scalarInteger(const YAML::Node& n);

@@ -357,6 +357,9 @@ def scenarios():
         "1:25: error: YAML syntax error: a ',' outside [ ] or { }")
     put(p + "fuzz_comma_in_block.yaml", "    mass: 0.3\n  , yaw_deg: 180}0  # the UR base frame t to the table", "run", 2,
         "2:3: error: YAML syntax error: a ',' outside [ ] or { }")
+    put(p + "fuzz_comma_after_tag.yaml", "\n!o,", "run", 2, "2:3: error: YAML syntax error: a ',' outside [ ] or { }")
+    put(p + "fuzz_text_after_document_end.yaml", base + "...\nname: other\n", "run", 2,
+        "error: YAML syntax error: text after the end of the document")
     put(p + "alias_bomb_objects.yaml", base.replace("objects:\n", "x: &o [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\nobjects:\n"),
         "run", 2, "unknown key 'x'")
 

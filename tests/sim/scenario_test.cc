@@ -311,27 +311,31 @@ TEST_F(ScenarioFileTest, UnknownTopLevelKey) {
   EXPECT_TRUE(hasErrorWith(errors, "18:1", {"unknown key 'budget'", "budgets"}));
 }
 
-// yaml-cpp 0.7 loops and allocates without end on a line that starts with ',' outside a flow
-// collection (found by fuzz/scenario_fuzz in 30 s, then in 10 min); such text is refused before
-// it reaches yaml-cpp.
-TEST_F(ScenarioFileTest, ALineStartingWithACommaIsASyntaxErrorNotAHang) {
+// yaml-cpp 0.7's LoadAll loops and allocates without end at a ',' that no value can start with
+// (found by fuzz/scenario_fuzz: at a line's start, after a closed flow, after a dedent, after a
+// tag); graspsim reads at most two documents and names the token.
+TEST_F(ScenarioFileTest, AStrayCommaIsASyntaxErrorNotAHang) {
   EXPECT_TRUE(hasErrorWith(errorsOf(", 0.0, 0.65]"), "1:1", {"a ',' outside [ ] or { }"}));
   EXPECT_TRUE(hasErrorWith(errorsOf("# c\n\n  ,\n"), "3:3", {"a ',' outside [ ] or { }"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "...\n,\n"), "19:1", {"a ',' outside [ ] or { }"}));
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("    mass: 0.3\n", "    mass: 0.3\n  , yaw_deg: 180}\n")), "14:3",
-                           {"a ',' outside [ ] or { }"}));  // inside block context (fuzzed)
-  EXPECT_TRUE(hasErrorWith(errorsOf(" {a: 1}, b\nc:\n"), "1:8", {"a ',' outside [ ] or { }"}));  // fuzzed too
+                           {"YAML syntax error: end of map not found"}));  // after a dedent
+  EXPECT_TRUE(hasErrorWith(errorsOf(" {a: 1}, b\nc:\n"), "1:8", {"a ',' outside [ ] or { }"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf("\n!o,"), "2:3", {"a ',' outside [ ] or { }"}));  // after a tag
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "...\nname: other\n"), "19:1", {"text after the end"}));
   // Commas in flow collections (also at a line's start), plain scalars, strings and comments are fine.
-  EXPECT_EQ(yaml::yamlCppHazard("message: hello, world\nx: a ,b\n"), std::nullopt);
-  EXPECT_EQ(yaml::yamlCppHazard(std::string(kValid) + "x: [1\n  , 2]\ny: {a: 1\n , b: 2}\nz: 'a\n, b' # ,\n"),
-            std::nullopt);
+  EXPECT_EQ(yaml::loadOneDocument("message: hello, world\nx: a ,b\n")["x"].as<std::string>(), "a ,b");
+  const YAML::Node flows = yaml::loadOneDocument("x: [1\n  , 2]\ny: {a: 1\n , b: 2}\nz: 'a\n, b' # ,\n");
+  EXPECT_EQ(flows["x"].size(), 2u);
+  EXPECT_EQ(flows["y"]["b"].as<int>(), 2);
+  EXPECT_EQ(flows["z"].as<std::string>(), "a , b");
 }
 
 // A second document after a valid scenario was silently ignored (issue 16).
 TEST_F(ScenarioFileTest, ASecondYamlDocumentIsAnError) {
   const auto errors = errorsOf(std::string(kValid) + "---\nname: other\n");
   ASSERT_EQ(errors.size(), 1u) << joined(errors);
-  EXPECT_TRUE(hasErrorWith(errors, "19:1", {"a second YAML document"}));
+  EXPECT_TRUE(hasErrorWith(errors, "18:1", {"a second YAML document ('---')"}));  // at the '---'
 }
 
 // Only regular files are read: a FIFO without a writer would block the open, a directory gave
