@@ -538,6 +538,21 @@ TEST_F(ScenarioFileTest, TargetNamingNoObject) {
   EXPECT_TRUE(hasError(errors, "17:11", "'task.target' names no object: 'cup'; objects are: can"));
 }
 
+// A clutter of hundreds is listed by its first 20 names, not echoed whole (issue 16).
+TEST_F(ScenarioFileTest, TargetNamingNoObjectAmongManyListsTheFirstOnes) {
+  std::string clutter;
+  for (int i = 0; i < 30; ++i) {
+    clutter += "  - {name: o" + std::to_string(i) +
+               ", shape: cylinder, radius: 0.03, height: 0.1, mass: 0.3, position: [0.5, 0.0]}\n";
+  }
+  std::string text = edited("objects:\n", "objects:\n" + clutter);
+  text.replace(text.find("target: can"), 11, "target: cup");
+  const auto errors = errorsOf(text);
+  ASSERT_EQ(errors.size(), 1u) << joined(errors);
+  EXPECT_TRUE(hasErrorWith(errors, "47:11", {"'task.target' names no object", "o18, o19, ... (11 more)"}));
+  EXPECT_EQ(errors[0].find("o20"), std::string::npos);
+}
+
 TEST_F(ScenarioFileTest, YamlSyntaxErrorIsOneErrorWithItsPosition) {
   const auto errors = errorsOf(edited("0, 0, 0]", "0, 0, 0]]"));
   ASSERT_EQ(errors.size(), 1u) << joined(errors);
