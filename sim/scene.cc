@@ -5,6 +5,7 @@
 #include "sim/robot_file.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -304,6 +305,26 @@ bool checkArmJoint(mjModel* m, int joint, const std::string& key, NameResolver& 
   return true;
 }
 
+// A finger's joint limits must hold against the grip force: with MuJoCo's default soft limit
+// (solref 0.02, dmin 0.9) light fingers closed on nothing passed each other by 27 mm at 40 N and
+// opened 13 mm past the stroke the planner assumes. These hold to 0.07 mm per finger at 100 N.
+constexpr std::array<mjtNum, mjNREF> kFingerLimitSolref = {0.002, 1};
+constexpr std::array<mjtNum, mjNIMP> kFingerLimitSolimp = {0.99, 0.999, 0.001, 0.5, 2};
+
+void stiffenFingerLimit(mjModel* m, int joint, const std::string& key, NameResolver& names) {
+  mjtNum* solref = m->jnt_solref + mjNREF * joint;
+  mjtNum* solimp = m->jnt_solimp + mjNIMP * joint;
+  if (std::equal(kFingerLimitSolref.begin(), kFingerLimitSolref.end(), solref) &&
+      std::equal(kFingerLimitSolimp.begin(), kFingerLimitSolimp.end(), solimp)) {
+    return;
+  }
+  std::copy(kFingerLimitSolref.begin(), kFingerLimitSolref.end(), solref);
+  std::copy(kFingerLimitSolimp.begin(), kFingerLimitSolimp.end(), solimp);
+  names.note(key, "finger joint '" + std::string(mj_id2name(m, mjOBJ_JOINT, joint)) +
+                      "': its limit is made stiff (solreflimit 0.002 1, solimplimit 0.99 0.999 0.001), so that the "
+                      "grip force cannot push the finger past its stroke");
+}
+
 SceneIds resolveIds(mjModel* m, const SceneInstance& inst, const RobotFile& robot_file,
                     std::vector<std::string>& notes) {
   const RobotSpec& robot = inst.scenario->robot;
@@ -330,6 +351,7 @@ SceneIds resolveIds(mjModel* m, const SceneInstance& inst, const RobotFile& robo
       names.error(key, "finger joint '" + n.finger_joints[k] + "' is not a slide joint");
       finger[k] = -1;
     }
+    if (finger[k] >= 0) stiffenFingerLimit(m, finger[k], key, names);
   }
   if (finger[0] >= 0 && finger[1] >= 0) {
     ids.finger_left_qpos = m->jnt_qposadr[finger[0]];

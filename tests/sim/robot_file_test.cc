@@ -353,15 +353,29 @@ TEST_F(RobotFileTest, ServosAreUsedAsMotorsAndMissingArmatureIsSetWithNotes) {
     EXPECT_EQ(m->dof_armature[scene->ids().arm_dof[i]], 0.1);
   }
   EXPECT_EQ(scene->armTorqueLimits(), (ArmVector() << 150, 150, 150, 28, 28, 28).finished());
-  int servo_notes = 0, armature_notes = 0;
+  int servo_notes = 0, armature_notes = 0, finger_notes = 0;
   for (const std::string& n : scene->notes()) {
-    servo_notes += n.find("is a servo; graspsim drives the arm with torques") != std::string::npos;
-    armature_notes += n.find("joint 'joint_6' has no armature; set to 0.1 kg m^2") != std::string::npos;
+    // Each at the line of the key that names the part: joints 10, actuators 11, fingers 17.
+    const auto at = [&](const char* text, const char* line) {
+      const bool found = n.find(text) != std::string::npos;
+      if (found) {
+        EXPECT_NE(n.find(std::string("pick_cylinder_ur5e_yframes.yaml:") + line), std::string::npos) << n;
+      }
+      return found;
+    };
+    servo_notes += at("is a servo; graspsim drives the arm with torques", "11:");
+    armature_notes += at("joint 'joint_6' has no armature; set to 0.1 kg m^2", "10:");
+    finger_notes += at("its limit is made stiff", "17:");
   }
   EXPECT_EQ(servo_notes, 6);
   EXPECT_EQ(armature_notes, 1);
-  EXPECT_NE(scene->notes().back().find("pick_cylinder_ur5e_yframes.yaml:11:"), std::string::npos)
-      << scene->notes().back();
+  // The fixture's fingers have MuJoCo's soft default limits; the scene makes them hold.
+  EXPECT_EQ(finger_notes, 2);
+  for (const int dof : {scene->ids().finger_left_dof, scene->ids().finger_right_dof}) {
+    const int joint = m->dof_jntid[dof];
+    EXPECT_EQ(m->jnt_solref[mjNREF * joint], 0.002);
+    EXPECT_EQ(m->jnt_solimp[mjNIMP * joint], 0.99);
+  }
 }
 
 // Every missing name at once, each at the YAML place of its key, or at the robot section for
