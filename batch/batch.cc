@@ -140,6 +140,7 @@ json recordFrom(const Job& job, const fs::path& dir, double wall_s) {
   json rec = {{"scenario", job.entry->name},
               {"file", job.entry->file},
               {"sha256", job.entry->sha256},
+              {"inputs_sha256", job.entry->inputs_sha256},
               {"seed", job.seed},
               {"outcome", r.at("outcome")},
               {"success", r.at("success")},
@@ -160,9 +161,19 @@ json processFailure(const Job& job, const std::string& outcome, json failure, do
   failure["stage"] = "";
   failure["stderr_tail"] = readTail(dir / "stderr.txt", kStderrTail);
   return {
-      {"scenario", job.entry->name}, {"file", job.entry->file},   {"sha256", job.entry->sha256}, {"seed", job.seed},
-      {"outcome", outcome},          {"success", false},          {"failure", failure},          {"sim_time_s", 0.0},
-      {"wall_time_s", wall_s},       {"metrics", json::object()}, {"attempts", json::array()},   {"dir", job.dir}};
+      {"scenario", job.entry->name},
+      {"file", job.entry->file},
+      {"sha256", job.entry->sha256},
+      {"inputs_sha256", job.entry->inputs_sha256},
+      {"seed", job.seed},
+      {"outcome", outcome},
+      {"success", false},
+      {"failure", failure},
+      {"sim_time_s", 0.0},
+      {"wall_time_s", wall_s},
+      {"metrics", json::object()},
+      {"attempts", json::array()},
+      {"dir", job.dir}};
 }
 
 const char* keepName(Keep keep) {
@@ -341,6 +352,11 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
           std::cerr << it->second->file << ": error: the scenario changed since " << log_file.string()
                     << " was written (sha256 " << r.at("sha256").get<std::string>().substr(0, 12) << " then, "
                     << it->second->sha256.substr(0, 12) << " now); resume only an unchanged batch\n";
+          return 2;
+        }
+        if (it != by_name.end() && r.contains("inputs_sha256") && r.at("inputs_sha256") != it->second->inputs_sha256) {
+          std::cerr << it->second->file << ": error: a file the scenario reads (its robot model or an object's mesh) "
+                    << "changed since " << log_file.string() << " was written; resume only an unchanged batch\n";
           return 2;
         }
         if (r.value("world_model", world_model) != world_model) {

@@ -49,6 +49,7 @@ ResultSet loadBatchDir(const fs::path& dir) {
   const json summary = readJson(dir / "summary.json");
   for (const json& s : summary.value("scenarios", json::array())) {
     set.sha256[s.value("scenario", "")] = s.value("sha256", "");
+    set.inputs_sha256[s.value("scenario", "")] = s.value("inputs_sha256", "");
     set.file[s.value("scenario", "")] = s.value("file", "");
   }
   const fs::path log = dir / "episodes.jsonl";
@@ -82,6 +83,7 @@ ResultSet loadBaseline(const fs::path& file) {
   const fs::path folder = fs::absolute(file).parent_path();
   for (const json& s : b.at("summary").value("scenarios", json::array())) {
     set.sha256[s.value("scenario", "")] = s.value("sha256", "");
+    set.inputs_sha256[s.value("scenario", "")] = s.value("inputs_sha256", "");
     set.file[s.value("scenario", "")] = (folder / s.value("file", "")).lexically_normal().string();
   }
   int i = 0;
@@ -115,13 +117,19 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
               {"seeds_only_in_baseline", only_base.size()},
               {"seeds_only_in_candidate", only_cand.size()}};
   json warnings = json::array(), reasons = json::array();
-  const auto shaOf = [](const ResultSet& s, const std::string& n) {
-    const auto it = s.sha256.find(n);
-    return it != s.sha256.end() ? it->second : std::string();
+  const auto shaOf = [&name](const std::map<std::string, std::string>& hashes) {
+    const auto it = hashes.find(name);
+    return it != hashes.end() ? it->second : std::string();
   };
-  if (!shaOf(base, name).empty() && !shaOf(cand, name).empty() && shaOf(base, name) != shaOf(cand, name)) {
-    warnings.push_back("the scenario file differs from the baseline's (sha256 " + shaOf(base, name).substr(0, 12) +
-                       " then, " + shaOf(cand, name).substr(0, 12) + " now): the same seed may be a different scene");
+  const std::string base_sha = shaOf(base.sha256), cand_sha = shaOf(cand.sha256);
+  const std::string base_inputs = shaOf(base.inputs_sha256), cand_inputs = shaOf(cand.inputs_sha256);
+  if (!base_sha.empty() && !cand_sha.empty() && base_sha != cand_sha) {
+    warnings.push_back("the scenario file differs from the baseline's (sha256 " + base_sha.substr(0, 12) + " then, " +
+                       cand_sha.substr(0, 12) + " now): the same seed may be a different scene");
+  } else if (!base_inputs.empty() && !cand_inputs.empty() && base_inputs != cand_inputs) {
+    warnings.push_back("a file the scenario reads (its robot model or an object's mesh) differs from the baseline's "
+                       "(inputs_sha256 " + base_inputs.substr(0, 12) + " then, " + cand_inputs.substr(0, 12) +
+                       " now): the same seed may be a different scene");
   }
   double base_rate = 0, cand_rate = 0, p = 1;
   if (!common.empty()) {

@@ -23,7 +23,7 @@ class CompareInputError : public std::runtime_error {
 struct ResultSet {
   std::string source;  // the path given
   std::map<std::string, std::map<uint64_t, nlohmann::json>> records;
-  std::map<std::string, std::string> sha256, file;
+  std::map<std::string, std::string> sha256, inputs_sha256, file;  // inputs_sha256: "" in old files
 };
 
 // Reads a batch directory (summary.json and episodes.jsonl; a partial last line, a batch still

@@ -9,8 +9,11 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "batch/seed_set.h"
+#include "sim/robot_file.h"
+#include "sim/scene.h"
 #include "sim/sha256.h"
 #include "sim/yaml_diagnostics.h"
 
@@ -58,9 +61,14 @@ struct Collector {
         e.name = scenario.name;
         e.file = file;
         e.sha256 = sim::sha256OfFile(file);
+        e.inputs_sha256 = inputsSha256(file, scenario);
         it = by_file.emplace(file, std::move(e)).first;
       } catch (const sim::ScenarioError& err) {
         errors.insert(errors.end(), err.errors().begin(), err.errors().end());
+        return;
+      } catch (const std::runtime_error& err) {  // the robot model (sim::SceneError) or a file it names
+        std::istringstream lines(err.what());
+        for (std::string line; std::getline(lines, line);) errors.push_back(line);
         return;
       }
     } else {
@@ -118,6 +126,15 @@ struct Collector {
 };
 
 }  // namespace
+
+std::string inputsSha256(const std::string& scenario_file, const sim::Scenario& scenario) {
+  std::string hashes = sim::sha256OfFile(scenario_file) + "\n";
+  for (const std::string& f : sim::prepareRobotFile(scenario.robot).files) hashes += sim::sha256OfFile(f) + "\n";
+  for (const sim::ObjectSpec& o : scenario.objects) {
+    for (const std::string& f : o.mesh_files) hashes += sim::sha256OfFile(f) + "\n";
+  }
+  return sim::sha256Of(hashes);
+}
 
 BatchInputError::BatchInputError(std::vector<std::string> errors)
     : std::runtime_error(join(errors)), errors_(std::move(errors)) {}

@@ -20,10 +20,19 @@ struct BatchEntry {
   std::string name;             // the scenario's name (its results live in DIR/<name>/<seed>/)
   std::string file;             // absolute path
   std::string sha256;           // of the file's bytes, hex
+  // Of everything an episode reads (inputsSha256): the scenario, the robot model's files, the
+  // objects' meshes. A changed mesh or robot file changes this and not sha256.
+  std::string inputs_sha256;
   std::vector<uint64_t> seeds;  // sorted, distinct: what this batch runs
   // The seeds of the whole suite when this batch is one shard of it (selectShard); else empty.
   std::vector<uint64_t> suite_seeds;
 };
+
+// The sha256 of the sha256s of the scenario file, then of each file of its robot model
+// (sim::RobotFile::files) and of each object's mesh files, in that order: only the bytes count,
+// not where the files are, so a moved checkout keeps its identity. Throws sim::SceneError for a
+// robot model that cannot be prepared, std::runtime_error for a file that cannot be read.
+std::string inputsSha256(const std::string& scenario_file, const sim::Scenario& scenario);
 
 // Every error of every file, each "file:line:column: error: ...", and the notes (merged seeds).
 class BatchInputError : public std::runtime_error {

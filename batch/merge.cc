@@ -52,7 +52,7 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
                          world_model + "; merge only batches of one kind"};
       for (const json& s : summary.value("scenarios", json::array())) {
         const std::string name = s.value("scenario", "");
-        BatchEntry e{name, s.value("file", ""), s.value("sha256", ""), {}, {}};
+        BatchEntry e{name, s.value("file", ""), s.value("sha256", ""), s.value("inputs_sha256", ""), {}, {}};
         try {
           e.seeds = parseSeedSet(s.value("suite_seeds", s.value("seeds", ""))).seeds;
         } catch (const std::invalid_argument& err) {
@@ -66,6 +66,10 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
         if (it->second.sha256 != e.sha256)
           throw MergeError{dir + ": error: scenario " + name + " ran from a different file than in " + first_dir[name] +
                            " (sha256 " + e.sha256.substr(0, 12) + " against " + it->second.sha256.substr(0, 12) + ")"};
+        if (it->second.inputs_sha256 != e.inputs_sha256)
+          throw MergeError{dir + ": error: scenario " + name + " read a different robot model or mesh than in " +
+                           first_dir[name] + " (inputs_sha256 " + e.inputs_sha256.substr(0, 12) + " against " +
+                           it->second.inputs_sha256.substr(0, 12) + ")"};
         std::vector<uint64_t> all = it->second.seeds;  // shards of one suite name the same suite seeds
         all.insert(all.end(), e.seeds.begin(), e.seeds.end());
         std::sort(all.begin(), all.end());

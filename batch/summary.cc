@@ -108,6 +108,7 @@ json summarise(const BatchInputs& inputs, const Records& records, const RunInfo&
     s["scenario"] = e.name;
     s["file"] = e.file;
     s["sha256"] = e.sha256;
+    s["inputs_sha256"] = e.inputs_sha256;
     s["seeds"] = formatSeedSet(e.seeds);
     s["suite_seeds"] = formatSeedSet(e.suite_seeds.empty() ? e.seeds : e.suite_seeds);  // what merge expects
     s["missing"] = e.seeds.size() - mine.size();  // not run (yet): an interrupted batch

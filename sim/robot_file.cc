@@ -146,6 +146,7 @@ struct Context {
   fs::path model_dir;  // the main model file's folder: includes and assets are relative to it
   std::vector<std::string> errors, notes;
   std::set<std::string> open;  // the include chain, against cycles
+  std::vector<std::string> files;  // every file read or named, in order (RobotFile::files)
 };
 
 // Replaces every <include> below `parent` in doc by the children of the included file's root,
@@ -171,6 +172,7 @@ void inlineIncludes(XMLDocument& doc, XMLElement* parent, const std::string& fil
       if (cx.open.count(path.string())) {
         cx.errors.push_back(where + ": error: '" + path.string() + "' includes itself");
       } else if (loadXml(path, included, cx.errors)) {
+        cx.files.push_back(path.string());
         checkKeywords(included.RootElement(), path.string(), cx.errors);
         cx.open.insert(path.string());
         inlineIncludes(included, included.RootElement(), path.string(), cx, depth + 1);
@@ -223,11 +225,15 @@ void absoluteAssetPaths(XMLElement* root, const std::string& model_file, Context
       const std::string kind = a->Name();
       if (kind == "texture") {
         for (const char* attribute : kCubeFaces) {
-          if (const char* f = a->Attribute(attribute)) a->SetAttribute(attribute, absolute(texturedir, f).c_str());
+          if (const char* f = a->Attribute(attribute)) {
+            a->SetAttribute(attribute, absolute(texturedir, f).c_str());
+            cx.files.push_back(a->Attribute(attribute));
+          }
         }
       } else if (const char* f = a->Attribute("file")) {
         const std::string file = absolute(kind == "mesh" || kind == "skin" ? meshdir : "", f);
         a->SetAttribute("file", file.c_str());
+        cx.files.push_back(file);
         if (kind == "mesh" && !mujocoReadsMesh(file)) inlineForeignMesh(a, file, model_file, cx);
       }
     }
@@ -282,6 +288,7 @@ RobotFile prepareRobotFile(const RobotSpec& robot) {
   Context cx;
   cx.model_dir = path.parent_path();
   cx.open.insert(path.string());
+  cx.files.push_back(path.string());
   XMLDocument doc;
   if (isUrdf(path)) {
     const std::string mjcf = urdfToMjcf(robot, cx.notes);  // throws its errors itself
@@ -313,6 +320,7 @@ RobotFile prepareRobotFile(const RobotSpec& robot) {
   doc.Print(&printer);
   out.xml.assign(printer.CStr(), static_cast<size_t>(printer.CStrSize() > 0 ? printer.CStrSize() - 1 : 0));
   out.notes = std::move(cx.notes);
+  out.files = std::move(cx.files);
   return out;
 }
 

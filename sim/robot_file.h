@@ -30,6 +30,9 @@ struct RobotFile {
   std::string tcp_site, flange_site;  // the sites to look up (the named ones, or graspsim's)
   std::set<std::string> geom_names;   // every name="" of a <geom>: the scene's contact pairs
                                       // may only name these, or MuJoCo refuses the whole scene
+  // Every file the model is made from, in the order read: the model, its includes, its assets
+  // (meshes, textures, ...; of a URDF, the meshes it names). A batch's provenance hashes them.
+  std::vector<std::string> files;
 };
 
 // Throws SceneError with every problem found, one a line, each "file:line: error: ...".

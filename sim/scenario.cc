@@ -373,6 +373,8 @@ void parseMeshObject(Parser& p, Fields& f, ObjectSpec& o) {
     if (const auto d = f.distribution("density", kDensity)) o.density = *d;
   }
   if (!mesh || !parts_ok) return;
+  o.mesh_files = {*mesh};
+  o.mesh_files.insert(o.mesh_files.end(), parts.begin(), parts.end());
   try {
     o.mesh = loadObjectMesh(*mesh, parts);
   } catch (const MeshError& e) {

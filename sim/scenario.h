@@ -65,6 +65,7 @@ struct ObjectSpec {
   std::array<Distribution, 2> size_xy; // box x and y extent, m
   // mesh: its geometry (read and checked at load) and a uniform scale from file units to metres
   std::shared_ptr<const ObjectMesh> mesh;
+  std::vector<std::string> mesh_files;  // mesh: its file, then its collision parts (absolute)
   Distribution scale = Distribution::fixed(1.0);
   Distribution mass;                   // kg; a mesh's may instead come from `density`
   std::optional<Distribution> density; // mesh, kg/m^3: mass = density x the solid's volume

@@ -99,9 +99,9 @@ TEST(ShardTest, MalformedShardsAreErrors) {
 // suite's seeds.
 TEST(ShardTest, ShardsPartitionTheEpisodesEvenly) {
   BatchInputs in;
-  in.entries = {{"a", "/a.yaml", "", parseSeedSet("1-7").seeds, {}},
-                {"b", "/b.yaml", "", parseSeedSet("1-3,10").seeds, {}},
-                {"c", "/c.yaml", "", {42}, {}}};
+  in.entries = {{"a", "/a.yaml", "", "", parseSeedSet("1-7").seeds, {}},
+                {"b", "/b.yaml", "", "", parseSeedSet("1-3,10").seeds, {}},
+                {"c", "/c.yaml", "", "", {42}, {}}};
   for (int count : {1, 2, 3, 4, 5, 13, 20}) {
     std::set<std::pair<std::string, uint64_t>> seen;
     std::size_t smallest = 1000, largest = 0;
@@ -175,6 +175,23 @@ TEST(CompareTest, TheSameResultsPassAndDiscordantPairsBothWaysAreNotARegression)
   EXPECT_EQ(compareResults(base, one_worse, {0.05, 0.06})["verdict"], "pass");
 }
 
+// A changed scenario file, or the same file reading a changed mesh or robot model, is a warning
+// that the same seed may be a different scene; a baseline without inputs_sha256 gives none.
+TEST(CompareTest, ChangedInputsWarnThatASeedMayBeADifferentScene) {
+  ResultSet base = sideOf("base", 1, std::string(10, 's')), cand = sideOf("cand", 1, std::string(10, 's'));
+  const auto warnings = [&] { return compareResults(base, cand, {})["scenarios"][0]["warnings"].dump(); };
+  base.sha256["pick"] = cand.sha256["pick"] = std::string(64, 'a');
+  base.inputs_sha256["pick"] = std::string(64, 'b');
+  EXPECT_EQ(warnings(), "[]");  // an old baseline
+  cand.inputs_sha256["pick"] = std::string(64, 'c');
+  EXPECT_NE(warnings().find("a file the scenario reads (its robot model or an object's mesh) differs"), std::string::npos)
+      << warnings();
+  cand.sha256["pick"] = std::string(64, 'd');
+  EXPECT_NE(warnings().find("the scenario file differs from the baseline's"), std::string::npos) << warnings();
+  EXPECT_EQ(warnings().find("a file the scenario reads"), std::string::npos) << "one warning, the scenario's";
+  EXPECT_EQ(compareResults(base, cand, {})["verdict"], "pass");
+}
+
 TEST(CompareTest, DisjointSeedsAreComparedUnpairedAndSlowerEpisodesWarn) {
   const ResultSet base = sideOf("base", 1, std::string(30, 's'));
   const ResultSet cand = sideOf("cand", 101, "sdsdsdsdsdsdsdsdsdsdsdsdsdsdsd", 2.0);
@@ -227,6 +244,37 @@ TEST_F(InputsTest, SuiteEntriesResolveRelativeToTheSuiteAndMergeTheSameScenario)
   EXPECT_FALSE(in.notes.empty());
 }
 
+// A batch's identity covers what its episodes read: an edited mesh changes inputs_sha256 (and
+// not the scenario's sha256); the same files in another folder give the same identity.
+TEST_F(InputsTest, InputsHashCoversTheMeshesAndTheRobotModelNotWhereTheyAre) {
+  std::ifstream in("scenarios/pick_bottle.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("../models/ur5e_gripper.xml", fs::absolute("models/ur5e_gripper.xml").string());
+  replace("../models/objects/bottle.obj", "bottle.obj");
+  const auto inputsOf = [&](const fs::path& folder) {
+    fs::create_directories(folder);
+    std::ofstream(folder / "pick_bottle.yaml") << text;
+    if (!fs::exists(folder / "bottle.obj")) fs::copy_file("models/objects/bottle.obj", folder / "bottle.obj");
+    const BatchInputs inputs = loadBatchInputs({(folder / "pick_bottle.yaml").string()}, std::string("1"));
+    EXPECT_EQ(inputs.entries.size(), 1u);
+    return inputs.entries.at(0);
+  };
+  const BatchEntry a = inputsOf(dir_ / "a"), b = inputsOf(dir_ / "b");
+  EXPECT_EQ(a.inputs_sha256.size(), 64u);
+  EXPECT_NE(a.inputs_sha256, a.sha256);
+  EXPECT_EQ(a.inputs_sha256, b.inputs_sha256);
+  {
+    std::ofstream(dir_ / "b" / "bottle.obj", std::ios::app) << "# edited\n";
+  }
+  const BatchEntry edited = inputsOf(dir_ / "b");
+  EXPECT_EQ(edited.sha256, a.sha256);
+  EXPECT_NE(edited.inputs_sha256, a.inputs_sha256);
+}
+
 TEST_F(InputsTest, EveryErrorOfEveryFileIsReportedTogether) {
   const std::string suite = write("suite.yaml",
                                   "- {scenario: nowhere.yaml, seeds: 1-3}\n"
@@ -265,7 +313,8 @@ struct SmallBatch {
 SmallBatch smallBatch() {
   using nlohmann::json;
   SmallBatch b;
-  b.inputs.entries = {{"a<b>", "/s/a.yaml", std::string(64, 'a'), {1, 2, 3}, {}}, {"c", "/s/c.yaml", "", {5}, {}}};
+  b.inputs.entries = {{"a<b>", "/s/a.yaml", std::string(64, 'a'), std::string(64, 'b'), {1, 2, 3}, {}},
+                      {"c", "/s/c.yaml", "", "", {5}, {}}};
   const auto record = [](const std::string& name, uint64_t seed, bool ok, double plan_ms, double ik_ms) {
     return json{{"scenario", name},
                 {"seed", seed},
