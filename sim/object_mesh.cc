@@ -69,6 +69,13 @@ std::shared_ptr<const T> cachedForFile(const std::string& path, int variant, Mak
   return kept.value;
 }
 
+int hullVertexCount(const std::vector<Eigen::Vector3i>& faces) {
+  std::vector<int> ids;
+  for (const Eigen::Vector3i& f : faces) ids.insert(ids.end(), {f[0], f[1], f[2]});
+  std::sort(ids.begin(), ids.end());
+  return static_cast<int>(std::unique(ids.begin(), ids.end()) - ids.begin());
+}
+
 void checkRegularFile(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -329,6 +336,7 @@ std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const 
     m.visual = readMesh(file);
     m.closed = isClosed(m.visual);
     const std::vector<Eigen::Vector3i> hull = convexHullFaces(m.visual, file);
+    m.largest_hull_vertices = hullVertexCount(hull);
     const MassProperties of_hull = massProperties(m.visual.vertices, hull);
     m.hull_volume = of_hull.volume;
     if (m.closed) {
@@ -345,13 +353,20 @@ std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const 
     measureOutline(m);
     return m;
   });
+  struct Part {
+    TriangleMesh mesh;
+    int hull_vertices = 0;
+  };
   auto out = std::make_shared<ObjectMesh>(*measured);
-  for (const std::string& part : part_files) {
-    out->parts.push_back(*cachedForFile<TriangleMesh>(part, 0, [&] {
-      TriangleMesh m = readMesh(part);
-      convexHullFaces(m, part);  // MuJoCo must find its hull when the scene compiles
-      return m;
-    }));
+  for (const std::string& file : part_files) {
+    const std::shared_ptr<const Part> part = cachedForFile<Part>(file, 0, [&] {
+      Part p{readMesh(file), 0};
+      // MuJoCo must find its hull when the scene compiles
+      p.hull_vertices = hullVertexCount(convexHullFaces(p.mesh, file));
+      return p;
+    });
+    out->parts.push_back(part->mesh);
+    out->largest_hull_vertices = std::max(out->largest_hull_vertices, part->hull_vertices);
   }
   return out;
 }

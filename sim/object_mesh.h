@@ -94,6 +94,10 @@ struct ObjectMesh {
   MassProperties solid;
   double mesh_volume = 0.0;    // of the visual mesh, 0 when it is not closed
   double hull_volume = 0.0;    // of the visual mesh's convex hull
+  // The most vertices on the convex hull of the visual mesh or of one part: MuJoCo 2.2 compiles
+  // a mesh in time that grows with the square of this (about 2.7 s for 44 700, 45 s for
+  // 189 000), and every episode compiles its scene.
+  int largest_hull_vertices = 0;
   Eigen::AlignedBox3d bounds;  // of the visual mesh, file units
   // The largest distance of a vertex from the frame's z axis: the footprint radius about the
   // origin (file units).

@@ -341,6 +341,7 @@ std::optional<std::string> scenarioFile(Parser& p, const YAML::Node& n, const st
 constexpr Range kMeshScale{0.0, 100.0, true, false};
 constexpr Range kDensity{1.0, 50000.0, false, false};  // kg/m^3: foam to tungsten
 constexpr double kMaxHullToMeshVolume = 1.2;
+constexpr int kManyHullVertices = 20000;
 
 // mesh, collision, scale, mass | density of a mesh object; its geometry is read here, so that a
 // bad file is an error at its key, before any episode.
@@ -418,6 +419,13 @@ void parseMeshObject(Parser& p, Fields& f, ObjectSpec& o) {
     w << std::setprecision(3) << keyName(f.path("mesh")) << ": the mesh collides as its convex hull (MuJoCo's rule), "
       << m.hull_volume / m.mesh_volume << " times its own volume; give 'collision:' convex parts for a concave object";
     p.warning(mesh_node->Mark(), w.str());
+  }
+  if (m.largest_hull_vertices > kManyHullVertices) {
+    p.warning(mesh_node->Mark(), keyName(f.path("mesh")) + ": a convex hull of " +
+                                     std::to_string(m.largest_hull_vertices) +
+                                     " vertices; MuJoCo 2.2 compiles a mesh in time that grows with the square of "
+                                     "that, and every episode compiles its scene (seconds each above about " +
+                                     std::to_string(kManyHullVertices) + "): decimate the mesh");
   }
   if (!m.closed) {
     p.warning(mesh_node->Mark(), keyName(f.path("mesh")) +

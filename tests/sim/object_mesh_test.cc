@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -158,6 +159,48 @@ TEST_F(MeshFiles, AnOpenMeshIsNotClosedAndMeasuresByItsHull) {
   EXPECT_FALSE(m->closed);
   EXPECT_EQ(m->mesh_volume, 0.0);
   EXPECT_NEAR(m->solid.volume, 1.0, 1e-9);
+}
+
+// MuJoCo 2.2 compiles a mesh in time quadratic in its hull's vertices (a 189 000-vertex sphere
+// took 45 s a compile): above 20 000 the scenario warns. A sphere has every vertex on its hull.
+TEST_F(MeshFiles, AMeshWithAHugeHullWarnsThatEveryEpisodeCompilesItSlowly) {
+  std::ostringstream obj;
+  constexpr int kAround = 206, kRings = 103;  // 206 x 102 + 2 = 21 014 vertices
+  obj << "v 0 0 0.04\n";
+  for (int i = 1; i < kRings; ++i) {
+    for (int j = 0; j < kAround; ++j) {
+      const double theta = M_PI * i / kRings, phi = 2 * M_PI * j / kAround;
+      obj << "v " << 0.04 * std::sin(theta) * std::cos(phi) << ' ' << 0.04 * std::sin(theta) * std::sin(phi) << ' '
+          << 0.04 * std::cos(theta) << '\n';
+    }
+  }
+  obj << "v 0 0 -0.04\n";
+  const int last = 2 + (kRings - 1) * kAround;  // 1-based
+  for (int j = 0; j < kAround; ++j) obj << "f 1 " << 2 + j << ' ' << 2 + (j + 1) % kAround << '\n';
+  for (int i = 0; i + 2 < kRings; ++i) {
+    for (int j = 0; j < kAround; ++j) {
+      const int a = 2 + i * kAround, b = a + kAround, k = (j + 1) % kAround;
+      obj << "f " << a + j << ' ' << b + j << ' ' << b + k << "\nf " << a + j << ' ' << b + k << ' ' << a + k << '\n';
+    }
+  }
+  for (int j = 0; j < kAround; ++j) {
+    obj << "f " << last - kAround + j << ' ' << last << ' ' << last - kAround + (j + 1) % kAround << '\n';
+  }
+  const std::string ball = write("ball.obj", obj.str());
+  const auto m = loadObjectMesh(ball, {});
+  EXPECT_TRUE(m->closed);
+  EXPECT_GT(m->largest_hull_vertices, 20000);
+  std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_bottle.yaml");
+  const std::string bottle = "../models/objects/bottle.obj";
+  ASSERT_NE(text.find(bottle), std::string::npos);
+  text.replace(text.find(bottle), bottle.size(), ball);
+  const Scenario s = parseScenario(text, std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_ball.yaml");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("warning: 'objects[0].mesh': a convex hull of "), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("decimate the mesh"), std::string::npos) << s.warnings[0];
+  // The bundled bottle's hull is small and gives no such warning.
+  EXPECT_LT(loadObjectMesh(std::string(GRASPSIM_SOURCE_DIR) + "/models/objects/bottle.obj", {})->largest_hull_vertices,
+            20000);
 }
 
 // ---- scenarios -------------------------------------------------------------------------------
