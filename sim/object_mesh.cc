@@ -358,11 +358,11 @@ std::shared_ptr<const ObjectMesh> loadObjectMesh(const std::string& file, const 
     int hull_vertices = 0;
   };
   auto out = std::make_shared<ObjectMesh>(*measured);
-  for (const std::string& file : part_files) {
-    const std::shared_ptr<const Part> part = cachedForFile<Part>(file, 0, [&] {
-      Part p{readMesh(file), 0};
+  for (const std::string& part_file : part_files) {
+    const std::shared_ptr<const Part> part = cachedForFile<Part>(part_file, 0, [&] {
+      Part p{readMesh(part_file), 0};
       // MuJoCo must find its hull when the scene compiles
-      p.hull_vertices = hullVertexCount(convexHullFaces(p.mesh, file));
+      p.hull_vertices = hullVertexCount(convexHullFaces(p.mesh, part_file));
       return p;
     });
     out->parts.push_back(part->mesh);

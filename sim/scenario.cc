@@ -692,7 +692,8 @@ void checkTarget(Parser& p, const YAML::Node& n, const std::string& target,
   // Without any parsed object name the objects' own errors already say what is wrong.
   if (names.empty()) return;
   constexpr std::size_t kListed = 20;  // a clutter of hundreds is named by its first ones
-  std::string listed = join(std::vector<std::string>(names.begin(), names.begin() + std::min(names.size(), kListed)), ", ");
+  const auto listed_end = names.begin() + static_cast<std::ptrdiff_t>(std::min(names.size(), kListed));
+  std::string listed = join(std::vector<std::string>(names.begin(), listed_end), ", ");
   if (names.size() > kListed) listed += ", ... (" + std::to_string(names.size() - kListed) + " more)";
   p.error(n.Mark(), "'task.target' names no object: '" + target + "'; objects are: " + listed);
 }

@@ -72,7 +72,7 @@ YAML::Node loadOneDocument(const std::string& text) {
   // Two documents at most: yaml-cpp 0.7 starts an empty document at a token that no node can
   // start with (a ',' outside [ ] or { }, after a tag, a closed flow or a dedent) and does not
   // consume it, so YAML::LoadAll never ends on such text (yaml-cpp issues 1040 and 1319; found
-  // by fuzz/scenario_fuzz three times over in three forms).
+  // by fuzz/scenario_fuzz in four forms).
   std::istringstream in(text);
   YAML::Parser parser(in);
   DocumentStarts starts;
@@ -80,7 +80,9 @@ YAML::Node loadOneDocument(const std::string& text) {
   if (starts.marks.size() > 1) {
     const YAML::Mark& m = starts.marks[1];
     const std::size_t at = std::min(text.size(), m.pos >= 0 ? static_cast<std::size_t>(m.pos) : text.size());
-    if (text.compare(at, 3, "---") == 0) throw YAML::ParserException(m, "a second YAML document ('---'); one file is one document");
+    if (text.compare(at, 3, "---") == 0) {
+      throw YAML::ParserException(m, "a second YAML document ('---'); one file is one document");
+    }
     if (at < text.size() && text[at] == ',') {
       throw YAML::ParserException(m, "a ',' outside [ ] or { }, where no value can start");
     }

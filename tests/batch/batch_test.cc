@@ -184,7 +184,8 @@ TEST(CompareTest, ChangedInputsWarnThatASeedMayBeADifferentScene) {
   base.inputs_sha256["pick"] = std::string(64, 'b');
   EXPECT_EQ(warnings(), "[]");  // an old baseline
   cand.inputs_sha256["pick"] = std::string(64, 'c');
-  EXPECT_NE(warnings().find("a file the scenario reads (its robot model or an object's mesh) differs"), std::string::npos)
+  EXPECT_NE(warnings().find("a file the scenario reads (its robot model or an object's mesh) differs"),
+            std::string::npos)
       << warnings();
   cand.sha256["pick"] = std::string(64, 'd');
   EXPECT_NE(warnings().find("the scenario file differs from the baseline's"), std::string::npos) << warnings();
