@@ -20,9 +20,9 @@
 namespace graspsim::planner {
 namespace {
 
-const ArmVector kHome = (ArmVector() << 0, -1.5708, 1.5708, -1.5708, -1.5708, 0).finished();
+const ArmVector kHome = (ArmVector(6) << 0, -1.5708, 1.5708, -1.5708, -1.5708, 0).finished();
 // A pre-grasp-like configuration over the table: the targets of the IK benchmarks.
-const ArmVector kTarget = (ArmVector() << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
+const ArmVector kTarget = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
 
 std::shared_ptr<const sim::Scene> bundledScene() {
   static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
@@ -73,7 +73,7 @@ BENCHMARK(BM_TcpJacobian);
 void BM_MujocoKinematics(benchmark::State& state) {
   const auto scene = bundledScene();
   mjData* d = mj_makeData(scene->model());
-  for (int i = 0; i < kArmDof; ++i) d->qpos[scene->ids().arm_qpos[i]] = kTarget[i];
+  for (int i = 0; i < kTarget.size(); ++i) d->qpos[scene->ids().arm_qpos[i]] = kTarget[i];
   for (auto _ : state) {
     mj_kinematics(scene->model(), d);
     benchmark::DoNotOptimize(d->site_xpos);
@@ -141,8 +141,8 @@ BENCHMARK(BM_CartesianLift15cm)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // travel, as OMPL returns them (range 1).
 std::vector<ArmVector> parameterizationPath(int which) {
   if (which == 0) return CartesianPlanner(bundledRobot()).plan(kTarget, liftGoal()).path;
-  const ArmVector turn = (ArmVector() << 1.2, 0, 0, 0, 0, 0).finished();
-  const ArmVector up = (ArmVector() << 0, -0.8, 0.6, 0, 0.5, -1.0).finished();
+  const ArmVector turn = (ArmVector(6) << 1.2, 0, 0, 0, 0, 0).finished();
+  const ArmVector up = (ArmVector(6) << 0, -0.8, 0.6, 0, 0.5, -1.0).finished();
   return {kTarget, kTarget + turn, kTarget + turn + up, kTarget + up, kTarget};
 }
 

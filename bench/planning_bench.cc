@@ -24,9 +24,9 @@ const sim::Scenario& scenario() {
 std::vector<sim::ArmVector> randomConfigurations() {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::vector<sim::ArmVector> qs(4096);
+  std::vector<sim::ArmVector> qs(4096, sim::ArmVector(6));
   for (sim::ArmVector& q : qs) {
-    for (int i = 0; i < sim::kArmDof; ++i) q[i] = angle(rng);
+    for (int i = 0; i < q.size(); ++i) q[i] = angle(rng);
   }
   return qs;
 }
@@ -65,7 +65,7 @@ void BM_CollisionCheck_MjCollisionBaseline(benchmark::State& state) {
   int valid = 0;
   for (auto _ : state) {
     const sim::ArmVector& q = qs[k++ % qs.size()];
-    for (int i = 0; i < sim::kArmDof; ++i) d->qpos[scene.ids().arm_qpos[i]] = q[i];
+    for (int i = 0; i < q.size(); ++i) d->qpos[scene.ids().arm_qpos[i]] = q[i];
     mj_kinematics(m, d);
     mj_collision(m, d);
     bool ok = true;

@@ -1,6 +1,7 @@
 #include "planner/collision_checker.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 
 namespace graspsim::planner {
@@ -101,7 +102,7 @@ long CollisionChecker::checks() const { return checks_.load(); }
 
 void CollisionChecker::placeGeoms(const ArmVector& q, mjData* d) const {
   const sim::SceneIds& ids = scene().ids();
-  for (int i = 0; i < sim::kArmDof; ++i) d->qpos[ids.arm_qpos[i]] = q[i];
+  for (int i = 0; i < q.size(); ++i) d->qpos[ids.arm_qpos[i]] = q[i];
   d->qpos[ids.finger_left_qpos] = d->qpos[ids.finger_right_qpos] = 0.5 * planning_scene_.gripperWidth();
   mj_kinematics(scene().model(), d);  // positions only: places the geoms
   placeObjects(d);
@@ -138,7 +139,11 @@ double CollisionChecker::clearance(const ArmVector& q, double max_distance) cons
 }
 
 bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
-  for (int i = 0; i < sim::kArmDof; ++i) {
+  if (q.size() != lower_.size()) {
+    throw std::logic_error("CollisionChecker: " + std::to_string(q.size()) + " joint values for an arm of " +
+                           std::to_string(lower_.size()));
+  }
+  for (int i = 0; i < q.size(); ++i) {
     if (q[i] < lower_[i] || q[i] > upper_[i]) {
       if (why != nullptr) *why = "joint " + std::to_string(i) + " outside its limits";
       return false;
@@ -192,8 +197,8 @@ std::vector<ArmVector> sampleValidConfigurations(const CollisionChecker& checker
                                  std::to_string(table_top) + " m) in " + std::to_string(max_draws) +
                                  " random draws: can the arm clear the table from its base?");
     }
-    ArmVector q;
-    for (int i = 0; i < sim::kArmDof; ++i) q[i] = i == 1 ? above_horizontal(rng) : angle(rng);
+    ArmVector q(scene.armDof());
+    for (int i = 0; i < q.size(); ++i) q[i] = i == 1 ? above_horizontal(rng) : angle(rng);
     if (!checker.isValid(q)) continue;
     world.setArmQ(q);
     world.forward();

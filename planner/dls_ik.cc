@@ -14,7 +14,7 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_target, const Eigen::Matr
 
 ArmVector DlsIk::nearestEquivalent(const ArmVector& q, const ArmVector& reference) const {
   ArmVector out = q;
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < model_.dof(); ++i) {
     const double turns = std::round((reference[i] - q[i]) / (2 * M_PI));
     const double wrapped = q[i] + 2 * M_PI * turns;
     if (wrapped >= model_.lower_limits[i] && wrapped <= model_.upper_limits[i]) out[i] = wrapped;
@@ -23,8 +23,8 @@ ArmVector DlsIk::nearestEquivalent(const ArmVector& q, const ArmVector& referenc
 }
 
 ArmVector DlsIk::randomStart(std::mt19937_64& rng) const {
-  ArmVector q;
-  for (int i = 0; i < kArmDof; ++i) {
+  ArmVector q(model_.dof());
+  for (int i = 0; i < model_.dof(); ++i) {
     const double lower = model_.lower_limits[i], upper = model_.upper_limits[i];
     double lo = std::max(lower, -M_PI), hi = std::min(upper, M_PI);
     if (!(lo < hi)) {  // a range wholly beyond +-pi: one turn of it
@@ -52,8 +52,12 @@ bool DlsIk::descend(const Eigen::Isometry3d& X_WT, ArmVector& q, const IkOptions
       return true;
     }
     const Jacobian J = tcpJacobian(model_, poses);
-    ArmVector dq =
-        J.transpose() * (J * J.transpose() + l2 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(e);
+    // The damped pseudo-inverse step: for a seven-joint arm, of the steps that make the same
+    // task progress, the one that moves the joints least.
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> JJt(J * J.transpose() + l2 * Eigen::Matrix<double, 6, 6>::Identity());
+    const Eigen::Matrix<double, 6, 1> y = JJt.solve(e);
+    ArmVector dq = ArmVector::Zero(model_.dof());  // zeroed: GCC 12 sees uninitialized storage otherwise
+    dq.noalias() += J.transpose() * y;
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > options.max_step) dq *= options.max_step / largest;
     q = (q + dq).cwiseMax(model_.lower_limits).cwiseMin(model_.upper_limits);
@@ -64,6 +68,7 @@ bool DlsIk::descend(const Eigen::Isometry3d& X_WT, ArmVector& q, const IkOptions
 IkResult DlsIk::solve(const Eigen::Isometry3d& X_WT, const ArmVector& seed, std::mt19937_64& rng,
                       const IkOptions& options) const {
   IkResult r;
+  r.q = ArmVector::Zero(seed.size());
   double best_pos = INFINITY, best_rot = INFINITY;
   for (int attempt = 0; attempt <= options.restarts; ++attempt) {
     ArmVector q = attempt == 0 ? seed : randomStart(rng);

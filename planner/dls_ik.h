@@ -1,6 +1,7 @@
 // Numeric inverse kinematics of the TCP by damped least squares on the chain's own Jacobian
-// (planner/kinematics), with joint limits and seeded random restarts. Works for any six-joint
-// revolute chain; holds no state between calls, so one solver may serve several threads.
+// (planner/kinematics), with joint limits and seeded random restarts. Works for any revolute
+// chain of six or seven joints; holds no state between calls, so one solver may serve several
+// threads.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -22,7 +23,7 @@ struct IkOptions {
 
 struct IkResult {
   bool ok = false;
-  ArmVector q = ArmVector::Zero();
+  ArmVector q;  // the solution when ok (zeros otherwise), sized like the seed
   double position_error = 0.0;  // m
   double rotation_error = 0.0;  // rad
   int iterations = 0;           // over all attempts

@@ -12,7 +12,7 @@ Eigen::Isometry3d jointPose(const Eigen::Isometry3d& X_WP, const RevoluteJoint& 
 
 Eigen::Isometry3d lastJointPose(const RobotModel& model, const ArmVector& q) {
   Eigen::Isometry3d X_WJ = model.X_WB;
-  for (int i = 0; i < kArmDof; ++i) X_WJ = jointPose(X_WJ, model.joints[i], q[i]);
+  for (int i = 0; i < model.dof(); ++i) X_WJ = jointPose(X_WJ, model.joints[i], q[i]);
   return X_WJ;
 }
 
@@ -21,7 +21,7 @@ Eigen::Isometry3d lastJointPose(const RobotModel& model, const ArmVector& q) {
 ChainPoses forwardKinematics(const RobotModel& model, const ArmVector& q) {
   ChainPoses poses;
   Eigen::Isometry3d X_WJ = model.X_WB;
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < model.dof(); ++i) {
     X_WJ = jointPose(X_WJ, model.joints[i], q[i]);
     poses.X_WJ[i] = X_WJ;
   }
@@ -39,9 +39,9 @@ Eigen::Isometry3d tcpPose(const RobotModel& model, const ArmVector& q) {
 }
 
 Jacobian tcpJacobian(const RobotModel& model, const ChainPoses& poses) {
-  Jacobian J_W;
+  Jacobian J_W(6, model.dof());
   const Eigen::Vector3d p_WT = poses.X_WT.translation();
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < model.dof(); ++i) {
     // The axis passes through the joint frame's origin.
     const Eigen::Vector3d axis_W = poses.X_WJ[i].linear() * model.joints[i].axis_J;
     J_W.block<3, 1>(0, i) = axis_W.cross(p_WT - poses.X_WJ[i].translation());

@@ -69,16 +69,17 @@ class SeededSimplifier : public og::PathSimplifier {
   }
 };
 
-ArmVector toArm(const ob::State* s) {
+// An OMPL state of the arm's dof-dimensional space (it does not know its own size).
+ArmVector toArm(const ob::State* s, int dof) {
   const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  ArmVector q;
-  for (int i = 0; i < sim::kArmDof; ++i) q[i] = r->values[i];
+  ArmVector q(dof);
+  for (int i = 0; i < dof; ++i) q[i] = r->values[i];
   return q;
 }
 
 void fromArm(const ArmVector& q, ob::State* s) {
   auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  for (int i = 0; i < sim::kArmDof; ++i) r->values[i] = q[i];
+  for (int i = 0; i < q.size(); ++i) r->values[i] = q[i];
 }
 
 // Checks a motion at equal steps chosen so that no robot point moves more than the bound.
@@ -91,7 +92,7 @@ class PointMotionValidator : public ob::MotionValidator {
   // Bisection order (odd multiples of halving strides): a collision is usually found after a
   // few checks instead of after half the segment.
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const ArmVector a = toArm(s1), b = toArm(s2);
+    const ArmVector a = toArm(s1, dof()), b = toArm(s2, dof());
     const int n = motionSteps(a, b, reach_, bound_);
     int stride = 1;
     while (stride * 2 <= n) stride *= 2;
@@ -110,7 +111,7 @@ class PointMotionValidator : public ob::MotionValidator {
   // In order from s1, since the caller wants the last valid state before the first invalid one.
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
-    const ArmVector a = toArm(s1), b = toArm(s2);
+    const ArmVector a = toArm(s1, dof()), b = toArm(s2, dof());
     const int n = motionSteps(a, b, reach_, bound_);
     for (int k = 1; k <= n; ++k) {
       if (!checker_.isValid(a + (b - a) * (static_cast<double>(k) / n))) {
@@ -126,6 +127,8 @@ class PointMotionValidator : public ob::MotionValidator {
   }
 
  private:
+  int dof() const { return static_cast<int>(reach_.size()); }
+
   const ValidityChecker& checker_;
   ArmVector reach_;
   double bound_;
@@ -165,8 +168,8 @@ ArmVector pointMotionPerRadian(const sim::Scene& scene) {
     const Eigen::Map<const Eigen::Vector3d> pos(m->geom_pos + 3 * g);
     extent[m->geom_bodyid[g]] = std::max(extent[m->geom_bodyid[g]], pos.norm() + m->geom_rbound[g]);
   }
-  ArmVector r = ArmVector::Zero();
-  for (int i = 0; i < sim::kArmDof; ++i) {
+  ArmVector r = ArmVector::Zero(scene.armDof());
+  for (int i = 0; i < scene.armDof(); ++i) {
     const int joint_body = m->jnt_bodyid[m->dof_jntid[ids.arm_dof[i]]];
     for (int b = joint_body; b <= ids.last_robot_body; ++b) {
       // Chain length from the joint's body down to b bounds their distance in any pose.
@@ -229,12 +232,13 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
   }
 
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(sim::kArmDof);
-  ob::RealVectorBounds bounds(sim::kArmDof);
+  const int dof = scene_.armDof();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
   const ArmVector lower = scene_.armLowerLimits(), upper = scene_.armUpperLimits();
   // Each joint searches within half a turn beyond the span of start and goal: with +-2 pi
   // limits the full box is ~20x larger than any path needs, and sampling it wastes the budget.
-  for (int i = 0; i < sim::kArmDof; ++i) {
+  for (int i = 0; i < dof; ++i) {
     bounds.setLow(i, std::max(lower[i], std::min(start[i], goal[i]) - M_PI));
     bounds.setHigh(i, std::min(upper[i], std::max(start[i], goal[i]) + M_PI));
   }
@@ -244,7 +248,7 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
     return std::make_shared<SeededSampler>(s, streamSeed(seed, ++stream));
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([this](const ob::State* s) { return checker_.isValid(toArm(s)); });
+  si->setStateValidityChecker([this, dof](const ob::State* s) { return checker_.isValid(toArm(s, dof)); });
   si->setMotionValidator(std::make_shared<PointMotionValidator>(si, checker_, reach_, options.max_point_motion));
   si->setup();
 
@@ -281,7 +285,7 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
       simplifier.shortcutPath(*path);
     }
     result.path.clear();
-    for (const ob::State* st : path->getStates()) result.path.push_back(toArm(st));
+    for (const ob::State* st : path->getStates()) result.path.push_back(toArm(st, dof));
     if (options.verify_point_motion <= 0 ||
         pathIsValid(result.path, options.verify_point_motion, &why)) {
       return done(PlanStatus::kSuccess, "");

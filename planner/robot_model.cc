@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -139,10 +140,11 @@ RobotModel RobotModel::fromMujoco(const sim::Scene& scene) {
   const mjModel* m = scene.model();
   const sim::SceneIds& ids = scene.ids();
   RobotModel model;
+  model.setDof(scene.armDof());
   model.X_WB = poseInAncestor(m, ids.base_body, 0, false);
   int parent_body = ids.base_body;
   Eigen::Isometry3d X_JP = Eigen::Isometry3d::Identity();  // the parent body in its joint frame
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < model.dof(); ++i) {
     const int joint = m->dof_jntid[ids.arm_dof[i]];
     const int body = m->jnt_bodyid[joint];
     requireHinge(m, joint);
@@ -169,6 +171,7 @@ RobotModel RobotModel::fromUrdf(const std::string& path, const std::string& base
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(readFile(path));
   if (urdf == nullptr) throw RobotModelError(path + ": error: not a valid URDF (urdfdom)");
   RobotModel model;
+  model.setDof(kMaxArmDof);
   int revolute = 0;
   bool flange_found = false;
   // Fixed joints since the last revolute one (or the base), composed.
@@ -178,9 +181,9 @@ RobotModel RobotModel::fromUrdf(const std::string& path, const std::string& base
     const Eigen::Isometry3d X_origin = toIsometry(joint->parent_to_joint_origin_transform);
     if (!isRevolute(*joint)) {
       X_fixed = X_fixed * X_origin;
-    } else if (revolute == kArmDof) {
-      throw RobotModelError(path + ": error: more than six revolute joints from '" + base_link +
-                            "' to '" + tip_link + "'");
+    } else if (revolute == kMaxArmDof) {
+      throw RobotModelError(path + ": error: more than " + std::to_string(kMaxArmDof) + " revolute joints from '" +
+                            base_link + "' to '" + tip_link + "'");
     } else {
       RevoluteJoint& out = model.joints[revolute];
       out.name = joint->name;
@@ -196,11 +199,16 @@ RobotModel RobotModel::fromUrdf(const std::string& path, const std::string& base
       flange_found = true;
     }
   }
-  if (revolute != kArmDof) {
-    throw RobotModelError(path + ": error: " + std::to_string(revolute) +
-                          " revolute joints from '" + base_link + "' to '" + tip_link +
-                          "', expected six");
+  if (revolute < kMinArmDof) {
+    throw RobotModelError(path + ": error: " + std::to_string(revolute) + " revolute joints from '" + base_link +
+                          "' to '" + tip_link + "', expected six or seven");
   }
+  const RobotModel all = model;  // the limits read so far, for the first `revolute` joints
+  model.setDof(revolute);
+  std::copy_n(all.joints.begin(), revolute, model.joints.begin());
+  model.lower_limits = all.lower_limits.head(revolute);
+  model.upper_limits = all.upper_limits.head(revolute);
+  model.velocity_limits = all.velocity_limits.head(revolute);
   if (!flange_found) {
     throw RobotModelError(path + ": error: no link '" + flange_link +
                           "' between the last revolute joint and '" + tip_link + "'");

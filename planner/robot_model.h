@@ -1,21 +1,22 @@
-// The arm as the planner sees it: a serial chain of six revolute joints with limits, a flange
+// The arm as the planner sees it: a serial chain of six or seven revolute joints with limits, a flange
 // and a TCP, independent of MuJoCo once built. Built from the compiled scene (the model the
 // simulation runs) or from a URDF (the model a real robot ships with); both give the same
 // kinematics for the bundled UR5e (tests/planner/robot_model_test.cc).
 #pragma once
 
 #include <Eigen/Geometry>
-#include <array>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/scene.h"
 #include "sim/trajectory.h"
 
 namespace graspsim::planner {
 
-constexpr int kArmDof = sim::kArmDof;
 using sim::ArmVector;
+using sim::kMaxArmDof;
+using sim::kMinArmDof;
 
 class RobotModelError : public std::runtime_error {
  public:
@@ -33,20 +34,30 @@ struct RevoluteJoint {
 
 struct RobotModel {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  // base in the world
-  std::array<RevoluteJoint, kArmDof> joints;
-  Eigen::Isometry3d X_JF = Eigen::Isometry3d::Identity();   // flange in the last joint's frame
-  Eigen::Isometry3d X_FT = Eigen::Isometry3d::Identity();   // TCP in the flange
-  ArmVector lower_limits = ArmVector::Constant(-2 * M_PI);  // rad
-  ArmVector upper_limits = ArmVector::Constant(2 * M_PI);   // rad
-  ArmVector velocity_limits = ArmVector::Constant(sim::kMaxJointVelocity);          // rad/s
-  ArmVector acceleration_limits = ArmVector::Constant(sim::kMaxJointAcceleration);  // rad/s^2
+  std::vector<RevoluteJoint> joints;                       // from the base out; dof() of them
+  Eigen::Isometry3d X_JF = Eigen::Isometry3d::Identity();  // flange in the last joint's frame
+  Eigen::Isometry3d X_FT = Eigen::Isometry3d::Identity();  // TCP in the flange
+  ArmVector lower_limits, upper_limits;                    // rad
+  ArmVector velocity_limits, acceleration_limits;          // rad/s, rad/s^2
 
-  // The six arm joints of the scene (SceneIds::arm_dof), the base body's pose in the world and
+  RobotModel() { setDof(6); }
+  int dof() const { return static_cast<int>(joints.size()); }
+  // n joints about z at the previous frame, limits +-2 pi and graspsim's velocity and
+  // acceleration limits (sim/trajectory.h).
+  void setDof(int n) {
+    joints.assign(n, RevoluteJoint{});
+    lower_limits = ArmVector::Constant(n, -2 * M_PI);
+    upper_limits = ArmVector::Constant(n, 2 * M_PI);
+    velocity_limits = ArmVector::Constant(n, sim::kMaxJointVelocity);
+    acceleration_limits = ArmVector::Constant(n, sim::kMaxJointAcceleration);
+  }
+
+  // The arm joints of the scene (SceneIds::arm_dof), the base body's pose in the world and
   // the flange and tcp sites. A hinge may sit anywhere in its body, about any axis, with any
   // reference angle (q is MuJoCo's qpos). Throws RobotModelError if a joint is not a hinge or
   // shares its body, or a frame hangs off the chain through another joint.
   static RobotModel fromMujoco(const sim::Scene& scene);
-  // The chain from base_link to tip_link (the TCP), which must hold exactly six revolute or
+  // The chain from base_link to tip_link (the TCP), which must hold six or seven revolute or
   // continuous joints (any number of fixed ones) and, after the last of them, flange_link.
   // X_WB is the identity (URDF has no world); set it to place the robot. Throws
   // RobotModelError naming the file on a missing file, a parse error or a bad chain.

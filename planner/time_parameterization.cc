@@ -51,8 +51,9 @@ class SplinePath {
   // direction, which keeps a segment between two such waypoints straight. The motion stops at
   // the sharp turns: its direction changes there.
   void computeTangents(double max_blend_angle) {
-    m_in_.assign(q_.size(), ArmVector::Zero());
-    m_out_.assign(q_.size(), ArmVector::Zero());
+    const ArmVector zero = ArmVector::Zero(q_.front().size());
+    m_in_.assign(q_.size(), zero);
+    m_out_.assign(q_.size(), zero);
     stop_.assign(q_.size(), true);
     for (int i = 0; i < segments(); ++i) {
       m_out_[i] = m_in_[i + 1] = (q_[i + 1] - q_[i]) / length(i);
@@ -104,12 +105,12 @@ double forwardBound(const PathPoint& a, double xa, const PathPoint& b, double ds
                     const Limits& limits) {
   double u = kUnbounded;
   JointBound jb;
-  for (int j = 0; j < kArmDof; ++j) {
+  for (int j = 0; j < limits.v.size(); ++j) {
     if (jointBound(a, j, limits, jb)) u = std::min(u, jb.half - jb.beta * xa);
   }
   double xb = xa + 2 * ds * u;
   // (xb - xa) / (2 ds) <= half - beta xb
-  for (int j = 0; j < kArmDof; ++j) {
+  for (int j = 0; j < limits.v.size(); ++j) {
     if (!jointBound(b, j, limits, jb)) continue;
     const double gain = 1 / (2 * ds) + jb.beta;
     if (gain > 0) xb = std::min(xb, (jb.half + xa / (2 * ds)) / gain);
@@ -123,12 +124,12 @@ double backwardBound(const PathPoint& a, const PathPoint& b, double xb, double d
                      const Limits& limits) {
   double u = -kUnbounded;
   JointBound jb;
-  for (int j = 0; j < kArmDof; ++j) {
+  for (int j = 0; j < limits.v.size(); ++j) {
     if (jointBound(b, j, limits, jb)) u = std::max(u, -jb.half - jb.beta * xb);
   }
   double xa = xb - 2 * ds * u;
   // (xb - xa) / (2 ds) >= -half - beta xa
-  for (int j = 0; j < kArmDof; ++j) {
+  for (int j = 0; j < limits.v.size(); ++j) {
     if (!jointBound(a, j, limits, jb)) continue;
     const double gain = 1 / (2 * ds) - jb.beta;
     if (gain > 0) xa = std::min(xa, (jb.half + xb / (2 * ds)) / gain);
@@ -139,7 +140,7 @@ double backwardBound(const PathPoint& a, const PathPoint& b, double xb, double d
 // Largest s_dot^2 at p: every joint within its velocity limit and a feasible s_ddot left.
 double maxSpeedSquared(const PathPoint& p, const Limits& limits) {
   double x = kUnbounded;
-  for (int j = 0; j < kArmDof; ++j) {
+  for (int j = 0; j < limits.v.size(); ++j) {
     const double rate = std::abs(p.dq[j]);
     if (rate < kTinyRate) {
       if (std::abs(p.ddq[j]) > 0) x = std::min(x, limits.a[j] / std::abs(p.ddq[j]));
@@ -147,7 +148,7 @@ double maxSpeedSquared(const PathPoint& p, const Limits& limits) {
     }
     x = std::min(x, std::pow(limits.v[j] / rate, 2));
     // Joint j's s_ddot interval must meet joint k's: a bound on x where their centres diverge.
-    for (int k = 0; k < kArmDof; ++k) {
+    for (int k = 0; k < limits.v.size(); ++k) {
       const double rate_k = std::abs(p.dq[k]);
       if (k == j || rate_k < kTinyRate) continue;
       const double divergence = p.ddq[j] / p.dq[j] - p.ddq[k] / p.dq[k];
@@ -218,6 +219,11 @@ void appendInterval(const SplinePath& path, const GridPoint& a, const GridPoint&
 void checkArguments(const std::vector<ArmVector>& waypoints, const Limits& limits,
                     const TimeParameterizationOptions& o) {
   if (waypoints.empty()) throw std::invalid_argument("timeParameterize: no waypoints");
+  for (const ArmVector& q : waypoints) {
+    if (q.size() != limits.v.size() || q.size() != limits.a.size()) {
+      throw std::invalid_argument("timeParameterize: waypoints and limits of different joint counts");
+    }
+  }
   if (!(limits.v.array() > 0).all() || !(limits.a.array() > 0).all()) {
     throw std::invalid_argument("timeParameterize: limits must be positive");
   }
@@ -238,12 +244,12 @@ sim::JointTrajectory timeParameterize(const std::vector<ArmVector>& waypoints,
                       acceleration_limits * options.acceleration_scale};
   checkArguments(waypoints, limits, options);
   const SplinePath path(waypoints, options.max_blend_angle);
-  if (path.segments() == 0) return sim::JointTrajectory({{0.0, waypoints.front(), ArmVector::Zero()}});
+  if (path.segments() == 0) return sim::JointTrajectory({{0.0, waypoints.front(), ArmVector::Zero(waypoints.front().size())}});
   const std::vector<GridPoint> grid = makeGrid(path, options.path_resolution);
   const std::vector<double> x = speedProfile(grid, limits);
   std::vector<sim::TrajectoryPoint> knots;
   knots.reserve(2 * grid.size());
-  knots.push_back({0.0, grid.front().p_out.q, ArmVector::Zero()});
+  knots.push_back({0.0, grid.front().p_out.q, ArmVector::Zero(grid.front().p_out.q.size())});
   for (size_t k = 0; k + 1 < grid.size(); ++k) {
     appendInterval(path, grid[k], grid[k + 1], x[k], x[k + 1], options.knot_dt, knots);
   }

@@ -89,7 +89,7 @@ Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x,
   return X;
 }
 
-constexpr std::array<double, kArmDof> kAlpha = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
+constexpr std::array<double, UrIk::kUrDof> kAlpha = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
 
 std::string jointWhat(const RobotModel& model, int i, const std::string& what) {
   std::string out = "joint '";
@@ -108,17 +108,20 @@ std::string jointWhat(const RobotModel& model, int i, const std::string& what) {
 // the alphas are UR's and the angle offsets are as small as possible. q_i = sign_i * (theta_i -
 // offset_i) then maps DH angles to the model's.
 UrIk::UrIk(const RobotModel& model) : model_(model) {
-  std::array<AxisLine, kArmDof> axis;
+  if (model.dof() != kUrDof) {
+    throw UrIkError(notUrType("it has " + std::to_string(model.dof()) + " joints, not six"));
+  }
+  std::array<AxisLine, kUrDof> axis;
   Eigen::Isometry3d X_BJ = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < kUrDof; ++i) {
     X_BJ = X_BJ * model.joints[i].X_PJ;
     axis[i] = {X_BJ.translation(), (X_BJ.linear() * model.joints[i].axis_J).normalized()};
   }
   const Eigen::Isometry3d X_BF = X_BJ * model.X_JF;
 
   // The z axes of DH frames 0..5; the parallel axes 3 and 4 take axis 2's sense.
-  std::array<Eigen::Vector3d, kArmDof> z;
-  for (int i = 0; i < kArmDof; ++i) {
+  std::array<Eigen::Vector3d, kUrDof> z;
+  for (int i = 0; i < kUrDof; ++i) {
     sign_[i] = 1;
     if ((i == 2 || i == 3) && axis[i].direction.dot(axis[1].direction) < 0) sign_[i] = -1;
     z[i] = sign_[i] * axis[i].direction;
@@ -139,12 +142,12 @@ UrIk::UrIk(const RobotModel& model) : model_(model) {
   require(!p45.hasNaN(), 5, "does not meet the fifth joint's axis");
 
   // Origins and x axes of DH frames 1..6 (frame 0 is frame 1 moved down axis 1 to joint 1).
-  std::array<Eigen::Vector3d, kArmDof + 1> o, x;
+  std::array<Eigen::Vector3d, kUrDof + 1> o, x;
   x[1] = z[0].cross(z[1]).normalized();
   o[1] = p01;
   // Frames 2 and 3: the common normal from the previous origin to the next parallel axis, its
   // sense the one nearer the previous x (UR's negative a2, a3 for the bundled arm).
-  double a[kArmDof + 1] = {};
+  double a[kUrDof + 1] = {};
   for (int i = 2; i <= 3; ++i) {
     const Eigen::Vector3d w = axis[i].point - o[i - 1];
     const Eigen::Vector3d n = w - w.dot(z[i - 1]) * z[i - 1];
@@ -171,7 +174,7 @@ UrIk::UrIk(const RobotModel& model) : model_(model) {
   o[6] = o[5] + dh_.d6 * z[5];
   x[0] = x[1];
   o[0] = axis[0].point;
-  for (int i = 0; i < kArmDof; ++i) offset_[i] = angleAbout(z[i], x[i], x[i + 1]);
+  for (int i = 0; i < kUrDof; ++i) offset_[i] = angleAbout(z[i], x[i], x[i + 1]);
   if (std::abs(dh_.d4) < kStructureTolerance) {
     throw UrIkError(notUrType("the parallel joints' offset d4 must be nonzero"));
   }
@@ -183,8 +186,8 @@ UrIk::UrIk(const RobotModel& model) : model_(model) {
   // above cannot see (an axis that meets the right lines at the wrong place does not exist,
   // but a fixed offset after a joint that is not along a DH axis does).
   for (const double scale : {0.0, 0.7, -1.3}) {
-    ArmVector q;
-    for (int i = 0; i < kArmDof; ++i) q[i] = scale * (0.4 + 0.3 * i);
+    ArmVector q(kUrDof);
+    for (int i = 0; i < kUrDof; ++i) q[i] = scale * (0.4 + 0.3 * i);
     if (!reproduces(dhFlange(q), flangePose(model_, q))) {
       throw UrIkError(notUrType("its links are not in the UR arrangement (the DH form does not reproduce it)"));
     }
@@ -195,10 +198,10 @@ double UrIk::theta(int i, double q) const { return sign_[i] * q + offset_[i]; }
 double UrIk::jointAngle(int i, double theta) const { return sign_[i] * (theta - offset_[i]); }
 
 Eigen::Isometry3d UrIk::dhFlange(const ArmVector& q) const {
-  const double d[kArmDof] = {dh_.d1, 0, 0, dh_.d4, dh_.d5, dh_.d6};
-  const double a[kArmDof] = {0, dh_.a2, dh_.a3, 0, 0, 0};
+  const double d[kUrDof] = {dh_.d1, 0, 0, dh_.d4, dh_.d5, dh_.d6};
+  const double a[kUrDof] = {0, dh_.a2, dh_.a3, 0, 0, 0};
   Eigen::Isometry3d X = X_W0_;
-  for (int i = 0; i < kArmDof; ++i) X = X * dhTransform(theta(i, q[i]), d[i], a[i], kAlpha[i]);
+  for (int i = 0; i < kUrDof; ++i) X = X * dhTransform(theta(i, q[i]), d[i], a[i], kAlpha[i]);
   return X * X_F6_.inverse();
 }
 
@@ -216,7 +219,7 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
   const double r = std::hypot(p05.x(), p05.y());
   const double shoulder = safeAcos(dh_.d4 / r);  // 0 where the shoulder is singular
   if (std::isnan(shoulder)) return out;
-  ArmVector q;  // DH angles theta until addSolution
+  ArmVector q(kUrDof);  // DH angles theta until addSolution
   for (const double shoulder_sign : {1.0, -1.0}) {
     q[0] = std::atan2(p05.y(), p05.x()) + M_PI / 2 + shoulder_sign * shoulder;
     const Eigen::Vector3d z1(std::sin(q[0]), -std::cos(q[0]), 0);
@@ -263,8 +266,8 @@ void UrIk::solveArm(const Eigen::Isometry3d& X_06, ArmVector q, const Eigen::Iso
 
 void UrIk::addSolution(const ArmVector& theta, const Eigen::Isometry3d& X_WF, const ArmVector& seed,
                        IkSolutions& out) const {
-  ArmVector q;
-  for (int i = 0; i < kArmDof; ++i) {
+  ArmVector q(kUrDof);
+  for (int i = 0; i < kUrDof; ++i) {
     q[i] = wrapNear(jointAngle(i, theta[i]), seed[i], model_.lower_limits[i], model_.upper_limits[i]);
     if (std::isnan(q[i])) return;
   }

@@ -32,6 +32,8 @@ struct IkSolutions {
 
 class UrIk {
  public:
+  static constexpr int kUrDof = 6;
+
   // Reads the DH parameters off the geometry of the joint axes at q = 0, whatever the model's
   // frames (UR's DH frames, URDF-style frames with axes about y, flipped axes); throws UrIkError
   // naming the joint where the chain is not UR-type: axis 2 meeting axis 1 at a right angle,
@@ -59,8 +61,8 @@ class UrIk {
 
   RobotModel model_;
   UrDhParameters dh_;
-  std::array<double, kArmDof> sign_{};    // +-1: the model's axis against the DH z
-  std::array<double, kArmDof> offset_{};  // DH theta at the model's q = 0, rad
+  std::array<double, kUrDof> sign_{};    // +-1: the model's axis against the DH z
+  std::array<double, kUrDof> offset_{};  // DH theta at the model's q = 0, rad
   Eigen::Isometry3d X_W0_;  // DH frame 0 (on axis 1 at joint 1's origin) in the world
   Eigen::Isometry3d X_F6_;  // DH frame 6 (on axis 6, at the flange's foot) in the flange
   Eigen::Isometry3d X_TF_;  // flange in the TCP

@@ -172,8 +172,8 @@ void Recorder::planned(const std::string& stage, const sim::JointTrajectory& tra
   nlohmann::json points = nlohmann::json::array();
   for (const sim::TrajectoryPoint& p : trajectory.points()) {
     nlohmann::json row = {p.t};
-    for (int j = 0; j < sim::kArmDof; ++j) row.push_back(p.q[j]);
-    for (int j = 0; j < sim::kArmDof; ++j) row.push_back(p.qd[j]);
+    for (int j = 0; j < p.q.size(); ++j) row.push_back(p.q[j]);
+    for (int j = 0; j < p.qd.size(); ++j) row.push_back(p.qd[j]);
     points.push_back(std::move(row));
   }
   sink_.event({{"type", "trajectory"}, {"t", sim_time}, {"stage", stage}, {"points", std::move(points)}});

@@ -249,7 +249,11 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
                                   std::to_string(nq));
     }
   }
-  const int joints = std::min(static_cast<int>(arm.size()), sim::kArmDof);
+  if (arm.size() < 1 || arm.size() > static_cast<std::size_t>(sim::kMaxArmDof)) {
+    throw std::invalid_argument("the header's arm_qpos names " + std::to_string(arm.size()) + " joints, not 1 to " +
+                                std::to_string(sim::kMaxArmDof));
+  }
+  const int joints = static_cast<int>(arm.size());
   std::vector<std::string> names;
   for (int j = 0; j < joints; ++j) {
     const int adr = arm[static_cast<std::size_t>(j)].get<int>();
@@ -267,11 +271,15 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
     if (e.value("type", "") != "trajectory") continue;
     std::vector<sim::TrajectoryPoint> points;
     for (const nlohmann::json& row : e.at("points")) {
-      sim::TrajectoryPoint p;
-      p.t = row.at(0).get<double>();
-      for (int j = 0; j < sim::kArmDof; ++j) {
+      if (row.size() != static_cast<std::size_t>(1 + 2 * joints)) {
+        throw std::invalid_argument("a planned trajectory's point holds " + std::to_string(row.size()) +
+                                    " values, not the time and " + std::to_string(joints) +
+                                    " joint angles and velocities");
+      }
+      sim::TrajectoryPoint p{row.at(0).get<double>(), sim::ArmVector(joints), sim::ArmVector(joints)};
+      for (int j = 0; j < joints; ++j) {
         p.q[j] = row.at(static_cast<std::size_t>(1 + j)).get<double>();
-        p.qd[j] = row.at(static_cast<std::size_t>(1 + sim::kArmDof + j)).get<double>();
+        p.qd[j] = row.at(static_cast<std::size_t>(1 + joints + j)).get<double>();
       }
       points.push_back(p);
     }
@@ -281,7 +289,7 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
     for (const StepState& s : rec.steps) {
       if (s.time < p.t0 || s.time > p.t0 + p.traj.duration()) continue;
       const sim::ArmVector planned = p.traj.sample(s.time - p.t0).q;
-      for (int j = 0; j < joints && j < sim::kArmDof; ++j) {
+      for (int j = 0; j < joints; ++j) {
         p.max_error = std::max(p.max_error, std::abs(s.qpos[arm[static_cast<std::size_t>(j)].get<std::size_t>()] - planned[j]));
       }
     }

@@ -154,11 +154,9 @@ class CustomBuilder {
   }
 
   sim::ArmVector joints(const sim::StageSpec& s) const {
-    if (s.text("named")) {  // the schema allows only `home`
-      return Eigen::Map<const sim::ArmVector>(sc_.robot.home.data());
-    }
-    const std::vector<double> v = s.vec("joints");
-    return Eigen::Map<const sim::ArmVector>(v.data());
+    // The parser checked the count: one per arm joint.
+    const std::vector<double>& v = s.text("named") ? sc_.robot.home : s.vec("joints");  // named: only `home`
+    return Eigen::Map<const sim::ArmVector>(v.data(), static_cast<Eigen::Index>(v.size()));
   }
 
   using Factory = std::unique_ptr<task::Stage> (CustomBuilder::*)(const sim::StageSpec&, bool backward);

@@ -2,20 +2,39 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace graspsim::sim {
 
-PdGains PdGains::ur5eDefault() {
+PdGains PdGains::forArm(int dof) {
   PdGains g;
+  g.kp.resize(dof);
+  g.kd.resize(dof);
   // Stiff on the big joints, softer on the wrist; damping near critical for the joints'
   // effective inertia (link inertia + 0.1 kg*m^2 armature) and stable at a 1 ms step.
-  g.kp << 4000, 4000, 3000, 800, 800, 500;
-  g.kd << 160, 160, 110, 20, 20, 12;
+  if (dof == 7) {
+    g.kp << 4000, 4000, 3000, 3000, 800, 800, 500;
+    g.kd << 160, 160, 110, 110, 20, 20, 12;
+  } else {
+    g.kp << 4000, 4000, 3000, 800, 800, 500;
+    g.kd << 160, 160, 110, 20, 20, 12;
+  }
   return g;
 }
 
+Controller::Controller(const Scene& scene) : Controller(scene, PdGains::forArm(scene.armDof())) {}
+
 Controller::Controller(const Scene& scene, PdGains gains)
-    : scene_(scene), gains_(std::move(gains)), torque_limit_(scene.armTorqueLimits()) {}
+    : scene_(scene),
+      gains_(std::move(gains)),
+      torque_limit_(scene.armTorqueLimits()),
+      last_tau_(ArmVector::Zero(scene.armDof())) {
+  if (gains_.kp.size() != scene.armDof() || gains_.kd.size() != scene.armDof()) {
+    throw std::invalid_argument("Controller: " + std::to_string(gains_.kp.size()) + " gains for an arm of " +
+                                std::to_string(scene.armDof()) + " joints");
+  }
+}
 
 void Controller::setTrajectory(JointTrajectory traj, double start_time) {
   traj_ = std::move(traj);
@@ -23,7 +42,7 @@ void Controller::setTrajectory(JointTrajectory traj, double start_time) {
 }
 
 void Controller::hold(const ArmVector& q) {
-  traj_ = JointTrajectory({{0.0, q, ArmVector::Zero()}});
+  traj_ = JointTrajectory({{0.0, q, ArmVector::Zero(q.size())}});
   start_time_ = 0.0;
 }
 
@@ -38,7 +57,7 @@ void Controller::update(const mjData* d, mjtNum* ctrl) const {
   const SceneIds& ids = scene_.ids();
   if (!traj_.empty()) {
     const JointSample ref = traj_.sample(d->time - start_time_);
-    for (int i = 0; i < kArmDof; ++i) {
+    for (int i = 0; i < last_tau_.size(); ++i) {
       const double q = d->qpos[ids.arm_qpos[i]], qd = d->qvel[ids.arm_dof[i]];
       last_tau_[i] = gains_.kp[i] * (ref.q[i] - q) + gains_.kd[i] * (ref.qd[i] - qd) +
                      d->qfrc_bias[ids.arm_dof[i]];
@@ -46,7 +65,7 @@ void Controller::update(const mjData* d, mjtNum* ctrl) const {
     }
   } else {
     // No reference yet: gravity compensation only.
-    for (int i = 0; i < kArmDof; ++i) {
+    for (int i = 0; i < last_tau_.size(); ++i) {
       last_tau_[i] = d->qfrc_bias[ids.arm_dof[i]];
       ctrl[ids.arm_actuator[i]] = std::clamp(last_tau_[i], -torque_limit_[i], torque_limit_[i]);
     }

@@ -14,14 +14,18 @@ namespace graspsim::sim {
 
 struct PdGains {
   ArmVector kp, kd;  // N*m/rad, N*m*s/rad
-  static PdGains ur5eDefault();
+  // Tuned on the bundled UR5e (a 1 ms step, 0.1 kg*m^2 armature) and used for any six-joint
+  // arm; a seven-joint arm (shoulder, upper-arm roll, elbow, wrist) gets the elbow's gains on its
+  // fourth joint too.
+  static PdGains forArm(int dof);
 };
 
 enum class GripperMode { kOpen, kClose };
 
 class Controller {
  public:
-  explicit Controller(const Scene& scene, PdGains gains = PdGains::ur5eDefault());
+  explicit Controller(const Scene& scene);  // PdGains::forArm(scene.armDof())
+  Controller(const Scene& scene, PdGains gains);  // as many gains as the arm has joints
 
   // Follows traj from the given world time on; before any trajectory, holds the current pose.
   void setTrajectory(JointTrajectory traj, double start_time);
@@ -44,7 +48,7 @@ class Controller {
   double start_time_ = 0.0;
   GripperMode gripper_mode_ = GripperMode::kOpen;
   double gripper_force_ = 20.0;
-  mutable ArmVector last_tau_ = ArmVector::Zero();
+  mutable ArmVector last_tau_;
 };
 
 // One 1 kHz step: mj_step1, controller, mj_step2. `inject_nan` (fault injection, for tests of

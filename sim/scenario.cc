@@ -133,6 +133,18 @@ void parseModelName(Parser& p, Fields& f, std::string_view key, std::string& out
   }
 }
 
+// robot.names.joints / actuators: one name per arm joint.
+void parseArmNames(Parser& p, Fields& f, std::string_view key, std::vector<std::string>& out, RobotNames& names) {
+  const std::optional<YAML::Node> n = f.get(key);
+  if (!n) return;
+  const std::string path = f.path(key);
+  const auto parsed = p.sequence(*n, path, "names", kMinArmDof, kMaxArmDof,
+                                 [&](const YAML::Node& e, const std::string& ep) { return p.text(e, ep); });
+  if (!parsed) return;
+  out = *parsed;
+  for (size_t i = 0; i < out.size(); ++i) names.locs[path + "[" + std::to_string(i) + "]"] = p.loc((*n)[i].Mark());
+}
+
 template <size_t N>
 void parseModelNames(Parser& p, Fields& f, std::string_view key, std::array<std::string, N>& out,
                      RobotNames& names) {
@@ -170,8 +182,13 @@ void parseRobotNames(Parser& p, const YAML::Node& n, RobotNames& names) {
   Fields f(p, n, "robot.names");
   if (!f.isMap()) return;
   f.allowOnly({"joints", "actuators", "base", "flange", "tcp", "gripper"});
-  parseModelNames(p, f, "joints", names.joints, names);
-  parseModelNames(p, f, "actuators", names.actuators, names);
+  parseArmNames(p, f, "joints", names.joints, names);
+  parseArmNames(p, f, "actuators", names.actuators, names);
+  if (names.joints.size() != names.actuators.size()) {
+    p.error((f.get("actuators") ? f.get("actuators") : f.get("joints"))->Mark(),
+            "'robot.names.actuators' must name one actuator per arm joint: " + std::to_string(names.actuators.size()) +
+                " actuators for the " + std::to_string(names.joints.size()) + " joints of 'robot.names.joints'");
+  }
   parseModelName(p, f, "base", names.base, names);
   parseFrame(p, f, "flange", names.flange, names);
   parseFrame(p, f, "tcp", names.tcp, names);
@@ -227,7 +244,14 @@ void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
       assign(robot.base_yaw_deg, base.number("yaw_deg", kAngleDeg));
     }
   }
-  assign(robot.home, f.numbers<6>("home", kAnyValue, kRequired));
+  const size_t dof = robot.names.joints.size();
+  if (const auto home = f.numberList("home", kMinArmDof, kMaxArmDof, kAnyValue, kRequired)) {
+    robot.home = *home;
+    if (home->size() != dof) {
+      p.error(f.get("home")->Mark(), "'robot.home' must give one angle per arm joint: " + std::to_string(home->size()) +
+                                         " values for the " + std::to_string(dof) + " joints of 'robot.names.joints'");
+    }
+  }
 }
 
 void parseGripper(Parser& p, const YAML::Node& n, GripperSpec& gripper) {
@@ -805,7 +829,7 @@ Misplaced misplacedTaskKeys(std::optional<TaskType> type) {
 constexpr Range kRetries{0.0, 1000.0, false, false};
 
 void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects,
-               const TableSpec* table, TaskSpec& task) {
+               const TableSpec* table, size_t arm_dof, TaskSpec& task) {
   Fields f(p, n, "task");
   if (!f.isMap()) return;
   task.loc = p.loc(n.Mark());
@@ -834,7 +858,7 @@ void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& ob
   const std::optional<YAML::Node> stages =
       f.get("stages", type == TaskType::kCustom ? Need::kRequired : Need::kOptional);
   if (stages && custom) {
-    parseStageTree(p, *stages, "task.stages", place.has_value(), task.stages);
+    parseStageTree(p, *stages, "task.stages", place.has_value(), arm_dof, task.stages);
   }
 }
 
@@ -896,7 +920,7 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
     }
   }
   if (const auto n = f.get("task", kRequired)) {
-    parseTask(p, *n, s.objects, table_ok ? &s.table : nullptr, s.task);
+    parseTask(p, *n, s.objects, table_ok ? &s.table : nullptr, s.robot.names.joints.size(), s.task);
   }
   if (const auto n = f.get("success")) parseSuccess(p, *n, s.success);
   if (const auto n = f.get("budgets")) parseBudgets(p, *n, s.budgets);

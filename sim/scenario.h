@@ -102,13 +102,18 @@ struct RobotFrame {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // in the body, m
 };
 
+// The arm has as many joints as robot.names.joints names: six, or seven for a redundant arm.
+constexpr int kMinArmDof = 6;
+constexpr int kMaxArmDof = 7;
+
 // The parts of the robot model graspsim drives and checks, by their names in the model
 // (robot.names; every default is the bundled model's name).
 struct RobotNames {
-  std::array<std::string, 6> joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                       "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
-  std::array<std::string, 6> actuators = {"shoulder_pan", "shoulder_lift", "elbow",
-                                          "wrist_1",      "wrist_2",       "wrist_3"};
+  // The arm's joints from the base out, six or seven (their count is the arm's), and their
+  // actuators in the same order.
+  std::vector<std::string> joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                     "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  std::vector<std::string> actuators = {"shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"};
   std::string base = "base_link";  // the body the scenario's base pose moves
   RobotFrame flange{"flange", "", Eigen::Vector3d::Zero()};
   RobotFrame tcp{"tcp", "", Eigen::Vector3d::Zero()};
@@ -126,7 +131,7 @@ struct RobotSpec {
   std::string model;                   // absolute path to the MJCF or URDF, resolved and checked at load
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world, m
   double base_yaw_deg = 0.0;
-  std::array<double, 6> home{};        // joint positions, rad
+  std::vector<double> home;           // joint positions, rad, one per names.joints
   RobotNames names;
   // package://NAME/ of a URDF model: NAME -> folder (absolute; given relative to the scenario).
   std::map<std::string, std::string> packages;
@@ -184,13 +189,13 @@ struct StageProperty {
 //   serial, alternatives, fallbacks
 //                    children (list of stages, at least one)
 //   current_state    -
-//   fixed_state      exactly one of joints (6 numbers, rad) | named (home)
+//   fixed_state      exactly one of joints (one number per arm joint, rad) | named (home)
 //   gripper          width: open | close (required; force-controlled: close grips with
 //                    gripper.grip_force)
 //   connect          planner (RRTConnect | RRTstar | PRM | BiTRRT | KPIECE1; default
 //                    RRTConnect), time_budget_s (> 0)
-//   move_to          exactly one of joints (6 numbers, rad) | named (home) | position (3 numbers,
-//                    world m: TCP target, orientation kept)
+//   move_to          exactly one of joints (one number per arm joint, rad) | named (home) |
+//                    position (3 numbers, world m: TCP target, orientation kept)
 //   move_relative    direction (3 numbers, not all zero; required), frame (world | tcp; default
 //                    world), min_distance (> 0; required), max_distance (>= min_distance;
 //                    required), m

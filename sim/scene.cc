@@ -293,7 +293,7 @@ constexpr double kDefaultArmature = 0.1;
 bool checkArmJoint(mjModel* m, int joint, const std::string& key, NameResolver& names) {
   const std::string name = mj_id2name(m, mjOBJ_JOINT, joint);
   if (m->jnt_type[joint] != mjJNT_HINGE) {
-    names.error(key, "joint '" + name + "' is not a hinge; the arm's six joints are revolute");
+    names.error(key, "joint '" + name + "' is not a hinge; the arm's joints are revolute");
     return false;
   }
   const int dof = m->jnt_dofadr[joint];
@@ -331,7 +331,11 @@ SceneIds resolveIds(mjModel* m, const SceneInstance& inst, const RobotFile& robo
   const RobotNames& n = robot.names;
   NameResolver names(m, robot);
   SceneIds ids;
-  for (int i = 0; i < kArmDof; ++i) {
+  const int dof = static_cast<int>(n.joints.size());  // the scenario parser checked 6 or 7
+  ids.arm_qpos.assign(dof, 0);
+  ids.arm_dof.assign(dof, 0);
+  ids.arm_actuator.assign(dof, 0);
+  for (int i = 0; i < dof; ++i) {
     const std::string joint_key = indexed("robot.names.joints", i);
     int j = names.id(mjOBJ_JOINT, n.joints[i], joint_key);
     if (j >= 0 && !checkArmJoint(m, j, joint_key, names)) j = -1;
@@ -490,22 +494,22 @@ Scene::~Scene() {
 }
 
 ArmVector Scene::armLowerLimits() const {
-  ArmVector v;
-  for (int i = 0; i < kArmDof; ++i) v[i] = model_->jnt_range[2 * model_->dof_jntid[ids_.arm_dof[i]]];
+  ArmVector v(armDof());
+  for (int i = 0; i < armDof(); ++i) v[i] = model_->jnt_range[2 * model_->dof_jntid[ids_.arm_dof[i]]];
   return v;
 }
 
 ArmVector Scene::armUpperLimits() const {
-  ArmVector v;
-  for (int i = 0; i < kArmDof; ++i) {
+  ArmVector v(armDof());
+  for (int i = 0; i < armDof(); ++i) {
     v[i] = model_->jnt_range[2 * model_->dof_jntid[ids_.arm_dof[i]] + 1];
   }
   return v;
 }
 
 ArmVector Scene::armTorqueLimits() const {
-  ArmVector v;
-  for (int i = 0; i < kArmDof; ++i) v[i] = model_->actuator_ctrlrange[2 * ids_.arm_actuator[i] + 1];
+  ArmVector v(armDof());
+  for (int i = 0; i < armDof(); ++i) v[i] = model_->actuator_ctrlrange[2 * ids_.arm_actuator[i] + 1];
   return v;
 }
 
@@ -522,7 +526,7 @@ World::World(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {
   data_ = mj_makeData(m);
   const SceneIds& ids = scene_->ids();
   const auto& home = scene_->instance().scenario->robot.home;
-  for (int i = 0; i < kArmDof; ++i) data_->qpos[ids.arm_qpos[i]] = home[i];
+  for (int i = 0; i < scene_->armDof(); ++i) data_->qpos[ids.arm_qpos[i]] = home[i];
   const double open = 0.5 * scene_->maxGripperWidth();
   data_->qpos[ids.finger_left_qpos] = open;
   data_->qpos[ids.finger_right_qpos] = open;
@@ -532,19 +536,23 @@ World::World(std::shared_ptr<const Scene> scene) : scene_(std::move(scene)) {
 World::~World() { mj_deleteData(data_); }
 
 ArmVector World::armQ() const {
-  ArmVector q;
-  for (int i = 0; i < kArmDof; ++i) q[i] = data_->qpos[scene_->ids().arm_qpos[i]];
+  ArmVector q(scene_->armDof());
+  for (int i = 0; i < q.size(); ++i) q[i] = data_->qpos[scene_->ids().arm_qpos[i]];
   return q;
 }
 
 ArmVector World::armQd() const {
-  ArmVector qd;
-  for (int i = 0; i < kArmDof; ++i) qd[i] = data_->qvel[scene_->ids().arm_dof[i]];
+  ArmVector qd(scene_->armDof());
+  for (int i = 0; i < qd.size(); ++i) qd[i] = data_->qvel[scene_->ids().arm_dof[i]];
   return qd;
 }
 
 void World::setArmQ(const ArmVector& q) {
-  for (int i = 0; i < kArmDof; ++i) {
+  if (q.size() != scene_->armDof()) {
+    throw std::logic_error("World::setArmQ: " + std::to_string(q.size()) + " joint values for an arm of " +
+                           std::to_string(scene_->armDof()));
+  }
+  for (int i = 0; i < q.size(); ++i) {
     data_->qpos[scene_->ids().arm_qpos[i]] = q[i];
     data_->qvel[scene_->ids().arm_dof[i]] = 0;
   }

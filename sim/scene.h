@@ -16,8 +16,9 @@
 
 namespace graspsim::sim {
 
-constexpr int kArmDof = 6;
-using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
+// The arm's vectors hold up to kMaxArmDof values in place, so that planning and control loops
+// never allocate; their size is the arm's joint count (Scene::armDof, RobotModel::dof).
+using ArmVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxArmDof, 1>;
 
 class SceneError : public std::runtime_error {
  public:
@@ -26,7 +27,7 @@ class SceneError : public std::runtime_error {
 
 // Model indices resolved once at compile time, so that hot loops never look names up.
 struct SceneIds {
-  std::array<int, kArmDof> arm_qpos{}, arm_dof{}, arm_actuator{};
+  std::vector<int> arm_qpos, arm_dof, arm_actuator;  // per arm joint
   int finger_left_qpos = -1, finger_right_qpos = -1;
   int finger_left_dof = -1, finger_right_dof = -1;
   int gripper_actuator = -1;
@@ -61,6 +62,7 @@ class Scene {
   bool isRobotBody(int body) const {
     return body >= ids_.first_robot_body && body <= ids_.last_robot_body;
   }
+  int armDof() const { return static_cast<int>(ids_.arm_qpos.size()); }
   // Joint limits and torque limits of the arm, from the model.
   ArmVector armLowerLimits() const;
   ArmVector armUpperLimits() const;

@@ -29,7 +29,7 @@ const std::vector<PropRule>& commonStageProps() {
 }
 
 const std::vector<StageRule>& stageCatalogue() {
-  const PropRule joints{.key = "joints", .kind = PropKind::kNumbers, .count = 6};
+  const PropRule joints{.key = "joints", .kind = PropKind::kNumbers, .per_arm_joint = true};
   const PropRule named{.key = "named", .kind = PropKind::kChoice, .choices = {"home"}};
   static const std::vector<StageRule> schema = {
       {.type = "serial", .min_children = 1, .max_children = kUnbounded},
@@ -107,7 +107,7 @@ std::vector<std::string_view> typesWithChildren() {
 // Parses task.stages against the catalogue; knows the entities and whether task.place exists.
 class StageParser {
  public:
-  StageParser(Parser& p, bool has_place) : p_(p), has_place_(has_place) {}
+  StageParser(Parser& p, bool has_place, size_t arm_dof) : p_(p), has_place_(has_place), arm_dof_(arm_dof) {}
 
   // A non-empty list of stages at `path` ("task.stages").
   void list(const YAML::Node& n, const std::string& path, std::vector<StageSpec>& out,
@@ -322,9 +322,11 @@ class StageParser {
   }
 
   std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& path, const PropRule& prop) {
-    if (!n.IsSequence() || n.size() != prop.count) {
+    const size_t count = prop.per_arm_joint ? arm_dof_ : prop.count;
+    if (!n.IsSequence() || n.size() != count) {
       const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
-      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(prop.count) + " numbers, got " + got);
+      const std::string what = prop.per_arm_joint ? " numbers (one per arm joint)" : " numbers";
+      p_.error(n.Mark(), keyName(path) + " must be a list of " + std::to_string(count) + what + ", got " + got);
       return std::nullopt;
     }
     std::vector<double> out;
@@ -378,6 +380,7 @@ class StageParser {
 
   Parser& p_;
   bool has_place_;
+  size_t arm_dof_;
   std::size_t count_ = 0;  // stages seen in the whole tree
   int depth_ = 0;
 };
@@ -385,8 +388,8 @@ class StageParser {
 }  // namespace
 
 void parseStageTree(yaml::Parser& p, const YAML::Node& n, const std::string& path, bool has_place,
-                    std::vector<StageSpec>& out) {
-  StageParser(p, has_place).list(n, path, out);
+                    size_t arm_dof, std::vector<StageSpec>& out) {
+  StageParser(p, has_place, arm_dof).list(n, path, out);
 }
 
 }  // namespace graspsim::sim

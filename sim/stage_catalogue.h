@@ -18,7 +18,7 @@ enum class PropKind {
   kNumber,    // a plain number in `range`
   kInteger,   // an integer in `range`
   kChoice,    // one of `choices`
-  kNumbers,   // a list of exactly `count` numbers
+  kNumbers,   // a list of exactly `count` numbers (one per arm joint if per_arm_joint)
   kEntities,  // a list of exactly `count` different planning-scene entities
 };
 
@@ -30,6 +30,7 @@ struct PropRule {
   size_t count = 0;
   bool required = false;
   bool nonzero = false;         // kNumbers: not all zero
+  bool per_arm_joint = false;   // kNumbers: as many as the arm has joints (robot.names.joints)
   std::string_view at_least{};  // kNumber: not less than this other property of the stage
   std::string_view note{};      // why the choices are what they are, in the error message
 };

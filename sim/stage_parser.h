@@ -11,8 +11,9 @@
 namespace graspsim::sim {
 
 // Parses the non-empty list of stages at `path` ("task.stages") into `out`, reporting every
-// error to `p`. `has_place`: whether task.place is given (generate_place_pose needs it).
+// error to `p`. `has_place`: whether task.place is given (generate_place_pose needs it);
+// `arm_dof`: the arm's joint count (a joint-space target gives one angle per joint).
 void parseStageTree(yaml::Parser& p, const YAML::Node& n, const std::string& path, bool has_place,
-                    std::vector<StageSpec>& out);
+                    size_t arm_dof, std::vector<StageSpec>& out);
 
 }  // namespace graspsim::sim

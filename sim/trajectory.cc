@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace graspsim::sim {
 namespace {
@@ -29,17 +30,21 @@ double minJerkDuration(double path_length_rad, double speed_scale) {
 }  // namespace
 
 JointTrajectory::JointTrajectory(std::vector<TrajectoryPoint> points) : points_(std::move(points)) {
-  for (size_t i = 1; i < points_.size(); ++i) {
-    if (!(points_[i].t > points_[i - 1].t)) {
+  for (size_t i = 0; i < points_.size(); ++i) {
+    if (i > 0 && !(points_[i].t > points_[i - 1].t)) {
       throw std::invalid_argument("JointTrajectory: knot times must increase strictly");
+    }
+    if (points_[i].q.size() != points_[0].q.size() || points_[i].qd.size() != points_[0].q.size()) {
+      throw std::invalid_argument("JointTrajectory: knots of different joint counts");
     }
   }
 }
 
 JointSample JointTrajectory::sample(double t) const {
   if (points_.empty()) throw std::logic_error("JointTrajectory::sample on an empty trajectory");
-  if (t <= points_.front().t) return {points_.front().q, ArmVector::Zero(), ArmVector::Zero()};
-  if (t >= points_.back().t) return {points_.back().q, ArmVector::Zero(), ArmVector::Zero()};
+  const ArmVector rest = ArmVector::Zero(points_.front().q.size());
+  if (t <= points_.front().t) return {points_.front().q, rest, rest};
+  if (t >= points_.back().t) return {points_.back().q, rest, rest};
   const auto it = std::upper_bound(points_.begin(), points_.end(), t,
                                    [](double v, const TrajectoryPoint& p) { return v < p.t; });
   const TrajectoryPoint& a = *(it - 1);
@@ -71,10 +76,14 @@ void JointTrajectory::append(const JointTrajectory& next) {
 
 JointTrajectory minJerkMove(const ArmVector& q0, const ArmVector& q1, double speed_scale,
                             double knot_dt) {
+  if (q0.size() != q1.size() || q0.size() == 0) {
+    throw std::invalid_argument("minJerkMove: endpoints of " + std::to_string(q0.size()) + " and " +
+                                std::to_string(q1.size()) + " joints");
+  }
   // The largest single-joint change sets the duration: every joint's speed is bounded by it.
   const ArmVector delta = q1 - q0;
   const double L = delta.cwiseAbs().maxCoeff();
-  if (L < 1e-12) return JointTrajectory({{0.0, q0, ArmVector::Zero()}});
+  if (L < 1e-12) return JointTrajectory({{0.0, q0, ArmVector::Zero(q0.size())}});
   const double T = minJerkDuration(L, speed_scale);
   const int n = std::max(2, static_cast<int>(std::ceil(T / knot_dt)) + 1);
   std::vector<TrajectoryPoint> pts(n);

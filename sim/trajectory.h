@@ -13,9 +13,9 @@ constexpr double kMaxJointVelocity = 3.14;      // rad/s, UR5e
 constexpr double kMaxJointAcceleration = 8.0;   // rad/s^2, a conservative robot parameter
 
 struct TrajectoryPoint {
-  double t = 0.0;                   // s, from the trajectory's start
-  ArmVector q = ArmVector::Zero();  // rad
-  ArmVector qd = ArmVector::Zero(); // rad/s
+  double t = 0.0;  // s, from the trajectory's start
+  ArmVector q;     // rad
+  ArmVector qd;    // rad/s, as many as q
 };
 
 struct JointSample {
@@ -25,7 +25,8 @@ struct JointSample {
 class JointTrajectory {
  public:
   JointTrajectory() = default;
-  explicit JointTrajectory(std::vector<TrajectoryPoint> points);  // times strictly increasing
+  // Times strictly increasing; every q and qd of one size (the arm's joint count).
+  explicit JointTrajectory(std::vector<TrajectoryPoint> points);
 
   bool empty() const { return points_.empty(); }
   double duration() const { return points_.empty() ? 0.0 : points_.back().t; }
@@ -41,7 +42,7 @@ class JointTrajectory {
 
 // Straight line in joint space with a min-jerk (quintic) time scaling: starts and ends at rest,
 // duration the shortest that keeps every joint within the velocity and acceleration limits
-// (scaled by speed_scale in (0, 1]), knots every knot_dt seconds.
+// (scaled by speed_scale in (0, 1]), knots every knot_dt seconds. q0 and q1 of one size.
 JointTrajectory minJerkMove(const ArmVector& q0, const ArmVector& q1, double speed_scale = 0.5,
                             double knot_dt = 0.01);
 

@@ -195,6 +195,29 @@ class Parser {
     return out;
   }
 
+  // A sequence of min..max elements, each parsed by parse_one(node, "path[i]").
+  template <class ParseOne>
+  auto sequence(const YAML::Node& n, const std::string& path, std::string_view what, size_t min, size_t max,
+                ParseOne parse_one) -> std::optional<std::vector<typename decltype(parse_one(n, path))::value_type>> {
+    if (!n.IsSequence() || n.size() < min || n.size() > max) {
+      const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
+      const std::string count = min == max       ? std::to_string(min)
+                                : max == min + 1 ? std::to_string(min) + " or " + std::to_string(max)
+                                                 : std::to_string(min) + " to " + std::to_string(max);
+      error(n.Mark(), keyName(path) + " must be a list of " + count + " " + std::string(what) + ", got " + got);
+      return std::nullopt;
+    }
+    std::vector<typename decltype(parse_one(n, path))::value_type> out;
+    bool ok = true;
+    for (const YAML::Node& element : n) {
+      auto v = parse_one(element, path + "[" + std::to_string(out.size()) + "]");
+      ok = ok && v.has_value();
+      out.push_back(v ? *v : typename decltype(parse_one(n, path))::value_type{});
+    }
+    if (!ok) return std::nullopt;
+    return out;
+  }
+
  private:
   std::optional<double> checkRange(double v, const YAML::Node& n, const std::string& path, const Range& r) {
     if (r.contains(v)) return v;
@@ -295,6 +318,13 @@ class Fields {
     return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
       return p_.elements<N>(n, path, "numbers",
                             [&](const YAML::Node& e, const std::string& ep) { return p_.number(e, ep, r); });
+    });
+  }
+  std::optional<std::vector<double>> numberList(std::string_view key, size_t min, size_t max,
+                                               const Range& r = kAnyValue, Need need = Need::kOptional) {
+    return parse(key, need, [&](const YAML::Node& n, const std::string& path) {
+      return p_.sequence(n, path, "numbers", min, max,
+                         [&](const YAML::Node& e, const std::string& ep) { return p_.number(e, ep, r); });
     });
   }
   template <size_t N>

@@ -74,6 +74,7 @@ graspsim_add_test(planner_robot_model_test SOURCES planner/robot_model_test.cc L
 graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_ur_ik_test SOURCES planner/ur_ik_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_dls_ik_test SOURCES planner/dls_ik_test.cc LIBS graspsim_planner)
+graspsim_add_test(planner_redundant_arm_test SOURCES planner/redundant_arm_test.cc LIBS graspsim_planner)
 # Counts allocations by replacing operator new/delete: not with the sanitizers, whose allocator
 # owns those (and GCC's -Wmismatched-new-delete rejects the replacement at -O2 -g).
 if(NOT GRASPSIM_SANITIZE)

@@ -15,13 +15,17 @@ inline std::string fixturePath(const std::string& relative) {
 }
 
 // pick_cylinder with the UR5e in URDF-style frames (meshes, servos, its own names), or with the
-// generic 6R arm. Static: scenes point into their scenario.
+// generic 6R or 7R arm. Static: scenes point into their scenario.
 inline const sim::Scenario& yframesScenario() {
   static const sim::Scenario s = sim::loadScenario(fixturePath("pick_cylinder_ur5e_yframes.yaml"));
   return s;
 }
 inline const sim::Scenario& generic6rScenario() {
   static const sim::Scenario s = sim::loadScenario(fixturePath("pick_cylinder_generic6r.yaml"));
+  return s;
+}
+inline const sim::Scenario& generic7rScenario() {  // a redundant arm: seven joints
+  static const sim::Scenario s = sim::loadScenario(fixturePath("pick_cylinder_generic7r.yaml"));
   return s;
 }
 inline const sim::Scenario& bundledScenario() {

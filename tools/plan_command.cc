@@ -46,9 +46,9 @@ struct CheckTiming {
 CheckTiming timeCollisionChecks(const planner::CollisionChecker& checker, std::mt19937_64& rng) {
   constexpr int kChecks = 20000;
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::vector<ArmVector> qs(kChecks);
+  std::vector<ArmVector> qs(kChecks, ArmVector(checker.scene().armDof()));
   for (ArmVector& q : qs) {
-    for (int i = 0; i < sim::kArmDof; ++i) q[i] = angle(rng);
+    for (int i = 0; i < q.size(); ++i) q[i] = angle(rng);
   }
   const Clock::time_point t = Clock::now();
   int valid = 0;

@@ -36,7 +36,7 @@ inline constexpr double kClearanceCost = 1.0;     // s of motion for touching on
 
 // The InterfaceState payload of robot stages.
 struct RobotState {
-  ArmVector q = ArmVector::Zero();
+  ArmVector q;  // one angle per arm joint
   PlanningScene scene;
   std::shared_ptr<const CollisionChecker> checker;  // of `scene`, shared while it is unchanged
   double grasp_width = 0.0;  // m, the target's width between the pads once grasped (0: none)

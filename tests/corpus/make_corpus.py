@@ -262,6 +262,8 @@ def scenarios():
     edit("base_under_table", "position: [0, 0, 0], yaw_deg", "position: [0.4, 0, -0.5], yaw_deg", "is below the table top")
     edit("home_short", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: [0, 0, 0]", "'robot.home' must be a list of 6")
     edit("home_word", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: up", "'robot.home' must be a list of 6")
+    edit("home_seven_for_six", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0, 0]",
+         "'robot.home' must give one angle per arm joint: 7 values for the 6 joints")
     edit("model_missing", "../../../../models/ur5e_gripper.xml", "../../../../models/nothing.xml", "robot.model")
     edit("model_directory", "../../../../models/ur5e_gripper.xml", "../../../../models", "robot.model")
     edit("grip_force_negative", "grip_force: 40 ", "grip_force: -40 ", "'gripper.grip_force' must be in (0, 100]")

@@ -11,7 +11,7 @@ namespace graspsim::planner {
 namespace {
 
 // A pre-grasp-like configuration over the table of the bundled scenario.
-const ArmVector kOverTable = (ArmVector() << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
+const ArmVector kOverTable = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
 
 std::shared_ptr<const sim::Scene> bundledScene() {
   static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");

@@ -34,7 +34,7 @@ class CollisionCheckerTest : public ::testing::Test {
 
   // An IK solution (the one nearest home) for a TCP pose, or a test failure.
   ArmVector solve(const Eigen::Isometry3d& X_WT) {
-    const ArmVector home = Eigen::Map<const ArmVector>(scenario_.robot.home.data());
+    const ArmVector home = Eigen::Map<const ArmVector>(scenario_.robot.home.data(), 6);
     const IkSolutions s = ik_.solveTcp(X_WT, home);
     EXPECT_GT(s.count, 0);
     return s.q[0];
@@ -66,8 +66,8 @@ TEST_F(CollisionCheckerTest, AgreesWithMujocoCollisionOnRandomConfigurations) {
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   int invalid = 0, disagree = 0;
   for (int k = 0; k < 5000; ++k) {
-    ArmVector q;
-    for (int i = 0; i < sim::kArmDof; ++i) q[i] = angle(rng);
+    ArmVector q(6);
+    for (int i = 0; i < q.size(); ++i) q[i] = angle(rng);
     world.setArmQ(q);
     world.forward();
     const std::string contact = sim::unexpectedRobotContact(world, -1);

@@ -19,7 +19,7 @@ class KinematicsTest : public ::testing::Test {
   ~KinematicsTest() override { mj_deleteData(data_); }
 
   void mujocoKinematics(const ArmVector& q) {
-    for (int i = 0; i < kArmDof; ++i) data_->qpos[scene_->ids().arm_qpos[i]] = q[i];
+    for (int i = 0; i < q.size(); ++i) data_->qpos[scene_->ids().arm_qpos[i]] = q[i];
     mj_kinematics(scene_->model(), data_);
     mj_comPos(scene_->model(), data_);
   }
@@ -27,8 +27,8 @@ class KinematicsTest : public ::testing::Test {
     const mjModel* m = scene_->model();
     std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
     mj_jacSite(m, data_, jacp.data(), jacr.data(), scene_->ids().tcp_site);
-    Jacobian J;
-    for (int i = 0; i < kArmDof; ++i) {
+    Jacobian J(6, scene_->armDof());
+    for (int i = 0; i < scene_->armDof(); ++i) {
       for (int r = 0; r < 3; ++r) {
         J(r, i) = jacp[r * m->nv + scene_->ids().arm_dof[i]];
         J(r + 3, i) = jacr[r * m->nv + scene_->ids().arm_dof[i]];
@@ -71,7 +71,7 @@ TEST_F(KinematicsTest, LinkFramesMatchMujocoBodies) {
   mujocoKinematics(q);
   const ChainPoses poses = forwardKinematics(model_, q);
   const mjModel* m = scene_->model();
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < 6; ++i) {
     const int body = m->jnt_bodyid[m->dof_jntid[scene_->ids().arm_dof[i]]];
     EXPECT_LT(
         (poses.X_WJ[i].translation() - Eigen::Map<Eigen::Vector3d>(data_->xpos + 3 * body)).norm(),
@@ -88,8 +88,8 @@ TEST_F(KinematicsTest, JacobianMatchesMujocoAndFiniteDifferences) {
     const Jacobian J = tcpJacobian(model_, q);
     worst_mujoco = std::max(worst_mujoco, (J - mujocoTcpJacobian()).cwiseAbs().maxCoeff());
     // Central differences: the TCP point's velocity and the rotation vector of the change.
-    for (int i = 0; i < kArmDof; ++i) {
-      ArmVector dq = ArmVector::Zero();
+    for (int i = 0; i < 6; ++i) {
+      ArmVector dq = ArmVector::Zero(6);
       dq[i] = h;
       const Eigen::Isometry3d X_plus = tcpPose(model_, q + dq), X_minus = tcpPose(model_, q - dq);
       const Eigen::AngleAxisd turn(X_plus.linear() * X_minus.linear().transpose());

@@ -204,7 +204,7 @@ TEST_F(ClutteredSceneTest, JointInterpolationIsCheckedAlongTheLine) {
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
   X_WT.translation() << radius * std::cos(angle - 0.6), radius * std::sin(angle - 0.6), 0.12;
-  const ArmVector home = Eigen::Map<const ArmVector>(scenario_->robot.home.data());
+  const ArmVector home = Eigen::Map<const ArmVector>(scenario_->robot.home.data(), 6);
   const ArmVector a = UrIk(robot).solveTcp(X_WT, home).q[0];
   ArmVector b = a;
   b[0] += 1.2;
@@ -235,7 +235,7 @@ class OnlyEndpointsValid : public ValidityChecker {
 };
 
 TEST_F(ClutteredSceneTest, NeverValidSpaceTimesOutWithinTheBudget) {
-  ArmVector a = ArmVector::Zero(), b = ArmVector::Constant(0.5);
+  ArmVector a = ArmVector::Zero(6), b = ArmVector::Constant(6, 0.5);
   OnlyEndpointsValid mock(a, b);
   MotionPlanner planner(scene_->model(), mock);
   PlannerOptions opt;
@@ -253,8 +253,8 @@ TEST_F(ClutteredSceneTest, CollisionCheckerIsThreadSafe) {
   std::mt19937_64 rng(78);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   while (invalid.size() < 50) {
-    ArmVector x;
-    for (int i = 0; i < sim::kArmDof; ++i) x[i] = angle(rng);
+    ArmVector x(6);
+    for (int i = 0; i < x.size(); ++i) x[i] = angle(rng);
     if (!checker.isValid(x)) invalid.push_back(x);
   }
   std::atomic<int> wrong{0};

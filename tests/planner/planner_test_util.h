@@ -22,8 +22,8 @@ inline std::shared_ptr<const sim::Scene> robotScene() {
 }
 
 inline ArmVector randomConfiguration(const RobotModel& model, std::mt19937_64& rng) {
-  ArmVector q;
-  for (int i = 0; i < kArmDof; ++i) {
+  ArmVector q(model.dof());
+  for (int i = 0; i < q.size(); ++i) {
     q[i] =
         std::uniform_real_distribution<double>(model.lower_limits[i], model.upper_limits[i])(rng);
   }

@@ -19,8 +19,8 @@ TEST(RobotModelTest, FromMujocoHasTheSceneLimitsAndTheTcpBeyondTheFlange) {
   const RobotModel model = RobotModel::fromMujoco(*scene);
   EXPECT_EQ(model.lower_limits, scene->armLowerLimits());
   EXPECT_EQ(model.upper_limits, scene->armUpperLimits());
-  EXPECT_EQ(model.velocity_limits, ArmVector::Constant(sim::kMaxJointVelocity));
-  EXPECT_EQ(model.acceleration_limits, ArmVector::Constant(sim::kMaxJointAcceleration));
+  EXPECT_EQ(model.velocity_limits, ArmVector::Constant(6, sim::kMaxJointVelocity));
+  EXPECT_EQ(model.acceleration_limits, ArmVector::Constant(6, sim::kMaxJointAcceleration));
   EXPECT_EQ(model.joints[0].name, "shoulder_pan_joint");
   EXPECT_EQ(model.joints[5].name, "wrist_3_joint");
   EXPECT_TRUE(model.X_FT.isApprox(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.115)), 1e-12));
@@ -34,8 +34,8 @@ TEST(RobotModelTest, FromUrdfReadsLimitsVelocitiesAndFrames) {
   EXPECT_EQ(model.joints[2].name, "elbow_joint");
   EXPECT_DOUBLE_EQ(model.lower_limits[2], -3.141593);
   EXPECT_DOUBLE_EQ(model.upper_limits[0], 6.283185);
-  EXPECT_EQ(model.velocity_limits, ArmVector::Constant(3.14));
-  EXPECT_EQ(model.acceleration_limits, ArmVector::Constant(sim::kMaxJointAcceleration));
+  EXPECT_EQ(model.velocity_limits, ArmVector::Constant(6, 3.14));
+  EXPECT_EQ(model.acceleration_limits, ArmVector::Constant(6, sim::kMaxJointAcceleration));
   EXPECT_TRUE(model.X_FT.isApprox(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.115)), 1e-12));
   EXPECT_TRUE(model.X_WB.isApprox(Eigen::Isometry3d::Identity()));
 }

@@ -38,7 +38,7 @@ class RobotStagesTest : public ::testing::Test {
       : scenario_(sim::loadScenario("scenarios/pick_cylinder.yaml")),
         scene_(scenario_, {can(0.5, 0.0)}),
         ctx_(RobotModel::fromMujoco(scene_.model()), 0, 1),
-        home_(Eigen::Map<const ArmVector>(scenario_.robot.home.data())) {}
+        home_(Eigen::Map<const ArmVector>(scenario_.robot.home.data(), 6)) {}
 
   ArmVector solve(const Eigen::Isometry3d& X_WT) const {
     const IkSolutions s = ctx_.ik.solveTcp(X_WT, home_);

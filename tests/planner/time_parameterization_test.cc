@@ -12,7 +12,7 @@
 namespace graspsim::planner {
 namespace {
 
-const ArmVector kOverTable = (ArmVector() << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
+const ArmVector kOverTable = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
 constexpr double kTolerance = 1.02;  // the cubic Hermite interpolation between knots
 
 const RobotModel& bundledRobot() {
@@ -32,8 +32,8 @@ std::vector<ArmVector> liftPath() {
 
 // Sharp corners, long segments and a duplicate: what an OMPL path looks like.
 std::vector<ArmVector> cornerPath() {
-  const ArmVector turn = (ArmVector() << 1.2, 0, 0, 0, 0, 0).finished();
-  const ArmVector up = (ArmVector() << 0, -0.8, 0.6, 0, 0.5, -1.0).finished();
+  const ArmVector turn = (ArmVector(6) << 1.2, 0, 0, 0, 0, 0).finished();
+  const ArmVector up = (ArmVector(6) << 0, -0.8, 0.6, 0, 0.5, -1.0).finished();
   return {kOverTable, kOverTable + turn, kOverTable + turn, kOverTable + turn + up,
           kOverTable + up, kOverTable + up + 0.01 * turn};
 }
@@ -50,8 +50,8 @@ void expectValid(const sim::JointTrajectory& traj, const std::vector<ArmVector>&
   }
   EXPECT_LE(worst_v, kTolerance);
   EXPECT_LE(worst_a, kTolerance);
-  EXPECT_EQ(traj.points().front().qd, ArmVector::Zero());
-  EXPECT_EQ(traj.points().back().qd, ArmVector::Zero());
+  EXPECT_EQ(traj.points().front().qd, ArmVector::Zero(6));
+  EXPECT_EQ(traj.points().back().qd, ArmVector::Zero(6));
   EXPECT_EQ(traj.points().front().q, waypoints.front());
   EXPECT_EQ(traj.points().back().q, waypoints.back());
   size_t next = 0;  // waypoints in order along the knots
@@ -122,8 +122,8 @@ TEST(TimeParameterizationTest, RandomPathsWithinLimits) {
   for (int n = 0; n < 5; ++n) {
     std::vector<ArmVector> path{kOverTable};
     for (int k = 0; k < 8; ++k) {
-      ArmVector d;
-      for (int j = 0; j < kArmDof; ++j) d[j] = step(rng);
+      ArmVector d(6);
+      for (int j = 0; j < d.size(); ++j) d[j] = step(rng);
       path.push_back(path.back() + d);
     }
     expectValid(timeParameterize(path, bundledRobot()), path);
@@ -150,7 +150,7 @@ TEST(TimeParameterizationTest, SingleWaypointAndBadArguments) {
   ASSERT_EQ(still.points().size(), 1u);
   EXPECT_EQ(still.duration(), 0.0);
   EXPECT_THROW(timeParameterize({}, bundledRobot()), std::invalid_argument);
-  EXPECT_THROW(timeParameterize({kOverTable}, ArmVector::Zero(), ArmVector::Ones()),
+  EXPECT_THROW(timeParameterize({kOverTable}, ArmVector::Zero(6), ArmVector::Ones(6)),
                std::invalid_argument);
 }
 

@@ -17,7 +17,7 @@ using testing::rotationDistance;
 // Largest joint difference modulo 2*pi, rad.
 double angularDistance(const ArmVector& a, const ArmVector& b) {
   double worst = 0;
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < 6; ++i) {
     worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * M_PI)));
   }
   return worst;
@@ -81,7 +81,7 @@ TEST_F(UrIkTest, FindsTheGeneratingConfigurationAmongReproducingSolutions) {
 }
 
 TEST_F(UrIkTest, SeedAtTheAnswerReturnsItFirst) {
-  const ArmVector q_true = (ArmVector() << 5.5, -1.2, 1.9, -2.0, -1.4, -4.0).finished();
+  const ArmVector q_true = (ArmVector(6) << 5.5, -1.2, 1.9, -2.0, -1.4, -4.0).finished();
   const IkSolutions solutions = ik_.solveTcp(tcpPose(model_, q_true), q_true);
   ASSERT_GT(solutions.count, 0);
   EXPECT_LT((solutions.q[0] - q_true).cwiseAbs().maxCoeff(), 1e-9);
@@ -128,14 +128,14 @@ TEST_F(UrIkTest, ShoulderSingularPosesGiveReproducingSolutions) {
 TEST_F(UrIkTest, OutOfReachGivesNoSolutions) {
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.translation() << 2.0, 0.0, 0.5;
-  EXPECT_EQ(ik_.solveTcp(X_WT, ArmVector::Zero()).count, 0);
+  EXPECT_EQ(ik_.solveTcp(X_WT, ArmVector::Zero(6)).count, 0);
 }
 
 TEST_F(UrIkTest, NarrowLimitsFilterSolutions) {
   RobotModel narrow = model_;
   narrow.lower_limits[2] = 0;  // elbow up only
   const UrIk ik(narrow);
-  const ArmVector q_true = (ArmVector() << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
+  const ArmVector q_true = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
   const IkSolutions solutions = ik.solveTcp(tcpPose(narrow, q_true), q_true);
   ASSERT_GT(solutions.count, 0);
   for (int k = 0; k < solutions.count; ++k) EXPECT_GE(solutions.q[k][2], 0);
@@ -240,7 +240,7 @@ TEST(ArmIkTest, NumericForANonUrArmReachesRandomPosesDeterministically) {
     // From a seed near the answer, the nearest solution is the answer's branch (path following):
     // within the tolerances' slack, which near a wrist singularity is some mrad, not the
     // 0.5-3 rad between branches.
-    const std::optional<ArmVector> near = ik.nearestTcp(X_WT, q_true + ArmVector::Constant(0.01));
+    const std::optional<ArmVector> near = ik.nearestTcp(X_WT, q_true + ArmVector::Constant(6, 0.01));
     ASSERT_TRUE(near.has_value());
     EXPECT_LT((*near - q_true).cwiseAbs().maxCoeff(), 0.02);
   }

@@ -22,7 +22,7 @@ class ValidIkTest : public ::testing::Test {
 TEST_F(ValidIkTest, KeepsOnlyCollisionFreeSolutionsNearestFirst) {
   // A TCP pose 6 cm above the table in front of the robot, tool pointing down: low enough that
   // some of the UR's eight solutions (elbow or shoulder down) put links into the table.
-  ArmVector q;
+  ArmVector q(6);
   q << 0.2, -1.3, 1.6, -1.87, -1.5708, 0.0;
   Eigen::Isometry3d X_WT = tcpPose(model_, q);
   X_WT.translation().z() = 0.06;
@@ -40,7 +40,7 @@ TEST_F(ValidIkTest, KeepsOnlyCollisionFreeSolutionsNearestFirst) {
 }
 
 TEST_F(ValidIkTest, PoseInsideTheTableHasSolutionsButNoneValid) {
-  ArmVector q;
+  ArmVector q(6);
   q << 0.2, -1.3, 1.6, -1.87, -1.5708, 0.0;
   Eigen::Isometry3d X_WT = tcpPose(model_, q);
   X_WT.translation().z() = -0.05;  // 5 cm into the table top
@@ -54,7 +54,7 @@ TEST_F(ValidIkTest, PoseInsideTheTableHasSolutionsButNoneValid) {
 TEST_F(ValidIkTest, OutOfReachSaysSo) {
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.translation() << 2.0, 0.0, 0.3;
-  const ValidIkResult r = validIkSolutions(ik_, checker_, X_WT, ArmVector::Zero());
+  const ValidIkResult r = validIkSolutions(ik_, checker_, X_WT, ArmVector::Zero(6));
   EXPECT_EQ(r.kinematic_solutions, 0);
   EXPECT_NE(r.comment.find("out of reach"), std::string::npos) << r.comment;
 }

@@ -297,6 +297,17 @@ TEST_F(RecordingTest, ReplayRendersAVideoThatDecodesAndAKeyframeSheet) {
   EXPECT_EQ(sheet.rows, static_cast<int>((keys + 3) / 4) * (240 + 22));
   writeMotionPlot(rec, path("plot.png"));
   EXPECT_FALSE(cv::imread(path("plot.png")).empty());
+  // A planned point must hold the time and the arm's angles and velocities: a short one is an
+  // error, not a read past its end.
+  Recording short_point = rec;
+  bool cut = false;
+  for (nlohmann::json& e : short_point.events) {
+    if (e.value("type", "") != "trajectory" || cut) continue;
+    e["points"][0].erase(e["points"][0].size() - 1);
+    cut = true;
+  }
+  ASSERT_TRUE(cut);
+  EXPECT_THROW(writeMotionPlot(short_point, path("plot2.png")), std::invalid_argument);
   writeJointCsv(rec, path("j.csv"));
   std::ifstream csv(path("j.csv"));
   std::string line;

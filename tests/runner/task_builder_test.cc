@@ -48,7 +48,7 @@ std::vector<std::string> allowedValues(const sim::PropRule& prop) {
     case sim::PropKind::kChoice:
       return {prop.choices.begin(), prop.choices.end()};
     case sim::PropKind::kNumbers:
-      if (prop.count == 6) return {"[0, -1.5708, 1.5708, -1.5708, -1.5708, 0]"};
+      if (prop.per_arm_joint) return {"[0, -1.5708, 1.5708, -1.5708, -1.5708, 0]"};  // the bundled arm's 6
       if (prop.count == 3) return {"[0.4, 0.0, 0.3]"};
       ADD_FAILURE() << prop.key << ": no example list of " << prop.count;
       return {};

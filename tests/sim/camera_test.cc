@@ -156,7 +156,7 @@ TEST_F(CameraTest, NoiseIsSeededAndDropsTheRequestedFraction) {
 TEST(RobotMaskTest, ExactForAMeshedArmAndTheSameAsForItsPrimitives) {
   const auto bundled = graspsim::testing::sceneOf(graspsim::testing::bundledScenario());
   const auto meshed = graspsim::testing::sceneOf(graspsim::testing::yframesScenario());
-  const ArmVector q = (ArmVector() << 0.2, -1.1, 1.7, -2.0, -1.57, 0.3).finished();
+  const ArmVector q = (ArmVector(6) << 0.2, -1.1, 1.7, -2.0, -1.57, 0.3).finished();
   std::vector<RgbdFrame> frames;
   for (const auto& scene : {bundled, meshed}) {
     World world(scene);

@@ -29,8 +29,8 @@ std::vector<ArmVector> freeConfigurations(World& world, int count, uint64_t seed
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   std::vector<ArmVector> out;
   while (static_cast<int>(out.size()) < count) {
-    ArmVector q;
-    for (int i = 0; i < kArmDof; ++i) q[i] = angle(rng);
+    ArmVector q(6);
+    for (int i = 0; i < q.size(); ++i) q[i] = angle(rng);
     world.setArmQ(q);
     world.forward();
     if (!robotTouchesAnything(world) && world.tcpPose().translation().z() > 0.15) out.push_back(q);
@@ -77,7 +77,7 @@ TEST_F(ControllerTest, GravityCompensationHoldsTheArmStill) {
 // 40 N, and a judge's message read "width -26.9 mm".
 TEST_F(ControllerTest, TheFingersStayWithinTheirStrokeUnderFullForce) {
   World world(scene_);
-  world.setArmQ(Eigen::Map<const ArmVector>(scenario_.robot.home.data()));
+  world.setArmQ(Eigen::Map<const ArmVector>(scenario_.robot.home.data(), 6));
   world.forward();
   Controller controller(*scene_);
   controller.hold(world.armQ());
@@ -108,7 +108,7 @@ TEST_F(ControllerTest, GravityTermAloneMatchesStaticTorques) {
   World world(scene_);
   world.forward();
   const Eigen::Vector3d p0 = world.tcpPose().translation();
-  Controller controller(*scene_, PdGains{ArmVector::Zero(), ArmVector::Zero()});
+  Controller controller(*scene_, PdGains{ArmVector::Zero(6), ArmVector::Zero(6)});
   controller.hold(world.armQ());
   for (int k = 0; k < 200; ++k) controlStep(world, controller);
   EXPECT_LE((world.tcpPose().translation() - p0).norm(), 2e-3);
@@ -116,7 +116,7 @@ TEST_F(ControllerTest, GravityTermAloneMatchesStaticTorques) {
 
 TEST_F(ControllerTest, TracksAOneRadianMoveOfEachJoint) {
   const ArmVector torque_limit = scene_->armTorqueLimits();
-  for (int joint = 0; joint < kArmDof; ++joint) {
+  for (int joint = 0; joint < scene_->armDof(); ++joint) {
     World world(scene_);
     const ArmVector q0 = world.armQ();
     // Move the way that stays clear of the table and the arm itself.
@@ -152,7 +152,7 @@ TEST_F(ControllerTest, TracksAOneRadianMoveOfEachJoint) {
 }
 
 TEST(TrajectoryTest, MinJerkMoveStaysWithinLimitsAndEndsAtRest) {
-  ArmVector q0 = ArmVector::Zero(), q1;
+  ArmVector q0 = ArmVector::Zero(6), q1(6);
   q1 << 1.0, -2.0, 0.5, 3.0, 0.0, -1.0;
   const JointTrajectory traj = minJerkMove(q0, q1, 1.0);
   double vmax = 0, amax = 0;
@@ -165,7 +165,7 @@ TEST(TrajectoryTest, MinJerkMoveStaysWithinLimitsAndEndsAtRest) {
   EXPECT_LE(amax, kMaxJointAcceleration * 1.05);  // Hermite knots every 10 ms: small overshoot
   EXPECT_TRUE(traj.sample(0).q.isApprox(q0));
   EXPECT_TRUE(traj.sample(traj.duration()).q.isApprox(q1));
-  EXPECT_EQ(traj.sample(traj.duration() + 1).qd, ArmVector::Zero());
+  EXPECT_EQ(traj.sample(traj.duration() + 1).qd, ArmVector::Zero(6));
 }
 
 }  // namespace

@@ -154,7 +154,7 @@ TEST_F(RobotFileTest, AUrdfIsConvertedAndOneWithLintErrorsIsRefused) {
   EXPECT_EQ(f.notes.size(), 8u);  // six arm joints and two fingers: armature and damping
   const auto scene = Scene::compile(sample(s, 1));
   const mjModel* m = scene->model();
-  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector() << 150, 150, 150, 28, 28, 28).finished());
+  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector(6) << 150, 150, 150, 28, 28, 28).finished());
   EXPECT_NEAR(scene->maxGripperWidth(), 0.085, 1e-12);
   EXPECT_EQ(m->geom_condim[scene->ids().pad_left_geom], 4);
   EXPECT_EQ(m->geom_priority[scene->ids().pad_right_geom], 1);
@@ -346,13 +346,13 @@ TEST_F(RobotFileTest, AnUnreadableForeignMeshNamesTheModelLineAndTheFile) {
 TEST_F(RobotFileTest, ServosAreUsedAsMotorsAndMissingArmatureIsSetWithNotes) {
   const auto scene = graspsim::testing::sceneOf(graspsim::testing::yframesScenario());
   const mjModel* m = scene->model();
-  for (int i = 0; i < kArmDof; ++i) {
+  for (int i = 0; i < 6; ++i) {
     const int a = scene->ids().arm_actuator[i];
     EXPECT_EQ(m->actuator_biastype[a], mjBIAS_NONE);
     EXPECT_EQ(m->actuator_gainprm[mjNGAIN * a], 1.0);
     EXPECT_EQ(m->dof_armature[scene->ids().arm_dof[i]], 0.1);
   }
-  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector() << 150, 150, 150, 28, 28, 28).finished());
+  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector(6) << 150, 150, 150, 28, 28, 28).finished());
   int servo_notes = 0, armature_notes = 0, finger_notes = 0;
   for (const std::string& n : scene->notes()) {
     // Each at the line of the key that names the part: joints 10, actuators 11, fingers 17.
@@ -438,6 +438,64 @@ TEST_F(RobotFileTest, WrongKindsOfJointsAndActuatorsAreErrors) {
   EXPECT_EQ(lineCount(error), 3) << error;
 }
 
+// The arm's joint count is robot.names.joints': the actuators and the home follow it, and a
+// seven-joint arm compiles with all seven driven.
+TEST_F(RobotFileTest, TheArmHasAsManyJointsAsItsNamesList) {
+  const std::string seven = GRASPSIM_SOURCE_DIR "/tests/fixtures/robots/generic7r/generic7r.xml";
+  const std::string names =
+      "    tcp: tool_tip\n"
+      "    flange: flange_site\n"
+      "    base: base\n"
+      "    gripper: {body: hand, joints: [left_slide, right_slide], bodies: [left_finger, right_finger],\n"
+      "              pads: [left_pad, right_pad], actuator: hand_motor}\n";
+  const std::string mismatched = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + seven + "\n"
+      "  home: [0, 0.49, 0, 1.66, 0, 1.97]\n"
+      "  names:\n"
+      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n"
+      "    actuators: [motor_1, motor_2, motor_3, motor_4, motor_5, motor_6]\n" + names);
+  try {
+    loadScenario(mismatched);
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(":9:9: error: 'robot.home' must give one angle per arm joint: 6 values for the 7 joints"),
+              std::string::npos) << m;
+    EXPECT_NE(m.find(":12:16: error: 'robot.names.actuators' must name one actuator per arm joint: 6 actuators "
+                     "for the 7 joints"), std::string::npos) << m;
+    EXPECT_EQ(lineCount(m), 2) << m;
+  }
+  const std::string eight = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + seven + "\n"
+      "  home: [0, 0, 0, 0, 0, 0, 0, 0]\n"
+      "  names:\n"
+      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7, joint_7]\n" + names);
+  try {
+    loadScenario(eight);
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'robot.home' must be a list of 6 or 7 numbers, got 8 elements"), std::string::npos) << m;
+    EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
+  }
+  const std::string ok = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + seven + "\n"
+      "  home: [0, 0.49, 0, 1.66, 0, 1.97, 0.5]\n"
+      "  names:\n"
+      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n"
+      "    actuators: [motor_1, motor_2, motor_3, motor_4, motor_5, motor_6, motor_7]\n" + names);
+  const Scenario s = loadScenario(ok);
+  const auto scene = Scene::compile(sample(s, 1));
+  ASSERT_EQ(scene->armDof(), 7);
+  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector(7) << 150, 150, 150, 150, 28, 28, 28).finished());
+  World world(scene);
+  EXPECT_DOUBLE_EQ(world.armQ()[6], 0.5);
+  EXPECT_THROW(world.setArmQ(ArmVector::Zero(6)), std::logic_error);
+}
+
 TEST_F(RobotFileTest, TheNamesSectionIsValidatedWithTheScenario) {
   const std::string path = scenarioWithRobot(
       "robot:\n"
@@ -452,7 +510,7 @@ TEST_F(RobotFileTest, TheNamesSectionIsValidatedWithTheScenario) {
     FAIL() << "expected ScenarioError";
   } catch (const ScenarioError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find(":11:13: error: 'robot.names.joints' must be a list of 6 names, got 3 elements"),
+    EXPECT_NE(m.find(":11:13: error: 'robot.names.joints' must be a list of 6 or 7 names, got 3 elements"),
               std::string::npos)
         << m;
     EXPECT_NE(m.find(":12:11: error: unknown key 'robot.names.tcp.bdy'"), std::string::npos) << m;

@@ -162,7 +162,7 @@ TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   EXPECT_TRUE(fs::exists(s.robot.model));
   EXPECT_EQ(s.robot.base_position, Eigen::Vector3d::Zero());
   EXPECT_EQ(s.robot.base_yaw_deg, 180.0);
-  const std::array<double, 6> home{0, -1.5708, 1.5708, -1.5708, -1.5708, 0};
+  const std::vector<double> home{0, -1.5708, 1.5708, -1.5708, -1.5708, 0};
   EXPECT_EQ(s.robot.home, home);
   EXPECT_EQ(s.gripper.grip_force, 40.0);
   EXPECT_EQ(s.gripper.open_force, 20.0);
@@ -1251,7 +1251,7 @@ TEST_F(ScenarioFileTest, StageGeometryErrors) {
                        "missing required key 'task.stages[0].direction' of move_relative stage "
                        "'move_relative'"));
   EXPECT_TRUE(hasError(one("    - {type: fixed_state, joints: [0, 0, 0, 0, 0]}\n"), "19:35",
-                       "'task.stages[0].joints' must be a list of 6 numbers, got 5 elements"));
+                       "'task.stages[0].joints' must be a list of 6 numbers (one per arm joint), got 5 elements"));
   EXPECT_TRUE(hasError(one("    - {type: fixed_state}\n"), "19:7",
                        "'task.stages[0]' (fixed_state stage 'fixed_state') must give exactly one "
                        "of: joints, named; got none"));

@@ -15,10 +15,11 @@ TEST(SceneTest, CompilesWithTheRobotAtHomeAndTheGripperOpen) {
   const Scenario s = testing::basicScenario();
   const auto scene = Scene::compile(testing::instanceOf(s, {testing::cylinder("can", 0.5, 0.0, 0.03, 0.12)}));
   World world(scene);
-  for (int i = 0; i < kArmDof; ++i) EXPECT_DOUBLE_EQ(world.armQ()[i], s.robot.home[i]);
+  ASSERT_EQ(scene->armDof(), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(world.armQ()[i], s.robot.home[i]);
   EXPECT_NEAR(world.gripperWidth(), 0.085, 1e-12);
   EXPECT_NEAR(scene->maxGripperWidth(), 0.085, 1e-12);
-  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector() << 150, 150, 150, 28, 28, 28).finished());
+  EXPECT_EQ(scene->armTorqueLimits(), (ArmVector(6) << 150, 150, 150, 28, 28, 28).finished());
   // The object stands on the table.
   EXPECT_NEAR(world.objectPose(0).translation().z(), 0.06, 1e-12);
   // Nothing touches at home: the arm is clear of the table, the object rests on it only.

@@ -28,7 +28,10 @@
     </default>
     <default class="gripper">
       <geom type="box" contype="1" conaffinity="1" condim="3" rgba="0.15 0.15 0.17 1" group="0"/>
-      <joint type="slide" limited="true" range="0 0.0425" damping="100" armature="0.01"/>
+      <!-- Stiff limits: the grip force must not push a finger past its stroke (sim/scene.cc
+           makes any robot's finger limits these). -->
+      <joint type="slide" limited="true" range="0 0.0425" damping="100" armature="0.01"
+             solreflimit="0.002 1" solimplimit="0.99 0.999 0.001"/>
       <!-- Finger pads: torsional friction (condim 4), stiff contact so that a held object does
            not creep; tuned in tests/sim/gripper_test.cc. -->
       <default class="pad">

@@ -28,7 +28,10 @@
     </default>
     <default class="gripper">
       <geom type="box" contype="1" conaffinity="1" condim="3" rgba="0.15 0.15 0.17 1" group="0"/>
-      <joint type="slide" limited="true" range="0 0.0425" damping="100" armature="0.01"/>
+      <!-- Stiff limits: the grip force must not push a finger past its stroke (sim/scene.cc
+           makes any robot's finger limits these). -->
+      <joint type="slide" limited="true" range="0 0.0425" damping="100" armature="0.01"
+             solreflimit="0.002 1" solimplimit="0.99 0.999 0.001"/>
       <!-- Finger pads: torsional friction (condim 4), stiff contact so that a held object does
            not creep; tuned in tests/sim/gripper_test.cc. -->
       <default class="pad">
@@ -65,5 +68,4 @@
               <inertial pos="0 -0.01634 0.1315" mass="1.37" diaginertia="0.00219 0.00219 0.0011"/>
               <geom name="wrist_1_link" fromto="0 0 0 0 0 0.17" size="0.04"/>
 
-              <body name="wrist_2_link" pos="0 0 0.1333" quat="0.70710678 0.70710678 0 0">
-                <joint name="wrist_2_joint" ran
+              <body name="wrist
