@@ -1,7 +1,7 @@
 // Kinematics of the bundled UR5e (scenarios/pick_cylinder.yaml, base yawed 180 deg): forward
 // kinematics, the TCP Jacobian, closed-form IK (all solutions) and numeric DLS IK, with
 // MuJoCo's own forward kinematics for scale; Cartesian paths and time parameterization built on
-// them. Run from the project root:
+// them; the seven-joint fixture arm's FK and DLS IK beside them. Run from the project root:
 //   build/bin/kinematics_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -111,6 +111,44 @@ void BM_DlsIkFromHome(benchmark::State& state) {
   state.counters["ok"] = ok;
 }
 BENCHMARK(BM_DlsIkFromHome)->Unit(benchmark::kMicrosecond);
+
+// The seven-joint fixture arm (tests/fixtures/robots/generic7r): its FK and DLS IK from its home
+// to a pre-grasp-like pose, beside the six-joint arm's above.
+const RobotModel& redundantRobot() {
+  static const sim::Scenario scenario = sim::loadScenario("tests/fixtures/robots/pick_cylinder_generic7r.yaml");
+  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(sim::sample(scenario, 1)));
+  return model;
+}
+const ArmVector kHome7 = (ArmVector(7) << 0, 0.21, 0, 1.07, 0, 2.28, 0).finished();
+const ArmVector kTarget7 = (ArmVector(7) << -0.4, -0.5, -2.6, -2.1, -0.5, -0.8, -2.5).finished();
+
+void BM_ForwardKinematicsAllFrames7R(benchmark::State& state) {
+  const RobotModel& model = redundantRobot();
+  ArmVector q = kTarget7;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    const ChainPoses poses = forwardKinematics(model, q);
+    benchmark::DoNotOptimize(poses.X_WT);
+  }
+}
+BENCHMARK(BM_ForwardKinematicsAllFrames7R);
+
+void BM_DlsIkFromHome7R(benchmark::State& state) {
+  const DlsIk ik(redundantRobot());
+  const Eigen::Isometry3d X_WT = tcpPose(redundantRobot(), kTarget7);
+  int iterations = 0;
+  bool ok = false;
+  for (auto _ : state) {
+    std::mt19937_64 rng(1);
+    const IkResult r = ik.solve(X_WT, kHome7, rng);
+    iterations = r.iterations;
+    ok = r.ok;
+    benchmark::DoNotOptimize(r.q);
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["ok"] = ok;
+}
+BENCHMARK(BM_DlsIkFromHome7R)->Unit(benchmark::kMicrosecond);
 
 // A 15 cm vertical lift from kTarget at 1 cm steps (16 waypoints); with the collision checker
 // on the bundled scene when state.range(0) is 1 (every waypoint and the motion between).

@@ -2,7 +2,6 @@
 
 #include <urdf_parser/urdf_parser.h>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -203,12 +202,12 @@ RobotModel RobotModel::fromUrdf(const std::string& path, const std::string& base
     throw RobotModelError(path + ": error: " + std::to_string(revolute) + " revolute joints from '" + base_link +
                           "' to '" + tip_link + "', expected six or seven");
   }
-  const RobotModel all = model;  // the limits read so far, for the first `revolute` joints
-  model.setDof(revolute);
-  std::copy_n(all.joints.begin(), revolute, model.joints.begin());
-  model.lower_limits = all.lower_limits.head(revolute);
-  model.upper_limits = all.upper_limits.head(revolute);
-  model.velocity_limits = all.velocity_limits.head(revolute);
+  // The model was sized for the most joints an arm may have: keep the ones read.
+  model.joints.resize(revolute);
+  model.lower_limits.conservativeResize(revolute);
+  model.upper_limits.conservativeResize(revolute);
+  model.velocity_limits.conservativeResize(revolute);
+  model.acceleration_limits.conservativeResize(revolute);
   if (!flange_found) {
     throw RobotModelError(path + ": error: no link '" + flange_link +
                           "' between the last revolute joint and '" + tip_link + "'");

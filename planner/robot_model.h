@@ -1,5 +1,5 @@
-// The arm as the planner sees it: a serial chain of six or seven revolute joints with limits, a flange
-// and a TCP, independent of MuJoCo once built. Built from the compiled scene (the model the
+// The arm as the planner sees it: a serial chain of six or seven revolute joints with limits, a
+// flange and a TCP, independent of MuJoCo once built. Built from the compiled scene (the model the
 // simulation runs) or from a URDF (the model a real robot ships with); both give the same
 // kinematics for the bundled UR5e (tests/planner/robot_model_test.cc).
 #pragma once

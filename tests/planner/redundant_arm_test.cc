@@ -55,6 +55,24 @@ TEST(RedundantArmTest, TheSevenJointChainMatchesMujoco) {
   EXPECT_LT(worst_jacobian, 1e-9);
 }
 
+// The same arm as URDF (make_robots.py writes both): seven revolute joints read, the same flange.
+TEST(RedundantArmTest, TheUrdfOfTheArmHasTheSameKinematics) {
+  const RobotModel mjcf = RobotModel::fromMujoco(*graspsim::testing::sceneOf(scenario7()));
+  RobotModel urdf = RobotModel::fromUrdf(graspsim::testing::fixturePath("generic7r/generic7r.urdf"), "base", "hand",
+                                         "tool0");
+  ASSERT_EQ(urdf.dof(), 7);
+  urdf.X_WB = mjcf.X_WB;  // URDF has no world
+  EXPECT_EQ(urdf.lower_limits, mjcf.lower_limits);
+  EXPECT_EQ(urdf.upper_limits, mjcf.upper_limits);
+  std::mt19937_64 rng(7);
+  double worst = 0;
+  for (int n = 0; n < 200; ++n) {
+    const ArmVector q = testing::randomConfiguration(mjcf, rng);
+    worst = std::max(worst, poseDifference(flangePose(urdf, q), flangePose(mjcf, q)));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 // Random reachable poses from random seeds: solved, within limits, the same answer twice.
 TEST(RedundantArmTest, NumericIkReachesRandomPosesDeterministically) {
   const RobotModel model = RobotModel::fromMujoco(*graspsim::testing::sceneOf(scenario7()));

@@ -47,17 +47,20 @@ const nlohmann::json* findStage(const nlohmann::json& node, const std::string& n
 
 // The fixture arms (tests/fixtures/robots): the UR5e in URDF-style frames with meshes and
 // servos (analytic IK, the segmentation self filter), the same arm as URDF, a 6R arm that is
-// not UR-type and a 7R arm (numeric IK), on the bundled scenario's seeds (bench/RESULTS.md).
+// not UR-type and a 7R arm as MJCF and as URDF (numeric IK), on the bundled scenario's seeds
+// (bench/RESULTS.md).
 TEST(TaskEpisodeTest, FixtureArmsPickTheBundledSeeds) {
   const std::string dir = std::string(GRASPSIM_SOURCE_DIR) + "/tests/fixtures/robots/";
   const sim::Scenario yframes = sim::loadScenario(dir + "pick_cylinder_ur5e_yframes.yaml");
   const sim::Scenario generic = sim::loadScenario(dir + "pick_cylinder_generic6r.yaml");
   const sim::Scenario urdf = sim::loadScenario(dir + "pick_cylinder_ur5e_urdf.yaml");
   const sim::Scenario redundant = sim::loadScenario(dir + "pick_cylinder_generic7r.yaml");
+  const sim::Scenario redundant_urdf = sim::loadScenario(dir + "pick_cylinder_generic7r_urdf.yaml");
   EXPECT_GE(successes(yframes, 10), 10);
   EXPECT_GE(successes(urdf, 10), 10);
   EXPECT_GE(successes(generic, 10), 9);
   EXPECT_GE(successes(redundant, 10), 9);
+  EXPECT_GE(successes(redundant_urdf, 10), 9);
 }
 
 TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
