@@ -54,7 +54,8 @@ bool DlsIk::descend(const Eigen::Isometry3d& X_WT, ArmVector& q, const IkOptions
     const Jacobian J = tcpJacobian(model_, poses);
     // The damped pseudo-inverse step: for a seven-joint arm, of the steps that make the same
     // task progress, the one that moves the joints least.
-    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> JJt(J * J.transpose() + l2 * Eigen::Matrix<double, 6, 6>::Identity());
+    using Matrix6 = Eigen::Matrix<double, 6, 6>;
+    const Eigen::LDLT<Matrix6> JJt(J * J.transpose() + l2 * Matrix6::Identity());
     const Eigen::Matrix<double, 6, 1> y = JJt.solve(e);
     ArmVector dq = ArmVector::Zero(model_.dof());  // zeroed: GCC 12 sees uninitialized storage otherwise
     dq.noalias() += J.transpose() * y;

@@ -244,12 +244,13 @@ sim::JointTrajectory timeParameterize(const std::vector<ArmVector>& waypoints,
                       acceleration_limits * options.acceleration_scale};
   checkArguments(waypoints, limits, options);
   const SplinePath path(waypoints, options.max_blend_angle);
-  if (path.segments() == 0) return sim::JointTrajectory({{0.0, waypoints.front(), ArmVector::Zero(waypoints.front().size())}});
+  const ArmVector at_rest = ArmVector::Zero(waypoints.front().size());
+  if (path.segments() == 0) return sim::JointTrajectory({{0.0, waypoints.front(), at_rest}});
   const std::vector<GridPoint> grid = makeGrid(path, options.path_resolution);
   const std::vector<double> x = speedProfile(grid, limits);
   std::vector<sim::TrajectoryPoint> knots;
   knots.reserve(2 * grid.size());
-  knots.push_back({0.0, grid.front().p_out.q, ArmVector::Zero(grid.front().p_out.q.size())});
+  knots.push_back({0.0, grid.front().p_out.q, at_rest});
   for (size_t k = 0; k + 1 < grid.size(); ++k) {
     appendInterval(path, grid[k], grid[k + 1], x[k], x[k + 1], options.knot_dt, knots);
   }
