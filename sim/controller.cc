@@ -23,7 +23,15 @@ PdGains PdGains::forArm(int dof) {
   return g;
 }
 
-Controller::Controller(const Scene& scene) : Controller(scene, PdGains::forArm(scene.armDof())) {}
+PdGains PdGains::forScene(const Scene& scene) {
+  const Scenario* scenario = scene.instance().scenario;
+  if (scenario == nullptr || scenario->robot.kp.empty()) return forArm(scene.armDof());
+  const RobotSpec& robot = scenario->robot;
+  const auto dof = static_cast<Eigen::Index>(robot.kp.size());
+  return {Eigen::Map<const ArmVector>(robot.kp.data(), dof), Eigen::Map<const ArmVector>(robot.kd.data(), dof)};
+}
+
+Controller::Controller(const Scene& scene) : Controller(scene, PdGains::forScene(scene)) {}
 
 Controller::Controller(const Scene& scene, PdGains gains)
     : scene_(scene),

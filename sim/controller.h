@@ -18,13 +18,15 @@ struct PdGains {
   // arm; a seven-joint arm (shoulder, upper-arm roll, elbow, wrist) gets the elbow's gains on its
   // fourth joint too.
   static PdGains forArm(int dof);
+  // The scenario's robot.gains when it gives them, else forArm.
+  static PdGains forScene(const Scene& scene);
 };
 
 enum class GripperMode { kOpen, kClose };
 
 class Controller {
  public:
-  explicit Controller(const Scene& scene);  // PdGains::forArm(scene.armDof())
+  explicit Controller(const Scene& scene);  // PdGains::forScene(scene)
   Controller(const Scene& scene, PdGains gains);  // as many gains as the arm has joints
 
   // Follows traj from the given world time on; before any trajectory, holds the current pose.

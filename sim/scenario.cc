@@ -229,7 +229,7 @@ void parsePackages(Parser& p, const YAML::Node& n, std::map<std::string, std::st
 void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
   Fields f(p, n, "robot");
   if (!f.isMap()) return;
-  f.allowOnly({"model", "base", "home", "names", "packages"});
+  f.allowOnly({"model", "base", "home", "gains", "names", "packages"});
   if (const std::optional<YAML::Node> names = f.get("names")) parseRobotNames(p, *names, robot.names);
   if (const std::optional<YAML::Node> packages = f.get("packages")) parsePackages(p, *packages, robot.packages);
   robot.loc = p.loc(n.Mark());
@@ -250,6 +250,25 @@ void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
     if (home->size() != dof) {
       p.error(f.get("home")->Mark(), "'robot.home' must give one angle per arm joint: " + std::to_string(home->size()) +
                                          " values for the " + std::to_string(dof) + " joints of 'robot.names.joints'");
+    }
+  }
+  if (const std::optional<YAML::Node> gains_node = f.get("gains")) {
+    Fields gains(p, *gains_node, "robot.gains");
+    if (gains.isMap()) {
+      gains.allowOnly({"kp", "kd"});
+      const auto kp = gains.numberList("kp", kMinArmDof, kMaxArmDof, kJointStiffness, kRequired);
+      const auto kd = gains.numberList("kd", kMinArmDof, kMaxArmDof, kJointDamping, kRequired);
+      for (const auto& [key, list] : {std::pair{"kp", kp}, std::pair{"kd", kd}}) {
+        if (list && list->size() != dof) {
+          p.error(gains.get(key)->Mark(), "'robot.gains." + std::string(key) + "' must give one gain per arm joint: " +
+                                              std::to_string(list->size()) + " values for the " + std::to_string(dof) +
+                                              " joints of 'robot.names.joints'");
+        }
+      }
+      if (kp && kd) {
+        robot.kp = *kp;
+        robot.kd = *kd;
+      }
     }
   }
 }

@@ -132,6 +132,9 @@ struct RobotSpec {
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  // world, m
   double base_yaw_deg = 0.0;
   std::vector<double> home;           // joint positions, rad, one per names.joints
+  // robot.gains: the joint PD gains, one per names.joints, or both empty for the built-in ones
+  // (sim::PdGains::forArm, tuned on the bundled UR5e).
+  std::vector<double> kp, kd;          // N m/rad, N m s/rad
   RobotNames names;
   // package://NAME/ of a URDF model: NAME -> folder (absolute; given relative to the scenario).
   std::map<std::string, std::string> packages;

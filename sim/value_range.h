@@ -45,5 +45,9 @@ inline constexpr Range kTableSide{0.05, 10.0, false, false};     // m
 inline constexpr Range kWorldCoordinate{-10.0, 10.0, false, false};  // m: positions in the cell
 inline constexpr Range kAngleDeg{-720.0, 720.0, false, false};       // yaw angles
 inline constexpr Range kFrameOffset{-2.0, 2.0, false, false};        // m: a frame in a robot body
+// Joint PD gains: N m/rad and N m s/rad. Far above any arm's tuning: the bound only keeps the
+// products finite (the controller clamps the torques to the actuators' limits).
+inline constexpr Range kJointStiffness{0.0, 1e6, true, false};
+inline constexpr Range kJointDamping{0.0, 1e5, false, false};
 
 }  // namespace graspsim::sim

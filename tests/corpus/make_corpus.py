@@ -264,6 +264,12 @@ def scenarios():
     edit("home_word", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: up", "'robot.home' must be a list of 6")
     edit("home_seven_for_six", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0, 0]",
          "'robot.home' must give one angle per arm joint: 7 values for the 6 joints")
+    edit("gains_short", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]",
+         "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n  gains: {kp: [1, 2, 3], kd: [1, 2, 3]}",
+         "'robot.gains.kp' must be a list of 6")
+    edit("gains_inf", "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]",
+         "home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]\n  gains: {kp: [1, 1, 1, 1, 1, .inf], kd: [1, 1, 1, 1, 1, 1]}",
+         "'robot.gains.kp[5]' must be")
     edit("model_missing", "../../../../models/ur5e_gripper.xml", "../../../../models/nothing.xml", "robot.model")
     edit("model_directory", "../../../../models/ur5e_gripper.xml", "../../../../models", "robot.model")
     edit("grip_force_negative", "grip_force: 40 ", "grip_force: -40 ", "'gripper.grip_force' must be in (0, 100]")

@@ -114,40 +114,71 @@ TEST_F(ControllerTest, GravityTermAloneMatchesStaticTorques) {
   EXPECT_LE((world.tcpPose().translation() - p0).norm(), 2e-3);
 }
 
+// A 1 rad minimum-jerk move of one joint, the way that stays clear of the table and the arm,
+// tracked by Controller(scene) (the scenario's gains) and then held for 0.5 s.
+struct Tracking {
+  double duration = 0, rms = 0, peak_torque_ratio = 0, final_error = 0;
+};
+Tracking trackOneRadianMove(const std::shared_ptr<const Scene>& scene, int joint) {
+  const ArmVector torque_limit = scene->armTorqueLimits();
+  World world(scene);
+  const ArmVector q0 = world.armQ();
+  ArmVector q1 = q0;
+  for (const double direction : {1.0, -1.0}) {
+    q1 = q0;
+    q1[joint] += direction;
+    if (pathIsFree(world, q0, q1)) break;
+  }
+  EXPECT_TRUE(pathIsFree(world, q0, q1)) << "joint " << joint;
+  world.setArmQ(q0);
+  world.forward();
+  Controller controller(*scene);
+  const JointTrajectory traj = minJerkMove(q0, q1, 0.5);
+  controller.setTrajectory(traj, world.data()->time);
+  const int steps = static_cast<int>(std::ceil((traj.duration() + 0.5) / 0.001));
+  Tracking out;
+  out.duration = traj.duration();
+  double sq_err = 0;
+  for (int k = 0; k < steps; ++k) {
+    controlStep(world, controller);
+    const double e = controller.desiredQ(world.data()->time)[joint] - world.armQ()[joint];
+    sq_err += e * e;
+    const ArmVector tau = controller.lastUnclampedTorque();
+    out.peak_torque_ratio = std::max(out.peak_torque_ratio, (tau.cwiseAbs().cwiseQuotient(torque_limit)).maxCoeff());
+  }
+  out.rms = std::sqrt(sq_err / steps);
+  out.final_error = std::abs(world.armQ()[joint] - q1[joint]);
+  return out;
+}
+
 TEST_F(ControllerTest, TracksAOneRadianMoveOfEachJoint) {
-  const ArmVector torque_limit = scene_->armTorqueLimits();
   for (int joint = 0; joint < scene_->armDof(); ++joint) {
-    World world(scene_);
-    const ArmVector q0 = world.armQ();
-    // Move the way that stays clear of the table and the arm itself.
-    ArmVector q1 = q0;
-    for (const double direction : {1.0, -1.0}) {
-      q1 = q0;
-      q1[joint] += direction;
-      if (pathIsFree(world, q0, q1)) break;
-    }
-    ASSERT_TRUE(pathIsFree(world, q0, q1)) << "joint " << joint;
-    world.setArmQ(q0);
-    world.forward();
-    Controller controller(*scene_);
-    const JointTrajectory traj = minJerkMove(q0, q1, 0.5);
-    controller.setTrajectory(traj, world.data()->time);
-    const int steps = static_cast<int>(std::ceil((traj.duration() + 0.5) / 0.001));
-    double sq_err = 0;
-    double max_torque_ratio = 0;
-    for (int k = 0; k < steps; ++k) {
-      controlStep(world, controller);
-      const double e = controller.desiredQ(world.data()->time)[joint] - world.armQ()[joint];
-      sq_err += e * e;
-      const ArmVector tau = controller.lastUnclampedTorque();
-      max_torque_ratio = std::max(max_torque_ratio, (tau.cwiseAbs().cwiseQuotient(torque_limit)).maxCoeff());
-    }
-    const double rms = std::sqrt(sq_err / steps);
+    const Tracking t = trackOneRadianMove(scene_, joint);
     std::printf("joint %d: 1 rad in %.2f s, RMS error %.5f rad, peak torque %.0f%% of its limit\n", joint,
-                traj.duration(), rms, 100 * max_torque_ratio);
-    EXPECT_LE(rms, 0.01) << "joint " << joint;
-    EXPECT_LE(max_torque_ratio, 1.0) << "joint " << joint << " needed more than its torque limit";
-    EXPECT_NEAR(world.armQ()[joint], q1[joint], 2e-3) << "joint " << joint;
+                t.duration, t.rms, 100 * t.peak_torque_ratio);
+    EXPECT_LE(t.rms, 0.01) << "joint " << joint;
+    EXPECT_LE(t.peak_torque_ratio, 1.0) << "joint " << joint << " needed more than its torque limit";
+    EXPECT_LE(t.final_error, 2e-3) << "joint " << joint;
+  }
+}
+
+// robot.gains replace the built-in gains: a sixteenth of the stiffness (a quarter of the damping,
+// the same damping ratio) tracks the same moves several times worse.
+TEST_F(ControllerTest, TheScenariosGainsDriveTheArm) {
+  const PdGains built_in = PdGains::forArm(6);
+  Scenario soft = scenario_;
+  for (int i = 0; i < 6; ++i) {
+    soft.robot.kp.push_back(built_in.kp[i] / 16);
+    soft.robot.kd.push_back(built_in.kd[i] / 4);
+  }
+  const std::shared_ptr<const Scene> soft_scene = Scene::compile(testing::instanceOf(soft, {}));
+  EXPECT_EQ(PdGains::forScene(*soft_scene).kp, built_in.kp / 16);
+  EXPECT_EQ(PdGains::forScene(*scene_).kp, built_in.kp);
+  for (const int joint : {0, 2, 5}) {
+    const Tracking stiff = trackOneRadianMove(scene_, joint), loose = trackOneRadianMove(soft_scene, joint);
+    std::printf("joint %d: RMS error %.5f rad with the built-in gains, %.5f with a sixteenth\n", joint, stiff.rms,
+                loose.rms);
+    EXPECT_GT(loose.rms, 3 * stiff.rms) << "joint " << joint;
   }
 }
 

@@ -371,6 +371,26 @@ TEST_F(ScenarioFileTest, NonsenseNumbersAreRefusedAtValidation) {
   EXPECT_TRUE(errorsOf(edited("  home:", "  base: {position: [0.5, 0, 0.1]}\n  home:")).empty());
 }
 
+// robot.gains: both lists, one gain per arm joint, stiffness > 0 and damping >= 0, each error at
+// its line; without them the lists stay empty (the controller's built-in gains).
+TEST_F(ScenarioFileTest, JointGainsAreOnePerJointAndBounded) {
+  EXPECT_TRUE(parseScenario(kValid, file()).robot.kp.empty());
+  const std::string gains = "  gains: {kp: [4000, 4000, 3000, 800, 800, 500], kd: [160, 160, 110, 20, 20, 0]}\n";
+  const Scenario s = parseScenario(edited("table:\n", gains + "table:\n"), file());
+  EXPECT_EQ(s.robot.kp, (std::vector<double>{4000, 4000, 3000, 800, 800, 500}));
+  EXPECT_EQ(s.robot.kd, (std::vector<double>{160, 160, 110, 20, 20, 0}));
+  const auto bad = [&](const std::string& line) { return errorsOf(edited("table:\n", line + "\ntable:\n")); };
+  EXPECT_TRUE(hasErrorWith(bad("  gains: {kp: [1, 1, 1, 1, 1, 1, 1], kd: [1, 1, 1, 1, 1, 1]}"), "4:15",
+                           {"'robot.gains.kp' must give one gain per arm joint: 7 values for the 6 joints"}));
+  EXPECT_TRUE(hasErrorWith(bad("  gains: {kp: [1, 1, 1, 1, 1, 1]}"), "4:10", {"'robot.gains.kd'"}));
+  EXPECT_TRUE(hasErrorWith(bad("  gains: {kp: [1, 1, 0, 1, 1, 1], kd: [1, 1, 1, 1, 1, 1]}"), "4:22",
+                           {"'robot.gains.kp[2]' must be"}));
+  EXPECT_TRUE(hasErrorWith(bad("  gains: {kp: [1, 1, 1, 1, 1, 1], kd: [1, 1, 1, 1, 1, -1]}"), "4:55",
+                           {"'robot.gains.kd[5]' must be"}));
+  EXPECT_TRUE(hasErrorWith(bad("  gains: {kp: [1, 1, 1, 1, 1, 1], kd: [1, 1, 1, 1, 1, 1], ki: [1]}"), "4:59",
+                           {"ki"}));
+}
+
 // An unclosed quote swallowed the rest of the file and gave only "missing required key"
 // errors (issue 16); the error now points at the quote.
 TEST_F(ScenarioFileTest, AnUnclosedQuoteIsNamed) {
