@@ -95,14 +95,15 @@ void BM_UrIkAllSolutions(benchmark::State& state) {
 }
 BENCHMARK(BM_UrIkAllSolutions);
 
-void BM_DlsIkFromHome(benchmark::State& state) {
-  const DlsIk ik(bundledRobot());
-  const Eigen::Isometry3d X_WT = tcpPose(bundledRobot(), kTarget);
+// DLS IK of one pose from one seed, with its iteration count (the same rng seed every time).
+void runDlsIk(benchmark::State& state, const RobotModel& model, const ArmVector& target, const ArmVector& seed) {
+  const DlsIk ik(model);
+  const Eigen::Isometry3d X_WT = tcpPose(model, target);
   int iterations = 0;
   bool ok = false;
   for (auto _ : state) {
     std::mt19937_64 rng(1);
-    const IkResult r = ik.solve(X_WT, kHome, rng);
+    const IkResult r = ik.solve(X_WT, seed, rng);
     iterations = r.iterations;
     ok = r.ok;
     benchmark::DoNotOptimize(r.q);
@@ -110,6 +111,8 @@ void BM_DlsIkFromHome(benchmark::State& state) {
   state.counters["iterations"] = iterations;
   state.counters["ok"] = ok;
 }
+
+void BM_DlsIkFromHome(benchmark::State& state) { runDlsIk(state, bundledRobot(), kTarget, kHome); }
 BENCHMARK(BM_DlsIkFromHome)->Unit(benchmark::kMicrosecond);
 
 // The seven-joint fixture arm (tests/fixtures/robots/generic7r): its FK and DLS IK from its home
@@ -133,21 +136,7 @@ void BM_ForwardKinematicsAllFrames7R(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematicsAllFrames7R);
 
-void BM_DlsIkFromHome7R(benchmark::State& state) {
-  const DlsIk ik(redundantRobot());
-  const Eigen::Isometry3d X_WT = tcpPose(redundantRobot(), kTarget7);
-  int iterations = 0;
-  bool ok = false;
-  for (auto _ : state) {
-    std::mt19937_64 rng(1);
-    const IkResult r = ik.solve(X_WT, kHome7, rng);
-    iterations = r.iterations;
-    ok = r.ok;
-    benchmark::DoNotOptimize(r.q);
-  }
-  state.counters["iterations"] = iterations;
-  state.counters["ok"] = ok;
-}
+void BM_DlsIkFromHome7R(benchmark::State& state) { runDlsIk(state, redundantRobot(), kTarget7, kHome7); }
 BENCHMARK(BM_DlsIkFromHome7R)->Unit(benchmark::kMicrosecond);
 
 // A 15 cm vertical lift from kTarget at 1 cm steps (16 waypoints); with the collision checker

@@ -81,28 +81,11 @@ TEST(RedundantArmTest, NumericIkReachesRandomPosesDeterministically) {
   EXPECT_NE(ik.numericReason().find("7 joints"), std::string::npos) << ik.numericReason();
   std::mt19937_64 rng(11);
   int solved = 0;
-  const IkOptions tolerances;
   for (int n = 0; n < 200; ++n) {
     const ArmVector q_true = testing::randomConfiguration(model, rng);
     const ArmVector seed = testing::randomConfiguration(model, rng);
     const Eigen::Isometry3d X_WT = tcpPose(model, q_true);
-    const IkSolutions solutions = ik.solveTcp(X_WT, seed);
-    solved += solutions.count > 0;
-    for (int k = 0; k < solutions.count; ++k) {
-      ASSERT_EQ(solutions.q[k].size(), 7);
-      const Eigen::Isometry3d X = tcpPose(model, solutions.q[k]);
-      EXPECT_LT((X.translation() - X_WT.translation()).norm(), tolerances.position_tolerance);
-      EXPECT_LT(testing::rotationDistance(X.linear(), X_WT.linear()), tolerances.rotation_tolerance);
-      EXPECT_TRUE(model.withinLimits(solutions.q[k]));
-      if (k > 0) {
-        EXPECT_LE((solutions.q[k - 1] - seed).norm(), (solutions.q[k] - seed).norm());
-      }
-    }
-    if (n < 10) {
-      const IkSolutions again = ik.solveTcp(X_WT, seed);
-      ASSERT_EQ(again.count, solutions.count);
-      for (int k = 0; k < again.count; ++k) EXPECT_EQ(again.q[k], solutions.q[k]);
-    }
+    solved += testing::solveAndCheck(ik, model, X_WT, seed, n < 10).count > 0;
   }
   std::printf("numeric IK on generic7r: %d of 200 random poses solved\n", solved);
   EXPECT_GE(solved, 196);

@@ -215,28 +215,13 @@ TEST(ArmIkTest, NumericForANonUrArmReachesRandomPosesDeterministically) {
   EXPECT_NE(ik.numericReason().find("joint_4"), std::string::npos) << ik.numericReason();
   std::mt19937_64 rng(11);
   int solved = 0, several = 0;
-  const IkOptions tolerances;
   for (int n = 0; n < 200; ++n) {
     const ArmVector q_true = testing::randomConfiguration(model, rng);
     const ArmVector seed = testing::randomConfiguration(model, rng);
     const Eigen::Isometry3d X_WT = tcpPose(model, q_true);
-    const IkSolutions solutions = ik.solveTcp(X_WT, seed);
+    const IkSolutions solutions = testing::solveAndCheck(ik, model, X_WT, seed, n < 10);
     solved += solutions.count > 0;
     several += solutions.count > 1;
-    for (int k = 0; k < solutions.count; ++k) {
-      const Eigen::Isometry3d X = tcpPose(model, solutions.q[k]);
-      EXPECT_LT((X.translation() - X_WT.translation()).norm(), tolerances.position_tolerance);
-      EXPECT_LT(testing::rotationDistance(X.linear(), X_WT.linear()), tolerances.rotation_tolerance);
-      EXPECT_TRUE(model.withinLimits(solutions.q[k]));
-      if (k > 0) {
-        EXPECT_LE((solutions.q[k - 1] - seed).norm(), (solutions.q[k] - seed).norm());
-      }
-    }
-    if (n < 10) {
-      const IkSolutions again = ik.solveTcp(X_WT, seed);
-      ASSERT_EQ(again.count, solutions.count);
-      for (int k = 0; k < again.count; ++k) EXPECT_EQ(again.q[k], solutions.q[k]);
-    }
     // From a seed near the answer, the nearest solution is the answer's branch (path following):
     // within the tolerances' slack, which near a wrist singularity is some mrad, not the
     // 0.5-3 rad between branches.
