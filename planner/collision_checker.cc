@@ -1,8 +1,9 @@
 #include "planner/collision_checker.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace graspsim::planner {
 
@@ -118,7 +119,15 @@ void CollisionChecker::placeObjects(mjData* d) const {
   }
 }
 
+void CollisionChecker::requireArmSize(const ArmVector& q) const {
+  if (q.size() != lower_.size()) {
+    throw std::logic_error("CollisionChecker: " + std::to_string(q.size()) + " joint values for an arm of " +
+                           std::to_string(lower_.size()));
+  }
+}
+
 double CollisionChecker::clearance(const ArmVector& q, double max_distance) const {
+  requireArmSize(q);
   const WorldPool::Lease lease(planning_scene_.worlds());
   const mjModel* m = scene().model();
   mjData* d = lease.world()->data();
@@ -139,10 +148,7 @@ double CollisionChecker::clearance(const ArmVector& q, double max_distance) cons
 }
 
 bool CollisionChecker::isValid(const ArmVector& q, std::string* why) const {
-  if (q.size() != lower_.size()) {
-    throw std::logic_error("CollisionChecker: " + std::to_string(q.size()) + " joint values for an arm of " +
-                           std::to_string(lower_.size()));
-  }
+  requireArmSize(q);
   for (int i = 0; i < q.size(); ++i) {
     if (q[i] < lower_[i] || q[i] > upper_[i]) {
       if (why != nullptr) *why = "joint " + std::to_string(i) + " outside its limits";

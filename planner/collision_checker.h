@@ -65,6 +65,7 @@ class CollisionChecker : public ValidityChecker {
 
  private:
   void listPairs();
+  void requireArmSize(const ArmVector& q) const;  // throws std::logic_error unless q is the arm's size
   // Arm at q, fingers at the scene's width, every geom placed (objects as the scene has them).
   void placeGeoms(const ArmVector& q, mjData* d) const;
   // Writes the object geoms' poses (moved and attached objects) after mj_kinematics.

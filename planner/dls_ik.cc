@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "planner/kinematics.h"
 
@@ -38,6 +40,10 @@ ArmVector DlsIk::randomStart(std::mt19937_64& rng) const {
 
 bool DlsIk::descend(const Eigen::Isometry3d& X_WT, ArmVector& q, const IkOptions& options,
                     double& position_error, double& rotation_error, int& iterations) const {
+  if (q.size() != model_.dof()) {
+    throw std::invalid_argument("DlsIk: " + std::to_string(q.size()) + " joint values for an arm of " +
+                                std::to_string(model_.dof()));
+  }
   q = q.cwiseMax(model_.lower_limits).cwiseMin(model_.upper_limits);
   Eigen::Matrix<double, 6, 1> e;
   const double l2 = options.damping * options.damping;

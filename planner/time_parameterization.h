@@ -28,7 +28,8 @@ struct TimeParameterizationOptions {
   double knot_dt = 0.005;           // s, largest time between knots
 };
 
-// Throws std::invalid_argument on an empty path, non-positive limits or bad options.
+// Throws std::invalid_argument on an empty path, non-positive limits, bad options or waypoints
+// and limits of different joint counts.
 // Consecutive duplicate waypoints share a knot.
 sim::JointTrajectory timeParameterize(const std::vector<ArmVector>& waypoints,
                                       const ArmVector& velocity_limits,

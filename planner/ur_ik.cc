@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "planner/kinematics.h"
@@ -210,6 +211,9 @@ IkSolutions UrIk::solveTcp(const Eigen::Isometry3d& X_WT, const ArmVector& seed)
 }
 
 IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& seed) const {
+  if (seed.size() != kUrDof) {
+    throw std::invalid_argument("UrIk: a seed of " + std::to_string(seed.size()) + " joints for a six-joint arm");
+  }
   IkSolutions out;
   const Eigen::Isometry3d X_06 = X_W0_.inverse() * X_WF * X_F6_;
   const Eigen::Vector3d x = X_06.linear().col(0), y = X_06.linear().col(1);

@@ -8,6 +8,9 @@
 namespace graspsim::sim {
 
 PdGains PdGains::forArm(int dof) {
+  if (dof != 6 && dof != 7) {
+    throw std::invalid_argument("PdGains::forArm: no built-in gains for an arm of " + std::to_string(dof) + " joints");
+  }
   PdGains g;
   g.kp.resize(dof);
   g.kd.resize(dof);
@@ -27,8 +30,9 @@ PdGains PdGains::forScene(const Scene& scene) {
   const Scenario* scenario = scene.instance().scenario;
   if (scenario == nullptr || scenario->robot.kp.empty()) return forArm(scene.armDof());
   const RobotSpec& robot = scenario->robot;
-  const auto dof = static_cast<Eigen::Index>(robot.kp.size());
-  return {Eigen::Map<const ArmVector>(robot.kp.data(), dof), Eigen::Map<const ArmVector>(robot.kd.data(), dof)};
+  // The sizes are the scenario's; the constructor checks them against the arm.
+  return {Eigen::Map<const ArmVector>(robot.kp.data(), static_cast<Eigen::Index>(robot.kp.size())),
+          Eigen::Map<const ArmVector>(robot.kd.data(), static_cast<Eigen::Index>(robot.kd.size()))};
 }
 
 Controller::Controller(const Scene& scene) : Controller(scene, PdGains::forScene(scene)) {}
@@ -39,20 +43,22 @@ Controller::Controller(const Scene& scene, PdGains gains)
       torque_limit_(scene.armTorqueLimits()),
       last_tau_(ArmVector::Zero(scene.armDof())) {
   if (gains_.kp.size() != scene.armDof() || gains_.kd.size() != scene.armDof()) {
-    throw std::invalid_argument("Controller: " + std::to_string(gains_.kp.size()) + " gains for an arm of " +
+    throw std::invalid_argument("Controller: " + std::to_string(gains_.kp.size()) + " stiffnesses and " +
+                                std::to_string(gains_.kd.size()) + " dampings for an arm of " +
                                 std::to_string(scene.armDof()) + " joints");
   }
 }
 
 void Controller::setTrajectory(JointTrajectory traj, double start_time) {
+  if (!traj.empty() && traj.points().front().q.size() != scene_.armDof()) {
+    throw std::invalid_argument("Controller: a trajectory of " + std::to_string(traj.points().front().q.size()) +
+                                " joints for an arm of " + std::to_string(scene_.armDof()));
+  }
   traj_ = std::move(traj);
   start_time_ = start_time;
 }
 
-void Controller::hold(const ArmVector& q) {
-  traj_ = JointTrajectory({{0.0, q, ArmVector::Zero(q.size())}});
-  start_time_ = 0.0;
-}
+void Controller::hold(const ArmVector& q) { setTrajectory(JointTrajectory({{0.0, q, ArmVector::Zero(q.size())}}), 0.0); }
 
 void Controller::setGripper(GripperMode mode, double force) {
   gripper_mode_ = mode;

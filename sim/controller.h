@@ -30,6 +30,7 @@ class Controller {
   Controller(const Scene& scene, PdGains gains);  // as many gains as the arm has joints
 
   // Follows traj from the given world time on; before any trajectory, holds the current pose.
+  // traj and q are of the arm's joint count (std::invalid_argument otherwise).
   void setTrajectory(JointTrajectory traj, double start_time);
   void hold(const ArmVector& q);  // regulate to q at rest
   bool trajectoryDone(double time) const { return time >= start_time_ + traj_.duration(); }

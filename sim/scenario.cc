@@ -133,14 +133,20 @@ void parseModelName(Parser& p, Fields& f, std::string_view key, std::string& out
   }
 }
 
-// robot.names.joints / actuators: one name per arm joint.
+// robot.names.joints / actuators: one name per arm joint. A list given but invalid leaves `out`
+// empty (not the default): the arm's joint count is then unknown, and the checks of the lists
+// that follow it (actuators, home, gains, stage joints) are skipped rather than made against the
+// bundled arm's six.
 void parseArmNames(Parser& p, Fields& f, std::string_view key, std::vector<std::string>& out, RobotNames& names) {
   const std::optional<YAML::Node> n = f.get(key);
   if (!n) return;
   const std::string path = f.path(key);
   const auto parsed = p.sequence(*n, path, "names", kMinArmDof, kMaxArmDof,
                                  [&](const YAML::Node& e, const std::string& ep) { return p.text(e, ep); });
-  if (!parsed) return;
+  if (!parsed) {
+    out.clear();
+    return;
+  }
   out = *parsed;
   for (size_t i = 0; i < out.size(); ++i) names.locs[path + "[" + std::to_string(i) + "]"] = p.loc((*n)[i].Mark());
 }
@@ -184,10 +190,17 @@ void parseRobotNames(Parser& p, const YAML::Node& n, RobotNames& names) {
   f.allowOnly({"joints", "actuators", "base", "flange", "tcp", "gripper"});
   parseArmNames(p, f, "joints", names.joints, names);
   parseArmNames(p, f, "actuators", names.actuators, names);
-  if (names.joints.size() != names.actuators.size()) {
-    p.error((f.get("actuators") ? f.get("actuators") : f.get("joints"))->Mark(),
-            "'robot.names.actuators' must name one actuator per arm joint: " + std::to_string(names.actuators.size()) +
-                " actuators for the " + std::to_string(names.joints.size()) + " joints of 'robot.names.joints'");
+  const size_t joints = names.joints.size(), actuators = names.actuators.size();
+  if (joints != 0 && actuators != 0 && joints != actuators) {
+    if (f.get("actuators")) {
+      p.error(f.get("actuators")->Mark(), "'robot.names.actuators' must name one actuator per arm joint: " +
+                                              std::to_string(actuators) + " actuators for the " +
+                                              std::to_string(joints) + " joints of 'robot.names.joints'");
+    } else {
+      p.error(f.get("joints")->Mark(), "'robot.names.joints' names " + std::to_string(joints) +
+                                           " joints: 'robot.names.actuators' must then name their actuators (its "
+                                           "default names the bundled arm's " + std::to_string(actuators) + ")");
+    }
   }
   parseModelName(p, f, "base", names.base, names);
   parseFrame(p, f, "flange", names.flange, names);
@@ -247,7 +260,7 @@ void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
   const size_t dof = robot.names.joints.size();
   if (const auto home = f.numberList("home", kMinArmDof, kMaxArmDof, kAnyValue, kRequired)) {
     robot.home = *home;
-    if (home->size() != dof) {
+    if (dof != 0 && home->size() != dof) {
       p.error(f.get("home")->Mark(), "'robot.home' must give one angle per arm joint: " + std::to_string(home->size()) +
                                          " values for the " + std::to_string(dof) + " joints of 'robot.names.joints'");
     }
@@ -259,7 +272,7 @@ void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
       const auto kp = gains.numberList("kp", kMinArmDof, kMaxArmDof, kJointStiffness, kRequired);
       const auto kd = gains.numberList("kd", kMinArmDof, kMaxArmDof, kJointDamping, kRequired);
       for (const auto& [key, list] : {std::pair{"kp", kp}, std::pair{"kd", kd}}) {
-        if (list && list->size() != dof) {
+        if (list && dof != 0 && list->size() != dof) {
           p.error(gains.get(key)->Mark(), "'robot.gains." + std::string(key) + "' must give one gain per arm joint: " +
                                               std::to_string(list->size()) + " values for the " + std::to_string(dof) +
                                               " joints of 'robot.names.joints'");

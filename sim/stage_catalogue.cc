@@ -322,7 +322,8 @@ class StageParser {
   }
 
   std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& path, const PropRule& prop) {
-    const size_t count = prop.per_arm_joint ? arm_dof_ : prop.count;
+    // An arm of unknown size (its robot.names.joints is in error) takes any count.
+    const size_t count = !prop.per_arm_joint ? prop.count : arm_dof_ != 0 ? arm_dof_ : n.size();
     if (!n.IsSequence() || n.size() != count) {
       const std::string got = n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n);
       const std::string what = prop.per_arm_joint ? " numbers (one per arm joint)" : " numbers";

@@ -64,6 +64,9 @@ JointSample JointTrajectory::sample(double t) const {
 
 void JointTrajectory::append(const JointTrajectory& next) {
   if (next.empty()) return;
+  if (!empty() && next.points_.front().q.size() != points_.front().q.size()) {
+    throw std::invalid_argument("JointTrajectory::append: knots of different joint counts");
+  }
   const double offset = duration();
   const bool first = points_.empty();
   for (size_t i = 0; i < next.points_.size(); ++i) {

@@ -124,6 +124,9 @@ TEST_F(CollisionCheckerTest, ClearanceIsTheDistanceToTheNearestObstacle) {
   EXPECT_NEAR(checker.clearance(solve(X), 0.2), 0.09 - PlanningScene::kTablePadding, 1e-3);  // the shoulder
   X.translation() << 0.45, -0.25, 0.015;                         // tips 1 cm into the table
   EXPECT_LT(checker.clearance(solve(X), 0.085), -0.004);
+  // Seven values for the six-joint arm: refused, not written past the arm's qpos addresses.
+  EXPECT_THROW(checker.clearance(ArmVector::Zero(7), 0.085), std::logic_error);
+  EXPECT_THROW(checker.isValid(ArmVector::Zero(7)), std::logic_error);
 }
 
 TEST_F(CollisionCheckerTest, FingersTouchOnlyWhatTheyAreAllowedTo) {

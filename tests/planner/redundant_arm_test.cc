@@ -114,6 +114,10 @@ TEST(RedundantArmTest, EachSeedGetsItsOwnSolutionOfThePose) {
     distinct += (*other - q).cwiseAbs().maxCoeff() > 0.01;
   }
   EXPECT_GE(distinct, 45);
+  // A seed of another arm's size is refused, by the numeric IK and by the analytic one.
+  EXPECT_THROW(ik.solveTcp(tcpPose(model, ArmVector::Zero(7)), ArmVector::Zero(6)), std::invalid_argument);
+  const RobotModel ur = RobotModel::fromMujoco(*testing::robotScene());
+  EXPECT_THROW(ArmIk(ur).solveTcp(tcpPose(ur, ArmVector::Zero(6)), ArmVector::Zero(7)), std::invalid_argument);
 }
 
 // A straight TCP line solved pose by pose (as planner/cartesian_path does) stays on one branch:

@@ -182,6 +182,19 @@ TEST_F(ControllerTest, TheScenariosGainsDriveTheArm) {
   }
 }
 
+// Sizes are checked where they cross into the controller: release builds have no Eigen asserts,
+// and a seven-value trajectory on a six-joint arm would read past the actuator ids.
+TEST_F(ControllerTest, RefusesGainsAndTrajectoriesOfAnotherArmSize) {
+  EXPECT_THROW(PdGains::forArm(5), std::invalid_argument);
+  EXPECT_THROW(Controller(*scene_, PdGains::forArm(7)), std::invalid_argument);
+  Controller controller(*scene_);
+  EXPECT_THROW(controller.hold(ArmVector::Zero(7)), std::invalid_argument);
+  EXPECT_THROW(controller.setTrajectory(minJerkMove(ArmVector::Zero(7), ArmVector::Ones(7), 0.5), 0.0),
+               std::invalid_argument);
+  JointTrajectory six = minJerkMove(ArmVector::Zero(6), ArmVector::Ones(6), 0.5);
+  EXPECT_THROW(six.append(minJerkMove(ArmVector::Zero(7), ArmVector::Ones(7), 0.5)), std::invalid_argument);
+}
+
 TEST(TrajectoryTest, MinJerkMoveStaysWithinLimitsAndEndsAtRest) {
   ArmVector q0 = ArmVector::Zero(6), q1(6);
   q1 << 1.0, -2.0, 0.5, 3.0, 0.0, -1.0;

@@ -480,6 +480,40 @@ TEST_F(RobotFileTest, TheArmHasAsManyJointsAsItsNamesList) {
     EXPECT_NE(m.find("'robot.home' must be a list of 6 or 7 numbers, got 8 elements"), std::string::npos) << m;
     EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
   }
+  // With the joint list in error the arm's size is unknown: the lists that follow it are not
+  // checked against the bundled arm's six (which the user never wrote).
+  const std::string eight_seven = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + seven + "\n"
+      "  home: [0, 0, 0, 0, 0, 0, 0]\n"
+      "  gains: {kp: [1, 1, 1, 1, 1, 1, 1], kd: [1, 1, 1, 1, 1, 1, 1]}\n"
+      "  names:\n"
+      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7, joint_7]\n" + names);
+  try {
+    loadScenario(eight_seven);
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
+    EXPECT_EQ(lineCount(m), 1) << m;
+  }
+  // Seven joints and the default (six) actuators: the error says where the six come from.
+  const std::string no_actuators = scenarioWithRobot(
+      "robot:\n"
+      "  model: " + seven + "\n"
+      "  home: [0, 0, 0, 0, 0, 0, 0]\n"
+      "  names:\n"
+      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n" + names);
+  try {
+    loadScenario(no_actuators);
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(":11:13: error: 'robot.names.joints' names 7 joints: 'robot.names.actuators' must then name "
+                     "their actuators (its default names the bundled arm's 6)"),
+              std::string::npos) << m;
+    EXPECT_EQ(lineCount(m), 1) << m;
+  }
   const std::string ok = scenarioWithRobot(
       "robot:\n"
       "  model: " + seven + "\n"
