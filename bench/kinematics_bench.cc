@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <vector>
 
 #include "planner/cartesian_path.h"
 #include "planner/collision_checker.h"
@@ -36,15 +37,16 @@ const RobotModel& bundledRobot() {
   return model;
 }
 
-void BM_ForwardKinematicsAllFrames(benchmark::State& state) {
-  const RobotModel& model = bundledRobot();
-  ArmVector q = kTarget;
+// Every joint frame, the flange and the TCP at q.
+void runForwardKinematics(benchmark::State& state, const RobotModel& model, ArmVector q) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
     const ChainPoses poses = forwardKinematics(model, q);
     benchmark::DoNotOptimize(poses.X_WT);
   }
 }
+
+void BM_ForwardKinematicsAllFrames(benchmark::State& state) { runForwardKinematics(state, bundledRobot(), kTarget); }
 BENCHMARK(BM_ForwardKinematicsAllFrames);
 
 void BM_TcpPose(benchmark::State& state) {
@@ -117,26 +119,25 @@ BENCHMARK(BM_DlsIkFromHome)->Unit(benchmark::kMicrosecond);
 
 // The seven-joint fixture arm (tests/fixtures/robots/generic7r): its FK and DLS IK from its home
 // to a pre-grasp-like pose, beside the six-joint arm's above.
-const RobotModel& redundantRobot() {
+const sim::Scenario& redundantScenario() {
   static const sim::Scenario scenario = sim::loadScenario("tests/fixtures/robots/pick_cylinder_generic7r.yaml");
-  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(sim::sample(scenario, 1)));
+  return scenario;
+}
+const RobotModel& redundantRobot() {
+  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(sim::sample(redundantScenario(), 1)));
   return model;
 }
-const ArmVector kHome7 = (ArmVector(7) << 0, 0.21, 0, 1.07, 0, 2.28, 0).finished();
 const ArmVector kTarget7 = (ArmVector(7) << -0.4, -0.5, -2.6, -2.1, -0.5, -0.8, -2.5).finished();
 
 void BM_ForwardKinematicsAllFrames7R(benchmark::State& state) {
-  const RobotModel& model = redundantRobot();
-  ArmVector q = kTarget7;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    const ChainPoses poses = forwardKinematics(model, q);
-    benchmark::DoNotOptimize(poses.X_WT);
-  }
+  runForwardKinematics(state, redundantRobot(), kTarget7);
 }
 BENCHMARK(BM_ForwardKinematicsAllFrames7R);
 
-void BM_DlsIkFromHome7R(benchmark::State& state) { runDlsIk(state, redundantRobot(), kTarget7, kHome7); }
+void BM_DlsIkFromHome7R(benchmark::State& state) {
+  const std::vector<double>& home = redundantScenario().robot.home;
+  runDlsIk(state, redundantRobot(), kTarget7, Eigen::Map<const ArmVector>(home.data(), std::ssize(home)));
+}
 BENCHMARK(BM_DlsIkFromHome7R)->Unit(benchmark::kMicrosecond);
 
 // A 15 cm vertical lift from kTarget at 1 cm steps (16 waypoints); with the collision checker

@@ -59,6 +59,16 @@ class RobotFileTest : public ::testing::Test {
     return "";
   }
 
+  // loadScenario's error for the scenario, or "" if it loads.
+  static std::string loadError(const std::string& scenario_path) {
+    try {
+      loadScenario(scenario_path);
+    } catch (const ScenarioError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
   // The bundled model with `from` replaced by `to`, in DIR/robot.xml.
   std::string bundledWith(const std::string& from, const std::string& to) {
     std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml");
@@ -448,80 +458,44 @@ TEST_F(RobotFileTest, TheArmHasAsManyJointsAsItsNamesList) {
       "    base: base\n"
       "    gripper: {body: hand, joints: [left_slide, right_slide], bodies: [left_finger, right_finger],\n"
       "              pads: [left_pad, right_pad], actuator: hand_motor}\n";
-  const std::string mismatched = scenarioWithRobot(
-      "robot:\n"
-      "  model: " + seven + "\n"
-      "  home: [0, 0.49, 0, 1.66, 0, 1.97]\n"
-      "  names:\n"
-      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n"
-      "    actuators: [motor_1, motor_2, motor_3, motor_4, motor_5, motor_6]\n" + names);
-  try {
-    loadScenario(mismatched);
-    FAIL() << "expected ScenarioError";
-  } catch (const ScenarioError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find(":9:9: error: 'robot.home' must give one angle per arm joint: 6 values for the 7 joints"),
-              std::string::npos) << m;
-    EXPECT_NE(m.find(":12:16: error: 'robot.names.actuators' must name one actuator per arm joint: 6 actuators "
-                     "for the 7 joints"), std::string::npos) << m;
-    EXPECT_EQ(lineCount(m), 2) << m;
-  }
-  const std::string eight = scenarioWithRobot(
-      "robot:\n"
-      "  model: " + seven + "\n"
-      "  home: [0, 0, 0, 0, 0, 0, 0, 0]\n"
-      "  names:\n"
-      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7, joint_7]\n" + names);
-  try {
-    loadScenario(eight);
-    FAIL() << "expected ScenarioError";
-  } catch (const ScenarioError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'robot.home' must be a list of 6 or 7 numbers, got 8 elements"), std::string::npos) << m;
-    EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
-  }
+  // The seven-joint fixture with the given home, other robot keys and joint (and actuator) names.
+  const auto seven_arm = [&](const std::string& home, const std::string& extra, const std::string& arm_names) {
+    return scenarioWithRobot("robot:\n  model: " + seven + "\n  home: " + home + "\n" + extra + "  names:\n" +
+                             arm_names + names);
+  };
+  const std::string seven_joints = "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n";
+  const std::string eight_joints =
+      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7, joint_7]\n";
+  std::string m = loadError(seven_arm("[0, 0.49, 0, 1.66, 0, 1.97]", "",
+                                      seven_joints + "    actuators: [motor_1, motor_2, motor_3, motor_4, motor_5, "
+                                                     "motor_6]\n"));
+  EXPECT_NE(m.find(":9:9: error: 'robot.home' must give one angle per arm joint: 6 values for the 7 joints"),
+            std::string::npos) << m;
+  EXPECT_NE(m.find(":12:16: error: 'robot.names.actuators' must name one actuator per arm joint: 6 actuators "
+                   "for the 7 joints"), std::string::npos) << m;
+  EXPECT_EQ(lineCount(m), 2) << m;
+
+  m = loadError(seven_arm("[0, 0, 0, 0, 0, 0, 0, 0]", "", eight_joints));
+  EXPECT_NE(m.find("'robot.home' must be a list of 6 or 7 numbers, got 8 elements"), std::string::npos) << m;
+  EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
+
   // With the joint list in error the arm's size is unknown: the lists that follow it are not
   // checked against the bundled arm's six (which the user never wrote).
-  const std::string eight_seven = scenarioWithRobot(
-      "robot:\n"
-      "  model: " + seven + "\n"
-      "  home: [0, 0, 0, 0, 0, 0, 0]\n"
-      "  gains: {kp: [1, 1, 1, 1, 1, 1, 1], kd: [1, 1, 1, 1, 1, 1, 1]}\n"
-      "  names:\n"
-      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7, joint_7]\n" + names);
-  try {
-    loadScenario(eight_seven);
-    FAIL() << "expected ScenarioError";
-  } catch (const ScenarioError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
-    EXPECT_EQ(lineCount(m), 1) << m;
-  }
+  m = loadError(seven_arm("[0, 0, 0, 0, 0, 0, 0]", "  gains: {kp: [1, 1, 1, 1, 1, 1, 1], kd: [1, 1, 1, 1, 1, 1, 1]}\n",
+                          eight_joints));
+  EXPECT_NE(m.find("'robot.names.joints' must be a list of 6 or 7 names, got 8 elements"), std::string::npos) << m;
+  EXPECT_EQ(lineCount(m), 1) << m;
+
   // Seven joints and the default (six) actuators: the error says where the six come from.
-  const std::string no_actuators = scenarioWithRobot(
-      "robot:\n"
-      "  model: " + seven + "\n"
-      "  home: [0, 0, 0, 0, 0, 0, 0]\n"
-      "  names:\n"
-      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n" + names);
-  try {
-    loadScenario(no_actuators);
-    FAIL() << "expected ScenarioError";
-  } catch (const ScenarioError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find(":11:13: error: 'robot.names.joints' names 7 joints: 'robot.names.actuators' must then name "
-                     "their actuators (its default names the bundled arm's 6)"),
-              std::string::npos) << m;
-    EXPECT_EQ(lineCount(m), 1) << m;
-  }
-  const std::string ok = scenarioWithRobot(
-      "robot:\n"
-      "  model: " + seven + "\n"
-      "  home: [0, 0.49, 0, 1.66, 0, 1.97, 0.5]\n"
-      "  names:\n"
-      "    joints: [joint_1, joint_2, joint_3, joint_4, joint_5, joint_6, joint_7]\n"
-      "    actuators: [motor_1, motor_2, motor_3, motor_4, motor_5, motor_6, motor_7]\n" + names);
-  const Scenario s = loadScenario(ok);
+  m = loadError(seven_arm("[0, 0, 0, 0, 0, 0, 0]", "", seven_joints));
+  EXPECT_NE(m.find(":11:13: error: 'robot.names.joints' names 7 joints: 'robot.names.actuators' must then name "
+                   "their actuators (its default names the bundled arm's 6)"),
+            std::string::npos) << m;
+  EXPECT_EQ(lineCount(m), 1) << m;
+
+  const Scenario s = loadScenario(seven_arm(
+      "[0, 0.49, 0, 1.66, 0, 1.97, 0.5]", "",
+      seven_joints + "    actuators: [motor_1, motor_2, motor_3, motor_4, motor_5, motor_6, motor_7]\n"));
   const auto scene = Scene::compile(sample(s, 1));
   ASSERT_EQ(scene->armDof(), 7);
   EXPECT_EQ(scene->armTorqueLimits(), (ArmVector(7) << 150, 150, 150, 150, 28, 28, 28).finished());
