@@ -249,11 +249,11 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
                                   std::to_string(nq));
     }
   }
-  if (arm.size() < static_cast<std::size_t>(sim::kMinArmDof) || arm.size() > static_cast<std::size_t>(sim::kMaxArmDof)) {
+  const int joints = static_cast<int>(arm.size());
+  if (joints < sim::kMinArmDof || joints > sim::kMaxArmDof) {
     throw std::invalid_argument("the header's arm_qpos names " + std::to_string(arm.size()) + " joints, not " +
                                 std::to_string(sim::kMinArmDof) + " to " + std::to_string(sim::kMaxArmDof));
   }
-  const int joints = static_cast<int>(arm.size());
   std::vector<std::string> names;
   for (int j = 0; j < joints; ++j) {
     const int adr = arm[static_cast<std::size_t>(j)].get<int>();

@@ -58,7 +58,9 @@ void Controller::setTrajectory(JointTrajectory traj, double start_time) {
   start_time_ = start_time;
 }
 
-void Controller::hold(const ArmVector& q) { setTrajectory(JointTrajectory({{0.0, q, ArmVector::Zero(q.size())}}), 0.0); }
+void Controller::hold(const ArmVector& q) {
+  setTrajectory(JointTrajectory({{0.0, q, ArmVector::Zero(q.size())}}), 0.0);
+}
 
 void Controller::setGripper(GripperMode mode, double force) {
   gripper_mode_ = mode;
