@@ -139,21 +139,29 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
       const auto it = cand.file.find(name);
       return it != cand.file.end() && !it->second.empty() ? it->second : name + ".yaml";
     }();
+    json changed_seeds = json::array();
     for (uint64_t seed : common) {
       const bool bs = b.at(seed).at("success").get<bool>(), cs = c.at(seed).at("success").get<bool>();
       both += bs && cs;
       neither += !bs && !cs;
       fixed += !bs && cs;
-      if (bs && !cs) {
-        ++regressed;
-        const json& r = c.at(seed);
-        regressed_seeds.push_back({{"seed", seed},
-                                   {"baseline_outcome", b.at(seed).at("outcome")},
-                                   {"candidate_outcome", r.at("outcome")},
-                                   {"cause", r.value("failure", json())},
-                                   {"rerun", "graspsim run " + cand_file + " --seed " + std::to_string(seed) +
-                                                 " --explain"}});
-      }
+      regressed += bs && !cs;
+      const json& r = c.at(seed);
+      const bool changed = b.at(seed).at("outcome") != r.at("outcome");
+      if (!(bs && !cs) && !(options.exact && changed)) continue;
+      const json entry = {{"seed", seed},
+                          {"baseline_outcome", b.at(seed).at("outcome")},
+                          {"candidate_outcome", r.at("outcome")},
+                          {"cause", r.value("failure", json())},
+                          {"rerun", "graspsim run " + cand_file + " --seed " + std::to_string(seed) + " --explain"}};
+      if (bs && !cs) regressed_seeds.push_back(entry);
+      if (options.exact && changed) changed_seeds.push_back(entry);
+    }
+    if (options.exact) {
+      out["changed_seeds"] = changed_seeds;
+      if (!changed_seeds.empty())
+        reasons.push_back(std::to_string(changed_seeds.size()) + " of " + std::to_string(common.size()) +
+                          " seeds changed their outcome (--exact)");
     }
     p = mcnemarExact(regressed, fixed);
     const int n = static_cast<int>(common.size());
@@ -176,6 +184,7 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
       warnings.push_back("median wall time per episode " + formatted("%.3f s", base_wall) + " -> " +
                          formatted("%.3f s", cand_wall) + " (" + formatted("%+.0f%%", 100 * (cand_wall / base_wall - 1)) + ")");
   } else {
+    if (options.exact) out["changed_seeds"] = json::array();
     int bs = 0, cs = 0;
     for (const auto& [seed, r] : b) bs += r.at("success").get<bool>();
     for (const auto& [seed, r] : c) cs += r.at("success").get<bool>();
@@ -195,6 +204,9 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
                         " < alpha " + formatted("%g", options.alpha));
   }
   out["p_value"] = p;
+  if (options.exact && !only_cand.empty())
+    reasons.push_back(std::to_string(only_cand.size()) + " seeds of the candidate are not in the baseline, which cannot "
+                      "vouch for them (--exact): regenerate the baseline");
   if (options.max_drop && base_rate - cand_rate > *options.max_drop)
     reasons.push_back("the rate dropped " + formatted("%.1f points", 100 * (base_rate - cand_rate)) + ", more than --max-drop " +
                       formatted("%.1f points", 100 * *options.max_drop));
@@ -258,17 +270,27 @@ json compareResults(const ResultSet& baseline, const ResultSet& candidate, const
     regression = regression || s["regression"].get<bool>();
     scenarios.push_back(std::move(s));
   }
-  for (const auto& [name, records] : candidate.records)
-    if (!baseline.records.count(name)) notes.push_back("scenario " + name + " is only in the candidate");
+  json unchecked = json::array();
+  for (const auto& [name, records] : candidate.records) {
+    if (baseline.records.count(name)) continue;
+    if (options.exact) {
+      unchecked.push_back(name);  // a failure of its own, below
+    } else {
+      notes.push_back("scenario " + name + " is only in the candidate");
+    }
+  }
+  regression = regression || !unchecked.empty();
   if (scenarios.empty())
     throw CompareInputError(baseline.source + ", " + candidate.source + ": error: no scenario in common");
   json out = {{"baseline", baseline.source},
               {"candidate", candidate.source},
               {"alpha", options.alpha},
+              {"exact", options.exact},
               {"verdict", regression ? "regression" : "pass"},
               {"scenarios", scenarios},
               {"notes", notes}};
   out["max_drop"] = options.max_drop ? json(*options.max_drop) : json();
+  if (options.exact) out["unchecked_scenarios"] = unchecked;  // in the candidate only: --exact fails
   return out;
 }
 
@@ -306,7 +328,7 @@ std::string compareText(const json& c) {
     s << "\n";
     for (const json& r : sc.at("reasons")) s << "  regression: " << r.get<std::string>() << "\n";
     for (const json& w : sc.at("warnings")) s << "  warning: " << w.get<std::string>() << "\n";
-    for (const json& r : sc.at("regressed_seeds")) {
+    for (const json& r : sc.contains("changed_seeds") ? sc.at("changed_seeds") : sc.at("regressed_seeds")) {
       const json& f = r.at("cause");
       s << "  seed " << r.at("seed") << ": " << r.at("baseline_outcome").get<std::string>() << " -> "
         << r.at("candidate_outcome").get<std::string>();
@@ -315,6 +337,8 @@ std::string compareText(const json& c) {
     }
   }
   for (const json& n : c.at("notes")) s << "note: " << n.get<std::string>() << "\n";
+  for (const json& n : c.value("unchecked_scenarios", json::array()))
+    s << "regression: scenario " << n.get<std::string>() << " is not in the baseline, which cannot vouch for it (--exact)\n";
   s << "verdict: " << c.at("verdict").get<std::string>() << "\n";
   return s.str();
 }
@@ -333,11 +357,18 @@ std::string compareJunit(const json& c) {
     ++failures;
     std::string message, text;
     for (const json& r : sc.at("reasons")) message += (message.empty() ? "" : "; ") + r.get<std::string>();
-    for (const json& r : sc.at("regressed_seeds"))
-      text += "seed " + std::to_string(r.at("seed").get<uint64_t>()) + ": " + r.at("candidate_outcome").get<std::string>() +
-              "\n  " + r.at("rerun").get<std::string>() + "\n";
+    for (const json& r : sc.contains("changed_seeds") ? sc.at("changed_seeds") : sc.at("regressed_seeds"))
+      text += "seed " + std::to_string(r.at("seed").get<uint64_t>()) + ": " + r.at("baseline_outcome").get<std::string>() +
+              " -> " + r.at("candidate_outcome").get<std::string>() + "\n  " + r.at("rerun").get<std::string>() + "\n";
     cases << ">\n      <failure type=\"regression\" message=\"" << xmlEscaped(message) << "\">" << xmlEscaped(text)
           << "</failure>\n    </testcase>\n";
+  }
+  for (const json& n : c.value("unchecked_scenarios", json::array())) {
+    ++tests;
+    ++failures;
+    cases << "    <testcase classname=\"graspsim compare\" name=\"" << xmlEscaped(n.get<std::string>())
+          << "\">\n      <failure type=\"regression\" message=\"not in the baseline, which cannot vouch for it "
+             "(--exact)\"/>\n    </testcase>\n";
   }
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"graspsim compare\" tests=\"" << tests

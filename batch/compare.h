@@ -43,11 +43,15 @@ std::string baselineText(const nlohmann::json& baseline);
 struct CompareOptions {
   double alpha = 0.05;             // significance of the test, in (0, 1)
   std::optional<double> max_drop;  // a drop of the rate beyond this (a fraction) is a regression
+  // Episodes are deterministic, so a gate on few seeds can ask for the same outcome on every one:
+  // any seed whose outcome changed (in either direction), any seed or scenario of the candidate
+  // the baseline has no record of, fails it.
+  bool exact = false;
 };
 
 // compare.json: per scenario the tables, tests, intervals, verdict and the regressed seeds with
-// the command that re-runs each; "verdict" is "pass" or "regression". Throws CompareInputError
-// when the two sides have no scenario in common.
+// the command that re-runs each (with `exact`, also the changed seeds); "verdict" is "pass" or
+// "regression". Throws CompareInputError when the two sides have no scenario in common.
 nlohmann::json compareResults(const ResultSet& baseline, const ResultSet& candidate, const CompareOptions& options);
 
 std::string compareText(const nlohmann::json& comparison);   // what the console shows

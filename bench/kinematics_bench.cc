@@ -117,10 +117,10 @@ void runDlsIk(benchmark::State& state, const RobotModel& model, const ArmVector&
 void BM_DlsIkFromHome(benchmark::State& state) { runDlsIk(state, bundledRobot(), kTarget, kHome); }
 BENCHMARK(BM_DlsIkFromHome)->Unit(benchmark::kMicrosecond);
 
-// The seven-joint fixture arm (tests/fixtures/robots/generic7r): its FK and DLS IK from its home
+// The seven-joint fixture arm (models/generic7r): its FK and DLS IK from its home
 // to a pre-grasp-like pose, beside the six-joint arm's above.
 const sim::Scenario& redundantScenario() {
-  static const sim::Scenario scenario = sim::loadScenario("tests/fixtures/robots/pick_cylinder_generic7r.yaml");
+  static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder_generic7r.yaml");
   return scenario;
 }
 const RobotModel& redundantRobot() {

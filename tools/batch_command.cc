@@ -76,7 +76,7 @@ int compareCommand(const CompareArgs& args) {
   nlohmann::json comparison;
   if (errors.empty()) {
     try {
-      comparison = batch::compareResults(baseline, candidate, {args.alpha, args.max_drop});
+      comparison = batch::compareResults(baseline, candidate, {args.alpha, args.max_drop, args.exact});
     } catch (const batch::CompareInputError& e) {
       errors.push_back(e.what());
     }

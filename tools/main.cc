@@ -9,7 +9,7 @@
 //                  [--resume] [--keep all|failures|none] [--record all|failures|none] [--shard I/N]
 //                  [--junit FILE] [--html FILE]
 //                  [--write-baseline FILE] [--quiet]
-//   graspsim compare BASELINE CANDIDATE [--alpha A] [--max-drop P] [--junit FILE] [--out FILE]
+//   graspsim compare BASELINE CANDIDATE [--alpha A] [--max-drop P] [--exact] [--junit FILE] [--out FILE]
 //   graspsim merge DIR... --out DIR [--allow-missing] [--junit FILE] [--html FILE] [--write-baseline FILE]
 //
 // Exit codes: 0 success (perceive: it ran; plan: all solved; batch: every episode ran; compare:
@@ -427,6 +427,9 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--alpha", compare_args.alpha, "Significance of the test")->capture_default_str();
   compare_cmd->add_option("--max-drop", compare_args.max_drop,
                           "Also a regression: a rate drop beyond this fraction (0.05 = 5 points)");
+  compare_cmd->add_flag("--exact", compare_args.exact,
+                        "Also a regression: any seed whose outcome changed, either way, or that the baseline\n"
+                        "lacks (episodes are deterministic: the gate for a few seeds)");
   compare_cmd->add_option("--junit", compare_args.junit, "Also write JUnit XML: a testcase per scenario");
   compare_cmd->add_option("--out", compare_args.out,
                           "compare.json (default: in CANDIDATE when it is a directory, else here)");

@@ -209,6 +209,50 @@ TEST(CompareTest, DisjointSeedsAreComparedUnpairedAndSlowerEpisodesWarn) {
   EXPECT_NE(t["scenarios"][0]["warnings"][0].get<std::string>().find("+50%"), std::string::npos);
 }
 
+// --exact, the quick gate's: any outcome that changed fails, a fix as much as a regression and
+// one failure for another; so does a seed or scenario the baseline has no record of.
+TEST(CompareTest, ExactFailsOnEveryChangedOutcomeEitherWayAndOnWhatTheBaselineLacks) {
+  const ResultSet base = sideOf("base", 1, "ssssdsssss");
+  CompareOptions exact;
+  exact.exact = true;
+  EXPECT_EQ(compareResults(base, base, exact)["verdict"], "pass");
+  EXPECT_EQ(compareResults(base, base, exact)["scenarios"][0]["changed_seeds"].size(), 0u);
+
+  const ResultSet fixed = sideOf("cand", 1, "ssssssssss");  // seed 5 now succeeds
+  EXPECT_EQ(compareResults(base, fixed, {})["verdict"], "pass");
+  const nlohmann::json c = compareResults(base, fixed, exact);
+  EXPECT_EQ(c["verdict"], "regression");
+  ASSERT_EQ(c["scenarios"][0]["changed_seeds"].size(), 1u);
+  EXPECT_EQ(c["scenarios"][0]["changed_seeds"][0]["seed"], 5);
+  EXPECT_EQ(c["scenarios"][0]["changed_seeds"][0]["baseline_outcome"], "dropped");
+  EXPECT_EQ(c["scenarios"][0]["changed_seeds"][0]["rerun"], "graspsim run /s/pick.yaml --seed 5 --explain");
+  EXPECT_NE(compareText(c).find("seed 5: dropped -> success"), std::string::npos) << compareText(c);
+  EXPECT_NE(compareJunit(c).find("seed 5: dropped -&gt; success"), std::string::npos) << compareJunit(c);
+
+  ResultSet other_failure = base;  // seed 5 fails another way
+  other_failure.records["pick"][5]["outcome"] = "slipped";
+  const nlohmann::json o = compareResults(base, other_failure, exact);
+  EXPECT_EQ(o["verdict"], "regression");
+  EXPECT_EQ(o["scenarios"][0]["paired"]["regressed"], 0);
+  ASSERT_EQ(o["scenarios"][0]["changed_seeds"].size(), 1u);
+  EXPECT_EQ(o["scenarios"][0]["changed_seeds"][0]["candidate_outcome"], "slipped");
+
+  // The baseline's first ten seeds against a candidate that ran one more, and a new scenario.
+  ResultSet more = sideOf("cand", 1, "ssssdssssss");
+  EXPECT_EQ(compareResults(base, more, {})["verdict"], "pass");
+  EXPECT_EQ(compareResults(base, more, exact)["verdict"], "regression");
+  EXPECT_NE(compareResults(base, more, exact)["scenarios"][0]["reasons"].dump().find("1 seeds of the candidate are not in the baseline"),
+            std::string::npos);
+  ResultSet shorter = sideOf("cand", 1, "ssss");  // fewer seeds than the baseline: the quick gate
+  EXPECT_EQ(compareResults(base, shorter, exact)["verdict"], "pass");
+  shorter.records["new_scenario"] = shorter.records["pick"];
+  const nlohmann::json n = compareResults(base, shorter, exact);
+  EXPECT_EQ(n["verdict"], "regression");
+  EXPECT_EQ(n["unchecked_scenarios"], nlohmann::json::array({"new_scenario"}));
+  EXPECT_NE(compareJunit(n).find("name=\"new_scenario\">"), std::string::npos) << compareJunit(n);
+  EXPECT_EQ(compareResults(base, shorter, {})["verdict"], "pass");
+}
+
 class InputsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -394,6 +438,47 @@ TEST_F(InputsTest, BaselineFilesReadBackAndBadOnesAreRefused) {
   std::ofstream(dir_ / "other.json") << "{\"a\": 1}";
   EXPECT_THROW(loadResults((dir_ / "other.json").string()), CompareInputError);
   EXPECT_THROW(loadResults((dir_ / "nothing").string()), CompareInputError);
+}
+
+// The bundled suites: the full one runs every scenario of scenarios/, the quick gate the first
+// ten seeds of each of its entries; every bundled baseline is of the full suite as the tree has
+// it (the same files and seeds), names files that exist from its own folder, and was made by a
+// build of a committed tree.
+TEST(BundledSuitesTest, TheSuiteCoversEveryScenarioAndTheBaselineIsOfThisTree) {
+  const BatchInputs full = loadBatchInputs({"suites/regression.yaml"}, std::nullopt);
+  const BatchInputs quick = loadBatchInputs({"suites/quick.yaml"}, std::nullopt);
+  std::set<std::string> bundled, in_suite;
+  for (const auto& f : fs::directory_iterator("scenarios"))
+    if (f.path().extension() == ".yaml") bundled.insert(fs::canonical(f.path()).string());
+  for (const BatchEntry& e : full.entries) in_suite.insert(fs::canonical(e.file).string());
+  EXPECT_EQ(in_suite, bundled);
+  ASSERT_EQ(quick.entries.size(), full.entries.size());
+  for (std::size_t i = 0; i < full.entries.size(); ++i) {
+    EXPECT_EQ(quick.entries[i].file, full.entries[i].file);
+    const std::vector<uint64_t> first_ten(full.entries[i].seeds.begin(), full.entries[i].seeds.begin() + 10);
+    EXPECT_EQ(quick.entries[i].seeds, first_ten) << quick.entries[i].name;
+  }
+
+  int baselines = 0;
+  for (const auto& f : fs::directory_iterator("suites/baselines")) {
+    ++baselines;
+    const ResultSet b = loadResults(f.path().string());
+    std::ifstream in(f.path());
+    const std::string commit = nlohmann::json::parse(in)["summary"]["provenance"]["git_commit"];
+    EXPECT_EQ(commit.find("dirty"), std::string::npos) << f.path() << ": made by a build of an uncommitted tree";
+    ASSERT_EQ(b.records.size(), full.entries.size()) << f.path();
+    for (const BatchEntry& e : full.entries) {
+      ASSERT_TRUE(b.records.count(e.name)) << f.path() << " lacks " << e.name;
+      EXPECT_TRUE(fs::exists(b.file.at(e.name))) << f.path() << ": " << b.file.at(e.name);
+      EXPECT_EQ(fs::canonical(b.file.at(e.name)), fs::canonical(e.file)) << e.name;
+      EXPECT_EQ(b.sha256.at(e.name), e.sha256) << e.name << ": the scenario changed; regenerate the baseline";
+      EXPECT_EQ(b.inputs_sha256.at(e.name), e.inputs_sha256) << e.name << ": a file it reads changed";
+      std::vector<uint64_t> seeds;
+      for (const auto& [seed, r] : b.records.at(e.name)) seeds.push_back(seed);
+      EXPECT_EQ(seeds, e.seeds) << e.name;
+    }
+  }
+  EXPECT_EQ(baselines, 1);
 }
 
 TEST_F(InputsTest, AScenarioArgumentNeedsSeeds) {

@@ -426,8 +426,8 @@ def models():
     # A URDF is converted; the bundled one has no gripper, so the gripper's names are missing.
     with open(os.path.join(ROOT, "models", "ur5e.urdf")) as f:
         with_model("urdf_without_gripper", f.read(), "has no joint named 'finger_left_joint'")
-    with open(os.path.join(ROOT, "tests", "fixtures", "robots", "ur5e_yframes", "lint", "zero_effort.urdf")) as f:
-        with_model("urdf_lint_error", f.read().replace("package://ur5e_yframes/", "../../../fixtures/robots/ur5e_yframes/"),
+    with open(os.path.join(ROOT, "tests", "fixtures", "lint", "zero_effort.urdf")) as f:
+        with_model("urdf_lint_error", f.read().replace("package://ur5e_yframes/", "../../../../models/ur5e_yframes/"),
                    ":60: error: joint 'joint_4' has a zero or missing effort")
     put(p + "names_missing.yaml",
         base.replace("  home: [0, -1.5708, 1.5708, -1.5708, -1.5708, 0]   # rad, shoulder_pan .. wrist_3",

@@ -1,4 +1,4 @@
-// A seven-joint arm (tests/fixtures/robots/generic7r) through the planner's kinematics: the chain
+// A seven-joint arm (models/generic7r) through the planner's kinematics: the chain
 // read from MuJoCo, its Jacobian, and numeric IK with the redundancy resolved towards the seed.
 #include <gtest/gtest.h>
 
@@ -55,10 +55,10 @@ TEST(RedundantArmTest, TheSevenJointChainMatchesMujoco) {
   EXPECT_LT(worst_jacobian, 1e-9);
 }
 
-// The same arm as URDF (make_robots.py writes both): seven revolute joints read, the same flange.
+// The same arm as URDF (tools/make_robots.py writes both): seven revolute joints read, the same flange.
 TEST(RedundantArmTest, TheUrdfOfTheArmHasTheSameKinematics) {
   const RobotModel mjcf = RobotModel::fromMujoco(*graspsim::testing::sceneOf(scenario7()));
-  RobotModel urdf = RobotModel::fromUrdf(graspsim::testing::fixturePath("generic7r/generic7r.urdf"), "base", "hand",
+  RobotModel urdf = RobotModel::fromUrdf(graspsim::testing::modelPath("generic7r/generic7r.urdf"), "base", "hand",
                                          "tool0");
   ASSERT_EQ(urdf.dof(), 7);
   urdf.X_WB = mjcf.X_WB;  // URDF has no world

@@ -153,7 +153,7 @@ TEST_F(RobotFileTest, BrokenXmlACycleAndAUrdfAreErrorsNamingTheFile) {
 // on the named fingers, the bundled pads' contact on the named pad geoms, a note per default.
 // One with lint errors is refused with them, at their lines.
 TEST_F(RobotFileTest, AUrdfIsConvertedAndOneWithLintErrorsIsRefused) {
-  const Scenario s = loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  const Scenario s = loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
   const RobotFile f = prepareRobotFile(s.robot);
   EXPECT_NE(f.xml.find("<motor name=\"joint_1\" joint=\"joint_1\" ctrllimited=\"true\" ctrlrange=\"-150 150\"/>"),
             std::string::npos)
@@ -170,7 +170,8 @@ TEST_F(RobotFileTest, AUrdfIsConvertedAndOneWithLintErrorsIsRefused) {
   EXPECT_EQ(m->geom_priority[scene->ids().pad_right_geom], 1);
 
   RobotSpec bad;
-  bad.model = graspsim::testing::fixturePath("ur5e_yframes/lint/zero_effort.urdf");
+  bad.model = graspsim::testing::lintTrapPath("zero_effort.urdf");
+  bad.packages = graspsim::testing::lintTrapPackages();
   try {
     prepareRobotFile(bad);
     FAIL();
@@ -190,7 +191,7 @@ TEST_F(RobotFileTest, IncludesMeshPathsKeyframesAndBodyFramesArePrepared) {
   EXPECT_EQ(f.xml.find("<include"), std::string::npos);
   EXPECT_EQ(f.xml.find("<keyframe"), std::string::npos);
   EXPECT_EQ(f.xml.find("meshdir"), std::string::npos);
-  EXPECT_NE(f.xml.find("file=\"" + graspsim::testing::fixturePath("ur5e_yframes/meshes/wrist_1.obj") + "\""),
+  EXPECT_NE(f.xml.find("file=\"" + graspsim::testing::modelPath("ur5e_yframes/meshes/wrist_1.obj") + "\""),
             std::string::npos);
   EXPECT_NE(f.xml.find("hand_motor"), std::string::npos);  // from hand.xml
   EXPECT_EQ(f.tcp_site, "graspsim_tcp");
@@ -246,7 +247,7 @@ std::string asCollada(const TriangleMesh& m) {
 }
 
 TEST_F(RobotFileTest, MeshFormatsMuJoCoCannotReadAreGivenInline) {
-  const fs::path fixture = graspsim::testing::fixturePath("ur5e_yframes");
+  const fs::path fixture = graspsim::testing::modelPath("ur5e_yframes");
   const fs::path copy = dir_ / "ur5e_yframes";
   fs::copy(fixture, copy, fs::copy_options::recursive);
   const TriangleMesh wrist = readMesh((copy / "meshes/wrist_1.obj").string(), MeshAxes::kAsWritten);
@@ -288,7 +289,7 @@ TEST_F(RobotFileTest, MeshFormatsMuJoCoCannotReadAreGivenInline) {
     EXPECT_NEAR(bound(*after, geom), bound(*before, geom), 1e-5);
   }
 
-  const Scenario urdf_original = loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  const Scenario urdf_original = loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
   Scenario urdf = urdf_original;
   urdf.robot.model = (copy / "ur5e_yframes.urdf").string();
   urdf.robot.packages["ur5e_yframes"] = copy.string();
@@ -303,7 +304,7 @@ TEST_F(RobotFileTest, MeshFormatsMuJoCoCannotReadAreGivenInline) {
 // A URDF's <visual> geometry is what the camera draws (group 1, touching nothing, massless);
 // its <collision> geometry collides unseen (group 3) where the link has a visual.
 TEST_F(RobotFileTest, UrdfVisualsAreDrawnAndItsCollisionsCollideUnseen) {
-  const Scenario urdf = loadScenario(graspsim::testing::fixturePath("pick_cylinder_ur5e_urdf.yaml"));
+  const Scenario urdf = loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
   const auto scene = Scene::compile(sample(urdf, 1));
   const mjModel* m = scene->model();
   int visuals = 0, hidden = 0;
@@ -331,7 +332,7 @@ TEST_F(RobotFileTest, UrdfVisualsAreDrawnAndItsCollisionsCollideUnseen) {
 // A mesh assimp cannot read is an error at the model's line, naming the file.
 TEST_F(RobotFileTest, AnUnreadableForeignMeshNamesTheModelLineAndTheFile) {
   const fs::path copy = dir_ / "ur5e_yframes";
-  fs::copy(graspsim::testing::fixturePath("ur5e_yframes"), copy, fs::copy_options::recursive);
+  fs::copy(graspsim::testing::modelPath("ur5e_yframes"), copy, fs::copy_options::recursive);
   write("ur5e_yframes/meshes/wrist_1.glb", "not a glTF file");
   std::ifstream in(copy / "ur5e_yframes.xml");
   std::stringstream text;
@@ -365,7 +366,7 @@ TEST_F(RobotFileTest, ServosAreUsedAsMotorsAndMissingArmatureIsSetWithNotes) {
   EXPECT_EQ(scene->armTorqueLimits(), (ArmVector(6) << 150, 150, 150, 28, 28, 28).finished());
   int servo_notes = 0, armature_notes = 0, finger_notes = 0;
   for (const std::string& n : scene->notes()) {
-    // Each at the line of the key that names the part: joints 10, actuators 11, fingers 17.
+    // Each at the line of the key that names the part: joints 11, actuators 12, fingers 18.
     const auto at = [&](const char* text, const char* line) {
       const bool found = n.find(text) != std::string::npos;
       if (found) {
@@ -373,9 +374,9 @@ TEST_F(RobotFileTest, ServosAreUsedAsMotorsAndMissingArmatureIsSetWithNotes) {
       }
       return found;
     };
-    servo_notes += at("is a servo; graspsim drives the arm with torques", "11:");
-    armature_notes += at("joint 'joint_6' has no armature; set to 0.1 kg m^2", "10:");
-    finger_notes += at("its limit is made stiff", "17:");
+    servo_notes += at("is a servo; graspsim drives the arm with torques", "12:");
+    armature_notes += at("joint 'joint_6' has no armature; set to 0.1 kg m^2", "11:");
+    finger_notes += at("its limit is made stiff", "18:");
   }
   EXPECT_EQ(servo_notes, 6);
   EXPECT_EQ(armature_notes, 1);
@@ -391,7 +392,7 @@ TEST_F(RobotFileTest, ServosAreUsedAsMotorsAndMissingArmatureIsSetWithNotes) {
 // Every missing name at once, each at the YAML place of its key, or at the robot section for
 // a default (the bundled name) that the model does not have.
 TEST_F(RobotFileTest, EveryMissingNameIsListedAtItsYamlLine) {
-  const std::string model = graspsim::testing::fixturePath("ur5e_yframes/ur5e_yframes.xml");
+  const std::string model = graspsim::testing::modelPath("ur5e_yframes/ur5e_yframes.xml");
   const std::string path = scenarioWithRobot(
       "robot:\n"
       "  model: " + model + "\n"
@@ -451,7 +452,7 @@ TEST_F(RobotFileTest, WrongKindsOfJointsAndActuatorsAreErrors) {
 // The arm's joint count is robot.names.joints': the actuators and the home follow it, and a
 // seven-joint arm compiles with all seven driven.
 TEST_F(RobotFileTest, TheArmHasAsManyJointsAsItsNamesList) {
-  const std::string seven = GRASPSIM_SOURCE_DIR "/tests/fixtures/robots/generic7r/generic7r.xml";
+  const std::string seven = GRASPSIM_SOURCE_DIR "/models/generic7r/generic7r.xml";
   const std::string names =
       "    tcp: tool_tip\n"
       "    flange: flange_site\n"

@@ -23,23 +23,25 @@ std::string allOf(const LintReport& r) {
 TEST(RobotLintTest, TheBundledModelsAndTheFixturesAreClean) {
   for (const std::string& path : {std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e.urdf",
                                   std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml",
-                                  graspsim::testing::fixturePath("ur5e_yframes/ur5e_yframes.urdf"),
-                                  graspsim::testing::fixturePath("generic6r/generic6r.xml")}) {
+                                  graspsim::testing::modelPath("ur5e_yframes/ur5e_yframes.urdf"),
+                                  graspsim::testing::modelPath("generic6r/generic6r.xml")}) {
     const LintReport r = lintRobotFile(path);
     EXPECT_TRUE(r.readable) << path;
     EXPECT_TRUE(r.findings.empty()) << path << "\n" << allOf(r);
   }
-  const LintReport mjcf = lintRobotFile(graspsim::testing::fixturePath("ur5e_yframes/ur5e_yframes.xml"));
+  const LintReport mjcf = lintRobotFile(graspsim::testing::modelPath("ur5e_yframes/ur5e_yframes.xml"));
   EXPECT_EQ(mjcf.kind, "MJCF");
   EXPECT_EQ(mjcf.errors(), 0) << allOf(mjcf);
   ASSERT_EQ(mjcf.findings.size(), 1u) << allOf(mjcf);
   EXPECT_NE(mjcf.findings[0].str().find("ur5e_yframes.xml:91: note: the model's <keyframe>"), std::string::npos);
 }
 
-// Each variant of the fixture URDF (make_robots.py) holds one trap: its message at its line,
-// with its severity, and nothing else at that severity.
+// Each variant of the bundled URDF-frames UR5e (tools/make_robots.py) holds one trap: its message
+// at its line, with its severity, and nothing else at that severity.
 TEST(RobotLintTest, EachTrapGivesItsMessageAtItsLine) {
-  const std::string dir = graspsim::testing::fixturePath("ur5e_yframes/lint/");
+  const std::string dir = graspsim::testing::lintTrapPath("");
+  LintOptions options;
+  options.packages = graspsim::testing::lintTrapPackages();
   std::ifstream tsv(dir + "expected.tsv");
   int cases = 0;
   for (std::string row; std::getline(tsv, row);) {
@@ -50,7 +52,7 @@ TEST(RobotLintTest, EachTrapGivesItsMessageAtItsLine) {
     std::getline(fields, line, '\t');
     std::getline(fields, severity, '\t');
     std::getline(fields, fragment);
-    const LintReport r = lintRobotFile(dir + file);
+    const LintReport r = lintRobotFile(dir + file, options);
     ASSERT_TRUE(r.readable) << file;
     const std::string expected = dir + file + ":" + line + ": " + severity + ": ";
     bool found = false;

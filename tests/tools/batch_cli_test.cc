@@ -403,21 +403,26 @@ TEST_F(BatchCliTest, ShardsMergeIntoTheWholeBatchAndCompareCatchesARegression) {
   EXPECT_NE(bad.output.find("nothing: error: no such file or directory"), std::string::npos) << bad.output;
 }
 
-// The project's own regression gate, short: 10 seeds of each scenario of the bundled suite
-// against the same seeds of the bundled baseline.
-TEST_F(BatchCliTest, TheRegressionSuiteOnTenSeedsPassesAgainstTheBundledBaseline) {
-  const fs::path out = dir_ / "regression";
-  const CliRun ran = runCli("batch suites/regression.yaml --seeds 1-10 --workers 2 --quiet --out " + out.string());
+// The project's own quick gate (suites/quick.yaml): 10 seeds of each entry of the bundled suite,
+// every outcome the same as the bundled baseline's on those seeds (--exact).
+TEST_F(BatchCliTest, TheQuickGatePassesAgainstTheBundledBaseline) {
+  const fs::path out = dir_ / "quick";
+  const CliRun ran = runCli("batch suites/quick.yaml --workers 2 --quiet --keep none --out " + out.string());
   ASSERT_EQ(ran.exit_code, 0) << ran.output;
-  EXPECT_EQ(records(out).size(), 30u);
-  const CliRun compared = runCli("compare suites/baselines/regression.json " + out.string());
+  std::size_t entries = 0;  // one "- {scenario: ...}" line each (tests/batch checks them)
+  std::istringstream suite(readFile("suites/quick.yaml"));
+  for (std::string line; std::getline(suite, line);) entries += line.rfind("- {scenario: ", 0) == 0;
+  ASSERT_GE(entries, 17u);
+  EXPECT_EQ(records(out).size(), 10 * entries);
+  const CliRun compared = runCli("compare suites/baselines/regression.json " + out.string() + " --exact");
   EXPECT_EQ(compared.exit_code, 0) << compared.output;
   std::ifstream in(out / "compare.json");
   const json c = json::parse(in);
-  ASSERT_EQ(c["scenarios"].size(), 3u);
+  EXPECT_EQ(c["exact"], true);
+  ASSERT_EQ(c["scenarios"].size(), entries);
   for (const json& s : c["scenarios"]) {
     EXPECT_EQ(s["seeds_compared"], 10) << s.dump();
-    EXPECT_EQ(s["regression"], false) << s.dump();
+    EXPECT_EQ(s["changed_seeds"].size(), 0u) << s.dump();
   }
 }
 

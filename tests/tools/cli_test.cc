@@ -156,23 +156,25 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
 
 // lint: exit 0 with warnings only, 1 with errors, 2 for a file that is not a robot description.
 TEST_F(CliTest, LintExitCodes) {
-  const std::string lint_dir = std::string(GRASPSIM_SOURCE_DIR) + "/tests/fixtures/robots/ur5e_yframes/";
-  CliRun r = runCli("lint " + lint_dir + "ur5e_yframes.urdf");
+  const std::string model_dir = std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_yframes/";
+  const std::string lint_dir = std::string(GRASPSIM_SOURCE_DIR) + "/tests/fixtures/lint/";
+  const std::string packages = " --package ur5e_yframes=" + model_dir;
+  CliRun r = runCli("lint " + model_dir + "ur5e_yframes.urdf");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("URDF, 0 errors, 0 warnings"), std::string::npos) << r.output;
-  r = runCli("lint " + lint_dir + "lint/mimic.urdf");
+  r = runCli("lint " + lint_dir + "mimic.urdf" + packages);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("URDF, 0 errors, 1 warning"), std::string::npos) << r.output;
-  r = runCli("lint " + lint_dir + "lint/zero_effort.urdf");
+  r = runCli("lint " + lint_dir + "zero_effort.urdf" + packages);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("zero_effort.urdf:60: error: joint 'joint_4' has a zero or missing effort"), std::string::npos)
       << r.output;
-  r = runCli("lint " + lint_dir + "lint/missing_mesh.urdf --package ur5e_yframes=/nowhere");
+  r = runCli("lint " + lint_dir + "missing_mesh.urdf --package ur5e_yframes=/nowhere");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("(looked for /nowhere/meshes/"), std::string::npos) << r.output;
   EXPECT_EQ(runCli("lint " + dir_.string()).exit_code, 2);
   EXPECT_EQ(runCli("lint scenarios/pick_cylinder.yaml").exit_code, 2);
-  EXPECT_EQ(runCli("lint " + lint_dir + "ur5e_yframes.urdf --package nonsense").exit_code, 2);
+  EXPECT_EQ(runCli("lint " + model_dir + "ur5e_yframes.urdf --package nonsense").exit_code, 2);
 }
 
 // run --record, then replay: the recording verifies bit for bit and renders; a damaged or
