@@ -3,7 +3,7 @@
 # baseline. Episodes are deterministic, so any changed outcome fails it:
 #   graspsim batch suites/quick.yaml --out out/quick
 #   graspsim compare suites/baselines/regression.json out/quick --exact
-# About 45 s at 2 workers on 2 cores. Paths are relative to this file.
+# About 30 s at 2 workers on 2 cores. Paths are relative to this file.
 - {scenario: ../scenarios/pick_cylinder.yaml, seeds: 1-10}
 - {scenario: ../scenarios/pick_place_cylinder.yaml, seeds: 1-10}
 - {scenario: ../scenarios/clutter.yaml, seeds: 1-10}

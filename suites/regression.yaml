@@ -1,8 +1,8 @@
 # The project's grasp-success benchmark: every bundled scenario. `graspsim batch
-# suites/regression.yaml` runs it (about 6 minutes at 2 workers on 2 cores) and `graspsim compare
+# suites/regression.yaml` runs it (about 3 minutes at 2 workers on 2 cores) and `graspsim compare
 # suites/baselines/regression.json DIR` says whether a change made grasping worse. The quick gate
 # is suites/quick.yaml: the first 10 seeds of each entry. Paths are relative to this file.
-# Regenerate the baseline with the command in bench/RESULTS.md ("Regression suite and baseline");
+# Regenerate the baseline with the command in bench/RESULTS.md ("Regression suite, compare and shards");
 # a scenario added to scenarios/ is added here and to quick.yaml (a test checks both).
 
 # Upright cylinders seen from the front, the bundled arm: the first three entries, kept as they
