@@ -52,6 +52,9 @@ endif()
 # Where the program finds models/ and scenarios/ when no absolute path is given.
 set(GRASPSIM_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
+add_subdirectory(common)
+add_subdirectory(scenario)
+add_subdirectory(robot_files)
 add_subdirectory(perception)
 add_subdirectory(sim)
 add_subdirectory(planner)

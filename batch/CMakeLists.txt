@@ -16,5 +16,6 @@ target_include_directories(graspsim_batch PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE $
 target_compile_options(graspsim_batch PRIVATE ${GRASPSIM_WARNINGS})
 target_compile_definitions(graspsim_batch PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(graspsim_batch
-  PUBLIC graspsim_sim nlohmann_json::nlohmann_json
+  PUBLIC graspsim_scenario graspsim_common nlohmann_json::nlohmann_json
+  PRIVATE graspsim_robot_files
   PRIVATE yaml-cpp mujoco::mujoco)

@@ -12,10 +12,10 @@
 #include <sstream>
 
 #include "batch/seed_set.h"
-#include "sim/robot_file.h"
-#include "sim/scene.h"
-#include "sim/sha256.h"
-#include "sim/yaml_diagnostics.h"
+#include "common/sha256.h"
+#include "common/yaml_diagnostics.h"
+#include "robot_files/robot_file.h"
+#include "scenario/perception_checks.h"
 
 namespace graspsim::batch {
 namespace {
@@ -48,9 +48,9 @@ struct Collector {
     auto it = by_file.find(file);
     if (it == by_file.end()) {
       try {
-        const sim::Scenario scenario = sim::loadScenario(file);
+        const scenario::Scenario scenario = scenario::loadScenario(file);
         if (perceives) {
-          const std::vector<std::string> hazards = sim::targetPerceptionErrors(scenario);
+          const std::vector<std::string> hazards = scenario::targetPerceptionErrors(scenario);
           if (!hazards.empty()) {
             errors.insert(errors.end(), hazards.begin(), hazards.end());
             return;
@@ -60,13 +60,13 @@ struct Collector {
         BatchEntry e;
         e.name = scenario.name;
         e.file = file;
-        e.sha256 = sim::sha256OfFile(file);
+        e.sha256 = common::sha256OfFile(file);
         e.inputs_sha256 = inputsSha256(file, scenario);
         it = by_file.emplace(file, std::move(e)).first;
-      } catch (const sim::ScenarioError& err) {
+      } catch (const scenario::ScenarioError& err) {
         errors.insert(errors.end(), err.errors().begin(), err.errors().end());
         return;
-      } catch (const std::runtime_error& err) {  // the robot model (sim::SceneError) or a file it names
+      } catch (const std::runtime_error& err) {  // the robot model (robot_files::RobotFileError) or a file it names
         std::istringstream lines(err.what());
         for (std::string line; std::getline(lines, line);) errors.push_back(line);
         return;
@@ -127,13 +127,13 @@ struct Collector {
 
 }  // namespace
 
-std::string inputsSha256(const std::string& scenario_file, const sim::Scenario& scenario) {
-  std::string hashes = sim::sha256OfFile(scenario_file) + "\n";
-  for (const std::string& f : sim::prepareRobotFile(scenario.robot).files) hashes += sim::sha256OfFile(f) + "\n";
-  for (const sim::ObjectSpec& o : scenario.objects) {
-    for (const std::string& f : o.mesh_files) hashes += sim::sha256OfFile(f) + "\n";
+std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario) {
+  std::string hashes = common::sha256OfFile(scenario_file) + "\n";
+  for (const std::string& f : robot_files::prepareRobotFile(scenario.robot).files) hashes += common::sha256OfFile(f) + "\n";
+  for (const scenario::ObjectSpec& o : scenario.objects) {
+    for (const std::string& f : o.mesh_files) hashes += common::sha256OfFile(f) + "\n";
   }
-  return sim::sha256Of(hashes);
+  return common::sha256Of(hashes);
 }
 
 BatchInputError::BatchInputError(std::vector<std::string> errors)
@@ -165,7 +165,7 @@ BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     YAML::Node root;
     try {
-      root = sim::yaml::loadOneDocument(text);
+      root = common::yaml::loadOneDocument(text);
     } catch (const YAML::Exception& e) {
       c.errors.push_back(where(arg, e.mark) + ": error: " + e.msg);
       continue;

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::batch {
 
@@ -29,10 +29,10 @@ struct BatchEntry {
 };
 
 // The sha256 of the sha256s of the scenario file, then of each file of its robot model
-// (sim::RobotFile::files) and of each object's mesh files, in that order: only the bytes count,
-// not where the files are, so a moved checkout keeps its identity. Throws sim::SceneError for a
+// (robot_files::RobotFile::files) and of each object's mesh files, in that order: only the bytes count,
+// not where the files are, so a moved checkout keeps its identity. Throws robot_files::RobotFileError for a
 // robot model that cannot be prepared, std::runtime_error for a file that cannot be read.
-std::string inputsSha256(const std::string& scenario_file, const sim::Scenario& scenario);
+std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario);
 
 // Every error of every file, each "file:line:column: error: ...", and the notes (merged seeds).
 class BatchInputError : public std::runtime_error {
@@ -54,7 +54,7 @@ struct BatchInputs {
 // own, and `seeds`, when given, keeps of each only the seeds it also lists (a short run of a
 // suite: --seeds 1-10). The same scenario file named twice runs the union of its seeds (with a note); two files
 // with the same scenario name are an error. When the episodes perceive (not --oracle), every
-// scenario's target must be perceivable (sim::targetPerceptionErrors). Throws BatchInputError
+// scenario's target must be perceivable (scenario::targetPerceptionErrors). Throws BatchInputError
 // with all errors.
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds,
                             bool perceives = true);

@@ -22,7 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/episode.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 100;
   const std::string scenario = argc > 2 ? argv[2] : "scenarios/pick_cylinder.yaml";
   const int rounds = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
-  const graspsim::sim::Scenario sc = graspsim::sim::loadScenario(scenario);
+  const graspsim::scenario::Scenario sc = graspsim::scenario::loadScenario(scenario);
   graspsim::runner::keepFreedMemory();  // as the batch's workers do
   std::vector<double> overhead, machinery, speedup;
   std::printf("%d episodes of %s, %d rounds\n", n, scenario.c_str(), rounds);

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
 #include "runner/episode.h"
 #include "runner/episode.h"
+#include "scenario/scenario.h"
 
 namespace {
 
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, Tally>> stage_tallies;
   for (const std::string& file : files) {
     try {
-      const sim::Scenario s = sim::loadScenario(file);
+      const scenario::Scenario s = scenario::loadScenario(file);
       Tally perceived, oracle;
       for (uint64_t seed = 1; seed <= static_cast<uint64_t>(n); ++seed) {
         perceived.add(runner::runEpisode(s, seed, {.capture = false}));

@@ -15,7 +15,7 @@
 #include "planner/robot_model.h"
 #include "planner/time_parameterization.h"
 #include "planner/ur_ik.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/scene.h"
 
 namespace graspsim::planner {
@@ -26,9 +26,9 @@ const ArmVector kHome = (ArmVector(6) << 0, -1.5708, 1.5708, -1.5708, -1.5708, 0
 const ArmVector kTarget = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
 
 std::shared_ptr<const sim::Scene> bundledScene() {
-  static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
+  static const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   static const std::shared_ptr<const sim::Scene> scene =
-      sim::Scene::compile(sim::sample(scenario, 1));
+      sim::Scene::compile(scenario::sample(scenario, 1));
   return scene;
 }
 
@@ -119,12 +119,12 @@ BENCHMARK(BM_DlsIkFromHome)->Unit(benchmark::kMicrosecond);
 
 // The seven-joint fixture arm (models/generic7r): its FK and DLS IK from its home
 // to a pre-grasp-like pose, beside the six-joint arm's above.
-const sim::Scenario& redundantScenario() {
-  static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder_generic7r.yaml");
+const scenario::Scenario& redundantScenario() {
+  static const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_cylinder_generic7r.yaml");
   return scenario;
 }
 const RobotModel& redundantRobot() {
-  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(sim::sample(redundantScenario(), 1)));
+  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(scenario::sample(redundantScenario(), 1)));
   return model;
 }
 const ArmVector kTarget7 = (ArmVector(7) << -0.4, -0.5, -2.6, -2.1, -0.5, -0.8, -2.5).finished();
@@ -150,7 +150,7 @@ Eigen::Isometry3d liftGoal() {
 
 void BM_CartesianLift15cm(benchmark::State& state) {
   const CartesianPlanner planner(bundledRobot());
-  const sim::SceneInstance& truth = bundledScene()->instance();
+  const scenario::SceneInstance& truth = bundledScene()->instance();
   const CollisionChecker checker(PlanningScene(*truth.scenario, truth.objects, 0.0));
   CartesianPathOptions options;
   if (state.range(0) == 1) options.checker = &checker;

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "runner/episode.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       {"MuJoCo default solref/solimp, condim 4", R"(<geom condim="4" friction="1.0 0.01 0.001")"},
       {"MuJoCo default solref/solimp, condim 3", R"(<geom condim="3" friction="1.0 0.01 0.001")"},
   };
-  const sim::Scenario base = sim::loadScenario("scenarios/pick_cylinder.yaml");
+  const scenario::Scenario base = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   const fs::path dir = fs::temp_directory_path() / "graspsim_pad_study";
   fs::create_directories(dir);
   std::printf("%-50s %8s %14s %14s %14s\n", "pads", "success", "median slip", "max slip", "hold slip max");
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     text.replace(text.find(tuned), tuned.size(), v.pad_geom);
     const fs::path file = dir / "gripper.xml";
     std::ofstream(file) << text;
-    sim::Scenario sc = base;
+    scenario::Scenario sc = base;
     sc.robot.model = file.string();
     int ok = 0;
     std::vector<double> slips;
@@ -84,12 +84,12 @@ int main(int argc, char** argv) {
   std::printf("\nfriction sweep, %d seeds each: mu, F per finger, 2 mu F / m g, outcomes, median slip\n", seeds);
   for (const double force : {5.0, 10.0, 20.0}) {
     for (const double mu : {0.05, 0.1, 0.2, 0.4, 1.0}) {
-      sim::Scenario sc = base;
-      sim::ObjectSpec& can = sc.objects[0];
-      can.radius = sim::Distribution::fixed(0.03);
-      can.height = sim::Distribution::fixed(0.12);
-      can.mass = sim::Distribution::fixed(kMass);
-      can.friction = sim::Distribution::fixed(mu);
+      scenario::Scenario sc = base;
+      scenario::ObjectSpec& can = sc.objects[0];
+      can.radius = common::Distribution::fixed(0.03);
+      can.height = common::Distribution::fixed(0.12);
+      can.mass = common::Distribution::fixed(kMass);
+      can.friction = common::Distribution::fixed(mu);
       sc.gripper.grip_force = force;
       std::map<std::string, int> outcomes;
       std::vector<double> slips;

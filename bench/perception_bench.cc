@@ -7,8 +7,8 @@
 
 #include "perception/pcd_io.h"
 #include "perception/pipeline.h"
-#include "sim/scenario.h"
 #include "runner/perceived_world.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::perception {
 namespace {
@@ -60,7 +60,7 @@ BENCHMARK(BM_PipelineMug)->Unit(benchmark::kMillisecond);
 // frame, with the crop box and viewpoint of `graspsim perceive`. Rendering is not timed.
 void BM_PipelineThreeCylindersRendered(benchmark::State& state) {
   static const runner::PerceiveRun run =
-      runner::perceiveScenario(sim::loadScenario("scenarios/three_cylinders.yaml"), 1);
+      runner::perceiveScenario(scenario::loadScenario("scenarios/three_cylinders.yaml"), 1);
   benchmarkPipeline(state, run.cloud, run.options);
 }
 BENCHMARK(BM_PipelineThreeCylindersRendered)->Unit(benchmark::kMillisecond);

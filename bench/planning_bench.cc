@@ -9,15 +9,15 @@
 
 #include "planner/collision_checker.h"
 #include "planner/planning_scene.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/scene.h"
 
 namespace {
 
 using namespace graspsim;
 
-const sim::Scenario& scenario() {
-  static const sim::Scenario s = sim::loadScenario("scenarios/pick_cylinder.yaml");
+const scenario::Scenario& scenario() {
+  static const scenario::Scenario s = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   return s;
 }
 
@@ -43,7 +43,7 @@ void checkAll(benchmark::State& state, const planner::CollisionChecker& checker)
 
 // The planning scene as the planner builds it: padded objects, the table solid to the floor.
 void BM_CollisionCheck_PlanningScene(benchmark::State& state) {
-  const sim::SceneInstance inst = sim::sample(scenario(), 1);
+  const scenario::SceneInstance inst = scenario::sample(scenario(), 1);
   const planner::CollisionChecker checker(planner::PlanningScene(scenario(), inst.objects));
   state.counters["pairs"] = checker.pairCount();
   checkAll(state, checker);
@@ -54,7 +54,7 @@ BENCHMARK(BM_CollisionCheck_PlanningScene);
 // leave, then a scan of the contacts for one that involves the robot. What the checker did
 // before it listed its pairs itself.
 void BM_CollisionCheck_MjCollisionBaseline(benchmark::State& state) {
-  const sim::SceneInstance inst = sim::sample(scenario(), 1);
+  const scenario::SceneInstance inst = scenario::sample(scenario(), 1);
   const planner::PlanningScene planning(scenario(), inst.objects);
   const sim::Scene& scene = planning.model();
   sim::World world(planning.modelPtr());

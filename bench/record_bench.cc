@@ -18,7 +18,7 @@
 #include "record/replay.h"
 #include "record/verify.h"
 #include "runner/episode.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace {
 
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
               "recording per sim second | verify identical | replay frames/s (640x480, H.264; shadow map 2048 / 1024 / none) |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const std::string& file : files) {
-    const sim::Scenario sc = sim::loadScenario(file);
+    const scenario::Scenario sc = scenario::loadScenario(file);
     std::vector<double> plain, recorded, ratio, bytes_per_s;
     int identical = 0;
     std::vector<double> fps_by_shadow;  // shadow maps of 2048, 1024 (the default), none

@@ -6,13 +6,18 @@
 
 #include <memory>
 
+#include "scenario/sample.h"
+#include "scenario/scenario.h"
 #include "sim/camera.h"
 #include "sim/controller.h"
-#include "sim/scenario.h"
 
 namespace {
 
 using namespace graspsim::sim;
+using graspsim::scenario::Scenario;
+using graspsim::scenario::SceneInstance;
+using graspsim::scenario::sample;
+using graspsim::scenario::loadScenario;
 
 // The bundled scenario, seed 1: the arm at home holding still, the can on the table.
 std::shared_ptr<const Scene> pickScene() {

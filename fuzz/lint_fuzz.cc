@@ -10,7 +10,7 @@
 #include <string>
 
 #include "fuzz/fuzz_common.h"
-#include "sim/robot_lint.h"
+#include "robot_files/robot_lint.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path =
@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    graspsim::sim::lintRobotFile(path);  // every problem is a finding; nothing may throw
+    graspsim::robot_files::lintRobotFile(path);  // every problem is a finding; nothing may throw
   } catch (const std::exception& e) {
     graspsim::fuzz::unexpected(e);
   }

@@ -5,12 +5,12 @@
 #include <string>
 
 #include "fuzz/fuzz_common.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    graspsim::sim::parseScenario(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
-  } catch (const graspsim::sim::ScenarioError&) {
+    graspsim::scenario::parseScenario(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
+  } catch (const graspsim::scenario::ScenarioError&) {
   } catch (const std::exception& e) {
     graspsim::fuzz::unexpected(e);
   }

@@ -13,8 +13,8 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include "common/seeds.h"
 #include "planner/valid_ik.h"
-#include "sim/seeds.h"
 
 #include <chrono>
 #include <cmath>
@@ -43,7 +43,7 @@ namespace {
 
 // A distinct, reproducible 32-bit seed per (query seed, generator).
 uint32_t streamSeed(uint64_t seed, uint64_t generator) {
-  const uint64_t x = sim::deriveSeed(seed, sim::SeedStream::kOmplGenerator, generator);
+  const uint64_t x = common::deriveSeed(seed, common::SeedStream::kOmplGenerator, generator);
   return static_cast<uint32_t>(x) | 1u;  // OMPL treats seed 0 as "not set"
 }
 

@@ -30,12 +30,12 @@ bool AllowedCollisions::allowed(int body_a, int body_b) const {
   return pairs_.count(ordered(body_a, body_b)) > 0;
 }
 
-PlanningScene::PlanningScene(const sim::Scenario& scenario, std::vector<sim::ObjectInstance> objects,
+PlanningScene::PlanningScene(const scenario::Scenario& scenario, std::vector<scenario::ObjectInstance> objects,
                              double padding)
     : padding_(padding) {
-  sim::SceneInstance inst;
+  scenario::SceneInstance inst;
   inst.scenario = &scenario;
-  for (sim::ObjectInstance& o : objects) {
+  for (scenario::ObjectInstance& o : objects) {
     o.radius += padding;
     o.size += Eigen::Vector3d::Constant(2 * padding);
     o.height += 2 * padding;

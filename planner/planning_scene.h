@@ -80,7 +80,7 @@ class PlanningScene {
   // `objects` are what the planner knows (shape, size, pose; mass and friction are ignored);
   // sizes grow by `padding` (m) on every side. The table is solid from its top to the floor,
   // and every object is welded to the world in the model (poses are overridden per check).
-  PlanningScene(const sim::Scenario& scenario, std::vector<sim::ObjectInstance> objects,
+  PlanningScene(const scenario::Scenario& scenario, std::vector<scenario::ObjectInstance> objects,
                 double padding = 0.01);
 
   const sim::Scene& model() const { return *model_; }

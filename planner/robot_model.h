@@ -15,8 +15,8 @@
 namespace graspsim::planner {
 
 using sim::ArmVector;
-using sim::kMaxArmDof;
-using sim::kMinArmDof;
+using scenario::kMaxArmDof;
+using scenario::kMinArmDof;
 
 class RobotModelError : public std::runtime_error {
  public:

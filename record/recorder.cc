@@ -3,7 +3,7 @@
 #include <ctime>
 #include <filesystem>
 
-#include "sim/sha256.h"
+#include "common/sha256.h"
 
 namespace graspsim::record {
 
@@ -49,10 +49,10 @@ std::string utcNow() {
 std::string modelSha256(const mjModel* m) {
   std::string bytes(static_cast<std::size_t>(mj_sizeModel(m)), '\0');
   mj_saveModel(m, nullptr, bytes.data(), static_cast<int>(bytes.size()));
-  return sim::sha256Of(bytes);
+  return common::sha256Of(bytes);
 }
 
-nlohmann::json recordingHeader(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
+nlohmann::json recordingHeader(const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
                                const sim::World& world, int stride) {
   const mjModel* m = world.model();
   const sim::SceneIds& ids = world.scene().ids();
@@ -63,8 +63,8 @@ nlohmann::json recordingHeader(const sim::Scenario& scenario, uint64_t seed, run
   jointLabels(m, true, qvel_names);
   for (int a = 0; a < m->nu; ++a) ctrl_names.push_back(nameOr(m, mjOBJ_ACTUATOR, a, "actuator" + std::to_string(a)));
   for (int adr : ids.arm_qpos) arm.push_back(adr);
-  for (const sim::CameraInstance& c : world.scene().instance().cameras) cameras.push_back(c.name);
-  for (const sim::ObjectInstance& o : world.scene().instance().objects) objects.push_back(o.name);
+  for (const scenario::CameraInstance& c : world.scene().instance().cameras) cameras.push_back(c.name);
+  for (const scenario::ObjectInstance& o : world.scene().instance().objects) objects.push_back(o.name);
   return {{"format", "graspsim recording"},
           {"format_version", kFormatVersion},
           {"graspsim_version", GRASPSIM_VERSION},
@@ -72,7 +72,7 @@ nlohmann::json recordingHeader(const sim::Scenario& scenario, uint64_t seed, run
           {"created", utcNow()},
           {"scenario", std::filesystem::absolute(scenario.file).lexically_normal().string()},
           {"scenario_name", scenario.name},
-          {"scenario_sha256", sim::sha256OfFile(scenario.file)},
+          {"scenario_sha256", common::sha256OfFile(scenario.file)},
           {"model_sha256", modelSha256(m)},
           {"seed", seed},
           {"world_model", world_source == runner::WorldSource::kGroundTruth ? "ground_truth" : "perception"},
@@ -142,7 +142,7 @@ void FileSink::close() {
   if (!error_.empty()) throw std::runtime_error(error_);
 }
 
-Recorder::Recorder(RecordSink& sink, const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
+Recorder::Recorder(RecordSink& sink, const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
                    RecorderOptions options)
     : sink_(sink), scenario_(scenario), seed_(seed), world_source_(world_source), options_(options) {
   if (options_.stride < 1) throw std::invalid_argument("Recorder: the stride must be at least 1");

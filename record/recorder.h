@@ -23,7 +23,7 @@ struct RecorderOptions {
 };
 
 // The header of a recording of `scenario` and `seed` over the world's compiled model.
-nlohmann::json recordingHeader(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
+nlohmann::json recordingHeader(const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
                                const sim::World& world, int stride);
 // SHA-256 of the compiled model (MuJoCo's MJB bytes): equal models, equal hashes.
 std::string modelSha256(const mjModel* m);
@@ -61,7 +61,7 @@ class FileSink : public RecordSink {
 
 class Recorder : public runner::EpisodeObserver {
  public:
-  Recorder(RecordSink& sink, const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
+  Recorder(RecordSink& sink, const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
            RecorderOptions options = {});
 
   void started(const sim::World& world) override;
@@ -73,7 +73,7 @@ class Recorder : public runner::EpisodeObserver {
 
  private:
   RecordSink& sink_;
-  const sim::Scenario& scenario_;
+  const scenario::Scenario& scenario_;
   uint64_t seed_;
   runner::WorldSource world_source_;
   RecorderOptions options_;

@@ -70,11 +70,11 @@ std::vector<StageSpan> stageSpans(const Recording& rec) {
   return spans;
 }
 
-Replay::Replay(const Recording& rec, const sim::Scenario& scenario, ReplayOptions options)
+Replay::Replay(const Recording& rec, const scenario::Scenario& scenario, ReplayOptions options)
     : rec_(rec), options_(std::move(options)) {
   if (rec_.steps.empty()) throw std::invalid_argument("the recording holds no state");
   const uint64_t seed = rec_.header.at("seed").get<uint64_t>();
-  const sim::SceneInstance instance = sim::sample(scenario, seed);
+  const scenario::SceneInstance instance = scenario::sample(scenario, seed);
   scene_ = sim::Scene::compile(instance);
   const mjModel* m = scene_->model();
   for (const StepState& s : rec_.steps) {
@@ -87,11 +87,11 @@ Replay::Replay(const Recording& rec, const sim::Scenario& scenario, ReplayOption
   if (options_.camera == "overview") {
     // From the front left, above the table: the robot, the table and what is on it.
     view_.camera = -1;
-    const sim::SceneInstance& inst = scene_->instance();
+    const scenario::SceneInstance& inst = scene_->instance();
     Eigen::Vector3d centre(scenario.table.center_xy[0], scenario.table.center_xy[1], scenario.table.height);
     if (!inst.objects.empty()) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (const sim::ObjectInstance& o : inst.objects) sum += o.X_WO.translation();
+      for (const scenario::ObjectInstance& o : inst.objects) sum += o.X_WO.translation();
       centre = 0.5 * (centre + sum / static_cast<double>(inst.objects.size()));
     }
     view_.lookat = centre + Eigen::Vector3d(0, 0, 0.15);
@@ -250,9 +250,9 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
     }
   }
   const int joints = static_cast<int>(arm.size());
-  if (joints < sim::kMinArmDof || joints > sim::kMaxArmDof) {
+  if (joints < scenario::kMinArmDof || joints > scenario::kMaxArmDof) {
     throw std::invalid_argument("the header's arm_qpos names " + std::to_string(arm.size()) + " joints, not " +
-                                std::to_string(sim::kMinArmDof) + " to " + std::to_string(sim::kMaxArmDof));
+                                std::to_string(scenario::kMinArmDof) + " to " + std::to_string(scenario::kMaxArmDof));
   }
   std::vector<std::string> names;
   for (int j = 0; j < joints; ++j) {

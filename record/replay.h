@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "record/recording.h"
+#include "scenario/scenario.h"
 #include "sim/camera.h"
-#include "sim/scenario.h"
 
 namespace graspsim::record {
 
@@ -38,7 +38,7 @@ class Replay {
  public:
   // Rebuilds the recorded scene from `scenario` and the recording's seed. Throws
   // std::invalid_argument for a camera the scene does not have (naming the ones it has).
-  Replay(const Recording& rec, const sim::Scenario& scenario, ReplayOptions options);
+  Replay(const Recording& rec, const scenario::Scenario& scenario, ReplayOptions options);
   ~Replay();
 
   // SHA-256 of the model rebuilt here, to compare with the recording's model_sha256.

@@ -107,7 +107,7 @@ class CompareSink : public RecordSink {
 
 }  // namespace
 
-VerifyResult verifyRecording(const Recording& recording, const sim::Scenario& scenario) {
+VerifyResult verifyRecording(const Recording& recording, const scenario::Scenario& scenario) {
   VerifyResult out;
   const uint64_t seed = recording.header.at("seed").get<uint64_t>();
   const runner::WorldSource world = recording.header.value("world_model", "perception") == "ground_truth"

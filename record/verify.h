@@ -6,7 +6,7 @@
 #include <string>
 
 #include "record/recording.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::record {
 
@@ -20,6 +20,6 @@ struct VerifyResult {
 
 // `scenario` must be the recording's (the caller checks the hashes). Throws what runEpisode
 // throws for input it cannot run.
-VerifyResult verifyRecording(const Recording& recording, const sim::Scenario& scenario);
+VerifyResult verifyRecording(const Recording& recording, const scenario::Scenario& scenario);
 
 }  // namespace graspsim::record

@@ -13,8 +13,8 @@
 
 #include "perception/pipeline.h"
 #include "runner/observer.h"
+#include "scenario/scenario.h"
 #include "sim/camera.h"
-#include "sim/scenario.h"
 
 namespace graspsim::runner {
 
@@ -138,8 +138,8 @@ struct EpisodeResult {
 //
 // Bad input found while building the task (a custom stage the simulated robot cannot do) throws
 // TaskBuildError (runner/task_builder.h); a scene that cannot be sampled or compiled throws
-// sim::SampleError or sim::SceneError; a scenario without a camera std::invalid_argument.
-EpisodeResult runEpisode(const sim::Scenario& scenario, uint64_t seed, const EpisodeOptions& options = {});
+// scenario::SampleError or sim::SceneError; a scenario without a camera std::invalid_argument.
+EpisodeResult runEpisode(const scenario::Scenario& scenario, uint64_t seed, const EpisodeOptions& options = {});
 
 // For a process that runs many episodes (a batch worker, a benchmark loop): keep freed heap
 // memory instead of returning it to the kernel. Each episode allocates and frees the same large

@@ -11,7 +11,7 @@
 
 namespace graspsim::runner {
 
-Executor::Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
+Executor::Executor(sim::World& world, sim::Controller& controller, const scenario::Scenario& sc, int target,
                    Clock::time_point wall_start, EpisodeObserver* observer)
     : world_(world), controller_(controller), sc_(sc), target_(target), observer_(observer), wall_start_(wall_start) {}
 

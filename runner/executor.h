@@ -25,7 +25,7 @@ class Executor {
   using Clock = std::chrono::steady_clock;
   // `target`: the scene object the fingers may touch and whose grasp is checked.
   // `observer` (may be null) sees every stage and control step.
-  Executor(sim::World& world, sim::Controller& controller, const sim::Scenario& sc, int target,
+  Executor(sim::World& world, sim::Controller& controller, const scenario::Scenario& sc, int target,
            Clock::time_point wall_start, EpisodeObserver* observer = nullptr);
 
   // Follows traj to its end plus `settle` seconds; while holding, the target must stay between
@@ -64,7 +64,7 @@ class Executor {
 
   sim::World& world_;
   sim::Controller& controller_;
-  const sim::Scenario& sc_;
+  const scenario::Scenario& sc_;
   int target_;
   EpisodeObserver* observer_;
   Clock::time_point wall_start_, stage_clock_;

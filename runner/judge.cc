@@ -42,7 +42,7 @@ std::optional<FailureCause> judgeHeld(const sim::World& world, int target, doubl
   return std::nullopt;
 }
 
-std::optional<FailureCause> judgePick(const sim::World& world, int target, const sim::SuccessSpec& success,
+std::optional<FailureCause> judgePick(const sim::World& world, int target, const scenario::SuccessSpec& success,
                                       double max_slip, double grasp_height, std::map<std::string, double>& metrics) {
   const double lift = world.objectPose(target).translation().z() - grasp_height;
   metrics["lift_height_m"] = lift;

@@ -23,7 +23,7 @@ std::optional<FailureCause> judgeHeld(const sim::World& world, int target, doubl
 
 // The pick, after the hold: held as above, and risen at least success.min_lift above the height
 // at which it was grasped (slipped otherwise). Writes lift_height_m and max_slip_m.
-std::optional<FailureCause> judgePick(const sim::World& world, int target, const sim::SuccessSpec& success,
+std::optional<FailureCause> judgePick(const sim::World& world, int target, const scenario::SuccessSpec& success,
                                       double max_slip, double grasp_height, std::map<std::string, double>& metrics);
 
 // After a release: no pad touches the target, its base centre is within `tolerance` of

@@ -6,14 +6,14 @@
 #include <cmath>
 #include <random>
 
+#include "common/seeds.h"
 #include "perception/clustering.h"
 #include "perception/filters.h"
 #include "perception/grasp.h"
 #include "perception/normals.h"
-#include "sim/colour.h"
-#include "sim/object_mesh.h"
+#include "scenario/colour.h"
+#include "scenario/object_mesh.h"
 #include "sim/scene.h"
-#include "sim/seeds.h"
 #include "sim/self_filter.h"
 
 namespace graspsim::runner {
@@ -32,8 +32,8 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 // The true object as the detection it should have been (no inliers).
-perception::Detection asDetection(const sim::ObjectInstance& truth) {
-  if (truth.shape == sim::ShapeKind::kCylinder) {
+perception::Detection asDetection(const scenario::ObjectInstance& truth) {
+  if (truth.shape == scenario::ShapeKind::kCylinder) {
     perception::Cylinder c;
     c.center = truth.X_WO.translation().cast<float>();
     c.axis = truth.X_WO.linear().col(2).cast<float>();
@@ -51,24 +51,24 @@ perception::Detection asDetection(const sim::ObjectInstance& truth) {
   return perception::Detection::of(std::move(b), "truth");
 }
 
-double footprintRadiusOf(const sim::ObjectInstance& o) {
-  return o.shape == sim::ShapeKind::kCylinder ? o.radius : 0.5 * std::min(o.size.x(), o.size.y());
+double footprintRadiusOf(const scenario::ObjectInstance& o) {
+  return o.shape == scenario::ShapeKind::kCylinder ? o.radius : 0.5 * std::min(o.size.x(), o.size.y());
 }
 
 }  // namespace
 
-sim::ObjectInstance primitiveOf(const sim::ObjectInstance& o) {
-  if (o.shape != sim::ShapeKind::kMesh) return o;
-  const sim::ObjectMesh& mesh = *o.mesh;
-  sim::ObjectInstance p = o;
+scenario::ObjectInstance primitiveOf(const scenario::ObjectInstance& o) {
+  if (o.shape != scenario::ShapeKind::kMesh) return o;
+  const scenario::ObjectMesh& mesh = *o.mesh;
+  scenario::ObjectInstance p = o;
   p.mesh = nullptr;
   Eigen::Vector3d centre = mesh.bounds.center() * o.scale;
   if (mesh.round) {
-    p.shape = sim::ShapeKind::kCylinder;
+    p.shape = scenario::ShapeKind::kCylinder;
     p.radius = mesh.body_radius * o.scale;
     centre.head<2>().setZero();  // about the mesh's z axis
   } else {
-    p.shape = sim::ShapeKind::kBox;
+    p.shape = scenario::ShapeKind::kBox;
   }
   p.X_WO = o.X_WO * Eigen::Translation3d(centre);
   return p;
@@ -78,7 +78,7 @@ namespace {
 
 // A box's errors: the detected axis nearest to the true x (by the yaw, modulo 90 degrees)
 // decides which detected extent is compared with which true one.
-void boxErrors(const perception::Box& found, const sim::ObjectInstance& truth, GroundTruthError& e) {
+void boxErrors(const perception::Box& found, const scenario::ObjectInstance& truth, GroundTruthError& e) {
   const Eigen::Matrix3d R_true = truth.X_WO.linear();
   const Eigen::Matrix3d R_found = found.axes.cast<double>();
   int match_x = 0;
@@ -92,14 +92,14 @@ void boxErrors(const perception::Box& found, const sim::ObjectInstance& truth, G
   e.axis_err_deg = std::max(angleDeg(R_found.col(match_x), R_true.col(0)), angleDeg(R_found.col(2), R_true.col(2)));
 }
 
-GroundTruthError errorOf(const sim::ObjectInstance& object, const std::vector<perception::Detection>& detections) {
+GroundTruthError errorOf(const scenario::ObjectInstance& object, const std::vector<perception::Detection>& detections) {
   GroundTruthError e;
   e.object = object.name;
   e.shape = object.shape;
-  const sim::ObjectInstance truth = primitiveOf(object);
+  const scenario::ObjectInstance truth = primitiveOf(object);
   e.compared_as = truth.shape;
   const Eigen::Vector3d true_center = truth.X_WO.translation();
-  const bool horizontal = object.shape == sim::ShapeKind::kMesh;
+  const bool horizontal = object.shape == scenario::ShapeKind::kMesh;
   double nearest = INFINITY;
   for (size_t d = 0; d < detections.size(); ++d) {
     Eigen::Vector3d offset = detections[d].center().cast<double>() - true_center;
@@ -118,7 +118,7 @@ GroundTruthError errorOf(const sim::ObjectInstance& object, const std::vector<pe
   }
   const perception::Detection& found = detections[size_t(e.detection)];
   e.center_err_m = nearest;
-  e.shape_ok = (found.shape == perception::Shape::kCylinder) == (truth.shape == sim::ShapeKind::kCylinder);
+  e.shape_ok = (found.shape == perception::Shape::kCylinder) == (truth.shape == scenario::ShapeKind::kCylinder);
 
   if (!e.shape_ok) return e;
   if (found.shape == perception::Shape::kCylinder) {
@@ -180,13 +180,13 @@ int matchTarget(const perception::PointCloud& cloud, const std::vector<perceptio
       const auto& rgb = cloud.colors[static_cast<std::size_t>(i)];
       sum += Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
     }
-    const double d = sim::colourDistance(sum, want);
+    const double d = scenario::colourDistance(sum, want);
     if (d < distance) {
       distance = d;
       best = static_cast<int>(c);
     }
   }
-  return distance <= sim::kMaxSameColourDistance ? best : -1;
+  return distance <= scenario::kMaxSameColourDistance ? best : -1;
 }
 
 namespace {
@@ -194,7 +194,7 @@ namespace {
 // The box from the table up around some cloud points, aligned with their principal axes in the
 // table plane: a yawed box's world-aligned bound would reach up to 41% further out and block
 // grasps next to it.
-sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points, double table_height,
+scenario::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points, double table_height,
                               std::string name) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (int i : points) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
@@ -210,9 +210,9 @@ sim::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::ve
   Eigen::AlignedBox3d box;  // in the box frame
   for (int i : points) box.extend(R.transpose() * cloud.points[static_cast<std::size_t>(i)].cast<double>());
   box.min().z() = table_height;
-  sim::ObjectInstance o;
+  scenario::ObjectInstance o;
   o.name = std::move(name);
-  o.shape = sim::ShapeKind::kBox;
+  o.shape = scenario::ShapeKind::kBox;
   o.size = box.sizes().cwiseMax(0.01);
   o.height = o.size.z();
   o.X_WO.linear() = R;
@@ -253,26 +253,26 @@ Unexplained unexplained(const perception::PointCloud& cloud, const std::vector<i
 
 }  // namespace
 
-std::vector<sim::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
+std::vector<scenario::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
                                                   const perception::PerceptionResult& p, double table_height) {
   constexpr int kMinObstaclePoints = 50;
-  std::vector<sim::ObjectInstance> objects;
+  std::vector<scenario::ObjectInstance> objects;
   std::vector<Unexplained> rest;
   for (std::size_t d = 0; d < p.detections.size(); ++d) {
     const perception::Detection& found = p.detections[d];
     rest.push_back(unexplained(cloud, p.clusters[static_cast<std::size_t>(found.cluster)], found));
-    sim::ObjectInstance o;
+    scenario::ObjectInstance o;
     o.name = std::string(perception::toString(found.shape)) + "_" + std::to_string(d);
     if (found.shape == perception::Shape::kCylinder) {
       const perception::Cylinder& cyl = found.cylinder;
-      o.shape = sim::ShapeKind::kCylinder;
+      o.shape = scenario::ShapeKind::kCylinder;
       o.radius = cyl.radius;
       o.height = cyl.height;
       o.X_WO.translation() = cyl.center.cast<double>();
       o.X_WO.linear() =
           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), cyl.axis.cast<double>()).toRotationMatrix();
     } else {
-      o.shape = sim::ShapeKind::kBox;
+      o.shape = scenario::ShapeKind::kBox;
       o.size = found.box.size.cast<double>();
       o.height = o.size.z();
       o.X_WO.translation() = found.box.center.cast<double>();
@@ -327,17 +327,17 @@ WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_r
   return m;
 }
 
-WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const sim::TableSpec& table, int target) {
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table, int target) {
   constexpr float kSurfaceBand = 0.01f;  // m: the target's own points, which the fingers may touch
-  const sim::SceneInstance& instance = world.scene().instance();
+  const scenario::SceneInstance& instance = world.scene().instance();
   WorldModel m;
   for (std::size_t i = 0; i < instance.objects.size(); ++i) {
-    sim::ObjectInstance o = instance.objects[i];
+    scenario::ObjectInstance o = instance.objects[i];
     o.X_WO = world.objectPose(static_cast<int>(i));
     m.objects.push_back(primitiveOf(o));  // the planner's obstacles are primitives
   }
   m.target = target;
-  const sim::ObjectInstance& truth = m.objects[static_cast<std::size_t>(target)];
+  const scenario::ObjectInstance& truth = m.objects[static_cast<std::size_t>(target)];
   perception::Detection d = asDetection(truth);
   perception::PointCloud cloud = cloudOf(frame);
   sim::removeRobotPoints(frame, cloud.points);
@@ -357,14 +357,14 @@ WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const
 }
 
 nlohmann::json gtErrorJson(const GroundTruthError& e) {
-  nlohmann::json j = {{"object", e.object}, {"shape", sim::shapeName(e.shape)}, {"detected", e.detected}};
-  if (e.shape != e.compared_as) j["compared_as"] = sim::shapeName(e.compared_as);
+  nlohmann::json j = {{"object", e.object}, {"shape", scenario::shapeName(e.shape)}, {"detected", e.detected}};
+  if (e.shape != e.compared_as) j["compared_as"] = scenario::shapeName(e.compared_as);
   if (!e.detected) return j;
   j["detection"] = e.detection;
   j["shape_ok"] = e.shape_ok;
   j["center_err_m"] = e.center_err_m;
   if (!e.shape_ok) return j;
-  if (e.compared_as == sim::ShapeKind::kCylinder) {
+  if (e.compared_as == scenario::ShapeKind::kCylinder) {
     j["radius_err_m"] = e.radius_err_m;
   } else {
     j["size_err_m"] = e.size_err_m;
@@ -374,12 +374,12 @@ nlohmann::json gtErrorJson(const GroundTruthError& e) {
 }
 
 perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
-  const sim::PinholeIntrinsics& k = f.intrinsics;
+  const common::PinholeIntrinsics& k = f.intrinsics;
   const perception::Intrinsics K{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
   return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC);
 }
 
-perception::PipelineOptions worldFrameOptions(const sim::TableSpec& table, const Eigen::Isometry3d& X_WC) {
+perception::PipelineOptions worldFrameOptions(const scenario::TableSpec& table, const Eigen::Isometry3d& X_WC) {
   perception::PipelineOptions options;
   options.viewpoint = X_WC.translation().cast<float>();
   const Eigen::Vector2d half_size(0.5 * table.size[0], 0.5 * table.size[1]);
@@ -395,23 +395,23 @@ PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input
   run.input = input;
   run.seed = seed;
   run.cloud = std::move(cloud);
-  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, 0));
+  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPerception, 0));
   run.result = perception::runPipeline(run.cloud, run.options, rng);
   return run;
 }
 
-Look look(const sim::RgbdFrame& frame, const sim::TableSpec& table, uint64_t seed,
+Look look(const sim::RgbdFrame& frame, const scenario::TableSpec& table, uint64_t seed,
           int look_index) {
   Look l;
   l.cloud = cloudOf(frame);
   l.robot_points_removed = sim::removeRobotPoints(frame, l.cloud.points);
   l.options = worldFrameOptions(table, frame.X_WC);
-  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
+  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
   l.seen = perception::runPipeline(l.cloud, l.options, rng);
   return l;
 }
 
-Look look(const std::vector<sim::RgbdFrame>& frames, const sim::TableSpec& table, uint64_t seed, int look_index) {
+Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::TableSpec& table, uint64_t seed, int look_index) {
   if (frames.size() == 1) return look(frames.front(), table, seed, look_index);
   Look l;
   l.cameras = static_cast<int>(frames.size());
@@ -429,37 +429,37 @@ Look look(const std::vector<sim::RgbdFrame>& frames, const sim::TableSpec& table
   l.cloud.width = static_cast<int>(l.cloud.points.size());
   l.cloud.height = 1;
   if (l.cloud.colors.size() != l.cloud.points.size()) l.cloud.colors.clear();
-  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
+  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
   l.seen = perception::runPipeline(l.cloud, normals, l.options, rng);
   return l;
 }
 
-std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world, const sim::Scenario& scenario,
+std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world, const scenario::Scenario& scenario,
                                        sim::RgbdFrame first, uint64_t seed, int capture, bool noise) {
   std::vector<sim::RgbdFrame> frames;
   frames.push_back(std::move(first));
   if (!scenario.perception.fuse_cameras) return frames;
-  const uint64_t capture_seed = sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, static_cast<uint64_t>(capture));
+  const uint64_t capture_seed = common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(capture));
   for (std::size_t c = 1; c < scenario.cameras.size(); ++c) {
-    std::mt19937_64 rng(sim::deriveSeed(capture_seed, sim::SeedStream::kCameraNoise, c));
+    std::mt19937_64 rng(common::deriveSeed(capture_seed, common::SeedStream::kCameraNoise, c));
     frames.push_back(renderer.capture(world, static_cast<int>(c), noise ? &rng : nullptr));
   }
   return frames;
 }
 
-PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
+PerceiveRun perceiveScenario(const scenario::Scenario& scenario, uint64_t seed) {
   if (scenario.cameras.empty()) {
     throw std::invalid_argument(scenario.file + ": error: perceive needs a camera; the scenario has none");
   }
   PerceiveRun run;
   run.input = scenario.file;
   run.seed = seed;
-  const sim::SceneInstance instance = sim::sample(scenario, seed);
+  const scenario::SceneInstance instance = scenario::sample(scenario, seed);
   const auto scene = sim::Scene::compile(instance);
   const sim::World world(scene);
   const auto start = std::chrono::steady_clock::now();
   sim::Renderer renderer(scene);
-  std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, 0));
+  std::mt19937_64 noise_rng(common::deriveSeed(seed, common::SeedStream::kCameraNoise, 0));
   run.frame = renderer.capture(world, 0, &noise_rng);
   const std::vector<sim::RgbdFrame> frames = lookFrames(renderer, world, scenario, *run.frame, seed, 0, true);
   run.render_ms = msSince(start);
@@ -471,10 +471,10 @@ PerceiveRun perceiveScenario(const sim::Scenario& scenario, uint64_t seed) {
   return run;
 }
 
-std::vector<GroundTruthError> groundTruthErrors(const sim::SceneInstance& instance,
+std::vector<GroundTruthError> groundTruthErrors(const scenario::SceneInstance& instance,
                                                 const std::vector<perception::Detection>& detections) {
   std::vector<GroundTruthError> errors;
-  for (const sim::ObjectInstance& object : instance.objects) errors.push_back(errorOf(object, detections));
+  for (const scenario::ObjectInstance& object : instance.objects) errors.push_back(errorOf(object, detections));
   return errors;
 }
 

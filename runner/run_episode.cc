@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/seeds.h"
 #include "perception/pipeline.h"
 #include "planner/cartesian_path.h"
 #include "planner/motion_planner.h"
@@ -16,7 +17,6 @@
 #include "runner/task_builder.h"
 #include "sim/camera.h"
 #include "sim/controller.h"
-#include "sim/seeds.h"
 
 namespace graspsim::runner {
 
@@ -77,7 +77,7 @@ FailureCause planFailure(planner::task::TaskStatus status, const planner::task::
 
 // Executes a solution segment by segment, then judges it: the place (when the solution put the
 // target down) or the pick after the hold (when it ends holding it).
-SegmentResult execute(Executor& exec, const planner::task::SolutionSequence& solution, const sim::TaskSpec& task) {
+SegmentResult execute(Executor& exec, const planner::task::SolutionSequence& solution, const scenario::TaskSpec& task) {
   std::optional<Eigen::Isometry3d> place;
   for (const planner::task::SubTrajectory& step : solution.steps) {
     const auto* segment = std::any_cast<st::Segment>(&step.trajectory);
@@ -105,7 +105,7 @@ SegmentResult execute(Executor& exec, const planner::task::SolutionSequence& sol
 // What perception found and how far off the truth (the objects where they are now) it was.
 nlohmann::json perceptionRecord(const Look& looked, const WorldModel& model, double colour_distance,
                                 const sim::World& world) {
-  sim::SceneInstance now_true = world.scene().instance();
+  scenario::SceneInstance now_true = world.scene().instance();
   for (std::size_t i = 0; i < now_true.objects.size(); ++i)
     now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
   nlohmann::json errors = nlohmann::json::array();
@@ -155,7 +155,7 @@ bool retryable(FailureReason r) {
 
 }  // namespace
 
-EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
+EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const EpisodeOptions& options) {
   const Clock::time_point wall_start = Clock::now();
   EpisodeResult result;
   result.scenario = sc.file;
@@ -166,7 +166,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
     throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: an episode looks through the first camera");
   }
   Clock::time_point t = Clock::now();
-  const sim::SceneInstance instance = sim::sample(sc, seed);
+  const scenario::SceneInstance instance = scenario::sample(sc, seed);
   const auto scene = sim::Scene::compile(instance);
   result.model_notes = scene->notes();
   sim::World world(scene);
@@ -174,8 +174,8 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
   result.timings_ms["build"] = msSince(t);
 
   const int target = instance.targetIndex();
-  const sim::ObjectSpec* target_spec = nullptr;
-  for (const sim::ObjectSpec& o : sc.objects) {
+  const scenario::ObjectSpec* target_spec = nullptr;
+  for (const scenario::ObjectSpec& o : sc.objects) {
     if (o.name == sc.task.target) target_spec = &o;
   }
   const sim::ArmVector home = world.armQ();
@@ -184,7 +184,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
   if (options.observer) options.observer->started(world);
   if (options.fault_nan_step) exec.injectNanAtStep(*options.fault_nan_step);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
-  std::mt19937_64 place_rng(sim::deriveSeed(seed, sim::SeedStream::kPlaceYaw, 0));
+  std::mt19937_64 place_rng(common::deriveSeed(seed, common::SeedStream::kPlaceYaw, 0));
   const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * M_PI / 180 : 0.0;
 
   std::optional<FailureCause> first_grasp_failure;  // of the first attempt that executed and failed
@@ -200,7 +200,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
     // or read the truth
     t = Clock::now();
     const bool truth = options.world == WorldSource::kGroundTruth;
-    std::mt19937_64 noise_rng(sim::deriveSeed(seed, sim::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
+    std::mt19937_64 noise_rng(common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
     const sim::RgbdFrame frame = renderer.capture(world, 0, truth ? nullptr : &noise_rng);
     if (attempt == 0) {
       result.frame = frame;
@@ -238,11 +238,11 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
 
     // --- plan
     t = Clock::now();
-    const std::vector<sim::ObjectInstance>& objects = model.objects;
+    const std::vector<scenario::ObjectInstance>& objects = model.objects;
     const int detected = model.target;
     planner::PlanningScene planning(sc, objects);
     st::StageContext ctx(robot, detected,
-                         sim::deriveSeed(seed, sim::SeedStream::kTaskPlan, static_cast<uint64_t>(attempt)));
+                         common::deriveSeed(seed, common::SeedStream::kTaskPlan, static_cast<uint64_t>(attempt)));
     TaskInputs in;
     in.context = &ctx;
     in.current = st::makeState(world.armQ(), planning);
@@ -274,7 +274,7 @@ EpisodeResult runEpisode(const sim::Scenario& sc, uint64_t seed, const EpisodeOp
     // Try again: back off so that the arm does not hide the scene, then look and plan anew.
     // Its query is number 0 of the attempt's plan seed (the plan's own queries count from 1).
     if (SegmentResult f = backOff(exec, world, robot, planning, detected, home,
-                                  sim::deriveSeed(ctx.seed, sim::SeedStream::kMotionQuery, 0))) {
+                                  common::deriveSeed(ctx.seed, common::SeedStream::kMotionQuery, 0))) {
       result.failure = std::move(f);
       break;
     }

@@ -49,7 +49,7 @@ st::SceneChange targetTable(const TaskInputs& in, bool allow) {
 }
 
 // pick: open, connect, [approach <- grasp IK, close, attach, lift].
-void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& success, const TaskInputs& in) {
+void addPick(task::Task& t, const scenario::TaskSpec& spec, const scenario::SuccessSpec& success, const TaskInputs& in) {
   st::StageContext& ctx = *in.context;
   t.emplace<st::FixedState>("current state", in.current);
   t.emplace<st::Gripper>("open gripper", ctx, false);
@@ -70,7 +70,7 @@ void addPick(task::Task& t, const sim::TaskSpec& spec, const sim::SuccessSpec& s
 }
 
 // pick_place: the pick, then connect, [lower <- place pose IK, release, detach, retreat].
-void addPlace(task::Task& t, const sim::TaskSpec& spec, const TaskInputs& in) {
+void addPlace(task::Task& t, const scenario::TaskSpec& spec, const TaskInputs& in) {
   st::StageContext& ctx = *in.context;
   t.emplace<st::Connect>("transport", ctx, transitOptions()).setMaxSolutionsPerStart(kTransportsPerLift);
   auto& place = t.emplace<task::SerialContainer>("place");
@@ -89,12 +89,12 @@ void addPlace(task::Task& t, const sim::TaskSpec& spec, const TaskInputs& in) {
 
 class CustomBuilder {
  public:
-  CustomBuilder(const sim::Scenario& sc, const TaskInputs& in) : sc_(sc), in_(in) {}
+  CustomBuilder(const scenario::Scenario& sc, const TaskInputs& in) : sc_(sc), in_(in) {}
 
-  void addChildren(task::Container& parent, const std::vector<sim::StageSpec>& specs) {
+  void addChildren(task::Container& parent, const std::vector<scenario::StageSpec>& specs) {
     for (std::size_t i = 0; i < specs.size(); ++i) {
       std::unique_ptr<task::Stage> stage = build(specs[i], backwardAt(specs, i));
-      const sim::StageSpec& s = specs[i];
+      const scenario::StageSpec& s = specs[i];
       if (const auto n = s.number("max_solutions")) stage->setMaxSolutions(static_cast<std::size_t>(*n));
       if (const auto t = s.number("timeout_s")) {
         stage->setTimeout(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(*t)));
@@ -105,8 +105,8 @@ class CustomBuilder {
 
  private:
   // Names the key's value when `key` is given, the stage otherwise.
-  [[noreturn]] void fail(const sim::StageSpec& s, const std::string& what, const char* key = nullptr) const {
-    const sim::StageProperty* p = key != nullptr ? s.find(key) : nullptr;
+  [[noreturn]] void fail(const scenario::StageSpec& s, const std::string& what, const char* key = nullptr) const {
+    const scenario::StageProperty* p = key != nullptr ? s.find(key) : nullptr;
     std::string text = p != nullptr ? p->loc.str() : s.loc.str();
     text += ": error: stage '";
     text += s.name;
@@ -117,10 +117,10 @@ class CustomBuilder {
     throw TaskBuildError(text);
   }
 
-  static bool generatesStart(const sim::StageSpec& s) {
+  static bool generatesStart(const scenario::StageSpec& s) {
     if (s.type == "compute_ik" || s.type == "current_state" || s.type == "fixed_state") return true;
     if (s.type == "serial") {  // leading backward stages take their start from what follows
-      for (const sim::StageSpec& c : s.children) {
+      for (const scenario::StageSpec& c : s.children) {
         if (c.type != "move_relative") return generatesStart(c);
       }
       return false;
@@ -134,7 +134,7 @@ class CustomBuilder {
   // A move_relative runs backward when it leads up to a generator-rooted sibling (the approach
   // before a grasp); the task core checks that such a run starts its container or follows a
   // connect.
-  static bool backwardAt(const std::vector<sim::StageSpec>& specs, std::size_t i) {
+  static bool backwardAt(const std::vector<scenario::StageSpec>& specs, std::size_t i) {
     if (specs[i].type != "move_relative") return false;
     for (std::size_t j = i + 1; j < specs.size(); ++j) {
       if (specs[j].type != "move_relative") return generatesStart(specs[j]);
@@ -142,7 +142,7 @@ class CustomBuilder {
     return false;
   }
 
-  // The bodies of a catalogue entity (sim::planningEntities).
+  // The bodies of a catalogue entity (scenario::planningEntities).
   std::vector<int> entity(const std::string& name) const {
     const planner::PlanningScene& scene = now(in_).scene;
     if (name == "target") return {scene.objectBody(in_.context->target)};
@@ -153,16 +153,16 @@ class CustomBuilder {
     throw std::logic_error("task builder: the catalogue entity '" + name + "' has no bodies");
   }
 
-  sim::ArmVector joints(const sim::StageSpec& s) const {
+  sim::ArmVector joints(const scenario::StageSpec& s) const {
     // The parser checked the count: one per arm joint.
     const std::vector<double>& v = s.text("named") ? sc_.robot.home : s.vec("joints");  // named: only `home`
     return Eigen::Map<const sim::ArmVector>(v.data(), static_cast<Eigen::Index>(v.size()));
   }
 
-  using Factory = std::unique_ptr<task::Stage> (CustomBuilder::*)(const sim::StageSpec&, bool backward);
+  using Factory = std::unique_ptr<task::Stage> (CustomBuilder::*)(const scenario::StageSpec&, bool backward);
 
  public:
-  // One factory per type of the stage catalogue (sim/stage_catalogue.h); a test checks that the
+  // One factory per type of the stage catalogue (scenario/stage_catalogue.h); a test checks that the
   // two list the same types and that every value the catalogue allows builds.
   static const std::map<std::string_view, Factory>& factories() {
     static const std::map<std::string_view, Factory> table = {
@@ -182,13 +182,13 @@ class CustomBuilder {
   }
 
  private:
-  std::unique_ptr<task::Stage> build(const sim::StageSpec& s, bool backward) {
+  std::unique_ptr<task::Stage> build(const scenario::StageSpec& s, bool backward) {
     const auto it = factories().find(s.type);
     if (it == factories().end()) fail(s, "this stage type cannot stand here");  // generate_* outside compute_ik
     return (this->*(it->second))(s, backward);
   }
 
-  std::unique_ptr<task::Stage> container(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> container(const scenario::StageSpec& s, bool) {
     std::unique_ptr<task::Container> c;
     if (s.type == "serial") c = std::make_unique<task::SerialContainer>(s.name);
     if (s.type == "alternatives") c = std::make_unique<task::Alternatives>(s.name);
@@ -197,25 +197,25 @@ class CustomBuilder {
     return c;
   }
 
-  std::unique_ptr<task::Stage> currentState(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> currentState(const scenario::StageSpec& s, bool) {
     return std::make_unique<st::FixedState>(s.name, in_.current);
   }
 
-  std::unique_ptr<task::Stage> fixedState(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> fixedState(const scenario::StageSpec& s, bool) {
     return std::make_unique<st::FixedState>(s.name, st::withQ(now(in_), joints(s)));
   }
 
-  std::unique_ptr<task::Stage> gripper(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> gripper(const scenario::StageSpec& s, bool) {
     return std::make_unique<st::Gripper>(s.name, *in_.context, s.text("width", "open") == "close");
   }
 
-  std::unique_ptr<task::Stage> connect(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> connect(const scenario::StageSpec& s, bool) {
     return std::make_unique<st::Connect>(
         s.name, *in_.context,
         transitOptions(s.number("time_budget_s", kTransitBudgetS), s.text("planner", "RRTConnect")));
   }
 
-  std::unique_ptr<task::Stage> moveTo(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> moveTo(const scenario::StageSpec& s, bool) {
     st::StageContext& ctx = *in_.context;
     st::MoveGoal goal;
     if (s.has("position")) {
@@ -229,7 +229,7 @@ class CustomBuilder {
     return std::make_unique<st::MoveTo>(s.name, ctx, goal, transitOptions());
   }
 
-  std::unique_ptr<task::Stage> moveRelative(const sim::StageSpec& s, bool backward) {
+  std::unique_ptr<task::Stage> moveRelative(const scenario::StageSpec& s, bool backward) {
     const std::vector<double> d = s.vec("direction");
     const st::RelativeMotion m{Eigen::Vector3d(d[0], d[1], d[2]), s.text("frame", "world") == "tcp",
                                s.number("min_distance", 0.0), s.number("max_distance", 0.0)};
@@ -237,9 +237,9 @@ class CustomBuilder {
     return std::make_unique<st::MoveRelative>(s.name, *in_.context, m);
   }
 
-  std::unique_ptr<task::Stage> computeIk(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> computeIk(const scenario::StageSpec& s, bool) {
     st::StageContext& ctx = *in_.context;
-    const sim::StageSpec& child = s.children.at(0);
+    const scenario::StageSpec& child = s.children.at(0);
     const int max_ik = static_cast<int>(s.number("max_ik_solutions", 8));
     if (child.type == "generate_place_pose") {
       return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses,
@@ -254,7 +254,7 @@ class CustomBuilder {
     return std::make_unique<st::GraspIk>(s.name, ctx, now(in_).scene, now(in_).q, std::move(grasps), max_ik);
   }
 
-  std::unique_ptr<task::Stage> modifyPlanningScene(const sim::StageSpec& s, bool) {
+  std::unique_ptr<task::Stage> modifyPlanningScene(const scenario::StageSpec& s, bool) {
     st::StageContext& ctx = *in_.context;
     st::SceneChange c;
     if (s.has("attach")) {  // the catalogue allows only the target
@@ -270,7 +270,7 @@ class CustomBuilder {
     return std::make_unique<st::ModifyPlanningScene>(s.name, ctx, std::vector<st::SceneChange>{c});
   }
 
-  const sim::Scenario& sc_;
+  const scenario::Scenario& sc_;
   const TaskInputs& in_;
 };
 
@@ -285,20 +285,20 @@ std::vector<std::string_view> buildableStageTypes() {
   return types;
 }
 
-std::unique_ptr<task::Task> buildTask(const sim::Scenario& sc, const TaskInputs& in) {
-  const sim::TaskSpec& spec = sc.task;
+std::unique_ptr<task::Task> buildTask(const scenario::Scenario& sc, const TaskInputs& in) {
+  const scenario::TaskSpec& spec = sc.task;
   std::unique_ptr<task::Task> t;
   switch (spec.type) {
-    case sim::TaskType::kPick:
+    case scenario::TaskType::kPick:
       t = std::make_unique<task::Task>("pick");
       addPick(*t, spec, sc.success, in);
       break;
-    case sim::TaskType::kPickPlace:
+    case scenario::TaskType::kPickPlace:
       t = std::make_unique<task::Task>("pick_place");
       addPick(*t, spec, sc.success, in);
       addPlace(*t, spec, in);
       break;
-    case sim::TaskType::kCustom: {
+    case scenario::TaskType::kCustom: {
       t = std::make_unique<task::Task>("custom");
       CustomBuilder(sc, in).addChildren(t->root(), spec.stages);
       break;
@@ -309,7 +309,7 @@ std::unique_ptr<task::Task> buildTask(const sim::Scenario& sc, const TaskInputs&
   return t;
 }
 
-std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height, double object_height,
+std::vector<Eigen::Isometry3d> placePoses(const scenario::PlaceSpec& place, double table_height, double object_height,
                                           const Eigen::Matrix3d& R_WO, double yaw, int count, double clearance) {
   constexpr int kGrid = 3;
   std::vector<std::pair<double, Eigen::Isometry3d>> poses;

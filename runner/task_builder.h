@@ -10,7 +10,7 @@
 
 #include "planner/stages/robot_stages.h"
 #include "planner/task/task.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::runner {
 
@@ -21,7 +21,7 @@ struct TaskInputs {
   planner::task::InterfaceState current;             // RobotState: configuration and scene now
   std::vector<planner::stages::GraspOption> grasps;  // for the target, best first
   std::vector<Eigen::Isometry3d> place_poses;        // of the target on the table, best first
-  sim::SourceLoc where;                              // of the task section, for errors
+  common::SourceLoc where;                              // of the task section, for errors
 };
 
 // A custom tree that cannot be built (a stage the simulated robot cannot do); names the file,
@@ -31,7 +31,7 @@ class TaskBuildError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::unique_ptr<planner::task::Task> buildTask(const sim::Scenario& scenario, const TaskInputs& inputs);
+std::unique_ptr<planner::task::Task> buildTask(const scenario::Scenario& scenario, const TaskInputs& inputs);
 
 // The custom stage types the builder can build, for the test that holds them
 // to the stage catalogue.
@@ -40,7 +40,7 @@ std::vector<std::string_view> buildableStageTypes();
 // Candidate places for the target: the `count` points of a 3 x 3 grid over the place region
 // nearest its centre, with the target's base `clearance` above the table, its perceived
 // orientation turned by `yaw` (rad) about the vertical.
-std::vector<Eigen::Isometry3d> placePoses(const sim::PlaceSpec& place, double table_height, double object_height,
+std::vector<Eigen::Isometry3d> placePoses(const scenario::PlaceSpec& place, double table_height, double object_height,
                                           const Eigen::Matrix3d& R_WO, double yaw, int count = 3,
                                           double clearance = 0.005);
 

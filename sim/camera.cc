@@ -9,24 +9,9 @@
 
 namespace graspsim::sim {
 
-PinholeIntrinsics PinholeIntrinsics::fromFovy(int width, int height, double fovy_deg) {
-  PinholeIntrinsics k;
-  k.width = width;
-  k.height = height;
-  // MuJoCo sets the vertical frustum from fovy and the horizontal one from the aspect ratio, so
-  // pixels are square.
-  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
-  k.fx = k.fy;
-  k.cx = 0.5 * width - 0.5;
-  k.cy = 0.5 * height - 0.5;
-  return k;
-}
-
-Eigen::Matrix3d PinholeIntrinsics::K() const {
-  Eigen::Matrix3d K;
-  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
-  return K;
-}
+using scenario::CameraInstance;
+using scenario::CameraNoise;
+using scenario::SceneInstance;
 
 struct Renderer::Gl {
   OSMesaContext context = nullptr;
@@ -130,7 +115,7 @@ void Renderer::capture(const World& world, int camera, RgbdFrame& frame, std::mt
   gl_->depth_raw.resize(n);
   mjr_readPixels(gl_->rgb_raw.data(), gl_->depth_raw.data(), viewport, &gl_->context_mjr);
 
-  frame.intrinsics = PinholeIntrinsics::fromFovy(W, H, cam.fovy_deg);
+  frame.intrinsics = common::PinholeIntrinsics::fromFovy(W, H, cam.fovy_deg);
   frame.X_WC = cam.X_WC;
   frame.sim_time = world.data()->time;
   frame.rgb.resize(3 * n);

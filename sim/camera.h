@@ -13,21 +13,13 @@
 #include <random>
 #include <vector>
 
+#include "common/pinhole_intrinsics.h"
 #include "sim/scene.h"
 
 namespace graspsim::sim {
 
-struct PinholeIntrinsics {
-  int width = 0, height = 0;
-  // Pixel-index convention: pixel (u, v)'s centre is at u = fx x/z + cx, v = fy y/z + cy for an
-  // optical-frame point (x right, y down, z forward).
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  static PinholeIntrinsics fromFovy(int width, int height, double fovy_deg);
-  Eigen::Matrix3d K() const;
-};
-
 struct RgbdFrame {
-  PinholeIntrinsics intrinsics;
+  common::PinholeIntrinsics intrinsics;
   std::vector<uint8_t> rgb;    // height x width x 3, row-major, row 0 on top
   std::vector<float> depth;    // height x width, metres along the optical axis, 0 = no return
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  // optical frame in the world
@@ -76,6 +68,6 @@ class Renderer {
 
 // Applies depth noise in place: additive Gaussian (sigma, m) on valid pixels, then a dropout
 // fraction of pixels set to 0.
-void applyDepthNoise(const CameraNoise& noise, std::vector<float>& depth, std::mt19937_64& rng);
+void applyDepthNoise(const scenario::CameraNoise& noise, std::vector<float>& depth, std::mt19937_64& rng);
 
 }  // namespace graspsim::sim

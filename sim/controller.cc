@@ -7,6 +7,9 @@
 
 namespace graspsim::sim {
 
+using scenario::RobotSpec;
+using scenario::Scenario;
+
 PdGains PdGains::forArm(int dof) {
   if (dof != 6 && dof != 7) {
     throw std::invalid_argument("PdGains::forArm: no built-in gains for an arm of " + std::to_string(dof) + " joints");

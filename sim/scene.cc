@@ -1,8 +1,8 @@
 #include "sim/scene.h"
 
-#include "sim/mjcf_text.h"
-#include "sim/object_mesh.h"
-#include "sim/robot_file.h"
+#include "common/mjcf_text.h"
+#include "robot_files/robot_file.h"
+#include "scenario/object_mesh.h"
 
 #include <algorithm>
 #include <array>
@@ -14,11 +14,30 @@
 #include <sstream>
 
 namespace graspsim::sim {
+
+using robot_files::RobotFile;
+using robot_files::compileRobotAlone;
+using robot_files::compileScene;
+using robot_files::kRobotFileName;
+using robot_files::prepareRobotFile;
+using scenario::CameraInstance;
+using scenario::CameraSpec;
+using scenario::InlineMesh;
+using scenario::MassProperties;
+using scenario::ObjectInstance;
+using scenario::RobotFrame;
+using scenario::RobotNames;
+using scenario::RobotSpec;
+using scenario::Scenario;
+using scenario::SceneInstance;
+using scenario::ShapeKind;
+using scenario::TriangleMesh;
+using scenario::inlineMesh;
 namespace {
 
-using mjcf::num;
-using mjcf::shortNum;
-using mjcf::attr;
+using common::mjcf::num;
+using common::mjcf::shortNum;
+using common::mjcf::attr;
 
 constexpr const char* kTableGeom = "table";
 
@@ -457,8 +476,14 @@ std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   std::shared_ptr<Scene> scene(new Scene());
   scene->instance_ = instance;
 
-  // The generated file and the prepared robot live in a VFS (sim/robot_file.h).
-  const RobotFile robot_file = prepareRobotFile(instance.scenario->robot);
+  // The generated file and the prepared robot live in a VFS (robot_files/robot_file.h).
+  const RobotFile robot_file = [&] {
+    try {
+      return prepareRobotFile(instance.scenario->robot);
+    } catch (const robot_files::RobotFileError& e) {
+      throw SceneError(e.what());  // the scene's callers see one error type, with the file's lines
+    }
+  }();
   scene->xml_ = composeXml(instance, robot_file);
   std::string error;
   scene->model_ = compileScene(robot_file, scene->xml_, error);

@@ -12,13 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/sample.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::sim {
 
 // The arm's vectors hold up to kMaxArmDof values in place, so that planning and control loops
 // never allocate; their size is the arm's joint count (Scene::armDof, RobotModel::dof).
-using ArmVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxArmDof, 1>;
+using ArmVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, scenario::kMaxArmDof, 1>;
 
 class SceneError : public std::runtime_error {
  public:
@@ -46,13 +47,13 @@ class Scene {
   // Composes the MJCF from the instance and compiles it. Throws SceneError with MuJoCo's
   // message (and the file names involved) on failure, and with every robot part that
   // robot.names names and the model lacks or has of the wrong kind, at their YAML lines.
-  static std::shared_ptr<const Scene> compile(const SceneInstance& instance);
+  static std::shared_ptr<const Scene> compile(const scenario::SceneInstance& instance);
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
 
   const mjModel* model() const { return model_; }
-  const SceneInstance& instance() const { return instance_; }
+  const scenario::SceneInstance& instance() const { return instance_; }
   const SceneIds& ids() const { return ids_; }
   const std::string& xml() const { return xml_; }  // the generated top-level MJCF
   // What loading the robot model changed ("file:line: note: ..."): keyframes dropped, servos
@@ -72,7 +73,7 @@ class Scene {
  private:
   Scene() = default;
   mjModel* model_ = nullptr;
-  SceneInstance instance_;
+  scenario::SceneInstance instance_;
   SceneIds ids_;
   std::string xml_;
   std::vector<std::string> notes_;

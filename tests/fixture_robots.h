@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/scene.h"
 
 namespace graspsim::testing {
@@ -27,25 +27,25 @@ inline std::map<std::string, std::string> lintTrapPackages() { return {{"ur5e_yf
 
 // pick_cylinder with the UR5e in URDF-style frames (meshes, servos, its own names), or with the
 // generic 6R or 7R arm. Static: scenes point into their scenario.
-inline const sim::Scenario& yframesScenario() {
-  static const sim::Scenario s = sim::loadScenario(scenarioPath("pick_cylinder_ur5e_yframes.yaml"));
+inline const scenario::Scenario& yframesScenario() {
+  static const scenario::Scenario s = scenario::loadScenario(scenarioPath("pick_cylinder_ur5e_yframes.yaml"));
   return s;
 }
-inline const sim::Scenario& generic6rScenario() {
-  static const sim::Scenario s = sim::loadScenario(scenarioPath("pick_cylinder_generic6r.yaml"));
+inline const scenario::Scenario& generic6rScenario() {
+  static const scenario::Scenario s = scenario::loadScenario(scenarioPath("pick_cylinder_generic6r.yaml"));
   return s;
 }
-inline const sim::Scenario& generic7rScenario() {  // a redundant arm: seven joints
-  static const sim::Scenario s = sim::loadScenario(scenarioPath("pick_cylinder_generic7r.yaml"));
+inline const scenario::Scenario& generic7rScenario() {  // a redundant arm: seven joints
+  static const scenario::Scenario s = scenario::loadScenario(scenarioPath("pick_cylinder_generic7r.yaml"));
   return s;
 }
-inline const sim::Scenario& bundledScenario() {
-  static const sim::Scenario s = sim::loadScenario(scenarioPath("pick_cylinder.yaml"));
+inline const scenario::Scenario& bundledScenario() {
+  static const scenario::Scenario s = scenario::loadScenario(scenarioPath("pick_cylinder.yaml"));
   return s;
 }
 
-inline std::shared_ptr<const sim::Scene> sceneOf(const sim::Scenario& s, uint64_t seed = 1) {
-  return sim::Scene::compile(sim::sample(s, seed));
+inline std::shared_ptr<const sim::Scene> sceneOf(const scenario::Scenario& s, uint64_t seed = 1) {
+  return sim::Scene::compile(scenario::sample(s, seed));
 }
 
 }  // namespace graspsim::testing

@@ -6,27 +6,28 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "scenario/perception_checks.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::runner {
 
 // Loads a scenario; on validation errors prints every one of them to stderr and returns nullopt
 // (the caller exits with 2). Its warnings go to stderr too.
-inline std::optional<sim::Scenario> loadScenarioOrReport(const std::string& path) {
+inline std::optional<scenario::Scenario> loadScenarioOrReport(const std::string& path) {
   try {
-    sim::Scenario scenario = sim::loadScenario(path);
+    scenario::Scenario scenario = scenario::loadScenario(path);
     for (const std::string& warning : scenario.warnings) std::cerr << warning << "\n";
     return scenario;
-  } catch (const sim::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     for (const std::string& err : e.errors()) std::cerr << err << "\n";
     return std::nullopt;
   }
 }
 
-// Prints why perception could not find the scenario's target (sim::targetPerceptionErrors) to
+// Prints why perception could not find the scenario's target (scenario::targetPerceptionErrors) to
 // stderr; true when there is a reason (the caller exits with 2).
-inline bool reportPerceptionErrors(const sim::Scenario& scenario) {
-  const std::vector<std::string> errors = sim::targetPerceptionErrors(scenario);
+inline bool reportPerceptionErrors(const scenario::Scenario& scenario) {
+  const std::vector<std::string> errors = scenario::targetPerceptionErrors(scenario);
   for (const std::string& err : errors) std::cerr << err << "\n";
   return !errors.empty();
 }

@@ -36,20 +36,20 @@
 
 #include "perception/cloud.h"
 #include "perception/ply_io.h"
-#include "sim/mujoco_setup.h"
-#include "sim/robot_lint.h"
-#include "sim/scenario.h"
-#include "sim/scene.h"
+#include "record/recorder.h"
+#include "record/replay.h"
+#include "robot_files/robot_lint.h"
 #include "runner/episode.h"
 #include "runner/task_builder.h"
+#include "scenario/scenario.h"
+#include "sim/mujoco_setup.h"
+#include "sim/scene.h"
 #include "tools/batch_command.h"
 #include "tools/cli_support.h"
 #include "tools/overlay.h"
 #include "tools/perceive.h"
 #include "tools/plan_command.h"
 #include "tools/replay_command.h"
-#include "record/recorder.h"
-#include "record/replay.h"
 
 namespace {
 
@@ -124,7 +124,7 @@ enum class Which { kAll, kFailures, kNone };  // which episodes keep their image
 // results that cannot be written (a full disk).
 // With record_every > 0 it also records the episode into DIR/recording, every record_every-th
 // control step.
-std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint64_t seed, runner::WorldSource world,
+std::optional<runner::EpisodeResult> runInto(const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world,
                                              const fs::path& dir, Which images, int record_every = 0) {
   injectFault(scenario.name, seed);
   fs::create_directories(dir);
@@ -146,7 +146,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
   } catch (const std::invalid_argument& e) {
     std::cerr << e.what() << "\n";
     return std::nullopt;
-  } catch (const sim::SampleError& e) {
+  } catch (const scenario::SampleError& e) {
     std::cerr << e.what() << "\n";
     return std::nullopt;
   } catch (const sim::SceneError& e) {
@@ -176,7 +176,7 @@ std::optional<runner::EpisodeResult> runInto(const sim::Scenario& scenario, uint
 // After a recorded episode of a batch: a failure's recording gets its keyframe sheet and video
 // for the report; a success's recording is dropped unless every recording is kept. A picture
 // that cannot be made is a warning in the episode's stderr.txt, not a failed episode.
-void keepRecording(const sim::Scenario& scenario, const fs::path& dir, bool success, Which recordings) {
+void keepRecording(const scenario::Scenario& scenario, const fs::path& dir, bool success, Which recordings) {
   const fs::path file = dir / "recording";
   if (success) {
     if (recordings != Which::kAll) fs::remove(file);
@@ -199,7 +199,7 @@ int worker(const std::string& keep, const std::string& record, bool oracle) {
   const runner::WorldSource world = oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
   const Which images = keep == "all" ? Which::kAll : keep == "none" ? Which::kNone : Which::kFailures;
   const Which recordings = record == "all" ? Which::kAll : record == "none" ? Which::kNone : Which::kFailures;
-  std::map<std::string, sim::Scenario> scenarios;  // loaded once per worker
+  std::map<std::string, scenario::Scenario> scenarios;  // loaded once per worker
   runner::keepFreedMemory();
   std::string line;
   while (std::getline(std::cin, line)) {
@@ -220,7 +220,7 @@ int worker(const std::string& keep, const std::string& record, bool oracle) {
     }
     auto it = scenarios.find(file);
     if (it == scenarios.end()) {
-      std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(file);
+      std::optional<scenario::Scenario> loaded = runner::loadScenarioOrReport(file);
       if (!loaded) {
         std::cout << "error: the scenario does not load" << std::endl;
         continue;
@@ -237,9 +237,9 @@ int worker(const std::string& keep, const std::string& record, bool oracle) {
 }
 
 int run(const RunArgs& args) {
-  const std::optional<sim::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
+  const std::optional<scenario::Scenario> loaded = runner::loadScenarioOrReport(args.scenario);
   if (!loaded) return kExitBadInput;
-  const sim::Scenario& scenario = *loaded;
+  const scenario::Scenario& scenario = *loaded;
   if (!args.oracle && runner::reportPerceptionErrors(scenario)) return kExitBadInput;
   const uint64_t seed = args.seed.value_or(scenario.seed);
   const fs::path dir(args.out);
@@ -277,7 +277,7 @@ int run(const RunArgs& args) {
 
 // `graspsim lint`: findings one a line, then a count; exit 0 / 1 errors / 2 unreadable.
 int lint(const std::string& file, const std::vector<std::string>& packages) {
-  sim::LintOptions options;
+  robot_files::LintOptions options;
   for (const std::string& p : packages) {
     const size_t eq = p.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == p.size()) {
@@ -286,8 +286,8 @@ int lint(const std::string& file, const std::vector<std::string>& packages) {
     }
     options.packages[p.substr(0, eq)] = p.substr(eq + 1);
   }
-  const sim::LintReport report = sim::lintRobotFile(file, options);
-  for (const sim::LintFinding& f : report.findings) std::cout << f.str() << "\n";
+  const robot_files::LintReport report = robot_files::lintRobotFile(file, options);
+  for (const robot_files::LintFinding& f : report.findings) std::cout << f.str() << "\n";
   if (!report.readable) return kExitBadInput;
   const int errors = report.errors();
   const int warnings = static_cast<int>(report.findings.size()) - errors;

@@ -20,7 +20,7 @@ const std::array<cv::Scalar, 6> kPalette = {cv::Scalar(0, 255, 255), cv::Scalar(
 std::optional<cv::Point> project(const sim::RgbdFrame& f, const Eigen::Vector3f& p_W) {
   const Eigen::Vector3d p_C = f.X_WC.inverse() * p_W.cast<double>();
   if (p_C.z() <= 1e-6) return std::nullopt;
-  const sim::PinholeIntrinsics& k = f.intrinsics;
+  const common::PinholeIntrinsics& k = f.intrinsics;
   return cv::Point(int(std::lround(k.fx * p_C.x() / p_C.z() + k.cx)),
                    int(std::lround(k.fy * p_C.y() / p_C.z() + k.cy)));
 }

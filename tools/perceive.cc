@@ -11,11 +11,11 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "common/seeds.h"
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
 #include "runner/perceived_world.h"
 #include "sim/scene.h"
-#include "sim/seeds.h"
 #include "tools/cli_support.h"
 #include "tools/overlay.h"
 
@@ -70,7 +70,7 @@ void printSummary(const PerceiveRun& run, const fs::path& json_file) {
     if (!e.shape_ok) {
       std::cout << fmt::format("truth {}: detection {} has the wrong shape, centre {:.2f} mm off\n", e.object,
                                e.detection, e.center_err_m * 1000);
-    } else if (e.compared_as == sim::ShapeKind::kCylinder) {
+    } else if (e.compared_as == scenario::ShapeKind::kCylinder) {
       std::cout << fmt::format("truth {}: object {}, radius error {:+.2f} mm, axis {:.2f} deg, centre {:.2f} mm\n",
                                e.object, e.detection, e.radius_err_m * 1000, e.axis_err_deg, e.center_err_m * 1000);
     } else {
@@ -96,13 +96,13 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
     return perceiveCloud(std::move(cloud), args.input, args.seed.value_or(1));
   }
   if (ext == ".yaml" || ext == ".yml") {
-    const std::optional<sim::Scenario> loaded = loadScenarioOrReport(args.input);
+    const std::optional<scenario::Scenario> loaded = loadScenarioOrReport(args.input);
     if (!loaded) return std::nullopt;
-    const sim::Scenario& scenario = *loaded;
+    const scenario::Scenario& scenario = *loaded;
     if (reportPerceptionErrors(scenario)) return std::nullopt;
     try {
       return perceiveScenario(scenario, args.seed.value_or(scenario.seed));
-    } catch (const sim::SampleError& e) {
+    } catch (const scenario::SampleError& e) {
       std::cerr << e.what() << "\n";
     } catch (const sim::SceneError& e) {
       std::cerr << e.what() << "\n";

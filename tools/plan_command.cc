@@ -13,15 +13,15 @@
 #include <random>
 #include <vector>
 
-#include "planner/collision_checker.h"
+#include "common/seeds.h"
 #include "planner/arm_ik.h"
+#include "planner/collision_checker.h"
 #include "planner/dls_ik.h"
 #include "planner/kinematics.h"
 #include "planner/motion_planner.h"
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
-#include "sim/scenario.h"
-#include "sim/seeds.h"
+#include "scenario/scenario.h"
 #include "tools/cli_support.h"
 
 namespace graspsim::runner {
@@ -91,9 +91,9 @@ nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
 }  // namespace
 
 int planCommand(const PlanArgs& args) {
-  const std::optional<sim::Scenario> loaded = loadScenarioOrReport(args.scenario);
+  const std::optional<scenario::Scenario> loaded = loadScenarioOrReport(args.scenario);
   if (!loaded) return 2;
-  const sim::Scenario& scenario = *loaded;
+  const scenario::Scenario& scenario = *loaded;
   if (args.queries < 1) {
     std::cerr << "graspsim plan: error: --queries must be at least 1\n";
     return 2;
@@ -101,8 +101,8 @@ int planCommand(const PlanArgs& args) {
   const uint64_t seed = args.seed.value_or(scenario.seed);
   std::optional<planner::PlanningScene> planning;
   try {
-    planning.emplace(scenario, sim::sample(scenario, seed).objects);
-  } catch (const sim::SampleError& e) {
+    planning.emplace(scenario, scenario::sample(scenario, seed).objects);
+  } catch (const scenario::SampleError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const sim::SceneError& e) {
@@ -112,7 +112,7 @@ int planCommand(const PlanArgs& args) {
   planner::CollisionChecker checker(std::move(*planning));
   const std::shared_ptr<const sim::Scene>& scene = checker.planningScene().modelPtr();
   planner::MotionPlanner motion_planner(checker);
-  std::mt19937_64 rng(sim::deriveSeed(seed, sim::SeedStream::kPlanQueries, 0));
+  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPlanQueries, 0));
   std::vector<ArmVector> q;
   try {
     q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);
@@ -128,7 +128,7 @@ int planCommand(const PlanArgs& args) {
     planner::PlannerOptions opt;
     opt.planner = args.planner;
     opt.time_budget_s = args.time_budget_s;
-    opt.seed = sim::deriveSeed(seed, sim::SeedStream::kMotionQuery, static_cast<uint64_t>(k));
+    opt.seed = common::deriveSeed(seed, common::SeedStream::kMotionQuery, static_cast<uint64_t>(k));
     const planner::PlanResult r = motion_planner.plan(q[2 * k], q[2 * k + 1], opt);
     if (r.status == planner::PlanStatus::kInvalidRequest) {
       std::cerr << "graspsim plan: error: " << r.message << "\n";

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/sha256.h"
 #include "record/recorder.h"
 #include "record/recording.h"
 #include "record/replay.h"
 #include "record/verify.h"
 #include "runner/task_builder.h"
-#include "sim/sha256.h"
 #include "tools/cli_support.h"
 
 namespace graspsim::runner {
@@ -78,9 +78,9 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
     std::cerr << file.string() << ": error: the recording names no scenario; give --scenario\n";
     return kExitBadInput;
   }
-  const std::optional<sim::Scenario> scenario = loadScenarioOrReport(scenario_file);
+  const std::optional<scenario::Scenario> scenario = loadScenarioOrReport(scenario_file);
   if (!scenario) return kExitBadInput;
-  const std::string hash = sim::sha256OfFile(scenario_file), recorded_hash = rec.header.value("scenario_sha256", "");
+  const std::string hash = common::sha256OfFile(scenario_file), recorded_hash = rec.header.value("scenario_sha256", "");
   if (hash != recorded_hash) {
     std::cerr << fmt::format("{}: {}: the scenario differs from the recorded one (sha256 {} recorded, {} here){}\n",
                              scenario_file, args.force ? "warning" : "error", recorded_hash.substr(0, 12),
@@ -98,7 +98,7 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
   } catch (const std::invalid_argument& e) {
     std::cerr << file.string() << ": error: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const sim::SampleError& e) {
+  } catch (const scenario::SampleError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const sim::SceneError& e) {
@@ -154,7 +154,7 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
     } catch (const std::invalid_argument& e) {  // a stride below 1, a scenario that cannot run
       std::cerr << file.string() << ": error: cannot verify: " << e.what() << "\n";
       return kExitBadInput;
-    } catch (const sim::SampleError& e) {
+    } catch (const scenario::SampleError& e) {
       std::cerr << e.what() << "\n";
       return kExitBadInput;
     } catch (const sim::SceneError& e) {

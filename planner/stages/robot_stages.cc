@@ -4,10 +4,10 @@
 #include <cmath>
 #include <utility>
 
+#include "common/seeds.h"
 #include "planner/kinematics.h"
 #include "planner/time_parameterization.h"
 #include "planner/valid_ik.h"
-#include "sim/seeds.h"
 
 namespace graspsim::planner::stages {
 
@@ -195,7 +195,7 @@ task::SubTrajectory Connect::connect(const task::InterfaceState& from, const tas
   const RobotState& b = robotState(to);
   const MotionPlanner planner(*a.checker);
   PlannerOptions options = options_;
-  options.seed = sim::deriveSeed(ctx_.seed, sim::SeedStream::kMotionQuery, ++ctx_.queries);
+  options.seed = common::deriveSeed(ctx_.seed, common::SeedStream::kMotionQuery, ++ctx_.queries);
   const PlanResult r = planner.plan(a.q, b.q, options);
   if (!r.ok()) return task::SubTrajectory::failure(std::string(planStatusName(r.status)) + ": " + r.message);
   Segment segment;
@@ -266,7 +266,7 @@ std::optional<task::SubTrajectory> GraspIk::spawn() {
 task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_W_TCP) {
   const MotionPlanner planner(*s.checker);
   PlannerOptions options = options_;
-  options.seed = sim::deriveSeed(ctx_.seed, sim::SeedStream::kMotionQuery, ++ctx_.queries);
+  options.seed = common::deriveSeed(ctx_.seed, common::SeedStream::kMotionQuery, ++ctx_.queries);
   PlanResult r;
   if (joints != nullptr) {
     r = planner.interpolate(s.q, *joints);  // short free moves need no search

@@ -13,7 +13,7 @@
 #include "batch/seed_set.h"
 #include "batch/stats.h"
 #include "batch/summary.h"
-#include "sim/sha256.h"
+#include "common/sha256.h"
 
 namespace graspsim::batch {
 namespace {
@@ -285,7 +285,7 @@ TEST_F(InputsTest, SuiteEntriesResolveRelativeToTheSuiteAndMergeTheSameScenario)
   EXPECT_EQ(in.entries[1].name, "pick_cylinder");
   EXPECT_EQ(in.entries[1].seeds, (std::vector<uint64_t>{1, 2, 3, 4}));
   EXPECT_EQ(in.entries[1].sha256.size(), 64u);
-  EXPECT_EQ(in.entries[1].sha256, sim::sha256OfFile(scenarios + "/pick_cylinder.yaml"));
+  EXPECT_EQ(in.entries[1].sha256, common::sha256OfFile(scenarios + "/pick_cylinder.yaml"));
   EXPECT_FALSE(in.notes.empty());
 }
 

@@ -393,7 +393,7 @@ def models():
     with_model("no_tcp", ur5e.replace('name="tcp"', 'name="tool"'), "tcp")
     with_model("no_actuators", ur5e.split("<actuator>")[0] + ur5e.split("</actuator>")[1], "robot")
     with_model("attribute_typo", ur5e.replace("<joint ", "<joint kv=\"1\" ", 1), "robot")
-    # Users' models (sim/robot_file, the checks of Scene::compile).
+    # Users' models (robot_files/robot_file, the checks of Scene::compile).
     compiler = '<compiler angle="radian"/>'
     with_model("newer_implicitfast", ur5e.replace(compiler, compiler + '\n  <option integrator="implicitfast"/>'),
                "integrator=\"implicitfast\" of <option> is newer than MuJoCo 2.2; use integrator=\"implicit\"")

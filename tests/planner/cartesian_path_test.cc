@@ -4,7 +4,7 @@
 
 #include "planner/collision_checker.h"
 #include "planner/kinematics.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/scene.h"
 
 namespace graspsim::planner {
@@ -14,8 +14,8 @@ namespace {
 const ArmVector kOverTable = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).finished();
 
 std::shared_ptr<const sim::Scene> bundledScene() {
-  static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
-  return sim::Scene::compile(sim::sample(scenario, 1));
+  static const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_cylinder.yaml");
+  return sim::Scene::compile(scenario::sample(scenario, 1));
 }
 
 Eigen::Isometry3d translated(const Eigen::Isometry3d& X, const Eigen::Vector3d& d) {
@@ -131,7 +131,7 @@ TEST_F(CartesianPathTest, ThroughTheWristSingularityStopsShortWithoutJumping) {
 }
 
 TEST_F(CartesianPathTest, WaypointInCollisionStopsThePathNamingTheGeoms) {
-  const sim::SceneInstance& truth = scene_->instance();
+  const scenario::SceneInstance& truth = scene_->instance();
   const CollisionChecker checker(PlanningScene(*truth.scenario, truth.objects, 0.0));
   CartesianPathOptions options;
   options.checker = &checker;

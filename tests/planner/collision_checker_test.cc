@@ -7,16 +7,16 @@
 #include "planner/kinematics.h"
 #include "planner/robot_model.h"
 #include "planner/ur_ik.h"
+#include "scenario/scenario.h"
 #include "sim/checks.h"
-#include "sim/scenario.h"
 
 namespace graspsim::planner {
 namespace {
 
-sim::ObjectInstance cylinder(const std::string& name, double x, double y, double radius, double height) {
-  sim::ObjectInstance o;
+scenario::ObjectInstance cylinder(const std::string& name, double x, double y, double radius, double height) {
+  scenario::ObjectInstance o;
   o.name = name;
-  o.shape = sim::ShapeKind::kCylinder;
+  o.shape = scenario::ShapeKind::kCylinder;
   o.radius = radius;
   o.height = height;
   o.mass = 0.3;
@@ -27,7 +27,7 @@ sim::ObjectInstance cylinder(const std::string& name, double x, double y, double
 class CollisionCheckerTest : public ::testing::Test {
  protected:
   CollisionCheckerTest()
-      : scenario_(sim::loadScenario("scenarios/pick_cylinder.yaml")),
+      : scenario_(scenario::loadScenario("scenarios/pick_cylinder.yaml")),
         scene_(scenario_, {cylinder("can", 0.5, 0.0, 0.03, 0.12), cylinder("post", 0.45, 0.25, 0.04, 0.30)}),
         robot_(RobotModel::fromMujoco(scene_.model())),
         ik_(robot_) {}
@@ -51,7 +51,7 @@ class CollisionCheckerTest : public ::testing::Test {
     return X;
   }
 
-  sim::Scenario scenario_;
+  scenario::Scenario scenario_;
   PlanningScene scene_;
   RobotModel robot_;
   UrIk ik_;

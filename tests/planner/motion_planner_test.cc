@@ -11,15 +11,15 @@
 #include "planner/kinematics.h"
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
+#include "scenario/scenario.h"
 #include "sim/checks.h"
-#include "sim/scenario.h"
 
 namespace graspsim::planner {
 namespace {
 
-sim::ObjectInstance object(const std::string& name, sim::ShapeKind shape, double x, double y,
+scenario::ObjectInstance object(const std::string& name, scenario::ShapeKind shape, double x, double y,
                            double size_a, double height) {
-  sim::ObjectInstance o;
+  scenario::ObjectInstance o;
   o.name = name;
   o.shape = shape;
   o.radius = size_a;
@@ -34,14 +34,14 @@ sim::ObjectInstance object(const std::string& name, sim::ShapeKind shape, double
 class ClutteredSceneTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenario_ = new sim::Scenario(sim::loadScenario("scenarios/pick_cylinder.yaml"));
+    scenario_ = new scenario::Scenario(scenario::loadScenario("scenarios/pick_cylinder.yaml"));
     scene_ = new PlanningScene(
         *scenario_,
-        {object("can_a", sim::ShapeKind::kCylinder, 0.45, 0.10, 0.035, 0.15),
-         object("can_b", sim::ShapeKind::kCylinder, 0.55, -0.15, 0.03, 0.25),
-         object("box_a", sim::ShapeKind::kBox, 0.35, -0.35, 0.12, 0.30),
-         object("box_b", sim::ShapeKind::kBox, 0.60, 0.30, 0.10, 0.40),
-         object("post", sim::ShapeKind::kCylinder, -0.30, 0.35, 0.05, 0.60)},
+        {object("can_a", scenario::ShapeKind::kCylinder, 0.45, 0.10, 0.035, 0.15),
+         object("can_b", scenario::ShapeKind::kCylinder, 0.55, -0.15, 0.03, 0.25),
+         object("box_a", scenario::ShapeKind::kBox, 0.35, -0.35, 0.12, 0.30),
+         object("box_b", scenario::ShapeKind::kBox, 0.60, 0.30, 0.10, 0.40),
+         object("post", scenario::ShapeKind::kCylinder, -0.30, 0.35, 0.05, 0.60)},
         0.01);
   }
   static void TearDownTestSuite() {
@@ -87,10 +87,10 @@ class ClutteredSceneTest : public ::testing::Test {
     return {};
   }
 
-  static sim::Scenario* scenario_;
+  static scenario::Scenario* scenario_;
   static PlanningScene* scene_;
 };
-sim::Scenario* ClutteredSceneTest::scenario_ = nullptr;
+scenario::Scenario* ClutteredSceneTest::scenario_ = nullptr;
 PlanningScene* ClutteredSceneTest::scene_ = nullptr;
 
 TEST_F(ClutteredSceneTest, SolvesRandomQueriesWithCollisionFreePaths) {

@@ -21,7 +21,7 @@ inline std::string urdfPath() { return std::string(GRASPSIM_SOURCE_DIR) + "/mode
 // The robot of sim::testing::basicScenario() (base yawed 180 deg, as in the bundled scenario),
 // no objects. The scenario must outlive the scene's users, hence static.
 inline std::shared_ptr<const sim::Scene> robotScene() {
-  static const sim::Scenario scenario = sim::testing::basicScenario();
+  static const scenario::Scenario scenario = sim::testing::basicScenario();
   return sim::Scene::compile(sim::testing::instanceOf(scenario, {}));
 }
 

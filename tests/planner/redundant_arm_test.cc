@@ -14,7 +14,7 @@
 namespace graspsim::planner {
 namespace {
 
-const sim::Scenario& scenario7() { return graspsim::testing::generic7rScenario(); }
+const scenario::Scenario& scenario7() { return graspsim::testing::generic7rScenario(); }
 
 double poseDifference(const Eigen::Isometry3d& X_a, const Eigen::Isometry3d& X_b) {
   return std::max((X_a.translation() - X_b.translation()).cwiseAbs().maxCoeff(),

@@ -6,15 +6,15 @@
 
 #include "planner/kinematics.h"
 #include "planner/task/task.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::planner::stages {
 namespace {
 
-sim::ObjectInstance can(double x, double y) {
-  sim::ObjectInstance o;
+scenario::ObjectInstance can(double x, double y) {
+  scenario::ObjectInstance o;
   o.name = "can";
-  o.shape = sim::ShapeKind::kCylinder;
+  o.shape = scenario::ShapeKind::kCylinder;
   o.radius = 0.03;
   o.height = 0.12;
   o.mass = 0.3;
@@ -35,7 +35,7 @@ Eigen::Isometry3d sideGrasp(double x, double y, double z) {
 class RobotStagesTest : public ::testing::Test {
  protected:
   RobotStagesTest()
-      : scenario_(sim::loadScenario("scenarios/pick_cylinder.yaml")),
+      : scenario_(scenario::loadScenario("scenarios/pick_cylinder.yaml")),
         scene_(scenario_, {can(0.5, 0.0)}),
         ctx_(RobotModel::fromMujoco(scene_.model()), 0, 1),
         home_(Eigen::Map<const ArmVector>(scenario_.robot.home.data(), 6)) {}
@@ -47,7 +47,7 @@ class RobotStagesTest : public ::testing::Test {
   }
   const RobotState& endOf(const task::SolutionSequence& s) const { return robotState(s.end()); }
 
-  sim::Scenario scenario_;
+  scenario::Scenario scenario_;
   PlanningScene scene_;
   StageContext ctx_;
   ArmVector home_;

@@ -6,7 +6,7 @@
 
 #include "planner/cartesian_path.h"
 #include "planner/kinematics.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 #include "sim/scene.h"
 
 namespace graspsim::planner {
@@ -16,8 +16,8 @@ const ArmVector kOverTable = (ArmVector(6) << 0.3, -1.2, 1.5, -1.9, -1.6, 0.4).f
 constexpr double kTolerance = 1.02;  // the cubic Hermite interpolation between knots
 
 const RobotModel& bundledRobot() {
-  static const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
-  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(sim::sample(scenario, 1)));
+  static const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_cylinder.yaml");
+  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(scenario::sample(scenario, 1)));
   return model;
 }
 

@@ -158,8 +158,8 @@ TEST_F(UrIkTest, RejectsAChainThatIsNotUrType) {
 // axis flipped in its frame, a joint off its body's origin), as MJCF and as URDF (converted on
 // load): the same kinematics, so the same DH parameters and the same solutions.
 TEST_F(UrIkTest, AUr5eInUrdfStyleFramesGivesTheBundledSolutions) {
-  static const sim::Scenario urdf = sim::loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
-  for (const sim::Scenario* s : {&graspsim::testing::yframesScenario(), &urdf}) {
+  static const scenario::Scenario urdf = scenario::loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
+  for (const scenario::Scenario* s : {&graspsim::testing::yframesScenario(), &urdf}) {
   SCOPED_TRACE(s->name);
   const auto scene = graspsim::testing::sceneOf(*s);
   const RobotModel yframes = RobotModel::fromMujoco(*scene);

@@ -5,14 +5,14 @@
 #include "planner/kinematics.h"
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::planner {
 namespace {
 
 class ValidIkTest : public ::testing::Test {
  protected:
-  sim::Scenario scenario_ = sim::loadScenario("scenarios/pick_cylinder.yaml");
+  scenario::Scenario scenario_ = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   CollisionChecker checker_{PlanningScene(scenario_, {})};
   const std::shared_ptr<const sim::Scene>& scene_ = checker_.planningScene().modelPtr();
   RobotModel model_ = RobotModel::fromMujoco(*scene_);

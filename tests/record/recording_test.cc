@@ -21,7 +21,7 @@
 #include "record/replay.h"
 #include "record/verify.h"
 #include "runner/episode.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::record {
 namespace {
@@ -164,8 +164,8 @@ TEST_F(RecordingTest, AWriterThatDiesLeavesAnIncompleteRecordingNotAnError) {
   EXPECT_EQ(r.steps.size(), 60000u);
 }
 
-const sim::Scenario& pickCylinder() {
-  static const sim::Scenario s = sim::loadScenario("scenarios/pick_cylinder.yaml");
+const scenario::Scenario& pickCylinder() {
+  static const scenario::Scenario s = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   return s;
 }
 

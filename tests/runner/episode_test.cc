@@ -5,18 +5,18 @@
 #include <random>
 
 #include "mujoco_warnings.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::runner {
 namespace {
 
-const sim::Scenario& bundledScenario() {
-  static const sim::Scenario s = sim::loadScenario("scenarios/pick_cylinder.yaml");
+const scenario::Scenario& bundledScenario() {
+  static const scenario::Scenario s = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   return s;
 }
 
 TEST(GroundTruthEpisodeTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
-  const sim::Scenario& s = bundledScenario();
+  const scenario::Scenario& s = bundledScenario();
   int successes = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const EpisodeResult r = runEpisode(s, seed, {.capture = false, .world = WorldSource::kGroundTruth});
@@ -27,7 +27,7 @@ TEST(GroundTruthEpisodeTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
     EXPECT_LE(r.metrics.at("max_slip_m"), s.success.max_slip) << "seed " << seed;
     EXPECT_GE(r.metrics.at("lift_height_m"), s.success.min_lift) << "seed " << seed;
     // The width the fingers stopped at is the can's diameter (ground truth) within 2 mm.
-    const double diameter = 2 * sim::sample(s, seed).objects[0].radius;
+    const double diameter = 2 * scenario::sample(s, seed).objects[0].radius;
     EXPECT_NEAR(r.metrics.at("grip_width_m"), diameter, 2e-3) << "seed " << seed;
   }
   EXPECT_EQ(successes, 20);
@@ -37,7 +37,7 @@ TEST(GroundTruthEpisodeTest, SucceedsOnTwentySeedsAndHoldsWithoutSlip) {
 // (MuJoCo computes a NaN qacc, warns and resets the state). Each ends diverged, in the physics
 // layer, naming the step; none passes as a success on the reset state.
 TEST(GroundTruthEpisodeTest, ANanInTheDynamicsIsDivergedNamingTheStep) {
-  const sim::Scenario& s = bundledScenario();
+  const scenario::Scenario& s = bundledScenario();
   std::mt19937_64 rng(2026);
   std::uniform_int_distribution<long> step(1, 6000);  // an episode runs about 7000 steps
   const testing::ExpectMujocoWarnings warnings;  // MuJoCo warns of the NaN qacc: it is announced
@@ -56,7 +56,7 @@ TEST(GroundTruthEpisodeTest, ANanInTheDynamicsIsDivergedNamingTheStep) {
 }
 
 TEST(GroundTruthEpisodeTest, SameSeedGivesBitIdenticalStateAndResult) {
-  const sim::Scenario& s = bundledScenario();
+  const scenario::Scenario& s = bundledScenario();
   const EpisodeResult a = runEpisode(s, 7, {.world = WorldSource::kGroundTruth});
   const EpisodeResult b = runEpisode(s, 7, {.world = WorldSource::kGroundTruth});
   ASSERT_FALSE(a.final_qpos.empty());
@@ -69,10 +69,10 @@ TEST(GroundTruthEpisodeTest, SameSeedGivesBitIdenticalStateAndResult) {
 }
 
 TEST(GroundTruthEpisodeTest, UnreachableTargetIsIkFailedNamingThePlan) {
-  sim::Scenario s = bundledScenario();
+  scenario::Scenario s = bundledScenario();
   // Move the table and the can 1.5 m away from the robot: out of the UR5e's 0.85 m reach.
   s.table.center_xy = {2.0, 0.0};
-  s.objects[0].xy = {sim::Distribution::fixed(2.0), sim::Distribution::fixed(0.0)};
+  s.objects[0].xy = {common::Distribution::fixed(2.0), common::Distribution::fixed(0.0)};
   const EpisodeResult r = runEpisode(s, 1, {.capture = false, .world = WorldSource::kGroundTruth});
   EXPECT_EQ(r.outcome(), EpisodeOutcome::kIkFailed) << r.message();
   ASSERT_TRUE(r.failure.has_value());
@@ -85,7 +85,7 @@ TEST(GroundTruthEpisodeTest, UnreachableTargetIsIkFailedNamingThePlan) {
 }
 
 TEST(GroundTruthEpisodeTest, SimulatedTimeBudgetEndsTheEpisodeAsTimeoutInTheRunningStage) {
-  sim::Scenario s = bundledScenario();
+  scenario::Scenario s = bundledScenario();
   s.budgets.sim_time_s = 1.0;  // the move to the pre-grasp alone takes longer
   const EpisodeResult r = runEpisode(s, 2, {.capture = false, .world = WorldSource::kGroundTruth});
   EXPECT_EQ(r.outcome(), EpisodeOutcome::kTimeout);

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "runner/episode.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::runner {
 namespace {
@@ -20,12 +20,12 @@ struct Grip {
 };
 
 EpisodeResult pick(const Grip& g, uint64_t seed) {
-  sim::Scenario s = sim::loadScenario("scenarios/pick_cylinder.yaml");
-  sim::ObjectSpec& can = s.objects[0];
-  can.radius = sim::Distribution::fixed(0.03);
-  can.height = sim::Distribution::fixed(0.12);
-  can.mass = sim::Distribution::fixed(kMass);
-  can.friction = sim::Distribution::fixed(g.mu);
+  scenario::Scenario s = scenario::loadScenario("scenarios/pick_cylinder.yaml");
+  scenario::ObjectSpec& can = s.objects[0];
+  can.radius = common::Distribution::fixed(0.03);
+  can.height = common::Distribution::fixed(0.12);
+  can.mass = common::Distribution::fixed(kMass);
+  can.friction = common::Distribution::fixed(g.mu);
   s.gripper.grip_force = g.force;
   return runEpisode(s, seed, {.capture = false, .world = WorldSource::kGroundTruth});
 }

@@ -1,4 +1,4 @@
-// The stage catalogue (sim/stage_catalogue.h) and the task builder agree: the builder builds
+// The stage catalogue (scenario/stage_catalogue.h) and the task builder agree: the builder builds
 // exactly the catalogue's types, and every value the catalogue's rules allow, written in a
 // scenario file, both validates and builds, in a real planning scene of the bundled scenario.
 #include "runner/task_builder.h"
@@ -15,8 +15,8 @@
 
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
+#include "scenario/stage_catalogue.h"
 #include "sim/scene.h"
-#include "sim/stage_catalogue.h"
 
 namespace graspsim::runner {
 namespace {
@@ -36,24 +36,24 @@ std::string fmt(double v) {
 
 // One value of each kind that the property's rule allows: every choice, every entity (each in a
 // pair with the next), one number.
-std::vector<std::string> allowedValues(const sim::PropRule& prop) {
+std::vector<std::string> allowedValues(const scenario::PropRule& prop) {
   switch (prop.kind) {
-    case sim::PropKind::kNumber:
-    case sim::PropKind::kInteger:
+    case scenario::PropKind::kNumber:
+    case scenario::PropKind::kInteger:
       for (double v : {0.1, 1.0, 2.0, 8.0}) {
-        if (prop.range.contains(v) && (prop.kind == sim::PropKind::kNumber || v == std::floor(v))) return {fmt(v)};
+        if (prop.range.contains(v) && (prop.kind == scenario::PropKind::kNumber || v == std::floor(v))) return {fmt(v)};
       }
       ADD_FAILURE() << prop.key << ": no example value in " << prop.range.str();
       return {};
-    case sim::PropKind::kChoice:
+    case scenario::PropKind::kChoice:
       return {prop.choices.begin(), prop.choices.end()};
-    case sim::PropKind::kNumbers:
+    case scenario::PropKind::kNumbers:
       if (prop.per_arm_joint) return {"[0, -1.5708, 1.5708, -1.5708, -1.5708, 0]"};  // the bundled arm's 6
       if (prop.count == 3) return {"[0.4, 0.0, 0.3]"};
       ADD_FAILURE() << prop.key << ": no example list of " << prop.count;
       return {};
-    case sim::PropKind::kEntities: {
-      const std::vector<std::string_view>& e = sim::planningEntities();
+    case scenario::PropKind::kEntities: {
+      const std::vector<std::string_view>& e = scenario::planningEntities();
       std::vector<std::string> out;
       for (std::size_t i = 0; i < e.size(); ++i) {
         std::string pair(1, '[');  // appended: GCC 12 warns falsely (-Wrestrict) on "[" + ...
@@ -68,7 +68,7 @@ std::vector<std::string> allowedValues(const sim::PropRule& prop) {
 
 // Flow-style YAML maps of stages of `rule`: one with every property at its first allowed value
 // (of an exactly-one group, the first key), then one per other value and per other key.
-std::vector<std::string> stageVariants(const sim::StageRule& rule) {
+std::vector<std::string> stageVariants(const scenario::StageRule& rule) {
   const auto in = [](const std::vector<std::string_view>& v, std::string_view k) {
     return std::find(v.begin(), v.end(), k) != v.end();
   };
@@ -79,7 +79,7 @@ std::vector<std::string> stageVariants(const sim::StageRule& rule) {
       children.push_back(", children: [{type: current_state}]");
     } else {
       for (std::string_view type : rule.child_types) {
-        for (const std::string& child : stageVariants(*sim::findStageRule(type))) {
+        for (const std::string& child : stageVariants(*scenario::findStageRule(type))) {
           children.push_back(std::string(", children: [").append(child).append("]"));
         }
       }
@@ -88,7 +88,7 @@ std::vector<std::string> stageVariants(const sim::StageRule& rule) {
   // (key, value) of the base and the alternatives.
   std::vector<std::pair<std::string_view, std::string>> base;
   std::vector<std::vector<std::pair<std::string_view, std::string>>> variants;
-  for (const sim::PropRule& prop : rule.props) {
+  for (const scenario::PropRule& prop : rule.props) {
     const std::vector<std::string> values = allowedValues(prop);
     if (values.empty()) continue;
     const bool grouped = in(rule.exactly_one, prop.key);
@@ -130,8 +130,8 @@ class StageCatalogueTest : public ::testing::Test {
     head_.replace(head_.find("  type: pick_place"), std::string("  type: pick_place").size(), "  type: custom");
     head_.insert(head_.find("\nsuccess:"), "\n  stages:\n");
     // The planning scene of the bundled scenario with its true objects.
-    const sim::Scenario& sc = scenario();
-    instance_ = sim::sample(sc, 1);
+    const scenario::Scenario& sc = scenario();
+    instance_ = scenario::sample(sc, 1);
     scene_ = sim::Scene::compile(instance_);
     world_ = std::make_unique<sim::World>(scene_);
     robot_ = std::make_unique<planner::RobotModel>(planner::RobotModel::fromMujoco(*scene_));
@@ -146,8 +146,8 @@ class StageCatalogueTest : public ::testing::Test {
     in_.place_poses = {instance_.objects[0].X_WO};
   }
 
-  const sim::Scenario& scenario() {
-    if (!scenario_) scenario_ = sim::loadScenario("scenarios/pick_place_cylinder.yaml");
+  const scenario::Scenario& scenario() {
+    if (!scenario_) scenario_ = scenario::loadScenario("scenarios/pick_place_cylinder.yaml");
     return *scenario_;
   }
 
@@ -160,8 +160,8 @@ class StageCatalogueTest : public ::testing::Test {
   }
 
   std::string head_;
-  std::optional<sim::Scenario> scenario_;
-  sim::SceneInstance instance_;
+  std::optional<scenario::Scenario> scenario_;
+  scenario::SceneInstance instance_;
   std::shared_ptr<const sim::Scene> scene_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<planner::RobotModel> robot_;
@@ -172,26 +172,26 @@ class StageCatalogueTest : public ::testing::Test {
 
 TEST_F(StageCatalogueTest, TheBuilderBuildsExactlyTheCatalogueTypes) {
   std::set<std::string_view> catalogue, builder;
-  for (const sim::StageRule& r : sim::stageCatalogue()) catalogue.insert(r.type);
+  for (const scenario::StageRule& r : scenario::stageCatalogue()) catalogue.insert(r.type);
   for (std::string_view t : buildableStageTypes()) builder.insert(t);
   EXPECT_EQ(catalogue, builder);
 }
 
 TEST_F(StageCatalogueTest, EveryValueTheCatalogueAllowsValidatesAndBuilds) {
   int built = 0;
-  for (const sim::StageRule& rule : sim::stageCatalogue()) {
+  for (const scenario::StageRule& rule : scenario::stageCatalogue()) {
     bool child_only = false;
-    for (const sim::StageRule& r : sim::stageCatalogue()) {
+    for (const scenario::StageRule& r : scenario::stageCatalogue()) {
       child_only |= std::find(r.child_types.begin(), r.child_types.end(), rule.type) != r.child_types.end();
     }
     if (child_only) continue;  // written inside its parent's variants
     for (const std::string& stage : stageVariants(rule)) {
       SCOPED_TRACE(stage);
       const std::string text = withStage(stage);
-      std::optional<sim::Scenario> sc;
+      std::optional<scenario::Scenario> sc;
       try {
-        sc = sim::parseScenario(text, std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/catalogue.yaml");
-      } catch (const sim::ScenarioError& e) {
+        sc = scenario::parseScenario(text, std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/catalogue.yaml");
+      } catch (const scenario::ScenarioError& e) {
         ADD_FAILURE() << "the catalogue allows it, the parser rejects it:\n" << e.what();
         continue;
       }
@@ -212,9 +212,9 @@ TEST_F(StageCatalogueTest, EveryValueTheCatalogueAllowsValidatesAndBuilds) {
 // by the parser, so that the builder never meets it.
 TEST_F(StageCatalogueTest, ChildOnlyTypesAreRejectedOutsideTheirParent) {
   try {
-    sim::parseScenario(withStage("{type: generate_grasps}"), std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/c.yaml");
+    scenario::parseScenario(withStage("{type: generate_grasps}"), std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/c.yaml");
     FAIL() << "no ScenarioError";
-  } catch (const sim::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("a generate_grasps stage stands only inside compute_ik"), std::string::npos)
         << e.what();
   }

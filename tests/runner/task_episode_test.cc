@@ -8,21 +8,21 @@
 #include <thread>
 
 #include "runner/task_builder.h"
-#include "sim/scenario.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::runner {
 namespace {
 
-const sim::Scenario& scenario(const std::string& name) {
-  static std::map<std::string, sim::Scenario> loaded;
+const scenario::Scenario& scenario(const std::string& name) {
+  static std::map<std::string, scenario::Scenario> loaded;
   auto it = loaded.find(name);
-  if (it == loaded.end()) it = loaded.emplace(name, sim::loadScenario("scenarios/" + name + ".yaml")).first;
+  if (it == loaded.end()) it = loaded.emplace(name, scenario::loadScenario("scenarios/" + name + ".yaml")).first;
   return it->second;
 }
 
 // Runs seeds 1..n with perception in the loop; returns the number of successes and reports
 // every failure.
-int successes(const sim::Scenario& s, int n) {
+int successes(const scenario::Scenario& s, int n) {
   int ok = 0;
   for (uint64_t seed = 1; seed <= static_cast<uint64_t>(n); ++seed) {
     const EpisodeResult r = runEpisode(s, seed, {.capture = false});
@@ -51,11 +51,11 @@ const nlohmann::json* findStage(const nlohmann::json& node, const std::string& n
 // (bench/RESULTS.md).
 TEST(TaskEpisodeTest, FixtureArmsPickTheBundledSeeds) {
   const std::string dir = std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/";
-  const sim::Scenario yframes = sim::loadScenario(dir + "pick_cylinder_ur5e_yframes.yaml");
-  const sim::Scenario generic = sim::loadScenario(dir + "pick_cylinder_generic6r.yaml");
-  const sim::Scenario urdf = sim::loadScenario(dir + "pick_cylinder_ur5e_urdf.yaml");
-  const sim::Scenario redundant = sim::loadScenario(dir + "pick_cylinder_generic7r.yaml");
-  const sim::Scenario redundant_urdf = sim::loadScenario(dir + "pick_cylinder_generic7r_urdf.yaml");
+  const scenario::Scenario yframes = scenario::loadScenario(dir + "pick_cylinder_ur5e_yframes.yaml");
+  const scenario::Scenario generic = scenario::loadScenario(dir + "pick_cylinder_generic6r.yaml");
+  const scenario::Scenario urdf = scenario::loadScenario(dir + "pick_cylinder_ur5e_urdf.yaml");
+  const scenario::Scenario redundant = scenario::loadScenario(dir + "pick_cylinder_generic7r.yaml");
+  const scenario::Scenario redundant_urdf = scenario::loadScenario(dir + "pick_cylinder_generic7r_urdf.yaml");
   EXPECT_GE(successes(yframes, 10), 10);
   EXPECT_GE(successes(urdf, 10), 10);
   EXPECT_GE(successes(generic, 10), 9);
@@ -64,7 +64,7 @@ TEST(TaskEpisodeTest, FixtureArmsPickTheBundledSeeds) {
 }
 
 TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
-  const sim::Scenario& s = scenario("pick_cylinder");
+  const scenario::Scenario& s = scenario("pick_cylinder");
   EXPECT_GE(successes(s, 20), 19);
   const EpisodeResult r = runEpisode(s, 3, {.capture = false});
   ASSERT_TRUE(r.success()) << r.message();
@@ -85,7 +85,7 @@ TEST(TaskEpisodeTest, PickWithPerceptionInTheLoop) {
 }
 
 TEST(TaskEpisodeTest, PickAndPlaceWithPerceptionInTheLoop) {
-  const sim::Scenario& s = scenario("pick_place_cylinder");
+  const scenario::Scenario& s = scenario("pick_place_cylinder");
   EXPECT_GE(successes(s, 20), 18);
   const EpisodeResult r = runEpisode(s, 2, {.capture = false});
   ASSERT_TRUE(r.success()) << r.message();
@@ -101,12 +101,12 @@ TEST(TaskEpisodeTest, ClutterWithObstaclesKnownOnlyFromPerception) {
 }
 
 TEST(TaskEpisodeTest, UnreachableTargetFailsAtTheGraspIkStageWithItsReason) {
-  sim::Scenario s = scenario("pick_cylinder");
+  scenario::Scenario s = scenario("pick_cylinder");
   // Table, can and camera moved 2 m away: the camera sees the can, the arm cannot reach it.
   s.table.center_xy = {2.0, 0.0};
-  s.objects[0].xy = {sim::Distribution::fixed(2.0), sim::Distribution::fixed(0.0)};
-  s.cameras[0].position[0] = sim::Distribution::fixed(2.65);
-  (*s.cameras[0].look_at)[0] = sim::Distribution::fixed(2.0);
+  s.objects[0].xy = {common::Distribution::fixed(2.0), common::Distribution::fixed(0.0)};
+  s.cameras[0].position[0] = common::Distribution::fixed(2.65);
+  (*s.cameras[0].look_at)[0] = common::Distribution::fixed(2.0);
   const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_EQ(r.outcome(), EpisodeOutcome::kIkFailed) << outcomeName(r.outcome()) << ": " << r.message();
   EXPECT_NE(r.message().find("grasp pose IK: no IK solution for grasp 1 of"), std::string::npos) << r.message();
@@ -121,9 +121,9 @@ TEST(TaskEpisodeTest, UnreachableTargetFailsAtTheGraspIkStageWithItsReason) {
 }
 
 TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
-  sim::Scenario s = scenario("pick_cylinder");
+  scenario::Scenario s = scenario("pick_cylinder");
   // The camera looks away from the table.
-  (*s.cameras[0].look_at)[1] = sim::Distribution::fixed(3.0);
+  (*s.cameras[0].look_at)[1] = common::Distribution::fixed(3.0);
   const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   EXPECT_EQ(r.outcome(), EpisodeOutcome::kPerceptionMiss) << outcomeName(r.outcome()) << ": " << r.message();
   EXPECT_EQ(r.sim_time_s, 0.0);
@@ -133,7 +133,7 @@ TEST(TaskEpisodeTest, TargetThePerceptionCannotFindIsAPerceptionMiss) {
 }
 
 TEST(TaskEpisodeTest, SameSeedSameResult) {
-  const sim::Scenario& s = scenario("clutter");
+  const scenario::Scenario& s = scenario("clutter");
   const EpisodeResult a = runEpisode(s, 5, {.capture = false});
   const EpisodeResult b = runEpisode(s, 5, {.capture = false});
   ASSERT_FALSE(a.final_qpos.empty());
@@ -143,7 +143,7 @@ TEST(TaskEpisodeTest, SameSeedSameResult) {
 
 // Reentrant: two episodes in two threads at once give what they give one after the other.
 TEST(TaskEpisodeTest, EpisodesInTwoThreadsMatchTheSameEpisodesInSequence) {
-  const sim::Scenario& s = scenario("clutter");
+  const scenario::Scenario& s = scenario("clutter");
   const EpisodeResult a = runEpisode(s, 3, {.capture = false});
   const EpisodeResult b = runEpisode(s, 4, {.capture = false});
   EpisodeResult a2, b2;
@@ -160,7 +160,7 @@ TEST(TaskEpisodeTest, EpisodesInTwoThreadsMatchTheSameEpisodesInSequence) {
 }
 
 TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
-  sim::Scenario s = scenario("pick_cylinder");
+  scenario::Scenario s = scenario("pick_cylinder");
   s.gripper.grip_force = 0.5;  // N per finger: too weak even to close the fingers on the can
   const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_FALSE(r.success());
@@ -178,7 +178,7 @@ TEST(TaskEpisodeTest, FailedExecutionIsPerceivedPlannedAndTriedAgain) {
 }
 
 TEST(TaskEpisodeTest, CustomStageTreeFromTheScenario) {
-  const sim::Scenario& s = scenario("custom_pick");
+  const scenario::Scenario& s = scenario("custom_pick");
   const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_TRUE(r.success()) << outcomeName(r.outcome()) << ": " << r.message();
   // The tree is the YAML's: its names, in its order.
@@ -235,7 +235,7 @@ task:
 }
 
 TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
-  const sim::Scenario s = sim::parseScenario(customPickPlace("close"), "scenarios/custom_pick_place.yaml");
+  const scenario::Scenario s = scenario::parseScenario(customPickPlace("close"), "scenarios/custom_pick_place.yaml");
   const EpisodeResult r = runEpisode(s, 1, {.capture = false});
   ASSERT_TRUE(r.success()) << outcomeName(r.outcome()) << ": " << r.message() << "\n" << r.task_text;
   EXPECT_LE(r.metrics.at("place_error_m"), s.task.place->tolerance);
@@ -255,9 +255,9 @@ TEST(TaskEpisodeTest, CustomPickAndPlaceTree) {
 // the file is loaded, by the stage catalogue, naming its line; it never reaches the builder.
 TEST(TaskEpisodeTest, CustomStageTheRobotCannotDoIsRejectedAtLoadNamingItsLine) {
   try {
-    sim::parseScenario(customPickPlace("0.05"), "scenarios/custom_pick_place.yaml");
+    scenario::parseScenario(customPickPlace("0.05"), "scenarios/custom_pick_place.yaml");
     FAIL() << "expected a ScenarioError";
-  } catch (const sim::ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("scenarios/custom_pick_place.yaml:22:47:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("force-controlled"), std::string::npos) << e.what();
   }

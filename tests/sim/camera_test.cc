@@ -10,6 +10,12 @@
 #include "test_scenes.h"
 
 namespace graspsim::sim {
+
+using common::PinholeIntrinsics;
+using scenario::CameraNoise;
+using scenario::ObjectInstance;
+using scenario::Scenario;
+using scenario::ShapeKind;
 namespace {
 
 class CameraTest : public ::testing::Test {

@@ -4,11 +4,14 @@
 
 #include <cmath>
 
-#include "sim/controller.h"
 #include "mujoco_warnings.h"
+#include "sim/controller.h"
 #include "test_scenes.h"
 
 namespace graspsim::sim {
+
+using scenario::ObjectInstance;
+using scenario::Scenario;
 namespace {
 
 class ChecksTest : public ::testing::Test {

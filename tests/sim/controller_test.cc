@@ -9,6 +9,8 @@
 #include "test_scenes.h"
 
 namespace graspsim::sim {
+
+using scenario::Scenario;
 namespace {
 
 bool robotTouchesAnything(const World& world) {

@@ -9,6 +9,9 @@
 #include "test_scenes.h"
 
 namespace graspsim::sim {
+
+using scenario::Scenario;
+using scenario::parseScenario;
 namespace {
 
 TEST(SceneTest, CompilesWithTheRobotAtHomeAndTheGripperOpen) {

@@ -3,15 +3,16 @@
 
 #include <string>
 
-#include "sim/scenario.h"
+#include "scenario/sample.h"
+#include "scenario/scenario.h"
 
 namespace graspsim::sim::testing {
 
 inline std::string modelPath() { return std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml"; }
 
 // Robot at the origin on a table whose top is z = 0, one camera looking at the workspace.
-inline Scenario basicScenario() {
-  Scenario s;
+inline scenario::Scenario basicScenario() {
+  scenario::Scenario s;
   s.file = "<test>";
   s.name = "test";
   s.robot.model = modelPath();
@@ -20,22 +21,22 @@ inline Scenario basicScenario() {
   s.table.size = {1.1, 1.2};
   s.table.center_xy = {0.35, 0.0};
   s.table.height = 0.0;
-  CameraSpec cam;
+  scenario::CameraSpec cam;
   cam.name = "front";
-  cam.position = {Distribution::fixed(1.1), Distribution::fixed(0.0), Distribution::fixed(0.65)};
-  cam.look_at = std::array<Distribution, 3>{Distribution::fixed(0.45), Distribution::fixed(0.0),
-                                            Distribution::fixed(0.0)};
+  cam.position = {common::Distribution::fixed(1.1), common::Distribution::fixed(0.0), common::Distribution::fixed(0.65)};
+  cam.look_at = std::array<common::Distribution, 3>{common::Distribution::fixed(0.45), common::Distribution::fixed(0.0),
+                                            common::Distribution::fixed(0.0)};
   cam.near = 0.1;
   cam.far = 3.0;
   s.cameras.push_back(cam);
   return s;
 }
 
-inline ObjectInstance cylinder(const std::string& name, double x, double y, double r, double h,
+inline scenario::ObjectInstance cylinder(const std::string& name, double x, double y, double r, double h,
                                double mass = 0.3, double friction = 1.0) {
-  ObjectInstance o;
+  scenario::ObjectInstance o;
   o.name = name;
-  o.shape = ShapeKind::kCylinder;
+  o.shape = scenario::ShapeKind::kCylinder;
   o.radius = r;
   o.height = h;
   o.mass = mass;
@@ -47,8 +48,8 @@ inline ObjectInstance cylinder(const std::string& name, double x, double y, doub
 
 // An instance of a scenario whose objects are given here instead of drawn (its cameras are
 // sampled as usual).
-inline SceneInstance instanceOf(const Scenario& s, std::vector<ObjectInstance> objects) {
-  SceneInstance inst = sample(s, 0);
+inline scenario::SceneInstance instanceOf(const scenario::Scenario& s, std::vector<scenario::ObjectInstance> objects) {
+  scenario::SceneInstance inst = sample(s, 0);
   inst.objects = std::move(objects);
   return inst;
 }

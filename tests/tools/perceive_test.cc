@@ -1,6 +1,6 @@
 #include "tools/perceive.h"
 
-#include "sim/object_mesh.h"
+#include "scenario/object_mesh.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -25,7 +25,7 @@ struct Limits {
 // Every true cylinder of the scenario, for each seed, found within the limits, and nothing else
 // detected (in particular not the robot arm above the table).
 void expectAccurate(const std::string& scenario_file, const Limits& limits) {
-  const sim::Scenario scenario = sim::loadScenario(scenario_file);
+  const scenario::Scenario scenario = scenario::loadScenario(scenario_file);
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PerceiveRun run = perceiveScenario(scenario, seed);
@@ -53,7 +53,7 @@ TEST(Perceive, ThreeRenderedCylindersWithDepthNoise) {
 // scenarios/pick_cylinder.yaml has the robot on the table with its arm above the workspace at
 // home: its links reach into the working volume but stand on nothing, so only the can is found.
 TEST(Perceive, RobotArmInViewIsNotMistakenForACylinder) {
-  const sim::Scenario scenario = sim::loadScenario("scenarios/pick_cylinder.yaml");
+  const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_cylinder.yaml");
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PerceiveRun run = perceiveScenario(scenario, seed);
@@ -67,8 +67,8 @@ TEST(Perceive, RobotArmInViewIsNotMistakenForACylinder) {
 // object is still found with its shape, the fused cloud holds both frames, and each object is
 // fitted on more points than one camera gives it. Fusing is as deterministic as one camera.
 TEST(Perceive, TwoFusedCamerasSeeMoreOfEachObject) {
-  const sim::Scenario fused = sim::loadScenario("scenarios/clutter_two_cameras.yaml");
-  const sim::Scenario single = sim::loadScenario("scenarios/clutter.yaml");
+  const scenario::Scenario fused = scenario::loadScenario("scenarios/clutter_two_cameras.yaml");
+  const scenario::Scenario single = scenario::loadScenario("scenarios/clutter.yaml");
   ASSERT_TRUE(fused.perception.fuse_cameras);
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -101,7 +101,7 @@ TEST(Perceive, TwoFusedCamerasSeeMoreOfEachObject) {
 // handle (the mesh's vertices out beyond the cup, where they are in this episode) between its
 // fingers, under its palm or in a finger.
 TEST(Perceive, AMugIsItsCupAndNoGraspHasItsHandleInTheGripper) {
-  const sim::Scenario scenario = sim::loadScenario("scenarios/pick_mug.yaml");
+  const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_mug.yaml");
   const perception::GripperSpec gripper;
   int checked = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
@@ -110,11 +110,11 @@ TEST(Perceive, AMugIsItsCupAndNoGraspHasItsHandleInTheGripper) {
     ASSERT_EQ(run.gt_errors.size(), 1u);
     const GroundTruthError& e = run.gt_errors[0];
     ASSERT_TRUE(e.detected);
-    EXPECT_EQ(e.compared_as, sim::ShapeKind::kCylinder);
+    EXPECT_EQ(e.compared_as, scenario::ShapeKind::kCylinder);
     EXPECT_TRUE(e.shape_ok);
     EXPECT_LT(std::abs(e.radius_err_m), 0.003);
     EXPECT_LT(e.center_err_m, 0.004);
-    const sim::ObjectInstance& mug = sim::sample(scenario, seed).objects[0];
+    const scenario::ObjectInstance& mug = scenario::sample(scenario, seed).objects[0];
     std::vector<Eigen::Vector3f> handle;
     for (const Eigen::Vector3d& v : mug.mesh->visual.vertices) {
       if (v.head<2>().norm() > mug.mesh->body_radius + 0.003) handle.push_back((mug.X_WO * (v * mug.scale)).cast<float>());
@@ -155,7 +155,7 @@ TEST(Perceive, AMugIsItsCupAndNoGraspHasItsHandleInTheGripper) {
 // scenarios/pick_bottle.yaml: the cylinder fits the body, and the shoulder and neck above it
 // raise the planner's object to the bottle's top instead of becoming an obstacle around it.
 TEST(Perceive, ABottleIsItsBodyAndItsNeckIsNoObstacle) {
-  const sim::Scenario scenario = sim::loadScenario("scenarios/pick_bottle.yaml");
+  const scenario::Scenario scenario = scenario::loadScenario("scenarios/pick_bottle.yaml");
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PerceiveRun run = perceiveScenario(scenario, seed);
@@ -165,8 +165,8 @@ TEST(Perceive, ABottleIsItsBodyAndItsNeckIsNoObstacle) {
     EXPECT_TRUE(e.shape_ok);
     EXPECT_LT(std::abs(e.radius_err_m), 0.002);
     EXPECT_LT(e.center_err_m, 0.003);
-    const sim::ObjectInstance& bottle = sim::sample(scenario, seed).objects[0];
-    const std::vector<sim::ObjectInstance> objects = perceivedObjects(run.cloud, run.result, scenario.table.height);
+    const scenario::ObjectInstance& bottle = scenario::sample(scenario, seed).objects[0];
+    const std::vector<scenario::ObjectInstance> objects = perceivedObjects(run.cloud, run.result, scenario.table.height);
     ASSERT_EQ(objects.size(), 1u) << objects.back().name;
     const double top = objects[0].X_WO.translation().z() + objects[0].height / 2;
     EXPECT_NEAR(top, scenario.table.height + bottle.height, 0.01);
@@ -180,8 +180,8 @@ TEST(Perceive, ABottleIsItsBodyAndItsNeckIsNoObstacle) {
 }
 
 TEST(Perceive, MissingObjectIsReportedUndetected) {
-  const sim::Scenario scenario = sim::loadScenario("scenarios/three_cylinders.yaml");
-  const sim::SceneInstance instance = sim::sample(scenario, 1);
+  const scenario::Scenario scenario = scenario::loadScenario("scenarios/three_cylinders.yaml");
+  const scenario::SceneInstance instance = scenario::sample(scenario, 1);
   const std::vector<GroundTruthError> errors = groundTruthErrors(instance, {});
   ASSERT_EQ(errors.size(), 3u);
   for (const GroundTruthError& e : errors) EXPECT_FALSE(e.detected);
@@ -196,7 +196,7 @@ TEST(Perceive, MissingObjectIsReportedUndetected) {
 }
 
 TEST(Perceive, JsonHasDetectionsGraspsTimingsAndTruth) {
-  const PerceiveRun run = perceiveScenario(sim::loadScenario("scenarios/three_cylinders.yaml"), 2);
+  const PerceiveRun run = perceiveScenario(scenario::loadScenario("scenarios/three_cylinders.yaml"), 2);
   const nlohmann::json j = toJson(run);
   ASSERT_EQ(j["detections"].size(), run.result.detections.size());
   for (const char* key : {"shape", "model", "center", "axis", "radius", "height", "inliers", "explained", "confidence"}) {
@@ -213,7 +213,7 @@ TEST(Perceive, JsonHasDetectionsGraspsTimingsAndTruth) {
   ASSERT_EQ(j["gt_errors"].size(), 3u);
   EXPECT_EQ(j["gt_errors"][0]["object"], "left");
   // A box says which faces it was bounded by: the front camera sees one or two sides and the top.
-  const nlohmann::json b = toJson(perceiveScenario(sim::loadScenario("scenarios/pick_box.yaml"), 2));
+  const nlohmann::json b = toJson(perceiveScenario(scenario::loadScenario("scenarios/pick_box.yaml"), 2));
   ASSERT_EQ(b["detections"].size(), 1u);
   EXPECT_EQ(b["detections"][0]["shape"], "box");
   for (const char* key : {"axes", "size", "faces_seen"}) EXPECT_TRUE(b["detections"][0].contains(key)) << key;

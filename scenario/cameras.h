@@ -1,0 +1,48 @@
+// The cameras section: each camera's resolution, field of view, pose, clipping and noise; and
+// the perception section (whether the cameras' clouds are fused).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/source_loc.h"
+
+namespace graspsim::scenario {
+
+using common::Distribution;
+using common::SourceLoc;
+
+struct CameraNoise {
+  double depth_sigma = 0.0;  // std. dev. of additive Gaussian depth noise, m (0: off)
+  double dropout = 0.0;      // fraction of pixels whose depth is lost (set to 0), [0, 1)
+};
+
+struct CameraSpec {
+  std::string name;
+  int width = 640, height = 480;
+  double fovy_deg = 58.0;                    // vertical field of view
+  std::array<Distribution, 3> position;      // world, m
+  // Exactly one of look_at / quaternion is set. quaternion (w, x, y, z) is the orientation of
+  // the optical frame (x right, y down, z forward) in the world.
+  std::optional<std::array<Distribution, 3>> look_at;
+  std::optional<Eigen::Quaterniond> quaternion;
+  double near = 0.05, far = 5.0;             // clipping planes, m
+  bool shadows = false;                      // off by default for perception cameras
+  CameraNoise noise;
+  SourceLoc loc;
+};
+// How the episodes perceive (the optional `perception:` section).
+struct PerceptionSpec {
+  // Every camera captures at each look and perception runs once on their clouds fused in the
+  // world frame (each camera's normals oriented toward it, its robot pixels removed); otherwise
+  // only the first camera looks.
+  bool fuse_cameras = false;
+};
+
+}  // namespace graspsim::scenario

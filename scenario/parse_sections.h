@@ -1,0 +1,36 @@
+// The sections of a scenario file, each parsed and validated over common's YAML layer into its
+// part of a Scenario (private to scenario/: scenario.cc's parseRoot calls them in file order; parse_robot.cc,
+// parse_objects.cc, parse_cameras.cc and parse_task.cc define them).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "common/yaml_diagnostics.h"
+#include "scenario/cameras.h"
+#include "scenario/objects.h"
+#include "scenario/robot.h"
+#include "scenario/task.h"
+
+namespace graspsim::scenario {
+
+using common::yaml::Parser;
+
+void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot);
+void parseGripper(Parser& p, const YAML::Node& n, GripperSpec& gripper);
+bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table);
+void checkBaseAboveTable(Parser& p, const RobotSpec& robot, const TableSpec& table);
+void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table,                   std::vector<ObjectSpec>& objects);
+void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& cameras);
+void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects,                const TableSpec* table, size_t arm_dof, TaskSpec& task);
+void parseSuccess(Parser& p, const YAML::Node& n, SuccessSpec& success);
+void parseBudgets(Parser& p, const YAML::Node& n, BudgetSpec& budgets);
+
+// Reports a second use of a name in the list `list` ("objects") at `n`; `seen` holds the
+// names so far, one per entry.
+void checkUniqueName(Parser& p, const YAML::Node& n, const std::string& list, size_t index,
+                     const std::string& name, std::vector<std::string>& seen);
+
+}  // namespace graspsim::scenario

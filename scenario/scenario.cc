@@ -1,0 +1,111 @@
+// The scenario file's root: its sections in order (scenario/parse_sections.h), the file's limits.
+#include "scenario/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenario/parse_sections.h"
+
+namespace graspsim::scenario {
+
+ScenarioError::ScenarioError(std::vector<std::string> errors)
+    : std::runtime_error(common::yaml::join(errors, "\n")), errors_(std::move(errors)) {}
+
+namespace {
+
+using namespace common::yaml;
+
+// The seed is a full uint64, beyond the int64 range of Parser::integer.
+std::optional<uint64_t> parseSeed(Parser& p, const YAML::Node& n) {
+  if (n.IsScalar() && n.Tag() != "!") {
+    const std::string& text = n.Scalar();
+    uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec == std::errc() && end == text.data() + text.size()) return v;
+  }
+  p.error(n.Mark(), "'seed' must be a non-negative integer, got " + describe(n));
+  return std::nullopt;
+}
+
+void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
+  Fields f(p, root, "");
+  if (!f.isMap()) return;
+  f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "perception", "task",
+               "success", "budgets"});
+  s.name = std::filesystem::path(p.file()).stem().string();
+  assign(s.name, f.name("name"));
+  if (const auto n = f.get("seed")) assign(s.seed, parseSeed(p, *n));
+  const size_t errors_before_robot = p.errorCount();
+  bool robot_ok = false;
+  if (const auto n = f.get("robot", kRequired)) {
+    parseRobot(p, *n, s.robot);
+    robot_ok = p.errorCount() == errors_before_robot;
+  }
+  if (const auto n = f.get("gripper")) parseGripper(p, *n, s.gripper);
+  bool table_ok = false;
+  if (const auto n = f.get("table", kRequired)) table_ok = parseTable(p, *n, s.table);
+  if (table_ok && robot_ok) checkBaseAboveTable(p, s.robot, s.table);
+  if (const auto n = f.get("objects", kRequired)) {
+    parseObjects(p, *n, table_ok ? &s.table : nullptr, s.objects);
+  }
+  if (const auto n = f.get("cameras")) parseCameras(p, *n, s.cameras);
+  if (const auto n = f.get("perception")) {
+    Fields pf(p, *n, "perception");
+    if (pf.isMap()) {
+      pf.allowOnly({"fuse_cameras"});
+      assign(s.perception.fuse_cameras, pf.boolean("fuse_cameras"));
+    }
+  }
+  if (const auto n = f.get("task", kRequired)) {
+    parseTask(p, *n, s.objects, table_ok ? &s.table : nullptr, s.robot.names.joints.size(), s.task);
+  }
+  if (const auto n = f.get("success")) parseSuccess(p, *n, s.success);
+  if (const auto n = f.get("budgets")) parseBudgets(p, *n, s.budgets);
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& file_name) {
+  Parser p(file_name, yaml_text);
+  Scenario s;
+  s.file = file_name;
+  try {
+    parseRoot(p, common::yaml::loadOneDocument(yaml_text), s);
+  } catch (const YAML::ParserException& e) {
+    p.error(e.mark, "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    // Safety net: every conversion above is checked, but bad input must never escape as a crash.
+    p.error(e.mark, "cannot read the scenario: " + e.msg);
+  }
+  if (p.errorCount() > 0) throw ScenarioError(p.sortedErrors());
+  s.warnings = p.warnings();
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) {
+  constexpr std::uintmax_t kMaxScenarioBytes = 16 << 20;  // scenarios are a few kB
+  std::error_code ec;
+  // Checked before opening: opening a FIFO without a writer would block.
+  if (!std::filesystem::exists(path, ec)) throw ScenarioError({path + ": error: no such scenario file"});
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ScenarioError({path + ": error: not a regular file (a directory, FIFO or device)"});
+  }
+  if (std::filesystem::file_size(path, ec) > kMaxScenarioBytes) {
+    throw ScenarioError({path + ": error: more than 16 MB; a scenario is a few kB of YAML"});
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({path + ": error: cannot read the scenario file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError({path + ": error: cannot read the scenario file"});
+  return parseScenario(text.str(), path);
+}
+
+
+}  // namespace graspsim::scenario
