@@ -10,7 +10,7 @@ add_custom_target(graspsim_git_commit
   BYPRODUCTS ${GRASPSIM_GENERATED_DIR}/graspsim_git_commit.h
   COMMENT "graspsim git commit")
 
-add_library(graspsim_batch batch.cc compare.cc inputs.cc merge.cc report.cc seed_set.cc stats.cc summary.cc)
+add_library(graspsim_batch batch.cc compare.cc inputs.cc job_line.cc merge.cc report.cc seed_set.cc stats.cc summary.cc)
 add_dependencies(graspsim_batch graspsim_git_commit)
 target_include_directories(graspsim_batch PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${GRASPSIM_GENERATED_DIR})
 target_compile_options(graspsim_batch PRIVATE ${GRASPSIM_WARNINGS})

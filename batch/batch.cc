@@ -26,6 +26,7 @@
 #include <thread>
 
 #include "batch/compare.h"
+#include "batch/job_line.h"
 #include "batch/report.h"
 #include "batch/stats.h"
 #include "batch/summary.h"
@@ -188,8 +189,8 @@ const char* keepName(Keep keep) {
   return "failures";
 }
 
-// A worker process (`graspsim worker`): reads one job a line on stdin, runs the episode into its
-// directory, answers "done" or "error" a line on stdout. Episodes run one after the other in it,
+// A worker process (`graspsim worker`): reads one job a line on stdin (batch/job_line.h), runs the
+// episode into its directory, answers a line on stdout. Episodes run one after the other in it,
 // so process start-up and the renderer's warm-up are paid once per worker, not per episode.
 struct Worker {
   pid_t pid = -1;
@@ -242,7 +243,7 @@ void stopWorker(Worker& w) {
 bool assign(Worker& w, const Job& job, const fs::path& out) {
   const fs::path dir = out / job.dir;
   fs::create_directories(dir);
-  const std::string line = std::to_string(job.seed) + "\t" + dir.string() + "\t" + job.entry->file + "\n";
+  const std::string line = formatJobLine({job.seed, dir.string(), job.entry->file});
   if (::write(w.to, line.data(), line.size()) != static_cast<ssize_t>(line.size())) return false;
   w.job = job;
   w.start = Clock::now();
@@ -482,7 +483,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
           const double wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
           json record;
           try {
-            if (answer != "done") throw std::runtime_error(answer);
+            if (answer != kJobDone) throw std::runtime_error(answer);
             record = recordFrom(job, dir, wall_s);
           } catch (const std::exception& e) {
             record = processFailure(

@@ -104,19 +104,9 @@ double medianWall(const std::map<uint64_t, json>& records, const std::vector<uin
 
 std::string points(double fraction) { return formatted("%.1f points", 100 * fraction); }
 
-json compareScenario(const std::string& name, const ResultSet& base, const ResultSet& cand,
-                     const CompareOptions& options) {
-  const auto& b = base.records.at(name);
-  const auto& c = cand.records.at(name);
-  std::vector<uint64_t> common, only_base, only_cand;
-  for (const auto& [seed, r] : b) (c.count(seed) ? common : only_base).push_back(seed);
-  for (const auto& [seed, r] : c)
-    if (!b.count(seed)) only_cand.push_back(seed);
-  json out = {{"scenario", name},
-              {"seeds_compared", common.size()},
-              {"seeds_only_in_baseline", only_base.size()},
-              {"seeds_only_in_candidate", only_cand.size()}};
-  json warnings = json::array(), reasons = json::array();
+// A warning when the scenario file, or else a file it reads, differs between the two sides.
+json inputWarnings(const std::string& name, const ResultSet& base, const ResultSet& cand) {
+  json warnings = json::array();
   const auto shaOf = [&name](const std::map<std::string, std::string>& hashes) {
     const auto it = hashes.find(name);
     return it != hashes.end() ? it->second : std::string();
@@ -131,6 +121,22 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
                        "(inputs_sha256 " + base_inputs.substr(0, 12) + " then, " + cand_inputs.substr(0, 12) +
                        " now): the same seed may be a different scene");
   }
+  return warnings;
+}
+
+json compareScenario(const std::string& name, const ResultSet& base, const ResultSet& cand,
+                     const CompareOptions& options) {
+  const auto& b = base.records.at(name);
+  const auto& c = cand.records.at(name);
+  std::vector<uint64_t> common, only_base, only_cand;
+  for (const auto& [seed, r] : b) (c.count(seed) ? common : only_base).push_back(seed);
+  for (const auto& [seed, r] : c)
+    if (!b.count(seed)) only_cand.push_back(seed);
+  json out = {{"scenario", name},
+              {"seeds_compared", common.size()},
+              {"seeds_only_in_baseline", only_base.size()},
+              {"seeds_only_in_candidate", only_cand.size()}};
+  json warnings = inputWarnings(name, base, cand), reasons = json::array();
   double base_rate = 0, cand_rate = 0, p = 1;
   if (!common.empty()) {
     int both = 0, neither = 0, regressed = 0, fixed = 0;

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -186,7 +187,7 @@ void printAnswer(const char* who, const Answer& a) {
     std::printf("%-5s no cylinder\n", who);
     return;
   }
-  const double angle = std::acos(std::min(1.0, std::abs(a.axis.dot(kAxis)))) * 180 / M_PI;
+  const double angle = std::acos(std::min(1.0, std::abs(a.axis.dot(kAxis)))) * 180 / std::numbers::pi;
   const Eigen::Vector3d offset = a.axis_point - kAxisPoint;
   const double line_offset = (offset - offset.dot(kAxis) * kAxis).norm();
   std::printf(

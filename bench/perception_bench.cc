@@ -66,7 +66,7 @@ void BM_PipelineThreeCylindersRendered(benchmark::State& state) {
 BENCHMARK(BM_PipelineThreeCylindersRendered)->Unit(benchmark::kMillisecond);
 
 void BM_CloudFromDepthVga(benchmark::State& state) {
-  const Intrinsics K{640, 480, 525.0, 525.0, 319.5, 239.5};
+  const common::PinholeIntrinsics K{640, 480, 525.0, 525.0, 319.5, 239.5};
   const std::vector<float> depth(size_t(K.width * K.height), 0.8f);
   const std::vector<uint8_t> rgb(depth.size() * 3, 100);
   for (auto _ : state) {

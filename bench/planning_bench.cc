@@ -4,6 +4,7 @@
 //   build/bin/planning_bench --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -23,7 +24,7 @@ const scenario::Scenario& scenario() {
 
 std::vector<sim::ArmVector> randomConfigurations() {
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   std::vector<sim::ArmVector> qs(4096, sim::ArmVector(6));
   for (sim::ArmVector& q : qs) {
     for (int i = 0; i < q.size(); ++i) q[i] = angle(rng);

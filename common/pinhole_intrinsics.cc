@@ -1,6 +1,7 @@
 #include "common/pinhole_intrinsics.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace graspsim::common {
 
@@ -10,7 +11,7 @@ PinholeIntrinsics PinholeIntrinsics::fromFovy(int width, int height, double fovy
   k.height = height;
   // MuJoCo sets the vertical frustum from fovy and the horizontal one from the aspect ratio, so
   // pixels are square.
-  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * std::numbers::pi / 180.0);
   k.fx = k.fy;
   k.cx = 0.5 * width - 0.5;
   k.cy = 0.5 * height - 0.5;

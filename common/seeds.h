@@ -23,6 +23,7 @@ enum class SeedStream : uint64_t {
                        // index: sampler, planner, simplifier
   kPlaceYaw = 7,       // the place yaw of a pick_place episode; index 0
   kPlanQueries = 8,    // `graspsim plan`: the random start/goal states; index 0
+  kPlanIkStarts = 9,   // `graspsim plan`: the random starts of its numeric IK statistics; index 0
 };
 
 // SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijection of 64-bit words whose outputs

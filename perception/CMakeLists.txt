@@ -21,5 +21,5 @@ add_library(graspsim_perception
 target_include_directories(graspsim_perception PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_perception PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_perception
-  PUBLIC Eigen3::Eigen
+  PUBLIC graspsim_common Eigen3::Eigen
   PRIVATE nanoflann::nanoflann)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 
 #include "perception/outline.h"
 
@@ -57,7 +58,7 @@ std::pair<float, float> extent(const std::vector<float>& along, float pitch) {
 Faces findFaces(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals, const std::vector<int>& cluster,
                 const Plane& table, const BoxOptions& options, std::mt19937_64& rng) {
   Faces faces;
-  const float tilt = options.max_tilt_deg * float(M_PI / 180);
+  const float tilt = options.max_tilt_deg * float(std::numbers::pi / 180);
   const size_t min_points = std::max(size_t(options.face.min_inliers),
                                      size_t(options.min_face_fraction * float(cluster.size())));
   std::vector<int> remaining = cluster;

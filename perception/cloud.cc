@@ -6,7 +6,7 @@
 
 namespace graspsim::perception {
 
-PointCloud cloudFromDepth(const float* depth_m, const uint8_t* rgb, const Intrinsics& K,
+PointCloud cloudFromDepth(const float* depth_m, const uint8_t* rgb, const common::PinholeIntrinsics& K,
                           const Eigen::Isometry3d& X_WC) {
   if (K.width <= 0 || K.height <= 0 || K.fx == 0 || K.fy == 0) {
     throw std::invalid_argument("cloudFromDepth: intrinsics need width, height > 0 and fx, fy != 0");

@@ -8,15 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-namespace graspsim::perception {
+#include "common/pinhole_intrinsics.h"
 
-// Pinhole, pixel-index convention: the centre of pixel (u, v) (u = column, v = row, row 0 at
-// the top of the image) projects from the optical-frame point (x, y, z) as u = fx x/z + cx,
-// v = fy y/z + cy; optical frame: x right, y down, z forward.
-struct Intrinsics {
-  int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-};
+namespace graspsim::perception {
 
 struct PointCloud {
   int width = 0, height = 0;  // organized: width*height points in image order; unorganized: height 1
@@ -29,7 +23,7 @@ struct PointCloud {
 // Depth image (row-major, row 0 at the top, metres, 0 or non-finite = no return), optional RGB
 // (row-major, 3 bytes per pixel, may be nullptr) -> organized cloud in the frame X_WC maps into
 // (X_WC: pose of the optical frame in the world; identity gives the camera frame).
-PointCloud cloudFromDepth(const float* depth_m, const uint8_t* rgb, const Intrinsics& K,
+PointCloud cloudFromDepth(const float* depth_m, const uint8_t* rgb, const common::PinholeIntrinsics& K,
                           const Eigen::Isometry3d& X_WC);
 
 // True when all three coordinates are finite (invalid organized points are NaN).

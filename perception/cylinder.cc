@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "perception/outline.h"
 
@@ -127,7 +128,7 @@ float angularCoverage(const PointCloud& cloud, const std::vector<int>& inliers, 
   for (int i : inliers) {
     const Eigen::Vector3f w = cloud.points[size_t(i)] - m.point;
     const float angle = std::atan2(w.dot(v), w.dot(u));  // (-pi, pi]
-    counts[std::clamp(int((angle + float(M_PI)) / float(2 * M_PI) * kSectors), 0, kSectors - 1)]++;
+    counts[std::clamp(int((angle + float(std::numbers::pi)) / float(2 * std::numbers::pi) * kSectors), 0, kSectors - 1)]++;
   }
   const float needed = 0.25f * float(inliers.size()) / kSectors;
   int covered = 0;
@@ -193,7 +194,7 @@ std::optional<Cylinder> fitCylinder(const PointCloud& cloud, const std::vector<E
   if (with_normal.size() < 2) return std::nullopt;
   const float w = options.normal_distance_weight;
   const InlierTest test{w, options.distance_threshold, options.distance_threshold / std::max(1e-6f, 1 - w)};
-  const float min_axis_cos = std::cos(options.max_axis_angle_deg * float(M_PI / 180));
+  const float min_axis_cos = std::cos(options.max_axis_angle_deg * float(std::numbers::pi / 180));
 
   const size_t sample_size = std::min(with_normal.size(), size_t(std::max(1, options.score_sample_size)));
   std::vector<Eigen::Vector3f> sample_points(sample_size), sample_normals(sample_size);

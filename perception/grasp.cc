@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 
 namespace graspsim::perception {
@@ -175,7 +176,7 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   const float lowest = gripper.finger_width / 2 + options.min_table_clearance;
   const float below_top = std::clamp(options.tcp_below_top, 0.0f, std::max(0.0f, cylinder.height - lowest));
   for (int k = 0; k < options.side_yaw_samples; ++k) {
-    const float yaw = 2 * float(M_PI) * float(k) / float(options.side_yaw_samples);
+    const float yaw = 2 * float(std::numbers::pi) * float(k) / float(options.side_yaw_samples);
     const Eigen::Vector3f radial = std::cos(yaw) * u + std::sin(yaw) * v;  // from the axis toward the gripper
     GraspCandidate g = base;
     g.kind = GraspCandidate::Kind::kSide;
@@ -189,7 +190,7 @@ void addCylinderGrasps(const PointCloud& cloud, const Cylinder& cylinder, int in
   // much body above the bottom.
   if (cylinder.height < options.top_grasp_depth + gripper.finger_tip_beyond_tcp + options.min_table_clearance) return;
   for (int k = 0; k < options.top_yaw_samples; ++k) {
-    const float yaw = float(M_PI) * float(k) / float(options.top_yaw_samples);
+    const float yaw = float(std::numbers::pi) * float(k) / float(options.top_yaw_samples);
     GraspCandidate g = base;
     g.kind = GraspCandidate::Kind::kTop;
     g.yaw_index = k;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <numbers>
 
 namespace graspsim::perception {
 namespace {
@@ -60,7 +61,7 @@ std::optional<Plane> fitPlane(const PointCloud& cloud, const std::vector<Eigen::
                               const std::vector<int>& indices, const Eigen::Vector3f& viewpoint,
                               const PlaneOptions& options, std::mt19937_64& rng) {
   if (indices.size() < 3) return std::nullopt;
-  const float angle_rad = options.max_normal_angle_deg * float(M_PI / 180);
+  const float angle_rad = options.max_normal_angle_deg * float(std::numbers::pi / 180);
   const InlierTest test{options.distance_threshold, options.max_normal_angle_deg >= 90 ? 0.0f : std::cos(angle_rad)};
 
   // Contiguous copy of the scoring sample, so that the hypothesis loop streams through memory.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -17,8 +18,8 @@ Eigen::Vector3d rotationError(const Eigen::Matrix3d& R_target, const Eigen::Matr
 ArmVector DlsIk::nearestEquivalent(const ArmVector& q, const ArmVector& reference) const {
   ArmVector out = q;
   for (int i = 0; i < model_.dof(); ++i) {
-    const double turns = std::round((reference[i] - q[i]) / (2 * M_PI));
-    const double wrapped = q[i] + 2 * M_PI * turns;
+    const double turns = std::round((reference[i] - q[i]) / (2 * std::numbers::pi));
+    const double wrapped = q[i] + 2 * std::numbers::pi * turns;
     if (wrapped >= model_.lower_limits[i] && wrapped <= model_.upper_limits[i]) out[i] = wrapped;
   }
   return out;
@@ -28,10 +29,10 @@ ArmVector DlsIk::randomStart(std::mt19937_64& rng) const {
   ArmVector q(model_.dof());
   for (int i = 0; i < model_.dof(); ++i) {
     const double lower = model_.lower_limits[i], upper = model_.upper_limits[i];
-    double lo = std::max(lower, -M_PI), hi = std::min(upper, M_PI);
+    double lo = std::max(lower, -std::numbers::pi), hi = std::min(upper, std::numbers::pi);
     if (!(lo < hi)) {  // a range wholly beyond +-pi: one turn of it
-      lo = std::isfinite(lower) ? lower : upper - 2 * M_PI;
-      hi = std::min(upper, lo + 2 * M_PI);
+      lo = std::isfinite(lower) ? lower : upper - 2 * std::numbers::pi;
+      hi = std::min(upper, lo + 2 * std::numbers::pi);
     }
     q[i] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : lo;
   }

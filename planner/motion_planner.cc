@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 namespace graspsim::planner {
 
@@ -239,8 +240,8 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
   // Each joint searches within half a turn beyond the span of start and goal: with +-2 pi
   // limits the full box is ~20x larger than any path needs, and sampling it wastes the budget.
   for (int i = 0; i < dof; ++i) {
-    bounds.setLow(i, std::max(lower[i], std::min(start[i], goal[i]) - M_PI));
-    bounds.setHigh(i, std::min(upper[i], std::max(start[i], goal[i]) + M_PI));
+    bounds.setLow(i, std::max(lower[i], std::min(start[i], goal[i]) - std::numbers::pi));
+    bounds.setHigh(i, std::min(upper[i], std::max(start[i], goal[i]) + std::numbers::pi));
   }
   space->setBounds(bounds);
   uint64_t stream = 0;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,8 +47,8 @@ struct RobotModel {
   // acceleration limits (sim/trajectory.h).
   void setDof(int n) {
     joints.assign(n, RevoluteJoint{});
-    lower_limits = ArmVector::Constant(n, -2 * M_PI);
-    upper_limits = ArmVector::Constant(n, 2 * M_PI);
+    lower_limits = ArmVector::Constant(n, -2 * std::numbers::pi);
+    upper_limits = ArmVector::Constant(n, 2 * std::numbers::pi);
     velocity_limits = ArmVector::Constant(n, sim::kMaxJointVelocity);
     acceleration_limits = ArmVector::Constant(n, sim::kMaxJointAcceleration);
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -41,9 +42,9 @@ double safeAcos(double c) {
 // The 2*pi-equivalent of angle nearest to reference, moved into [lower, upper] if one fits;
 // NaN if none does.
 double wrapNear(double angle, double reference, double lower, double upper) {
-  double wrapped = angle + 2 * M_PI * std::round((reference - angle) / (2 * M_PI));
-  if (wrapped > upper) wrapped -= 2 * M_PI;
-  if (wrapped < lower) wrapped += 2 * M_PI;
+  double wrapped = angle + 2 * std::numbers::pi * std::round((reference - angle) / (2 * std::numbers::pi));
+  if (wrapped > upper) wrapped -= 2 * std::numbers::pi;
+  if (wrapped < lower) wrapped += 2 * std::numbers::pi;
   return wrapped >= lower && wrapped <= upper ? wrapped : NAN;
 }
 
@@ -90,7 +91,7 @@ Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x,
   return X;
 }
 
-constexpr std::array<double, UrIk::kUrDof> kAlpha = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
+constexpr std::array<double, UrIk::kUrDof> kAlpha = {std::numbers::pi / 2, 0, 0, std::numbers::pi / 2, -std::numbers::pi / 2, 0};
 
 std::string jointWhat(const RobotModel& model, int i, const std::string& what) {
   std::string out = "joint '";
@@ -225,7 +226,7 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
   if (std::isnan(shoulder)) return out;
   ArmVector q(kUrDof);  // DH angles theta until addSolution
   for (const double shoulder_sign : {1.0, -1.0}) {
-    q[0] = std::atan2(p05.y(), p05.x()) + M_PI / 2 + shoulder_sign * shoulder;
+    q[0] = std::atan2(p05.y(), p05.x()) + std::numbers::pi / 2 + shoulder_sign * shoulder;
     const Eigen::Vector3d z1(std::sin(q[0]), -std::cos(q[0]), 0);
     // q5: the tool axis makes the angle q5 with z1.
     const double wrist = safeAcos(z.dot(z1));
@@ -252,8 +253,8 @@ IkSolutions UrIk::solveFlange(const Eigen::Isometry3d& X_WF, const ArmVector& se
 void UrIk::solveArm(const Eigen::Isometry3d& X_06, ArmVector q, const Eigen::Isometry3d& X_WF,
                     const ArmVector& seed, IkSolutions& out) const {
   const Eigen::Isometry3d X_14 =
-      dhTransform(q[0], dh_.d1, 0, M_PI / 2).inverse() * X_06 *
-      (dhTransform(q[4], dh_.d5, 0, -M_PI / 2) * dhTransform(q[5], dh_.d6, 0, 0)).inverse();
+      dhTransform(q[0], dh_.d1, 0, std::numbers::pi / 2).inverse() * X_06 *
+      (dhTransform(q[4], dh_.d5, 0, -std::numbers::pi / 2) * dhTransform(q[5], dh_.d6, 0, 0)).inverse();
   const Eigen::Vector3d p14 = X_14.translation();
   const double elbow = safeAcos((p14.head<2>().squaredNorm() - dh_.a2 * dh_.a2 - dh_.a3 * dh_.a3) /
                                 (2 * dh_.a2 * dh_.a3));

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "common/seeds.h"
@@ -28,7 +29,7 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
+  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / std::numbers::pi;
 }
 
 // The true object as the detection it should have been (no inliers).
@@ -374,9 +375,7 @@ nlohmann::json gtErrorJson(const GroundTruthError& e) {
 }
 
 perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
-  const common::PinholeIntrinsics& k = f.intrinsics;
-  const perception::Intrinsics K{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), K, f.X_WC);
+  return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), f.intrinsics, f.X_WC);
 }
 
 perception::PipelineOptions worldFrameOptions(const scenario::TableSpec& table, const Eigen::Isometry3d& X_WC) {

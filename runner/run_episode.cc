@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "common/seeds.h"
@@ -185,7 +186,7 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   if (options.fault_nan_step) exec.injectNanAtStep(*options.fault_nan_step);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   std::mt19937_64 place_rng(common::deriveSeed(seed, common::SeedStream::kPlaceYaw, 0));
-  const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * M_PI / 180 : 0.0;
+  const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * std::numbers::pi / 180 : 0.0;
 
   std::optional<FailureCause> first_grasp_failure;  // of the first attempt that executed and failed
   for (int attempt = 0; attempt <= sc.task.retries; ++attempt) {

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <tuple>
 #include <sstream>
 #include <utility>
@@ -121,8 +122,8 @@ void measureOutline(ObjectMesh& m) {
   const auto add = [&](const Eigen::Vector3d& p) {
     const double r = p.head<2>().norm();
     if (r <= 1e-12) return;
-    const double bearing = std::atan2(p.y(), p.x()) + M_PI;
-    const int bin = std::min(kBins - 1, static_cast<int>(bearing / (2 * M_PI) * kBins));
+    const double bearing = std::atan2(p.y(), p.x()) + std::numbers::pi;
+    const int bin = std::min(kBins - 1, static_cast<int>(bearing / (2 * std::numbers::pi) * kBins));
     farthest[static_cast<std::size_t>(bin)] = std::max(farthest[static_cast<std::size_t>(bin)], r);
   };
   for (const Eigen::Vector3i& f : m.visual.faces) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -503,7 +504,7 @@ std::shared_ptr<const Scene> Scene::compile(const SceneInstance& instance) {
   const RobotSpec& robot = instance.scenario->robot;
   const int base = scene->ids_.base_body;
   for (int k = 0; k < 3; ++k) m->body_pos[3 * base + k] = robot.base_position[k];
-  const double half_yaw = robot.base_yaw_deg * M_PI / 360.0;
+  const double half_yaw = robot.base_yaw_deg * std::numbers::pi / 360.0;
   m->body_quat[4 * base + 0] = std::cos(half_yaw);
   m->body_quat[4 * base + 1] = 0;
   m->body_quat[4 * base + 2] = 0;

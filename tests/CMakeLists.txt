@@ -66,9 +66,9 @@ graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc L
 add_dependencies(sanitize_tests runner_task_episode_test)
 graspsim_add_test(runner_friction_test SOURCES runner/friction_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_task_builder_test SOURCES runner/task_builder_test.cc LIBS graspsim_runner)
-graspsim_add_test(tools_cli_test SOURCES tools/cli_test.cc
+graspsim_add_test(cli_test SOURCES cli/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
-graspsim_runs_cli(tools_cli_test)
+graspsim_runs_cli(cli_test)
 graspsim_add_test(sim_mujoco_setup_test SOURCES sim/mujoco_setup_test.cc LIBS graspsim_sim)
 graspsim_add_test(planner_robot_model_test SOURCES planner/robot_model_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_kinematics_test SOURCES planner/kinematics_test.cc LIBS graspsim_planner)
@@ -87,15 +87,15 @@ graspsim_add_test(planner_motion_planner_test SOURCES planner/motion_planner_tes
 graspsim_add_test(planner_cartesian_path_test SOURCES planner/cartesian_path_test.cc LIBS graspsim_planner)
 graspsim_add_test(planner_time_parameterization_test SOURCES planner/time_parameterization_test.cc LIBS graspsim_planner)
 
-graspsim_add_test(tools_perceive_test SOURCES tools/perceive_test.cc LIBS graspsim_cli)
-graspsim_runs_cli(tools_perceive_test)
+graspsim_add_test(cli_perceive_test SOURCES cli/perceive_test.cc LIBS graspsim_cli)
+graspsim_runs_cli(cli_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)
 
 graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch SANITIZE)
 graspsim_add_test(record_recording_test SOURCES record/recording_test.cc
   LIBS graspsim_record opencv_imgcodecs opencv_videoio SANITIZE)
-graspsim_add_test(tools_batch_cli_test SOURCES tools/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)
-graspsim_runs_cli(tools_batch_cli_test)
+graspsim_add_test(cli_batch_test SOURCES cli/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+graspsim_runs_cli(cli_batch_test)
 
 # A real one-node Slurm cluster runs the shards of a suite (root only; skips otherwise).
 add_test(NAME SlurmOneNodeCluster COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:graspsim>

@@ -1,5 +1,5 @@
 // Units of the batch runner: seed sets, the Wilson interval, inputs, the summary and the report. The batch as a user runs
-// it, with real episodes in child processes, is tests/tools/batch_cli_test.cc.
+// it, with real episodes in child processes, is tests/cli/batch_cli_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include "batch/compare.h"
 #include "batch/inputs.h"
+#include "batch/job_line.h"
 #include "batch/report.h"
 #include "batch/seed_set.h"
 #include "batch/stats.h"
@@ -120,6 +121,23 @@ TEST(ShardTest, ShardsPartitionTheEpisodesEvenly) {
     }
     EXPECT_EQ(seen.size(), 12u) << count;
     EXPECT_LE(largest - smallest, 1u) << count;
+  }
+}
+
+// The worker protocol reads back what the batch writes, paths with spaces included, and refuses
+// a line that is not three fields with a decimal seed.
+TEST(JobLineTest, ALineReadsBackAndAMalformedOneIsRefused) {
+  const JobLine job{18446744073709551615ull, "/tmp/out dir/pick/7", "/s/pick cylinder.yaml"};
+  const std::string line = formatJobLine(job);
+  ASSERT_EQ(line.back(), '\n');
+  const std::optional<JobLine> back = parseJobLine(std::string_view(line).substr(0, line.size() - 1));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->seed, job.seed);
+  EXPECT_EQ(back->dir, job.dir);
+  EXPECT_EQ(back->scenario, job.scenario);
+  for (const char* bad : {"", "7", "7\t/d", "x\t/d\t/s.yaml", "7x\t/d\t/s.yaml", "-1\t/d\t/s.yaml",
+                          "99999999999999999999\t/d\t/s.yaml"}) {
+    EXPECT_FALSE(parseJobLine(bad)) << bad;
   }
 }
 

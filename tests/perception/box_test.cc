@@ -2,6 +2,7 @@
 #include "perception/box.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "perception/outline.h"
 #include "perception/pipeline.h"
@@ -21,12 +22,12 @@ PerceptionResult perceive(const testing::SceneSpec& spec, uint64_t seed = 3) {
 
 // The yaw of a box axis folded into [0, 90) degrees: a box looks the same every quarter turn.
 double foldedYawDeg(const Eigen::Vector3f& x_axis) {
-  const double yaw = std::atan2(x_axis.y(), x_axis.x()) * 180 / M_PI;
+  const double yaw = std::atan2(x_axis.y(), x_axis.x()) * 180 / std::numbers::pi;
   return std::fmod(std::fmod(yaw, 90.0) + 90.0, 90.0);
 }
 
 double yawErrorDeg(const Eigen::Vector3f& x_axis, double true_yaw_rad) {
-  const double e = std::abs(foldedYawDeg(x_axis) - std::fmod(true_yaw_rad * 180 / M_PI + 360.0, 90.0));
+  const double e = std::abs(foldedYawDeg(x_axis) - std::fmod(true_yaw_rad * 180 / std::numbers::pi + 360.0, 90.0));
   return std::min(e, 90.0 - e);
 }
 
@@ -54,7 +55,7 @@ TEST(Outline, HullRectangleAndCircleOfKnownShapes) {
   EXPECT_NEAR(distanceToBoundary(*r, Eigen::Vector2f(0.14f, 0.0f)), 0.02f, 1e-5f);
   std::vector<Eigen::Vector2f> ring;
   for (int k = 0; k < 36; ++k) {
-    const float a = float(k) * float(M_PI) / 18;
+    const float a = float(k) * float(std::numbers::pi) / 18;
     ring.emplace_back(0.3f + 0.05f * std::cos(a), -0.1f + 0.05f * std::sin(a));
   }
   const std::optional<Circle> c = fitCircle(ring);
@@ -73,7 +74,7 @@ TEST(BoxDetection, YawedBoxesAreMeasured) {
     spec.box = true;
     spec.box_size = Eigen::Vector2d(0.06, 0.10);
     spec.height = 0.14;
-    spec.yaw = yaw_deg * M_PI / 180;
+    spec.yaw = yaw_deg * std::numbers::pi / 180;
     spec.base = Eigen::Vector3d(0.02, 0.01, 0);
     const PerceptionResult r = perceive(spec);
     ASSERT_EQ(r.detections.size(), 1u) << (r.notes.empty() ? "" : r.notes[0]);

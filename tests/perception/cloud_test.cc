@@ -7,16 +7,16 @@
 namespace graspsim::perception {
 namespace {
 
-Intrinsics vgaIntrinsics() { return {640, 480, 525.0, 530.0, 319.5, 239.5}; }
+common::PinholeIntrinsics vgaIntrinsics() { return {640, 480, 525.0, 530.0, 319.5, 239.5}; }
 
 // Depth of the plane n . p = d seen through pixel (u, v) of K (camera frame).
-float planeDepth(const Intrinsics& K, int u, int v, const Eigen::Vector3d& n, double d) {
+float planeDepth(const common::PinholeIntrinsics& K, int u, int v, const Eigen::Vector3d& n, double d) {
   const Eigen::Vector3d ray((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
   return float(d / n.dot(ray));
 }
 
 TEST(CloudFromDepth, TiltedPlaneInWorldFrameAndNanWhereNoReturn) {
-  const Intrinsics K = vgaIntrinsics();
+  const common::PinholeIntrinsics K = vgaIntrinsics();
   const Eigen::Vector3d n_C = Eigen::Vector3d(0.1, -0.3, 1.0).normalized();
   const double d_C = 0.8;  // plane 0.8 m from the optical centre along its normal
   std::vector<float> depth(size_t(K.width * K.height));
@@ -49,7 +49,7 @@ TEST(CloudFromDepth, TiltedPlaneInWorldFrameAndNanWhereNoReturn) {
 }
 
 TEST(CloudFromDepth, PixelCentreProjectsBack) {
-  const Intrinsics K = vgaIntrinsics();
+  const common::PinholeIntrinsics K = vgaIntrinsics();
   std::vector<float> depth(size_t(K.width * K.height), 2.0f);
   std::vector<uint8_t> rgb(depth.size() * 3);
   for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = uint8_t(i % 251);

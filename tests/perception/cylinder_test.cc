@@ -1,6 +1,7 @@
 #include "perception/cylinder.h"
 
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "perception/clustering.h"
 #include "perception/filters.h"
@@ -14,7 +15,7 @@ namespace {
 constexpr float kMinHeight = 0.015f;  // points this close to the table are left to the table
 
 double angleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  return std::acos(std::min(1.0f, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
+  return std::acos(std::min(1.0f, std::abs(a.normalized().dot(b.normalized())))) * 180 / std::numbers::pi;
 }
 
 struct Detection {

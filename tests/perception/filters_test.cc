@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "perception/normals.h"
@@ -21,7 +22,7 @@ PointCloud unorganized(std::vector<Eigen::Vector3f> points) {
 
 // Organized view of two fronto-parallel planes: the left half at 0.6 m, the right at 1.0 m.
 PointCloud steppedWall() {
-  const Intrinsics K{160, 120, 150.0, 150.0, 79.5, 59.5};
+  const common::PinholeIntrinsics K{160, 120, 150.0, 150.0, 79.5, 59.5};
   std::vector<float> depth(size_t(K.width * K.height));
   for (int v = 0; v < K.height; ++v)
     for (int u = 0; u < K.width; ++u) depth[size_t(v * K.width + u)] = u < K.width / 2 ? 0.6f : 1.0f;
@@ -75,7 +76,7 @@ TEST(Normals, OrganizedWindowFacesCameraAndRespectsDepthEdges) {
   double worst_deg = 0;
   for (size_t i = 0; i < cloud.size(); ++i) {
     if (i == 5 * 160 + 5) continue;
-    worst_deg = std::max(worst_deg, std::acos(std::min(1.0f, -normals[i].z())) * 180 / M_PI);
+    worst_deg = std::max(worst_deg, std::acos(std::min(1.0f, -normals[i].z())) * 180 / std::numbers::pi);
   }
   EXPECT_LT(worst_deg, 0.5) << "normals at the step edge must not mix the two depths";
 }

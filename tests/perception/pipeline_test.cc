@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numbers>
 
 #include "perception/pcd_io.h"
 #include "synthetic_scene.h"
@@ -13,7 +14,7 @@ namespace {
 const char* kMugPcd = "../shared/data/table_scene_mug_stereo_textured.pcd";
 
 double angleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  return std::acos(std::min(1.0f, std::abs(a.normalized().dot(b.normalized())))) * 180 / M_PI;
+  return std::acos(std::min(1.0f, std::abs(a.normalized().dot(b.normalized())))) * 180 / std::numbers::pi;
 }
 
 TEST(Pipeline, RealMugMatchesPclReference) {

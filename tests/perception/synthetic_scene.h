@@ -29,7 +29,7 @@ struct SceneSpec {
 struct Scene {
   PointCloud cloud;  // world frame, organized 640 x 480
   Eigen::Isometry3d X_WC;
-  Intrinsics K{640, 480, 525.0, 525.0, 319.5, 239.5};
+  common::PinholeIntrinsics K{640, 480, 525.0, 525.0, 319.5, 239.5};
 };
 
 inline Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
@@ -102,7 +102,7 @@ inline std::optional<double> castRay(const SceneSpec& s, const Eigen::Vector3d& 
 inline Scene renderScene(const SceneSpec& spec) {
   Scene scene;
   scene.X_WC = lookAt(spec.camera, spec.look_at);
-  const Intrinsics& K = scene.K;
+  const common::PinholeIntrinsics& K = scene.K;
   std::mt19937_64 rng(spec.seed);
   std::normal_distribution<double> noise(0.0, spec.depth_noise);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "planner/kinematics.h"
@@ -63,7 +64,7 @@ TEST_F(CollisionCheckerTest, AgreesWithMujocoCollisionOnRandomConfigurations) {
   const CollisionChecker checker(scene_);
   sim::World world(scene_.modelPtr());
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   int invalid = 0, disagree = 0;
   for (int k = 0; k < 5000; ++k) {
     ArmVector q(6);
@@ -113,7 +114,7 @@ TEST_F(CollisionCheckerTest, ListsThePairsMujocoWouldTestAndNoOthers) {
 TEST_F(CollisionCheckerTest, ClearanceIsTheDistanceToTheNearestObstacle) {
   const CollisionChecker checker(scene_);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
   for (const double h : {0.04, 0.07, 0.10}) {
     X.translation() << 0.45, -0.25, h;
     EXPECT_NEAR(checker.clearance(solve(X), 0.085), h - 0.025 - PlanningScene::kTablePadding, 1e-3)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <thread>
 
@@ -174,7 +175,7 @@ TEST_F(ClutteredSceneTest, PoseGoalsReportNoIkAndGoalsInCollision) {
   const ArmIk ik(robot);
   const ArmVector start = validConfigurations(checker, 1, 4)[0];
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
-  X_WT.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
+  X_WT.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
 
   X_WT.translation() << 2.0, 0.0, 0.3;  // beyond the arm's 0.85 m reach
   const PlanResult far = planner.planToPose(start, X_WT, ik, {});
@@ -202,7 +203,7 @@ TEST_F(ClutteredSceneTest, JointInterpolationIsCheckedAlongTheLine) {
   const RobotModel robot = RobotModel::fromMujoco(scene_->model());
   const double radius = std::hypot(0.45, 0.10), angle = std::atan2(0.10, 0.45);
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
-  X_WT.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
+  X_WT.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down
   X_WT.translation() << radius * std::cos(angle - 0.6), radius * std::sin(angle - 0.6), 0.12;
   const ArmVector home = Eigen::Map<const ArmVector>(scenario_->robot.home.data(), 6);
   const ArmVector a = UrIk(robot).solveTcp(X_WT, home).q[0];
@@ -251,7 +252,7 @@ TEST_F(ClutteredSceneTest, CollisionCheckerIsThreadSafe) {
   const std::vector<ArmVector> q = validConfigurations(checker, 50, 77);
   std::vector<ArmVector> invalid;
   std::mt19937_64 rng(78);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   while (invalid.size() < 50) {
     ArmVector x(6);
     for (int i = 0; i < x.size(); ++i) x[i] = angle(rng);

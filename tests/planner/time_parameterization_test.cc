@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "planner/cartesian_path.h"
@@ -98,7 +99,7 @@ TEST(TimeParameterizationTest, CartesianLiftTrajectoryKeepsTheTcpOnTheLine) {
 TEST(TimeParameterizationTest, DenseCurvedPathKeepsSpeedWithinLimits) {
   std::vector<ArmVector> path;
   for (int k = 0; k <= 200; ++k) {
-    const double phi = 2 * M_PI * k / 200;
+    const double phi = 2 * std::numbers::pi * k / 200;
     ArmVector q = kOverTable;
     q[0] += 0.5 * std::sin(phi);
     q[1] += 0.5 * (1 - std::cos(phi));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "fixture_robots.h"
 #include "planner/arm_ik.h"
@@ -18,7 +19,7 @@ using testing::rotationDistance;
 double angularDistance(const ArmVector& a, const ArmVector& b) {
   double worst = 0;
   for (int i = 0; i < 6; ++i) {
-    worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * M_PI)));
+    worst = std::max(worst, std::abs(std::remainder(a[i] - b[i], 2 * std::numbers::pi)));
   }
   return worst;
 }
@@ -96,7 +97,7 @@ TEST_F(UrIkTest, FlangeAndTcpTargetsAgree) {
 }
 
 TEST_F(UrIkTest, WristSingularPosesGiveReproducingSolutions) {
-  for (const double q5 : {0.0, M_PI, -M_PI, 1e-9}) {
+  for (const double q5 : {0.0, std::numbers::pi, -std::numbers::pi, 1e-9}) {
     for (int n = 0; n < 100; ++n) {
       ArmVector q_true = testing::randomConfiguration(model_, rng_);
       q_true[4] = q5;

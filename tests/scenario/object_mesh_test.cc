@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "scenario/sample.h"
@@ -80,7 +81,7 @@ TEST(ObjectMeshTest, TheBottleIsRoundAndNearlyConvex) {
   EXPECT_NEAR(m->body_radius, 0.033, 2e-4);
   EXPECT_NEAR(m->bounds.max().z(), 0.225, 1e-6);
   EXPECT_NEAR(m->bounds.min().z(), 0.0, 1e-9);
-  const double body = M_PI * 0.033 * 0.033 * 0.130;
+  const double body = std::numbers::pi * 0.033 * 0.033 * 0.130;
   EXPECT_GT(m->mesh_volume, body);
   EXPECT_LT(m->mesh_volume, body * 1.3);
   EXPECT_GT(m->hull_volume / m->mesh_volume, 1.0);
@@ -174,7 +175,7 @@ TEST_F(MeshFiles, AMeshWithAHugeHullWarnsThatEveryEpisodeCompilesItSlowly) {
   obj << "v 0 0 0.04\n";
   for (int i = 1; i < kRings; ++i) {
     for (int j = 0; j < kAround; ++j) {
-      const double theta = M_PI * i / kRings, phi = 2 * M_PI * j / kAround;
+      const double theta = std::numbers::pi * i / kRings, phi = 2 * std::numbers::pi * j / kAround;
       obj << "v " << 0.04 * std::sin(theta) * std::cos(phi) << ' ' << 0.04 * std::sin(theta) * std::sin(phi) << ' '
           << 0.04 * std::cos(theta) << '\n';
     }

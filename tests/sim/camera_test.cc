@@ -187,9 +187,7 @@ TEST(RobotMaskTest, ExactForAMeshedArmAndTheSameAsForItsPrimitives) {
   EXPECT_GT(static_cast<double>(both) / either, 0.97);
   EXPECT_EQ(same_depth, outside);
 
-  const perception::Intrinsics K{b.intrinsics.width, b.intrinsics.height, b.intrinsics.fx, b.intrinsics.fy,
-                                 b.intrinsics.cx, b.intrinsics.cy};
-  perception::PointCloud cloud = perception::cloudFromDepth(b.depth.data(), b.rgb.data(), K, b.X_WC);
+  perception::PointCloud cloud = perception::cloudFromDepth(b.depth.data(), b.rgb.data(), b.intrinsics, b.X_WC);
   const perception::PointCloud before = cloud;
   const int removed = removeRobotPoints(b, cloud.points);
   int expected = 0;

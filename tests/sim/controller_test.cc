@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "test_scenes.h"
@@ -28,7 +29,7 @@ bool robotTouchesAnything(const World& world) {
 // Random arm configurations, clear of the table and of itself, with the TCP above the table.
 std::vector<ArmVector> freeConfigurations(World& world, int count, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   std::vector<ArmVector> out;
   while (static_cast<int>(out.size()) < count) {
     ArmVector q(6);

@@ -3,17 +3,19 @@
 // ground truth when there is one (runner/perceived_world.h does the work).
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "runner/perceived_world.h"
 
-namespace graspsim::runner {
+namespace graspsim::cli {
 
 // The rendered image with each cylinder's inliers tinted, its axis drawn, and the best
 // `max_grasps` grasps (TCP, closing direction and approach). Needs run.frame.
-void writeOverlayPng(const PerceiveRun& run, const std::string& path, int max_grasps = 5);
+void writeOverlayPng(const runner::PerceiveRun& run, const std::string& path, int max_grasps = 5);
 
 struct PerceiveArgs {
   std::string input;  // .pcd, .ply or scenario .yaml
@@ -24,6 +26,8 @@ struct PerceiveArgs {
 // The `graspsim perceive` command: runs, prints one line per cylinder, writes DIR/perception.json
 // (and DIR/overlay.png for a scenario). Returns the exit code: 0 when it ran, even if nothing was
 // found; 2 for bad input, with the reason on stderr.
+CLI::App* addPerceiveCommand(CLI::App& app, PerceiveArgs& args);
+
 int perceiveCommand(const PerceiveArgs& args);
 
-}  // namespace graspsim::runner
+}  // namespace graspsim::cli

@@ -1,4 +1,4 @@
-#include "tools/perceive.h"
+#include "cli/perceive_command.h"
 
 #include "scenario/object_mesh.h"
 

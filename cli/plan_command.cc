@@ -1,4 +1,4 @@
-#include "tools/plan_command.h"
+#include "cli/plan_command.h"
 
 #include <fmt/format.h>
 
@@ -8,11 +8,13 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <vector>
 
+#include "cli/errors.h"
 #include "common/seeds.h"
 #include "planner/arm_ik.h"
 #include "planner/collision_checker.h"
@@ -22,9 +24,8 @@
 #include "planner/planning_scene.h"
 #include "planner/robot_model.h"
 #include "scenario/scenario.h"
-#include "tools/cli_support.h"
 
-namespace graspsim::runner {
+namespace graspsim::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -45,7 +46,7 @@ struct CheckTiming {
 
 CheckTiming timeCollisionChecks(const planner::CollisionChecker& checker, std::mt19937_64& rng) {
   constexpr int kChecks = 20000;
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   std::vector<ArmVector> qs(kChecks, ArmVector(checker.scene().armDof()));
   for (ArmVector& q : qs) {
     for (int i = 0; i < q.size(); ++i) q[i] = angle(rng);
@@ -61,7 +62,7 @@ nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
   const planner::RobotModel model = planner::RobotModel::fromMujoco(*scene);
   const planner::ArmIk analytic(model);  // what the planner uses: analytic where UR-type
   const planner::DlsIk numeric(model);
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPlanIkStarts, 0));
   std::vector<double> analytic_us, numeric_us;
   int solutions = 0, generating_found = 0, converged = 0;
   for (const ArmVector& q : goals) {
@@ -92,22 +93,16 @@ nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
 
 int planCommand(const PlanArgs& args) {
   const std::optional<scenario::Scenario> loaded = loadScenarioOrReport(args.scenario);
-  if (!loaded) return 2;
+  if (!loaded) return kExitBadInput;
   const scenario::Scenario& scenario = *loaded;
   if (args.queries < 1) {
     std::cerr << "graspsim plan: error: --queries must be at least 1\n";
-    return 2;
+    return kExitBadInput;
   }
   const uint64_t seed = args.seed.value_or(scenario.seed);
   std::optional<planner::PlanningScene> planning;
-  try {
-    planning.emplace(scenario, scenario::sample(scenario, seed).objects);
-  } catch (const scenario::SampleError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const sim::SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
+  if (!reportRunErrors([&] { planning.emplace(scenario, scenario::sample(scenario, seed).objects); })) {
+    return kExitBadInput;
   }
   planner::CollisionChecker checker(std::move(*planning));
   const std::shared_ptr<const sim::Scene>& scene = checker.planningScene().modelPtr();
@@ -118,7 +113,7 @@ int planCommand(const PlanArgs& args) {
     q = planner::sampleValidConfigurations(checker, 2 * args.queries, rng);
   } catch (const planner::NoValidConfiguration& e) {
     std::cerr << scenario.file << ": error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
 
   std::vector<double> ms;
@@ -132,7 +127,7 @@ int planCommand(const PlanArgs& args) {
     const planner::PlanResult r = motion_planner.plan(q[2 * k], q[2 * k + 1], opt);
     if (r.status == planner::PlanStatus::kInvalidRequest) {
       std::cerr << "graspsim plan: error: " << r.message << "\n";
-      return 2;
+      return kExitBadInput;
     }
     ms.push_back(r.planning_time_s * 1000);
     ++statuses[planner::planStatusName(r.status)];
@@ -165,4 +160,22 @@ int planCommand(const PlanArgs& args) {
   return solved == args.queries ? 0 : 1;
 }
 
-}  // namespace graspsim::runner
+CLI::App* addPlanCommand(CLI::App& app, PlanArgs& args) {
+  CLI::App* cmd =
+      app.add_subcommand("plan",
+                         "Plan random collision-free start/goal queries in a scenario's scene (OMPL over\n"
+                         "MuJoCo collision checking; the scenario's objects are known obstacles) and report\n"
+                         "planning times, collision-check cost and IK statistics in DIR/plan.json.\n"
+                         "Exit code: 0 all queries solved, 1 some failed, 2 bad input or usage.");
+  cmd->add_option("scenario", args.scenario, "Scenario YAML file")->required();
+  cmd->add_option("--queries", args.queries, "Number of start/goal queries")->capture_default_str();
+  cmd->add_option("--seed", args.seed,
+                  "Seed of the scene sample, the queries and the planner "
+                  "(default: the scenario's 'seed')");
+  cmd->add_option("--planner", args.planner, "RRTConnect, RRTstar, PRM, BiTRRT or KPIECE1")->capture_default_str();
+  cmd->add_option("--budget", args.time_budget_s, "Time budget per query, s")->capture_default_str();
+  cmd->add_option("--out", args.out, "Output directory (created if missing)")->capture_default_str();
+  return cmd;
+}
+
+}  // namespace graspsim::cli

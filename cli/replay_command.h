@@ -3,9 +3,11 @@
 // --verify, the episode simulated again and compared with the recording bit for bit.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 
-namespace graspsim::runner {
+namespace graspsim::cli {
 
 struct ReplayArgs {
   std::string dir;  // an episode directory holding `recording`, or the recording file
@@ -21,6 +23,8 @@ struct ReplayArgs {
 
 // Returns the exit code: 0 done (verify: identical), 1 verify found a difference, 2 bad input
 // (an unreadable or corrupt recording, hashes that differ without --force, bad options).
+CLI::App* addReplayCommand(CLI::App& app, ReplayArgs& args);
+
 int replayCommand(const ReplayArgs& args);
 
-}  // namespace graspsim::runner
+}  // namespace graspsim::cli

@@ -1,4 +1,4 @@
-#include "tools/perceive.h"
+#include "cli/perceive_command.h"
 
 #include <fmt/format.h>
 
@@ -11,21 +11,27 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "cli/errors.h"
+#include "cli/overlay.h"
 #include "common/seeds.h"
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
 #include "runner/perceived_world.h"
 #include "sim/scene.h"
-#include "tools/cli_support.h"
-#include "tools/overlay.h"
 
-namespace graspsim::runner {
+namespace graspsim::cli {
+
+using runner::GroundTruthError;
+using runner::PerceiveRun;
+using runner::perceiveCloud;
+using runner::perceiveScenario;
+using runner::toJson;
 namespace {
 
 namespace fs = std::filesystem;
 using perception::GraspCandidate;
 
-constexpr int kExitRan = 0, kExitBadInput = 2;
+constexpr int kExitRan = kExitSuccess;
 
 // ---- command ------------------------------------------------------------------------------
 
@@ -100,16 +106,9 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
     if (!loaded) return std::nullopt;
     const scenario::Scenario& scenario = *loaded;
     if (reportPerceptionErrors(scenario)) return std::nullopt;
-    try {
-      return perceiveScenario(scenario, args.seed.value_or(scenario.seed));
-    } catch (const scenario::SampleError& e) {
-      std::cerr << e.what() << "\n";
-    } catch (const sim::SceneError& e) {
-      std::cerr << e.what() << "\n";
-    } catch (const std::invalid_argument& e) {
-      std::cerr << e.what() << "\n";
-    }
-    return std::nullopt;
+    std::optional<PerceiveRun> result;
+    reportRunErrors([&] { result = perceiveScenario(scenario, args.seed.value_or(scenario.seed)); });
+    return result;
   }
   std::cerr << fmt::format("{}: error: unknown input type '{}'; expected .pcd, .ply or a scenario .yaml\n", args.input,
                            ext);
@@ -134,4 +133,20 @@ int perceiveCommand(const PerceiveArgs& args) {
   return kExitRan;
 }
 
-}  // namespace graspsim::runner
+CLI::App* addPerceiveCommand(CLI::App& app, PerceiveArgs& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "perceive",
+      "Find objects (cylinders, boxes) and grasps in a point cloud or in a scenario's rendered camera.\n"
+      "INPUT is a .pcd/.ply cloud in the camera frame, or a scenario .yaml whose first\n"
+      "camera renders the sampled scene (world frame, scored against the true objects).\n"
+      "Writes DIR/perception.json, and DIR/overlay.png for a scenario.\n"
+      "Exit code: 0 it ran (even if nothing was found), 2 bad input or usage.");
+  cmd->add_option("input", args.input, "Cloud (.pcd, .ply) or scenario (.yaml) file")->required();
+  cmd->add_option("--seed", args.seed,
+                  "Seed of the scene sample, camera noise and RANSAC (default: the scenario's "
+                  "'seed', 1 for a cloud)");
+  cmd->add_option("--out", args.out, "Output directory (created if missing)")->capture_default_str();
+  return cmd;
+}
+
+}  // namespace graspsim::cli

@@ -4,11 +4,13 @@
 // (as if perceived exactly), padded.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string>
 
-namespace graspsim::runner {
+namespace graspsim::cli {
 
 struct PlanArgs {
   std::string scenario;
@@ -20,6 +22,8 @@ struct PlanArgs {
 };
 
 // Prints a summary, writes DIR/plan.json; exit code 0 all solved, 1 some failed, 2 bad input.
+CLI::App* addPlanCommand(CLI::App& app, PlanArgs& args);
+
 int planCommand(const PlanArgs& args);
 
-}  // namespace graspsim::runner
+}  // namespace graspsim::cli

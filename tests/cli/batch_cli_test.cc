@@ -115,7 +115,7 @@ TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
 
   // JUnit, as a CI server's parser reads it: a suite per scenario, a case per seed, a failure
   // element with the outcome and the cause.
-  const CliRun parsed = shell("/usr/bin/python3 tests/tools/junit_check.py " + junit);
+  const CliRun parsed = shell("/usr/bin/python3 tests/cli/junit_check.py " + junit);
   ASSERT_EQ(parsed.exit_code, 0) << parsed.output;
   const json j = json::parse(parsed.output);
   EXPECT_EQ(j["tests"], 10);
@@ -393,7 +393,7 @@ TEST_F(BatchCliTest, ShardsMergeIntoTheWholeBatchAndCompareCatchesARegression) {
       << worse.output;
   EXPECT_NE(worse.output.find("the scenario file differs from the baseline's"), std::string::npos) << worse.output;
   EXPECT_NE(worse.output.find("scenario clutter is only in the baseline"), std::string::npos) << worse.output;
-  const CliRun parsed = shell("/usr/bin/python3 tests/tools/junit_check.py " + junit.string());
+  const CliRun parsed = shell("/usr/bin/python3 tests/cli/junit_check.py " + junit.string());
   ASSERT_EQ(parsed.exit_code, 0) << parsed.output;
   EXPECT_EQ(json::parse(parsed.output)["suites"][0]["failures"], 1);
 

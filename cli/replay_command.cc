@@ -1,4 +1,4 @@
-#include "tools/replay_command.h"
+#include "cli/replay_command.h"
 
 #include <fmt/format.h>
 
@@ -6,22 +6,22 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli/errors.h"
 #include "common/sha256.h"
 #include "record/recorder.h"
 #include "record/recording.h"
 #include "record/replay.h"
 #include "record/verify.h"
 #include "runner/task_builder.h"
-#include "tools/cli_support.h"
 
-namespace graspsim::runner {
+namespace graspsim::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kExitDiffers = 1, kExitBadInput = 2;
+constexpr int kExitDiffers = kExitFailed;
 
 bool parseSize(const std::string& text, int& w, int& h) {
   const std::size_t x = text.find('x');
@@ -93,16 +93,9 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
   }
 
   std::unique_ptr<record::Replay> replay;
-  try {
-    replay = std::make_unique<record::Replay>(rec, *scenario, record::ReplayOptions{args.camera, width, height, args.fps, args.shadows ? 1024 : 0});
-  } catch (const std::invalid_argument& e) {
-    std::cerr << file.string() << ": error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const scenario::SampleError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const sim::SceneError& e) {
-    std::cerr << e.what() << "\n";
+  const record::ReplayOptions options{args.camera, width, height, args.fps, args.shadows ? 1024 : 0};
+  if (!reportRunErrors([&] { replay = std::make_unique<record::Replay>(rec, *scenario, options); },
+                       file.string() + ": error: ")) {
     return kExitBadInput;
   }
   const std::string model_hash = replay->modelSha256(), recorded_model = rec.header.value("model_sha256", "");
@@ -149,19 +142,9 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
   if (args.verify) {
     const auto t = Clock::now();
     record::VerifyResult v;
-    try {
-      v = record::verifyRecording(rec, *scenario);
-    } catch (const std::invalid_argument& e) {  // a stride below 1, a scenario that cannot run
-      std::cerr << file.string() << ": error: cannot verify: " << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const scenario::SampleError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const sim::SceneError& e) {
-      std::cerr << e.what() << "\n";
-      return kExitBadInput;
-    } catch (const TaskBuildError& e) {
-      std::cerr << e.what() << "\n";
+    // std::invalid_argument: a stride below 1, a scenario that cannot run.
+    if (!reportRunErrors([&] { v = record::verifyRecording(rec, *scenario); },
+                         file.string() + ": error: cannot verify: ")) {
       return kExitBadInput;
     }
     const double s = std::chrono::duration<double>(Clock::now() - t).count();
@@ -179,4 +162,27 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
 
 }  // namespace
 
-}  // namespace graspsim::runner
+CLI::App* addReplayCommand(CLI::App& app, ReplayArgs& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Show what a recorded episode (run --record) did, from its recorded states, without\n"
+      "simulating: a video, a keyframe sheet, a plot of planned against executed joint angles,\n"
+      "a CSV of the joint states. --verify simulates it again and compares every state bit for bit.\n"
+      "Exit code: 0 done (verify: identical), 1 verify found a difference, 2 bad input.");
+  cmd->add_option("dir", args.dir, "Episode directory (holding 'recording') or recording file")->required();
+  cmd->add_option("--video", args.video, "Write a video: FILE.mp4 (H.264) or FILE.webm (VP9)");
+  cmd->add_option("--frames", args.frames, "Write a keyframe sheet (PNG): each stage's start and the end");
+  cmd->add_option("--plot", args.plot, "Write the motion plot (PNG): planned against executed");
+  cmd->add_option("--csv", args.csv, "Write the recorded joint states as CSV");
+  cmd->add_option("--camera", args.camera, "A scene camera's name, or overview")->capture_default_str();
+  cmd->add_option("--fps", args.fps, "Video frames per second of sim time")->capture_default_str();
+  cmd->add_option("--size", args.size, "Video and keyframe size, WxH")->capture_default_str();
+  cmd->add_flag("--shadows", args.shadows, "Cast shadows (a 1024 shadow map; about half the frame rate)");
+  cmd->add_flag("--verify", args.verify,
+                "Simulate the episode again from its scenario and seed and compare every recorded state");
+  cmd->add_option("--scenario", args.scenario, "The scenario file (default: the path recorded)");
+  cmd->add_flag("--force", args.force, "Go on when the scenario or the model differs from the recorded one");
+  return cmd;
+}
+
+}  // namespace graspsim::cli
