@@ -53,12 +53,4 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options);
 nlohmann::json writeResults(const BatchInputs& inputs, const Records& records, const RunInfo& run,
                             const std::filesystem::path& out, const OutputFiles& files);
 
-// `graspsim merge DIR... --out OUT`: the shards (or any disjoint batches) of one suite as one
-// batch: OUT/episodes.jsonl in scenario and seed order (each record's directory relative to
-// OUT), its summary, report, JUnit and baseline. Returns 2, naming the problem, for a DIR that
-// cannot be read, a scenario whose file differs between DIRs, an episode in two DIRs, or
-// episodes of the suite that no DIR holds (unless allow_missing); 0 when merged.
-int runMerge(const std::vector<std::string>& dirs, const std::string& out, bool allow_missing,
-             const OutputFiles& files, bool quiet);
-
 }  // namespace graspsim::batch

@@ -1,4 +1,4 @@
-// `graspsim merge`: shards of a suite (batch directories) as one batch.
+#include "batch/merge.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,7 +6,6 @@
 #include <iostream>
 #include <map>
 
-#include "batch/batch.h"
 #include "batch/compare.h"
 #include "batch/seed_set.h"
 
@@ -21,6 +20,82 @@ struct MergeError {
   std::string message;
 };
 
+// What the shards read so far say together.
+struct Merged {
+  std::map<std::string, BatchEntry> entries;                      // by scenario: file, sha256, suite seeds
+  std::map<std::string, std::string> first_dir;                   // scenario -> the DIR that named it first
+  std::map<std::pair<std::string, uint64_t>, std::string> owner;  // episode -> its DIR
+  Records records;
+  std::string world_model;  // "perception" or "ground_truth" (--oracle), the same in every DIR
+};
+
+// DIR/summary.json's scenarios into `m`: the same file and inputs as in the DIRs before, the
+// union of their suite seeds.
+void mergeSummary(const std::string& dir, const std::string& first, Merged& m) {
+  const fs::path file = fs::path(dir) / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw MergeError{file.string() + ": error: cannot read (not a batch directory?)"};
+  json summary;
+  try {
+    summary = json::parse(in);
+  } catch (const json::exception& e) {
+    throw MergeError{file.string() + ": error: not JSON: " + e.what()};
+  }
+  const std::string world = summary.value("provenance", json::object()).value("world_model", "perception");
+  if (m.world_model.empty()) m.world_model = world;
+  if (world != m.world_model)
+    throw MergeError{dir + ": error: its episodes' world model is " + world + ", that of " + first + " " +
+                     m.world_model + "; merge only batches of one kind"};
+  for (const json& s : summary.value("scenarios", json::array())) {
+    const std::string name = s.value("scenario", "");
+    BatchEntry e{name, s.value("file", ""), s.value("sha256", ""), s.value("inputs_sha256", ""), {}, {}};
+    try {
+      e.seeds = parseSeedSet(s.value("suite_seeds", s.value("seeds", ""))).seeds;
+    } catch (const std::invalid_argument& err) {
+      throw MergeError{file.string() + ": error: scenario " + name + ": " + err.what()};
+    }
+    const auto [it, fresh] = m.entries.emplace(name, e);
+    if (fresh) {
+      m.first_dir[name] = dir;
+      continue;
+    }
+    if (it->second.sha256 != e.sha256)
+      throw MergeError{dir + ": error: scenario " + name + " ran from a different file than in " + m.first_dir[name] +
+                       " (sha256 " + e.sha256.substr(0, 12) + " against " + it->second.sha256.substr(0, 12) + ")"};
+    if (it->second.inputs_sha256 != e.inputs_sha256)
+      throw MergeError{dir + ": error: scenario " + name + " read a different robot model or mesh than in " +
+                       m.first_dir[name] + " (inputs_sha256 " + e.inputs_sha256.substr(0, 12) + " against " +
+                       it->second.inputs_sha256.substr(0, 12) + ")"};
+    std::vector<uint64_t> all = it->second.seeds;  // shards of one suite name the same suite seeds
+    all.insert(all.end(), e.seeds.begin(), e.seeds.end());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    it->second.seeds = std::move(all);
+  }
+}
+
+// DIR's records into `m`, each record's directory made relative to `out`; an episode in two
+// DIRs is an error.
+void mergeRecords(const std::string& dir, const fs::path& out, Merged& m) {
+  ResultSet set;
+  try {
+    set = loadResults(dir);
+  } catch (const CompareInputError& err) {
+    throw MergeError{err.what()};
+  }
+  const fs::path from = fs::absolute(dir);
+  for (auto& [name, by_seed] : set.records) {
+    for (auto& [seed, r] : by_seed) {
+      const auto [it, fresh] = m.owner.emplace(std::pair{name, seed}, dir);
+      if (!fresh)
+        throw MergeError{"merge: error: " + name + " seed " + std::to_string(seed) + " is in both " + it->second +
+                         " and " + dir + "; shards must not overlap"};
+      r["dir"] = (from / r.value("dir", "")).lexically_relative(fs::absolute(out)).generic_string();
+      m.records[{name, seed}] = std::move(r);
+    }
+  }
+}
+
 }  // namespace
 
 int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, bool allow_missing,
@@ -31,75 +106,17 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
     if (fs::exists(out / "episodes.jsonl"))
       throw MergeError{(out / "episodes.jsonl").string() + ": error: the directory holds a batch's results already; " +
                        "merge into a new --out"};
-    std::map<std::string, BatchEntry> entries;           // by scenario: file, sha256, suite seeds
-    std::map<std::string, std::string> first_dir;        // scenario -> the DIR that named it first
-    std::map<std::pair<std::string, uint64_t>, std::string> owner;  // episode -> its DIR
-    Records records;
-    std::string world_model;  // "perception" or "ground_truth" (--oracle), the same in every DIR
+    Merged m;
     for (const std::string& dir : dirs) {
-      std::ifstream in(fs::path(dir) / "summary.json");
-      if (!in) throw MergeError{(fs::path(dir) / "summary.json").string() + ": error: cannot read (not a batch directory?)"};
-      json summary;
-      try {
-        summary = json::parse(in);
-      } catch (const json::exception& e) {
-        throw MergeError{(fs::path(dir) / "summary.json").string() + ": error: not JSON: " + e.what()};
-      }
-      const std::string world = summary.value("provenance", json::object()).value("world_model", "perception");
-      if (world_model.empty()) world_model = world;
-      if (world != world_model)
-        throw MergeError{dir + ": error: its episodes' world model is " + world + ", that of " + dirs.front() + " " +
-                         world_model + "; merge only batches of one kind"};
-      for (const json& s : summary.value("scenarios", json::array())) {
-        const std::string name = s.value("scenario", "");
-        BatchEntry e{name, s.value("file", ""), s.value("sha256", ""), s.value("inputs_sha256", ""), {}, {}};
-        try {
-          e.seeds = parseSeedSet(s.value("suite_seeds", s.value("seeds", ""))).seeds;
-        } catch (const std::invalid_argument& err) {
-          throw MergeError{(fs::path(dir) / "summary.json").string() + ": error: scenario " + name + ": " + err.what()};
-        }
-        const auto [it, fresh] = entries.emplace(name, e);
-        if (fresh) {
-          first_dir[name] = dir;
-          continue;
-        }
-        if (it->second.sha256 != e.sha256)
-          throw MergeError{dir + ": error: scenario " + name + " ran from a different file than in " + first_dir[name] +
-                           " (sha256 " + e.sha256.substr(0, 12) + " against " + it->second.sha256.substr(0, 12) + ")"};
-        if (it->second.inputs_sha256 != e.inputs_sha256)
-          throw MergeError{dir + ": error: scenario " + name + " read a different robot model or mesh than in " +
-                           first_dir[name] + " (inputs_sha256 " + e.inputs_sha256.substr(0, 12) + " against " +
-                           it->second.inputs_sha256.substr(0, 12) + ")"};
-        std::vector<uint64_t> all = it->second.seeds;  // shards of one suite name the same suite seeds
-        all.insert(all.end(), e.seeds.begin(), e.seeds.end());
-        std::sort(all.begin(), all.end());
-        all.erase(std::unique(all.begin(), all.end()), all.end());
-        it->second.seeds = std::move(all);
-      }
-      ResultSet set;
-      try {
-        set = loadResults(dir);
-      } catch (const CompareInputError& err) {
-        throw MergeError{err.what()};
-      }
-      const fs::path from = fs::absolute(dir);
-      for (auto& [name, by_seed] : set.records) {
-        for (auto& [seed, r] : by_seed) {
-          const auto [it, fresh] = owner.emplace(std::pair{name, seed}, dir);
-          if (!fresh)
-            throw MergeError{"merge: error: " + name + " seed " + std::to_string(seed) + " is in both " + it->second +
-                             " and " + dir + "; shards must not overlap"};
-          r["dir"] = (from / r.value("dir", "")).lexically_relative(fs::absolute(out)).generic_string();
-          records[{name, seed}] = std::move(r);
-        }
-      }
+      mergeSummary(dir, dirs.front(), m);
+      mergeRecords(dir, out, m);
     }
     BatchInputs inputs;
     std::size_t missing = 0;
     std::string missing_list;
-    for (auto& [name, e] : entries) {
+    for (auto& [name, e] : m.entries) {
       for (uint64_t seed : e.seeds) {
-        if (records.count({name, seed})) continue;
+        if (m.records.count({name, seed})) continue;
         if (++missing <= 10) missing_list += " " + name + "#" + std::to_string(seed);
       }
       inputs.entries.push_back(e);
@@ -112,14 +129,14 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
     fs::create_directories(out);
     {
       std::ofstream log(out / "episodes.jsonl");
-      for (const auto& [k, r] : records) log << r.dump() << "\n";
+      for (const auto& [k, r] : m.records) log << r.dump() << "\n";
       if (!log) throw MergeError{(out / "episodes.jsonl").string() + ": error: cannot write"};
     }
     RunInfo run;
     run.merged_from = dirs;
     run.workers = 0;
-    run.oracle = world_model == "ground_truth";
-    const json summary = writeResults(inputs, records, run, out, files);
+    run.oracle = m.world_model == "ground_truth";
+    const json summary = writeResults(inputs, m.records, run, out, files);
     if (!quiet) std::cout << summaryTable(summary) << "-> " << (out / "summary.json").string() << "\n";
     return 0;
   } catch (const MergeError& e) {

@@ -220,6 +220,38 @@ svg text { font-size: 11px; fill: #424242; } svg.bar { vertical-align: middle; }
 img.thumb { width: 240px; border: 1px solid #ccc; } img.keys { width: 480px; border: 1px solid #ccc; } pre { max-width: 600px; overflow: auto; font-size: 11px; }
 )";
 
+// The median compute per phase and per task stage, a column per scenario.
+std::string computeTable(const json& summary) {
+  std::ostringstream h;
+  h << "<h2>Compute per phase and per stage (median ms)</h2>\n<table><tr><th>phase or stage</th>";
+  std::vector<std::string> rows;  // phases first, in the episode's order, then stages as planned
+  for (const char* phase : {"build", "perceive", "plan", "control", "total"}) rows.push_back(phase);
+  std::vector<std::map<std::string, double>> columns;
+  for (const json& s : summary.at("scenarios")) {
+    h << "<th>" << xmlEscaped(s.at("scenario").get<std::string>()) << "</th>";
+    std::map<std::string, double> col;
+    const json phases = s.value("compute_ms_p50", json::object()), stages = s.value("stage_compute_ms_p50", json::array());
+    for (const auto& [phase, ms] : phases.items()) col[phase] = ms.get<double>();
+    for (const json& st : stages) {
+      const std::string name = "stage: " + st.at("stage").get<std::string>();
+      col[name] = st.at("ms").get<double>();
+      if (std::find(rows.begin(), rows.end(), name) == rows.end()) rows.push_back(name);
+    }
+    columns.push_back(std::move(col));
+  }
+  h << "</tr>\n";
+  for (const std::string& row : rows) {
+    h << "<tr><td><code>" << xmlEscaped(row) << "</code></td>";
+    for (const auto& col : columns) {
+      const auto it = col.find(row);
+      h << "<td class=\"num\">" << (it != col.end() ? formatted("%.2f", it->second) : "") << "</td>";
+    }
+    h << "</tr>\n";
+  }
+  h << "</table>\n";
+  return h.str();
+}
+
 }  // namespace
 
 std::string htmlReport(const json& summary, const Records& records, const fs::path& batch_dir,
@@ -266,32 +298,7 @@ std::string htmlReport(const json& summary, const Records& records, const fs::pa
   std::vector<double> wall;
   for (const auto& [k, r] : records) wall.push_back(r.at("wall_time_s").get<double>());
   h << "<h2>Wall time per episode</h2>\n" << histogramSvg(wall) << "\n";
-  h << "<h2>Compute per phase and per stage (median ms)</h2>\n<table><tr><th>phase or stage</th>";
-  std::vector<std::string> rows;  // phases first, in the episode's order, then stages as planned
-  for (const char* phase : {"build", "perceive", "plan", "control", "total"}) rows.push_back(phase);
-  std::vector<std::map<std::string, double>> columns;
-  for (const json& s : summary.at("scenarios")) {
-    h << "<th>" << xmlEscaped(s.at("scenario").get<std::string>()) << "</th>";
-    std::map<std::string, double> col;
-    const json phases = s.value("compute_ms_p50", json::object()), stages = s.value("stage_compute_ms_p50", json::array());
-    for (const auto& [phase, ms] : phases.items()) col[phase] = ms.get<double>();
-    for (const json& st : stages) {
-      const std::string name = "stage: " + st.at("stage").get<std::string>();
-      col[name] = st.at("ms").get<double>();
-      if (std::find(rows.begin(), rows.end(), name) == rows.end()) rows.push_back(name);
-    }
-    columns.push_back(std::move(col));
-  }
-  h << "</tr>\n";
-  for (const std::string& row : rows) {
-    h << "<tr><td><code>" << xmlEscaped(row) << "</code></td>";
-    for (const auto& col : columns) {
-      const auto it = col.find(row);
-      h << "<td class=\"num\">" << (it != col.end() ? formatted("%.2f", it->second) : "") << "</td>";
-    }
-    h << "</tr>\n";
-  }
-  h << "</table>\n";
+  h << computeTable(summary);
 
   // Failures, in scenario and seed order.
   std::vector<const json*> failures;

@@ -2,7 +2,7 @@
 
 add_executable(perception_bench perception_bench.cc)
 target_compile_options(perception_bench PRIVATE ${GRASPSIM_WARNINGS})
-target_link_libraries(perception_bench PRIVATE graspsim_runner benchmark::benchmark)
+target_link_libraries(perception_bench PRIVATE graspsim_cli benchmark::benchmark)
 
 add_executable(sim_bench sim_bench.cc)
 target_compile_options(sim_bench PRIVATE ${GRASPSIM_WARNINGS})

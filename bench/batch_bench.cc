@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 #include "scenario/scenario.h"
 
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "runner/episode.h"
-#include "runner/episode.h"
+#include "runner/run_episode.h"
+#include "runner/run_episode.h"
 #include "scenario/scenario.h"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 #include "scenario/scenario.h"
 
 namespace {

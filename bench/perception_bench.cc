@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
+#include "cli/perceive_command.h"
 #include "perception/pcd_io.h"
 #include "perception/pipeline.h"
-#include "runner/perceived_world.h"
 #include "scenario/scenario.h"
 
 namespace graspsim::perception {
@@ -59,8 +59,8 @@ BENCHMARK(BM_PipelineMug)->Unit(benchmark::kMillisecond);
 // The rendered 640 x 480 frame of scenarios/three_cylinders.yaml (seed 1, noiseless), world
 // frame, with the crop box and viewpoint of `graspsim perceive`. Rendering is not timed.
 void BM_PipelineThreeCylindersRendered(benchmark::State& state) {
-  static const runner::PerceiveRun run =
-      runner::perceiveScenario(scenario::loadScenario("scenarios/three_cylinders.yaml"), 1);
+  static const cli::PerceiveRun run =
+      cli::perceiveScenario(scenario::loadScenario("scenarios/three_cylinders.yaml"), 1);
   benchmarkPipeline(state, run.cloud, run.options);
 }
 BENCHMARK(BM_PipelineThreeCylindersRendered)->Unit(benchmark::kMillisecond);

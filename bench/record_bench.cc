@@ -17,7 +17,7 @@
 #include "record/recorder.h"
 #include "record/replay.h"
 #include "record/verify.h"
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 #include "scenario/scenario.h"
 
 namespace {

@@ -1,6 +1,6 @@
 #include "cli/merge_command.h"
 
-#include "batch/batch.h"
+#include "batch/merge.h"
 
 namespace graspsim::cli {
 

@@ -16,22 +16,60 @@
 #include "common/seeds.h"
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
-#include "runner/perceived_world.h"
+#include "runner/look.h"
 #include "sim/scene.h"
 
 namespace graspsim::cli {
 
 using runner::GroundTruthError;
-using runner::PerceiveRun;
-using runner::perceiveCloud;
-using runner::perceiveScenario;
-using runner::toJson;
+
 namespace {
 
 namespace fs = std::filesystem;
 using perception::GraspCandidate;
 
 constexpr int kExitRan = kExitSuccess;
+
+// ---- the perceive run ---------------------------------------------------------------------
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json detectionJson(const perception::Detection& d) {
+  nlohmann::json j = {{"shape", perception::toString(d.shape)}, {"model", d.model},
+                      {"center", vec(d.center())},              {"inliers", d.inliers().size()},
+                      {"explained", d.explained},               {"confidence", d.confidence()}};
+  if (d.shape == perception::Shape::kCylinder) {
+    j["axis"] = vec(d.cylinder.axis);
+    j["radius"] = d.cylinder.radius;
+    j["height"] = d.cylinder.height;
+  } else {
+    j["axes"] = {vec(d.box.axes.col(0)), vec(d.box.axes.col(1)), vec(d.box.axes.col(2))};
+    j["size"] = vec(d.box.size);
+    j["faces_seen"] = {{"sides", d.box.side_faces}, {"top", d.box.top_face}};
+  }
+  return j;
+}
+
+nlohmann::json graspJson(const GraspCandidate& g) {
+  return {{"kind", g.kind == GraspCandidate::Kind::kSide ? "side" : "top"},
+          {"position", vec(g.position)},
+          {"quaternion", g.quaternionWxyz()},
+          {"approach", vec(g.approach())},
+          {"width", g.width},
+          {"score", g.score},
+          {"object", g.object}};
+}
+
+nlohmann::json timingsJson(const perception::PipelineTimings& t, std::optional<double> render_ms) {
+  nlohmann::json j = {{"crop", t.crop},       {"normals", t.normals}, {"plane", t.plane}, {"clusters", t.clusters},
+                      {"objects", t.objects}, {"grasps", t.grasps},   {"total", t.total}};
+  if (render_ms) j["render"] = *render_ms;  // not part of total
+  return j;
+}
 
 // ---- command ------------------------------------------------------------------------------
 
@@ -116,6 +154,59 @@ std::optional<PerceiveRun> runInput(const PerceiveArgs& args) {
 }
 
 }  // namespace
+
+PerceiveRun perceiveCloud(perception::PointCloud cloud, const std::string& input, uint64_t seed) {
+  PerceiveRun run;
+  run.input = input;
+  run.seed = seed;
+  run.cloud = std::move(cloud);
+  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPerception, 0));
+  run.result = perception::runPipeline(run.cloud, run.options, rng);
+  return run;
+}
+
+PerceiveRun perceiveScenario(const scenario::Scenario& scenario, uint64_t seed) {
+  if (scenario.cameras.empty()) {
+    throw std::invalid_argument(scenario.file + ": error: perceive needs a camera; the scenario has none");
+  }
+  PerceiveRun run;
+  run.input = scenario.file;
+  run.seed = seed;
+  const scenario::SceneInstance instance = scenario::sample(scenario, seed);
+  const auto scene = sim::Scene::compile(instance);
+  const sim::World world(scene);
+  const auto start = std::chrono::steady_clock::now();
+  sim::Renderer renderer(scene);
+  std::mt19937_64 noise_rng(common::deriveSeed(seed, common::SeedStream::kCameraNoise, 0));
+  run.frame = renderer.capture(world, 0, &noise_rng);
+  const std::vector<sim::RgbdFrame> frames = runner::lookFrames(renderer, world, scenario, *run.frame, seed, 0, true);
+  run.render_ms = msSince(start);
+  runner::Look first = runner::look(frames, scenario.table, seed, 0);
+  run.cloud = std::move(first.cloud);
+  run.options = first.options;
+  run.result = std::move(first.seen);
+  run.gt_errors = runner::groundTruthErrors(instance, run.result.detections);
+  return run;
+}
+
+nlohmann::json toJson(const PerceiveRun& run) {
+  nlohmann::json j;
+  j["input"] = run.input;
+  j["seed"] = run.seed;
+  j["frame"] = run.frame ? "world" : "camera";
+  j["detections"] = nlohmann::json::array();
+  for (const perception::Detection& d : run.result.detections) j["detections"].push_back(detectionJson(d));
+  j["grasps"] = nlohmann::json::array();
+  for (const GraspCandidate& g : run.result.grasps.candidates) j["grasps"].push_back(graspJson(g));
+  j["notes"] = run.result.notes;
+  j["timings_ms"] = timingsJson(run.result.timings, run.render_ms);
+  if (run.frame) {
+    j["gt_errors"] = nlohmann::json::array();
+    for (const GroundTruthError& e : run.gt_errors) j["gt_errors"].push_back(runner::gtErrorJson(e));
+  }
+  return j;
+}
+
 
 void writeOverlayPng(const PerceiveRun& run, const std::string& path, int max_grasps) {
   if (!run.frame) throw std::invalid_argument("writeOverlayPng: the run has no rendered image");

@@ -21,6 +21,7 @@
 #include "perception/cloud.h"
 #include "perception/ply_io.h"
 #include "record/recorder.h"
+#include "runner/run_episode.h"
 
 namespace graspsim::cli {
 namespace {

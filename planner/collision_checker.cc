@@ -116,7 +116,7 @@ void CollisionChecker::placeObjects(mjData* d) const {
     setPose(d, ids.object_geom[i], planning_scene_.objectPose(i));
   }
   if (const auto& held = planning_scene_.attached()) {
-    setPose(d, ids.object_geom[held->object], sim::sitePose(scene().model(), d, ids.tcp_site) * held->X_TCP_O);
+    setPose(d, ids.object_geom[held->object], sim::sitePose(scene().model(), d, ids.tcp_site) * held->X_TO);
   }
 }
 

@@ -297,7 +297,7 @@ PlanResult MotionPlanner::plan(const ArmVector& start, const ArmVector& goal,
                                         std::to_string(options.time_budget_s) + " s (" + options.planner + ")");
 }
 
-PlanResult MotionPlanner::planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP,
+PlanResult MotionPlanner::planToPose(const ArmVector& start, const Eigen::Isometry3d& X_WT,
                                      const ArmIk& ik, const PlannerOptions& options) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
@@ -306,7 +306,7 @@ PlanResult MotionPlanner::planToPose(const ArmVector& start, const Eigen::Isomet
     result.message = "time budget must be positive";
     return result;
   }
-  const ValidIkResult goals = validIkSolutions(ik, checker_, X_W_TCP, start);
+  const ValidIkResult goals = validIkSolutions(ik, checker_, X_WT, start);
   if (!goals.ok()) {
     result.status = goals.kinematic_solutions == 0 ? PlanStatus::kNoIk : PlanStatus::kGoalInCollision;
     result.message = "goal pose: " + goals.comment;

@@ -65,7 +65,7 @@ class MotionPlanner {
   // To a TCP pose: plans to the collision-free IK solutions nearest the start first, each with
   // an equal share of what is left of one time budget. kNoIk when no configuration reaches the
   // pose, kGoalInCollision when all that do collide.
-  PlanResult planToPose(const ArmVector& start, const Eigen::Isometry3d& X_W_TCP, const ArmIk& ik,
+  PlanResult planToPose(const ArmVector& start, const Eigen::Isometry3d& X_WT, const ArmIk& ik,
                         const PlannerOptions& options) const;
   // Joint interpolation (MTC's JointInterpolationPlanner) for short moves in free space: the
   // straight line in joint space, checked so that no robot point moves more than

@@ -81,16 +81,16 @@ int PlanningScene::objectIndex(const std::string& name) const {
 
 void PlanningScene::setObjectPose(int i, const Eigen::Isometry3d& X_WO) { X_WO_.at(i) = X_WO; }
 
-void PlanningScene::attach(int object, const Eigen::Isometry3d& X_TCP_O) {
+void PlanningScene::attach(int object, const Eigen::Isometry3d& X_TO) {
   if (object < 0 || object >= objectCount()) {
     throw std::out_of_range("attach: no object " + std::to_string(object));
   }
-  attached_ = AttachedObject{object, X_TCP_O};
+  attached_ = AttachedObject{object, X_TO};
 }
 
-void PlanningScene::detach(const Eigen::Isometry3d& X_W_TCP) {
+void PlanningScene::detach(const Eigen::Isometry3d& X_WT) {
   if (!attached_) return;
-  X_WO_[attached_->object] = X_W_TCP * attached_->X_TCP_O;
+  X_WO_[attached_->object] = X_WT * attached_->X_TO;
   attached_.reset();
 }
 

@@ -67,7 +67,7 @@ class WorldPool {
 // An object held by the gripper: it moves with the TCP.
 struct AttachedObject {
   int object = -1;                                          // index into the scene's objects
-  Eigen::Isometry3d X_TCP_O = Eigen::Isometry3d::Identity();  // its pose in the TCP frame
+  Eigen::Isometry3d X_TO = Eigen::Isometry3d::Identity();  // its pose in the TCP frame
 };
 
 class PlanningScene {
@@ -99,9 +99,9 @@ class PlanningScene {
   // other objects, both padded, it collides only when the unpadded shapes would overlap: its
   // pose in the gripper is known, and neighbours a grasp was squeezed between must not make
   // the lift's start invalid (MoveIt pads attached objects by nothing either).
-  void attach(int object, const Eigen::Isometry3d& X_TCP_O);
-  // Releases the held object where the TCP (at X_W_TCP) has put it.
-  void detach(const Eigen::Isometry3d& X_W_TCP);
+  void attach(int object, const Eigen::Isometry3d& X_TO);
+  // Releases the held object where the TCP (at X_WT) has put it.
+  void detach(const Eigen::Isometry3d& X_WT);
   const std::optional<AttachedObject>& attached() const { return attached_; }
 
   // Opening of the gripper in collision checks, m (default: fully open, the conservative one).

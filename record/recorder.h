@@ -14,7 +14,7 @@
 #include <string>
 
 #include "record/recording.h"
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 
 namespace graspsim::record {
 

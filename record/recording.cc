@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <zstd.h>
 
+#include <array>
 #include <bit>
 #include <cerrno>
 #include <cstring>
@@ -193,6 +194,52 @@ std::string at(const std::string& file, uint64_t offset) {
 
 namespace {
 
+// The records of one decoded block into `rec`: states (each value XORed with the one before it
+// at its index, in `previous`) and events; `where` names the block's offset in messages.
+void decodeBlock(const std::string& raw, const std::string& where, const std::array<std::size_t, 3>& dims,
+                 std::vector<uint64_t>& previous, Recording& rec) {
+  Cursor c(raw, 0, where);
+  while (!c.done()) {
+    if (rec.complete) throw RecordingError(where + ": a record after the end record");
+    const char kind = c.get<char>();
+    if (kind == 'S') {
+      StepState s;
+      s.step = c.get<int64_t>();
+      s.time = c.get<double>();
+      std::size_t i = 0;
+      for (auto [v, size] : {std::pair{&s.qpos, dims[0]}, std::pair{&s.qvel, dims[1]}, std::pair{&s.ctrl, dims[2]}}) {
+        v->resize(size);
+        for (double& x : *v) {
+          previous[i] ^= c.get<uint64_t>();
+          x = std::bit_cast<double>(previous[i++]);
+        }
+      }
+      for (PadState& p : s.pads) {
+        p.contacts = c.get<uint16_t>();
+        p.geom = c.get<int32_t>();
+        p.normal_force = c.get<double>();
+      }
+      rec.steps.push_back(std::move(s));
+    } else if (kind == 'E') {
+      const std::size_t at_byte = c.pos();
+      const uint32_t size = c.get<uint32_t>();
+      const std::string text = c.take(size);
+      try {
+        nlohmann::json e = nlohmann::json::parse(text);
+        if (!e.is_object() || !e.contains("type") || !e["type"].is_string()) throw std::runtime_error("no type");
+        rec.complete = e["type"] == "end";
+        rec.events.push_back(std::move(e));
+      } catch (const std::exception& e) {
+        throw RecordingError(where + ": the event at byte " + std::to_string(at_byte) +
+                             " of the block is not an event: " + e.what());
+      }
+    } else {
+      throw RecordingError(where + ": an unknown record kind at byte " + std::to_string(c.pos() - 1) +
+                           " of the block");
+    }
+  }
+}
+
 Recording readFrom(std::istream& in, const std::string& file) {
   const auto readExactly = [&](std::size_t n, uint64_t offset, const char* what) {
     std::string s(n, '\0');
@@ -268,46 +315,7 @@ Recording readFrom(std::istream& in, const std::string& file) {
                                             : std::to_string(n) + " bytes decoded, " + std::to_string(raw_bytes) +
                                                   " declared"));
     }
-    Cursor c(raw, 0, at(file, offset));
-    while (!c.done()) {
-      if (rec.complete) throw RecordingError(at(file, offset) + ": a record after the end record");
-      const char kind = c.get<char>();
-      if (kind == 'S') {
-        StepState s;
-        s.step = c.get<int64_t>();
-        s.time = c.get<double>();
-        std::size_t i = 0;
-        for (auto [v, size] : {std::pair{&s.qpos, nq}, std::pair{&s.qvel, nv}, std::pair{&s.ctrl, nu}}) {
-          v->resize(size);
-          for (double& x : *v) {
-            previous[i] ^= c.get<uint64_t>();
-            x = std::bit_cast<double>(previous[i++]);
-          }
-        }
-        for (PadState& p : s.pads) {
-          p.contacts = c.get<uint16_t>();
-          p.geom = c.get<int32_t>();
-          p.normal_force = c.get<double>();
-        }
-        rec.steps.push_back(std::move(s));
-      } else if (kind == 'E') {
-        const std::size_t at_byte = c.pos();
-        const uint32_t size = c.get<uint32_t>();
-        const std::string text = c.take(size);
-        try {
-          nlohmann::json e = nlohmann::json::parse(text);
-          if (!e.is_object() || !e.contains("type") || !e["type"].is_string()) throw std::runtime_error("no type");
-          rec.complete = e["type"] == "end";
-          rec.events.push_back(std::move(e));
-        } catch (const std::exception& e) {
-          throw RecordingError(at(file, offset) + ": the event at byte " + std::to_string(at_byte) +
-                               " of the block is not an event: " + e.what());
-        }
-      } else {
-        throw RecordingError(at(file, offset) + ": an unknown record kind at byte " + std::to_string(c.pos() - 1) +
-                             " of the block");
-      }
-    }
+    decodeBlock(raw, at(file, offset), {nq, nv, nu}, previous, rec);
     offset += 8 + compressed_bytes;
   }
   return rec;

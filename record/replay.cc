@@ -239,6 +239,55 @@ void Replay::writeKeyframes(const std::string& file) {
   writePicture(sheet, file);
 }
 
+namespace {
+
+// A planned arm trajectory of the recording, in sim time from t0, and its largest tracking error
+// (the executed joint angles against the planned ones while it ran).
+struct PlannedSegment {
+  std::string stage;
+  double t0;
+  sim::JointTrajectory traj;
+  double max_error = 0.0;
+};
+
+// The recording's planned trajectories ("trajectory" events) for the arm joints at qpos
+// addresses `arm`, with their tracking errors. Throws std::invalid_argument for a point that does
+// not hold a time and one angle and velocity per joint.
+std::vector<PlannedSegment> plannedSegments(const Recording& rec, const nlohmann::json& arm) {
+  const int joints = static_cast<int>(arm.size());
+  std::vector<PlannedSegment> plans;
+  for (const nlohmann::json& e : rec.events) {
+    if (e.value("type", "") != "trajectory") continue;
+    std::vector<sim::TrajectoryPoint> points;
+    for (const nlohmann::json& row : e.at("points")) {
+      if (row.size() != static_cast<std::size_t>(1 + 2 * joints)) {
+        throw std::invalid_argument("a planned trajectory's point holds " + std::to_string(row.size()) +
+                                    " values, not the time and " + std::to_string(joints) +
+                                    " joint angles and velocities");
+      }
+      sim::TrajectoryPoint p{row.at(0).get<double>(), sim::ArmVector(joints), sim::ArmVector(joints)};
+      for (int j = 0; j < joints; ++j) {
+        p.q[j] = row.at(static_cast<std::size_t>(1 + j)).get<double>();
+        p.qd[j] = row.at(static_cast<std::size_t>(1 + joints + j)).get<double>();
+      }
+      points.push_back(p);
+    }
+    if (points.size() >= 2) plans.push_back({e.value("stage", ""), e.value("t", 0.0), sim::JointTrajectory(points)});
+  }
+  for (PlannedSegment& p : plans) {
+    for (const StepState& s : rec.steps) {
+      if (s.time < p.t0 || s.time > p.t0 + p.traj.duration()) continue;
+      const sim::ArmVector planned = p.traj.sample(s.time - p.t0).q;
+      for (int j = 0; j < joints; ++j) {
+        p.max_error = std::max(p.max_error, std::abs(s.qpos[arm[static_cast<std::size_t>(j)].get<std::size_t>()] - planned[j]));
+      }
+    }
+  }
+  return plans;
+}
+
+}  // namespace
+
 void writeMotionPlot(const Recording& rec, const std::string& file) {
   if (rec.steps.empty()) throw std::invalid_argument("the recording holds no state");
   const nlohmann::json& arm = rec.header.at("arm_qpos");
@@ -259,41 +308,7 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
     const int adr = arm[static_cast<std::size_t>(j)].get<int>();
     names.push_back(rec.header.at("qpos_names").at(static_cast<std::size_t>(adr)).get<std::string>());
   }
-  // The planned trajectories, in sim time, and each one's largest tracking error.
-  struct Plan {
-    std::string stage;
-    double t0;
-    sim::JointTrajectory traj;
-    double max_error = 0.0;
-  };
-  std::vector<Plan> plans;
-  for (const nlohmann::json& e : rec.events) {
-    if (e.value("type", "") != "trajectory") continue;
-    std::vector<sim::TrajectoryPoint> points;
-    for (const nlohmann::json& row : e.at("points")) {
-      if (row.size() != static_cast<std::size_t>(1 + 2 * joints)) {
-        throw std::invalid_argument("a planned trajectory's point holds " + std::to_string(row.size()) +
-                                    " values, not the time and " + std::to_string(joints) +
-                                    " joint angles and velocities");
-      }
-      sim::TrajectoryPoint p{row.at(0).get<double>(), sim::ArmVector(joints), sim::ArmVector(joints)};
-      for (int j = 0; j < joints; ++j) {
-        p.q[j] = row.at(static_cast<std::size_t>(1 + j)).get<double>();
-        p.qd[j] = row.at(static_cast<std::size_t>(1 + joints + j)).get<double>();
-      }
-      points.push_back(p);
-    }
-    if (points.size() >= 2) plans.push_back({e.value("stage", ""), e.value("t", 0.0), sim::JointTrajectory(points)});
-  }
-  for (Plan& p : plans) {
-    for (const StepState& s : rec.steps) {
-      if (s.time < p.t0 || s.time > p.t0 + p.traj.duration()) continue;
-      const sim::ArmVector planned = p.traj.sample(s.time - p.t0).q;
-      for (int j = 0; j < joints; ++j) {
-        p.max_error = std::max(p.max_error, std::abs(s.qpos[arm[static_cast<std::size_t>(j)].get<std::size_t>()] - planned[j]));
-      }
-    }
-  }
+  const std::vector<PlannedSegment> plans = plannedSegments(rec, arm);
 
   const int W = 1200, panel_h = 150, left = 90, right = 20, top = 40;
   const int legend_h = 24 + 18 * static_cast<int>(std::min<std::size_t>(plans.size(), 12));
@@ -328,7 +343,7 @@ void writeMotionPlot(const Recording& rec, const std::string& file) {
     std::vector<cv::Point> executed;
     for (const StepState& s : rec.steps) executed.emplace_back(x(s.time), y(s.qpos[adr]));
     cv::polylines(img, executed, false, cv::Scalar(200, 90, 30), 1, cv::LINE_AA);
-    for (const Plan& p : plans) {
+    for (const PlannedSegment& p : plans) {
       std::vector<cv::Point> planned;
       for (double t = 0; t <= p.traj.duration(); t += 0.01) {
         planned.emplace_back(x(p.t0 + t), y(p.traj.sample(t).q[j]));

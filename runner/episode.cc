@@ -6,56 +6,6 @@
 
 namespace graspsim::runner {
 
-const char* outcomeName(EpisodeOutcome outcome) {
-  switch (outcome) {
-    case EpisodeOutcome::kSuccess:
-      return "success";
-    case EpisodeOutcome::kPerceptionMiss:
-      return "perception_miss";
-    case EpisodeOutcome::kNoGrasp:
-      return "no_grasp";
-    case EpisodeOutcome::kMissedGrasp:
-      return "missed_grasp";
-    case EpisodeOutcome::kSlipped:
-      return "slipped";
-    case EpisodeOutcome::kDropped:
-      return "dropped";
-    case EpisodeOutcome::kCollision:
-      return "collision";
-    case EpisodeOutcome::kIkFailed:
-      return "ik_failed";
-    case EpisodeOutcome::kPlanningFailed:
-      return "planning_failed";
-    case EpisodeOutcome::kDiverged:
-      return "diverged";
-    case EpisodeOutcome::kTimeout:
-      return "timeout";
-    case EpisodeOutcome::kPlaceFailed:
-      return "place_failed";
-  }
-  return "unknown";
-}
-
-const char* layerName(FailureLayer layer) {
-  switch (layer) {
-    case FailureLayer::kPerception:
-      return "perception";
-    case FailureLayer::kGrasp:
-      return "grasp";
-    case FailureLayer::kIk:
-      return "ik";
-    case FailureLayer::kPlanning:
-      return "planning";
-    case FailureLayer::kControl:
-      return "control";
-    case FailureLayer::kPhysics:
-      return "physics";
-    case FailureLayer::kBudget:
-      return "budget";
-  }
-  return "unknown";
-}
-
 namespace {
 struct ReasonInfo {
   const char* name;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "perception/pipeline.h"
 #include "runner/observer.h"
 #include "scenario/scenario.h"
@@ -33,7 +34,22 @@ enum class EpisodeOutcome {
   kTimeout,         // the simulated or wall-clock time budget ran out
   kPlaceFailed,     // after release the target is not at the place pose, upright and free
 };
-const char* outcomeName(EpisodeOutcome outcome);
+inline constexpr common::EnumNames<EpisodeOutcome, 12> kOutcomeNames{{
+    {EpisodeOutcome::kSuccess, "success"},
+    {EpisodeOutcome::kPerceptionMiss, "perception_miss"},
+    {EpisodeOutcome::kNoGrasp, "no_grasp"},
+    {EpisodeOutcome::kMissedGrasp, "missed_grasp"},
+    {EpisodeOutcome::kSlipped, "slipped"},
+    {EpisodeOutcome::kDropped, "dropped"},
+    {EpisodeOutcome::kCollision, "collision"},
+    {EpisodeOutcome::kIkFailed, "ik_failed"},
+    {EpisodeOutcome::kPlanningFailed, "planning_failed"},
+    {EpisodeOutcome::kDiverged, "diverged"},
+    {EpisodeOutcome::kTimeout, "timeout"},
+    {EpisodeOutcome::kPlaceFailed, "place_failed"},
+}};
+static_assert(common::coversInOrder(kOutcomeNames));
+inline const char* outcomeName(EpisodeOutcome outcome) { return common::nameOf(kOutcomeNames, outcome); }
 
 // The layer of the pipeline a failure belongs to.
 enum class FailureLayer {
@@ -45,7 +61,17 @@ enum class FailureLayer {
   kPhysics,     // the physical checks: grasp, hold, place; or the simulation itself
   kBudget,      // the simulated or wall-clock time budget of the episode
 };
-const char* layerName(FailureLayer layer);  // "perception", "grasp", ...
+inline constexpr common::EnumNames<FailureLayer, 7> kLayerNames{{
+    {FailureLayer::kPerception, "perception"},
+    {FailureLayer::kGrasp, "grasp"},
+    {FailureLayer::kIk, "ik"},
+    {FailureLayer::kPlanning, "planning"},
+    {FailureLayer::kControl, "control"},
+    {FailureLayer::kPhysics, "physics"},
+    {FailureLayer::kBudget, "budget"},
+}};
+static_assert(common::coversInOrder(kLayerNames));
+inline const char* layerName(FailureLayer layer) { return common::nameOf(kLayerNames, layer); }
 
 // Why an episode failed, as a code. Each reason belongs to one layer and gives one outcome.
 enum class FailureReason {
@@ -88,7 +114,7 @@ struct ExecutedStage {
 
 // Where the planner's world model comes from.
 enum class WorldSource {
-  kPerception,   // the camera and the perception pipeline (runner/perceived_world)
+  kPerception,   // the camera and the perception pipeline (runner/look, runner/world_model)
   kGroundTruth,  // the true objects and grasps generated on the true target ("oracle")
 };
 
@@ -129,17 +155,6 @@ struct EpisodeResult {
   EpisodeOutcome outcome() const { return failure ? failure->outcome() : EpisodeOutcome::kSuccess; }
   std::string message() const { return failure ? failure->text() : ""; }  // empty on success
 };
-
-// The one episode: sample the scenario with `seed`, compile the scene, look (render the first
-// camera, perceive; or read the truth), build the planning scene and the scenario's task as a
-// stage tree, plan, execute the best solution at 1 kHz segment by segment with the judge after
-// each, and on a failed grasp back off, look and plan again (task.retries). Reentrant: no
-// globals, no static mutable state; episodes may run in parallel threads.
-//
-// Bad input found while building the task (a custom stage the simulated robot cannot do) throws
-// TaskBuildError (runner/task_builder.h); a scene that cannot be sampled or compiled throws
-// scenario::SampleError or sim::SceneError; a scenario without a camera std::invalid_argument.
-EpisodeResult runEpisode(const scenario::Scenario& scenario, uint64_t seed, const EpisodeOptions& options = {});
 
 // For a process that runs many episodes (a batch worker, a benchmark loop): keep freed heap
 // memory instead of returning it to the kernel. Each episode allocates and frees the same large

@@ -59,7 +59,7 @@ SegmentResult Executor::close(const std::string& stage) {
     return finish(std::move(f));
   }
   // From here on the target is tracked relative to the TCP; slip counts from this grasp.
-  X_TCP_O_ = world_.tcpPose().inverse() * world_.objectPose(target_);
+  X_TO_ = world_.tcpPose().inverse() * world_.objectPose(target_);
   max_slip_ = 0.0;
   grasp_height_ = world_.objectPose(target_).translation().z();
   return finish(std::nullopt);
@@ -68,7 +68,7 @@ SegmentResult Executor::close(const std::string& stage) {
 SegmentResult Executor::open(const std::string& stage) {
   begin(stage);
   controller_.setGripper(sim::GripperMode::kOpen, sc_.gripper.open_force);
-  X_TCP_O_.reset();
+  X_TO_.reset();
   if (SegmentResult f = settleGripper(1.0)) return f;
   return finish(std::nullopt);
 }
@@ -132,9 +132,9 @@ SegmentResult Executor::step() {
   if (!contact.empty()) {
     return fail(FailureReason::kUnplannedContact, fmt::format("unplanned contact {} at t = {:.3f} s", contact, now()));
   }
-  if (X_TCP_O_) {
+  if (X_TO_) {
     const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
-    max_slip_ = std::max(max_slip_, (p - X_TCP_O_->translation()).norm());
+    max_slip_ = std::max(max_slip_, (p - X_TO_->translation()).norm());
   }
   if (now() > sc_.budgets.sim_time_s) {
     return fail(FailureReason::kSimTimeBudget,

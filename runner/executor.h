@@ -47,7 +47,7 @@ class Executor {
   void injectNanAtStep(long step) { nan_step_ = step; }
 
   double now() const { return world_.data()->time; }
-  bool holding() const { return X_TCP_O_.has_value(); }
+  bool holding() const { return X_TO_.has_value(); }
   double controlMs() const { return control_ms_; }
   const std::vector<ExecutedStage>& stages() const { return stages_; }
   const std::map<std::string, double>& metrics() const { return metrics_; }
@@ -70,7 +70,7 @@ class Executor {
   Clock::time_point wall_start_, stage_clock_;
   std::vector<ExecutedStage> stages_;
   std::map<std::string, double> metrics_;
-  std::optional<Eigen::Isometry3d> X_TCP_O_;  // the target in the TCP frame while held
+  std::optional<Eigen::Isometry3d> X_TO_;  // the target in the TCP frame while held
   double max_slip_ = 0.0, control_ms_ = 0.0, grasp_height_ = 0.0;
   long steps_ = 0;     // control steps of the episode so far
   long nan_step_ = -1;  // fault injection: the step that gets a NaN force, or none

@@ -1,4 +1,4 @@
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 
 #include <chrono>
 #include <cmath>
@@ -14,8 +14,10 @@
 #include "planner/stages/robot_stages.h"
 #include "planner/time_parameterization.h"
 #include "runner/executor.h"
-#include "runner/perceived_world.h"
+#include "runner/look.h"
+#include "runner/perception_score.h"
 #include "runner/task_builder.h"
+#include "runner/world_model.h"
 #include "sim/camera.h"
 #include "sim/controller.h"
 

@@ -222,7 +222,7 @@ class CustomBuilder {
       const std::vector<double> p = s.vec("position");
       Eigen::Isometry3d X = planner::tcpPose(ctx.robot, now(in_).q);
       X.translation() << p[0], p[1], p[2];
-      goal.X_W_TCP = X;
+      goal.X_WT = X;
     } else {
       goal.joints = joints(s);
     }

@@ -1,11 +1,11 @@
 # graspsim_scenario: the scenario format (YAML -> a validated Scenario, custom stage trees
-# against the stage catalogue), its draw for a seed (sample), object meshes and colours. Pure
-# data: no renderer, no simulator.
+# against the stage catalogue), its draw for a seed (sample), object meshes and colours. Data,
+# not simulation: MuJoCo only compiles a mesh object alone, to measure the convex hull it will
+# collide as.
 find_package(assimp REQUIRED)
 
 add_library(graspsim_scenario
   object_mesh.cc
-  objects.cc
   parse_cameras.cc
   parse_objects.cc
   parse_robot.cc
@@ -19,4 +19,4 @@ add_library(graspsim_scenario
 )
 target_include_directories(graspsim_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_scenario PRIVATE ${GRASPSIM_WARNINGS})
-target_link_libraries(graspsim_scenario PUBLIC graspsim_common Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp)
+target_link_libraries(graspsim_scenario PUBLIC graspsim_common Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp mujoco::mujoco)

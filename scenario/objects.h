@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "common/source_loc.h"
 
 namespace graspsim::scenario {
@@ -19,7 +20,10 @@ using common::Distribution;
 using common::SourceLoc;
 
 enum class ShapeKind { kCylinder, kBox, kMesh };
-const char* shapeName(ShapeKind shape);  // "cylinder", "box", "mesh"
+inline constexpr common::EnumNames<ShapeKind, 3> kShapeNames{
+    {{ShapeKind::kCylinder, "cylinder"}, {ShapeKind::kBox, "box"}, {ShapeKind::kMesh, "mesh"}}};
+static_assert(common::coversInOrder(kShapeNames));
+inline const char* shapeName(ShapeKind shape) { return common::nameOf(kShapeNames, shape); }
 
 struct ObjectMesh;  // scenario/object_mesh.h
 

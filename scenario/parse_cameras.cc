@@ -39,7 +39,6 @@ void parseQuaternion(Parser& p, Fields& f, CameraSpec& c) {
 }
 
 // A look-at point that can coincide with the camera gives no viewing direction.
-
 void checkLookAtApart(Parser& p, Fields& f, const CameraSpec& c) {
   bool can_coincide = true;
   for (size_t i = 0; i < 3; ++i) {

@@ -22,20 +22,12 @@ namespace {
 using namespace common::yaml;
 using namespace common;  // the value ranges
 
-// Returns whether the table is error-free: objects are checked against it only then.
-
-// A base below the table top, inside its footprint, puts the arm in the table: every motion
-
-// collides, and the planner searched until its budget (issue 16).
-
 std::optional<ShapeKind> parseShape(Parser& p, Fields& f) {
   const std::optional<std::string> shape = f.text("shape", kRequired);
   if (!shape) return std::nullopt;
-  if (*shape == "cylinder") return ShapeKind::kCylinder;
-  if (*shape == "box") return ShapeKind::kBox;
-  if (*shape == "mesh") return ShapeKind::kMesh;
+  if (const std::optional<ShapeKind> kind = valueOf(kShapeNames, *shape)) return kind;
   p.error(f.get("shape")->Mark(),
-          keyName(f.path("shape")) + " must be one of: cylinder, box, mesh; got '" + *shape + "'");
+          keyName(f.path("shape")) + " must be one of: " + namesOf(kShapeNames) + "; got '" + *shape + "'");
   return std::nullopt;
 }
 
@@ -78,9 +70,7 @@ Misplaced misplacedShapeKeys(std::optional<ShapeKind> shape) {
 }
 
 // A file named by key `path` (relative to the scenario file), absolute; nullopt (reported) when
-
 // it is not a regular file.
-
 std::optional<std::string> scenarioFile(Parser& p, const YAML::Node& n, const std::string& path) {
   namespace fs = std::filesystem;
   const std::optional<std::string> text = p.text(n, path);
@@ -109,9 +99,7 @@ constexpr double kMaxHullToMeshVolume = 1.2;
 constexpr int kManyHullVertices = 20000;
 
 // mesh, collision, scale, mass | density of a mesh object; its geometry is read here, so that a
-
 // bad file is an error at its key, before any episode.
-
 void parseMeshObject(Parser& p, Fields& f, ObjectSpec& o) {
   const std::optional<YAML::Node> mesh_node = f.get("mesh", kRequired);
   const std::optional<std::string> mesh = mesh_node ? scenarioFile(p, *mesh_node, f.path("mesh")) : std::nullopt;
@@ -214,9 +202,7 @@ void parseObjectSize(Fields& f, std::optional<ShapeKind> shape, ObjectSpec& o) {
 }
 
 // The largest footprint radius over the support: a box's is its half-diagonal, a mesh's its
-
 // farthest vertex from the z axis through its origin.
-
 double maxFootprintRadius(const ObjectSpec& o) {
   if (o.shape == ShapeKind::kCylinder) return o.radius.hi();
   if (o.shape == ShapeKind::kMesh) return o.mesh ? o.mesh->radial_extent * o.scale.hi() : 0.0;
@@ -224,7 +210,6 @@ double maxFootprintRadius(const ObjectSpec& o) {
 }
 
 // The footprint at every corner of the position support must lie on the table.
-
 void checkOnTable(Parser& p, const Fields& f, const TableSpec& table, const ObjectSpec& o) {
   const double r = maxFootprintRadius(o);
   const double x0 = table.center_xy[0] - table.size[0] / 2;
@@ -286,7 +271,6 @@ void parseObject(Parser& p, const YAML::Node& n, const std::string& path, const 
 }
 
 // Whether `name` is "base_k" for some k in [1, hi].
-
 bool isCopyName(const std::string& name, const std::string& base, int hi) {
   if (name.size() <= base.size() + 1 || name.compare(0, base.size(), base) != 0 ||
       name[base.size()] != '_') {
@@ -300,9 +284,7 @@ bool isCopyName(const std::string& name, const std::string& base, int hi) {
 }
 
 // The copies of a counted object are named base_1 .. base_n: no other object may have one of
-
 // those names. (Two copy names cannot collide unless the bases are equal, reported already.)
-
 void checkCopyNames(Parser& p, const YAML::Node& list, const std::vector<ObjectSpec>& objects) {
   for (size_t i = 0; i < objects.size(); ++i) {
     if (!objects[i].count || objects[i].name.empty()) continue;
@@ -325,6 +307,7 @@ void checkCopyNames(Parser& p, const YAML::Node& list, const std::vector<ObjectS
 using namespace common::yaml;
 using namespace common;
 
+// Returns whether the table is error-free: objects are checked against it only then.
 bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table) {
   const size_t errors_before = p.errorCount();
   Fields f(p, n, "table");
@@ -339,6 +322,8 @@ bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table) {
   return p.errorCount() == errors_before;
 }
 
+// A base below the table top, inside its footprint, puts the arm in the table: every motion
+// collides, and the planner searched until its budget (issue 16).
 void checkBaseAboveTable(Parser& p, const RobotSpec& robot, const TableSpec& table) {
   const Eigen::Vector3d& b = robot.base_position;
   const bool over = std::abs(b.x() - table.center_xy[0]) < table.size[0] / 2 &&

@@ -35,7 +35,6 @@ void parseModelPath(Parser& p, Fields& f, RobotSpec& robot) {
 }
 
 // A name of the model at key (a string), remembered with its place.
-
 void parseModelName(Parser& p, Fields& f, std::string_view key, std::string& out, RobotNames& names) {
   if (const std::optional<std::string> v = f.text(key)) {
     out = *v;
@@ -44,13 +43,9 @@ void parseModelName(Parser& p, Fields& f, std::string_view key, std::string& out
 }
 
 // robot.names.joints / actuators: one name per arm joint. A list given but invalid leaves `out`
-
 // empty (not the default): the arm's joint count is then unknown, and the checks of the lists
-
 // that follow it (actuators, home, gains, stage joints) are skipped rather than made against the
-
 // bundled arm's six.
-
 void parseArmNames(Parser& p, Fields& f, std::string_view key, std::vector<std::string>& out, RobotNames& names) {
   const std::optional<YAML::Node> n = f.get(key);
   if (!n) return;
@@ -83,7 +78,6 @@ void parseModelNames(Parser& p, Fields& f, std::string_view key, std::array<std:
 }
 
 // flange / tcp: a site name, or {body: NAME, offset: [x, y, z]}.
-
 void parseFrame(Parser& p, Fields& f, std::string_view key, RobotFrame& out, RobotNames& names) {
   const std::optional<YAML::Node> n = f.get(key);
   if (!n) return;
@@ -134,7 +128,6 @@ void parseRobotNames(Parser& p, const YAML::Node& n, RobotNames& names) {
 }
 
 // robot.packages: {NAME: FOLDER}, each folder relative to the scenario file and existing.
-
 void parsePackages(Parser& p, const YAML::Node& n, std::map<std::string, std::string>& packages) {
   namespace fs = std::filesystem;
   Fields f(p, n, "robot.packages");

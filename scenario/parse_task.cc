@@ -46,16 +46,13 @@ void checkTarget(Parser& p, const YAML::Node& n, const std::string& target,
 std::optional<TaskType> parseTaskType(Parser& p, Fields& f) {
   const std::optional<std::string> type = f.text("type", kRequired);
   if (!type) return std::nullopt;
-  for (const TaskType t : {TaskType::kPick, TaskType::kPickPlace, TaskType::kCustom}) {
-    if (*type == taskTypeName(t)) return t;
-  }
-  p.error(f.get("type")->Mark(), "unknown task type '" + *type +
-                                     "' in 'task.type'; expected one of: pick, pick_place, custom");
+  if (const std::optional<TaskType> t = valueOf(kTaskTypeNames, *type)) return t;
+  p.error(f.get("type")->Mark(), "unknown task type '" + *type + "' in 'task.type'; expected one of: " +
+                                     namesOf(kTaskTypeNames));
   return std::nullopt;
 }
 
 // approach: a number (min = max) or {min, max}, both > 0 and min <= max.
-
 void parseApproach(Parser& p, Fields& f, TaskSpec& task) {
   const std::optional<YAML::Node> n = f.get("approach");
   if (!n) return;
@@ -83,7 +80,6 @@ void parseApproach(Parser& p, Fields& f, TaskSpec& task) {
 }
 
 // One axis of place.region: [lo, hi] with lo < hi.
-
 std::optional<std::array<double, 2>> parseInterval(Parser& p, Fields& f, std::string_view key) {
   const auto v = f.numbers<2>(key, kAnyValue, kRequired);
   if (!v) return std::nullopt;

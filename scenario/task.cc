@@ -6,15 +6,6 @@
 
 namespace graspsim::scenario {
 
-const char* taskTypeName(TaskType type) {
-  switch (type) {
-    case TaskType::kPick: return "pick";
-    case TaskType::kPickPlace: return "pick_place";
-    case TaskType::kCustom: return "custom";
-  }
-  return "pick";
-}
-
 const StageProperty* StageSpec::find(const std::string& key) const {
   const auto it = properties.find(key);
   return it == properties.end() ? nullptr : &it->second;

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "common/source_loc.h"
 
 namespace graspsim::scenario {
@@ -23,7 +24,10 @@ enum class TaskType {
   kPickPlace,  // grasp the target, lift it, put it down in task.place, release and retreat
   kCustom,     // the stage tree in task.stages
 };
-const char* taskTypeName(TaskType type);  // "pick", "pick_place", "custom"
+inline constexpr common::EnumNames<TaskType, 3> kTaskTypeNames{
+    {{TaskType::kPick, "pick"}, {TaskType::kPickPlace, "pick_place"}, {TaskType::kCustom, "custom"}}};
+static_assert(common::coversInOrder(kTaskTypeNames));
+inline const char* taskTypeName(TaskType type) { return common::nameOf(kTaskTypeNames, type); }
 
 // Where a pick_place task puts the target down.
 struct PlaceSpec {

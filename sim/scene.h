@@ -97,7 +97,7 @@ class World {
   ArmVector armQd() const;
   void setArmQ(const ArmVector& q);          // also zeroes the arm velocities; call forward()
   double gripperWidth() const;              // opening between the pads, m
-  Eigen::Isometry3d tcpPose() const;        // X_W_TCP (valid after forward or step)
+  Eigen::Isometry3d tcpPose() const;        // X_WT (valid after forward or step)
   Eigen::Isometry3d objectPose(int object) const;
   void forward();                           // mj_forward
 

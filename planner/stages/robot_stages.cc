@@ -117,7 +117,7 @@ std::vector<task::SubTrajectory> Gripper::propagate(const task::InterfaceState& 
   } else {
     scene.setGripperWidth(scene.model().maxGripperWidth());
     if (const auto& held = s.scene.attached()) {
-      segment.place_pose = tcpPose(ctx_.robot, s.q) * held->X_TCP_O;
+      segment.place_pose = tcpPose(ctx_.robot, s.q) * held->X_TO;
     }
   }
   return {scenePropagation(makeState(s.q, std::move(scene), close_ ? s.grasp_width : 0.0), std::move(segment))};
@@ -128,19 +128,19 @@ std::vector<task::SubTrajectory> Gripper::propagate(const task::InterfaceState& 
 std::vector<task::SubTrajectory> ModifyPlanningScene::propagate(const task::InterfaceState& start) {
   const RobotState& s = robotState(start);
   PlanningScene scene = s.scene;
-  const Eigen::Isometry3d X_W_TCP = tcpPose(ctx_.robot, s.q);
+  const Eigen::Isometry3d X_WT = tcpPose(ctx_.robot, s.q);
   std::string done;
   for (const SceneChange& c : changes_) {
     switch (c.kind) {
       case SceneChange::Kind::kAttach:
         if (scene.attached()) return {task::SubTrajectory::failure(c.text + ": the gripper already holds an object")};
-        scene.attach(c.object, X_W_TCP.inverse() * scene.objectPose(c.object));
+        scene.attach(c.object, X_WT.inverse() * scene.objectPose(c.object));
         break;
       case SceneChange::Kind::kDetach:
         if (!scene.attached() || scene.attached()->object != c.object) {
           return {task::SubTrajectory::failure(c.text + ": the gripper does not hold it")};
         }
-        scene.detach(X_W_TCP);
+        scene.detach(X_WT);
         break;
       case SceneChange::Kind::kAllow: scene.allowedCollisions().allow(c.bodies_a, c.bodies_b); break;
       case SceneChange::Kind::kForbid: scene.allowedCollisions().forbid(c.bodies_a, c.bodies_b); break;
@@ -215,8 +215,8 @@ bool Connect::compatible(const task::InterfaceState& from, const task::Interface
   // m and rad: the same grasp. The pick's hold comes from the FK of an IK solution (accepted
   // within 1e-6), PlaceIk's from the grasp pose; distinct grasps differ by millimetres.
   constexpr double kSameHold = 1e-4;
-  return a->object == b->object && (a->X_TCP_O.translation() - b->X_TCP_O.translation()).norm() < kSameHold &&
-         Eigen::AngleAxisd(a->X_TCP_O.linear().transpose() * b->X_TCP_O.linear()).angle() < kSameHold;
+  return a->object == b->object && (a->X_TO.translation() - b->X_TO.translation()).norm() < kSameHold &&
+         Eigen::AngleAxisd(a->X_TO.linear().transpose() * b->X_TO.linear()).angle() < kSameHold;
 }
 
 // --- GraspIk ---------------------------------------------------------------------------------
@@ -239,7 +239,7 @@ std::optional<task::SubTrajectory> GraspIk::spawn() {
     if (next_grasp_ >= grasps_.size()) return std::nullopt;
     const std::size_t index = next_grasp_++;
     const GraspOption& g = grasps_[index];
-    const ValidIkResult ik = validIkSolutions(ctx_.ik, *checker_, g.X_W_TCP, seed_);
+    const ValidIkResult ik = validIkSolutions(ctx_.ik, *checker_, g.X_WT, seed_);
     std::string label = "grasp ";
     label += std::to_string(index + 1);
     label += " of ";
@@ -263,7 +263,7 @@ std::optional<task::SubTrajectory> GraspIk::spawn() {
 
 // --- MoveTo ----------------------------------------------------------------------------------
 
-task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_W_TCP) {
+task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_WT) {
   const MotionPlanner planner(*s.checker);
   PlannerOptions options = options_;
   options.seed = common::deriveSeed(ctx_.seed, common::SeedStream::kMotionQuery, ++ctx_.queries);
@@ -272,7 +272,7 @@ task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints,
     r = planner.interpolate(s.q, *joints);  // short free moves need no search
     if (r.status == PlanStatus::kPathInCollision) r = planner.plan(s.q, *joints, options);
   } else {
-    r = planner.planToPose(s.q, *X_W_TCP, ctx_.ik, options);
+    r = planner.planToPose(s.q, *X_WT, ctx_.ik, options);
   }
   if (!r.ok()) return task::SubTrajectory::failure(std::string(planStatusName(r.status)) + ": " + r.message);
   Segment segment;
@@ -289,7 +289,7 @@ task::SubTrajectory MoveTo::moveTo(const RobotState& s, const ArmVector* joints,
 std::vector<task::SubTrajectory> MoveTo::propagate(const task::InterfaceState& start) {
   const RobotState& s = robotState(start);
   if (goal_.joints) return {moveTo(s, &*goal_.joints, nullptr)};
-  if (goal_.X_W_TCP) return {moveTo(s, nullptr, &*goal_.X_W_TCP)};
+  if (goal_.X_WT) return {moveTo(s, nullptr, &*goal_.X_WT)};
   return {task::SubTrajectory::failure("no goal")};
 }
 
@@ -316,11 +316,11 @@ std::optional<task::SubTrajectory> PlaceIk::spawn() {
     const GraspOption& g = grasps_[index / object_poses_.size()];
     const std::size_t pose = index % object_poses_.size();
     PlanningScene held = scene_;
-    const Eigen::Isometry3d X_TCP_O = g.X_W_TCP.inverse() * scene_.objectPose(ctx_.target);
-    held.attach(ctx_.target, X_TCP_O);
+    const Eigen::Isometry3d X_TO = g.X_WT.inverse() * scene_.objectPose(ctx_.target);
+    held.attach(ctx_.target, X_TO);
     held.setGripperWidth(g.width);
     const auto checker = std::make_shared<const CollisionChecker>(held);
-    const ValidIkResult ik = validIkSolutions(ctx_.ik, *checker, object_poses_[pose] * X_TCP_O.inverse(), seed_);
+    const ValidIkResult ik = validIkSolutions(ctx_.ik, *checker, object_poses_[pose] * X_TO.inverse(), seed_);
     std::string label = "place pose ";
     label += std::to_string(pose + 1);
     label += " of ";

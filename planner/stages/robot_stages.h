@@ -185,7 +185,7 @@ class Connect : public task::Connecting {
 
 // A grasp as perception proposes it, in the world frame (TCP z = approach, y = closing).
 struct GraspOption {
-  Eigen::Isometry3d X_W_TCP = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   double score = 0.0;  // [0, 1]
   double width = 0.0;  // m, the object's width between the pads
 };
@@ -243,7 +243,7 @@ class PlaceIk : public task::Generator {
 // pose goal solved with the collision-free IK solutions nearest the start.
 struct MoveGoal {
   std::optional<ArmVector> joints;
-  std::optional<Eigen::Isometry3d> X_W_TCP;
+  std::optional<Eigen::Isometry3d> X_WT;
 };
 
 class MoveTo : public task::PropagatingForward {
@@ -255,7 +255,7 @@ class MoveTo : public task::PropagatingForward {
   std::vector<task::SubTrajectory> propagate(const task::InterfaceState& start) override;
 
  private:
-  task::SubTrajectory moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_W_TCP);
+  task::SubTrajectory moveTo(const RobotState& s, const ArmVector* joints, const Eigen::Isometry3d* X_WT);
   StageContext& ctx_;
   MoveGoal goal_;
   PlannerOptions options_;

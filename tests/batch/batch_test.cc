@@ -15,6 +15,7 @@
 #include "batch/stats.h"
 #include "batch/summary.h"
 #include "common/sha256.h"
+#include "support/files.h"
 
 namespace graspsim::batch {
 namespace {
@@ -271,21 +272,7 @@ TEST(CompareTest, ExactFailsOnEveryChangedOutcomeEitherWayAndOnWhatTheBaselineLa
   EXPECT_EQ(compareResults(base, shorter, {})["verdict"], "pass");
 }
 
-class InputsTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("graspsim_batch_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
-};
+class InputsTest : public graspsim::testing::TempDirTest {};
 
 TEST_F(InputsTest, SuiteEntriesResolveRelativeToTheSuiteAndMergeTheSameScenario) {
   const std::string scenarios = fs::absolute("scenarios").string();

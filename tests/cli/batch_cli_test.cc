@@ -19,6 +19,8 @@
 #include <sstream>
 #include <thread>
 
+#include "support/files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -60,17 +62,7 @@ std::map<std::string, json> records(const fs::path& dir) {
   return out;
 }
 
-class BatchCliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("graspsim_batch_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class BatchCliTest : public graspsim::testing::TempDirTest {};
 
 constexpr const char* kTwoScenarios = "batch scenarios/pick_cylinder.yaml scenarios/clutter.yaml --seeds 1-5 --quiet";
 // Seed 2 of pick_cylinder crashes (SIGSEGV) and seed 3 hangs: only the child reads this.
@@ -205,13 +197,6 @@ TEST_F(BatchCliTest, InterruptFinishesTheRunningEpisodesAndSummarisesThem) { int
 
 TEST_F(BatchCliTest, SigtermIsAnInterruptToo) { interruptAndCheck(dir_ / "b", SIGTERM); }
 
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void replace(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
   ASSERT_NE(at, std::string::npos) << from;
@@ -221,7 +206,7 @@ void replace(std::string& text, const std::string& from, const std::string& to) 
 // pick_cylinder.yaml written into `dir` as `name`.yaml (the model path made absolute), with
 // `edit` applied to its text.
 fs::path scenarioCopy(const fs::path& dir, const std::string& name, const std::function<void(std::string&)>& edit) {
-  std::string text = readFile("scenarios/pick_cylinder.yaml");
+  std::string text = graspsim::testing::readText("scenarios/pick_cylinder.yaml");
   replace(text, "../models/ur5e_gripper.xml", fs::absolute("models/ur5e_gripper.xml").string());
   replace(text, "name: pick_cylinder", "name: " + name);
   edit(text);
@@ -266,7 +251,7 @@ TEST_F(BatchCliTest, FailuresKeepTheirImagesAndRecordingsAndAppearInTheReport) {
   }
   ASSERT_EQ(failures, 3);
   EXPECT_FALSE(fs::exists(out / "report.html"));  // --html put it elsewhere
-  const std::string report = readFile(html);
+  const std::string report = graspsim::testing::readText(html);
   EXPECT_EQ(report.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(report.find("<h2>Failures (3)</h2>"), std::string::npos);
   EXPECT_EQ(count(report, "data:image/jpeg;base64,/9j/"), 6u);  // a JPEG's first bytes, base64
@@ -311,8 +296,8 @@ TEST_F(BatchCliTest, AFullDiskKeepsTheRecordsWrittenSoFar) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  EXPECT_NE(readFile(log).find("episodes.jsonl: error: cannot append a record"), std::string::npos) << readFile(log);
-  const std::string text = readFile(out / "episodes.jsonl");
+  EXPECT_NE(graspsim::testing::readText(log).find("episodes.jsonl: error: cannot append a record"), std::string::npos) << graspsim::testing::readText(log);
+  const std::string text = graspsim::testing::readText(out / "episodes.jsonl");
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   const std::size_t written = records(out).size();  // throws on a line that is not JSON
@@ -410,7 +395,7 @@ TEST_F(BatchCliTest, TheQuickGatePassesAgainstTheBundledBaseline) {
   const CliRun ran = runCli("batch suites/quick.yaml --workers 2 --quiet --keep none --out " + out.string());
   ASSERT_EQ(ran.exit_code, 0) << ran.output;
   std::size_t entries = 0;  // one "- {scenario: ...}" line each (tests/batch checks them)
-  std::istringstream suite(readFile("suites/quick.yaml"));
+  std::istringstream suite(graspsim::testing::readText("suites/quick.yaml"));
   for (std::string line; std::getline(suite, line);) entries += line.rfind("- {scenario: ", 0) == 0;
   ASSERT_GE(entries, 17u);
   EXPECT_EQ(records(out).size(), 10 * entries);

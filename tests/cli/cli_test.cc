@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -33,25 +35,14 @@ CliRun runCli(const std::string& args) {
   return r;
 }
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class CliTest : public ::testing::Test {
+class CliTest : public graspsim::testing::TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("graspsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    bundled_ = readText("scenarios/pick_cylinder.yaml");
+    TempDirTest::SetUp();
+    bundled_ = graspsim::testing::readText("scenarios/pick_cylinder.yaml");
     // In the temp dir the relative model path would not resolve: make it absolute.
     replace(bundled_, "../models/ur5e_gripper.xml", fs::absolute("models/ur5e_gripper.xml").string());
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   static void replace(std::string& text, const std::string& from, const std::string& to) {
     const size_t at = text.find(from);
@@ -78,7 +69,6 @@ class CliTest : public ::testing::Test {
     EXPECT_FALSE(fs::exists(dir_ / "out" / "result.json")) << "no result for bad input";
   }
 
-  fs::path dir_;
   std::string bundled_;
 };
 
@@ -108,7 +98,7 @@ TEST_F(CliTest, ExplainWithoutAPlanGivesTheCause) {
   EXPECT_NE(r.output.find("no task was planned: grasp failure (no_grasp_candidate) at 'perceive'"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("exceeds the gripper stroke 85.0 mm"), std::string::npos) << r.output;
-  const nlohmann::json j = nlohmann::json::parse(readText(dir_ / "out" / "result.json"));
+  const nlohmann::json j = nlohmann::json::parse(graspsim::testing::readText(dir_ / "out" / "result.json"));
   EXPECT_EQ(j["outcome"], "no_grasp");
   EXPECT_EQ(j["failure"]["reason"], "no_grasp_candidate");
 }
@@ -132,7 +122,7 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   const CliRun r = runCli("run scenarios/pick_cylinder.yaml --oracle --seed 4 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("success"), std::string::npos) << r.output;
-  const nlohmann::json j = nlohmann::json::parse(readText(out / "result.json"));
+  const nlohmann::json j = nlohmann::json::parse(graspsim::testing::readText(out / "result.json"));
   EXPECT_EQ(j["outcome"], "success");
   EXPECT_EQ(j["success"], true);
   EXPECT_EQ(j["seed"], 4);
@@ -151,7 +141,7 @@ TEST_F(CliTest, RunWritesResultImagesAndCloud) {
   const uint16_t centre_mm = depth.at<uint16_t>(240, 320);
   EXPECT_GT(centre_mm, 500);
   EXPECT_LT(centre_mm, 1500);
-  EXPECT_EQ(readText(out / "cloud.ply").rfind("ply\n", 0), 0u);
+  EXPECT_EQ(graspsim::testing::readText(out / "cloud.ply").rfind("ply\n", 0), 0u);
 }
 
 // lint: exit 0 with warnings only, 1 with errors, 2 for a file that is not a robot description.
@@ -194,7 +184,7 @@ TEST_F(CliTest, RecordReplayAndVerifyAndTheirBadInput) {
   for (const char* f : {"k.png", "p.png", "j.csv", "v.webm"}) EXPECT_GT(fs::file_size(dir_ / f), 1000u) << f;
 
   // A cut recording: the byte offset. A recording from the future: the version.
-  const std::string bytes = readText(out / "recording");
+  const std::string bytes = graspsim::testing::readText(out / "recording");
   std::ofstream(dir_ / "cut", std::ios::binary) << bytes.substr(0, bytes.size() - 10);
   r = runCli("replay " + (dir_ / "cut").string() + " --verify");
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -233,7 +223,7 @@ TEST_F(CliTest, RunPlansWithPerceptionAndExplainsTheTaskTree) {
   // --explain prints the stage tree, indented, with each stage's counts.
   EXPECT_NE(r.output.find("pick (SerialContainer) succeeded"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\n    grasp pose IK (Generator) succeeded"), std::string::npos) << r.output;
-  const nlohmann::json j = nlohmann::json::parse(readText(out / "result.json"));
+  const nlohmann::json j = nlohmann::json::parse(graspsim::testing::readText(out / "result.json"));
   EXPECT_EQ(j["outcome"], "success");
   EXPECT_EQ(j["task"]["name"], "pick");
   EXPECT_EQ(j["task"]["status"], "succeeded");
@@ -251,7 +241,7 @@ TEST_F(CliTest, PlanWritesPlanningStatistics) {
   const fs::path out = dir_ / "plan";
   const CliRun r = runCli("plan scenarios/pick_cylinder.yaml --queries 4 --seed 2 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json j = nlohmann::json::parse(readText(out / "plan.json"));
+  const nlohmann::json j = nlohmann::json::parse(graspsim::testing::readText(out / "plan.json"));
   EXPECT_EQ(j["queries"], 4);
   EXPECT_EQ(j["solved"], 4);
   EXPECT_GT(j["median_ms"].get<double>(), 0.0);

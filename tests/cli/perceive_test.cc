@@ -1,6 +1,8 @@
 #include "cli/perceive_command.h"
 
+#include "runner/world_model.h"
 #include "scenario/object_mesh.h"
+#include "support/files.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -10,8 +12,12 @@
 #include <fstream>
 #include <sstream>
 
-namespace graspsim::runner {
+namespace graspsim::cli {
 namespace {
+
+using runner::GroundTruthError;
+using runner::groundTruthErrors;
+using runner::perceivedObjects;
 
 namespace fs = std::filesystem;
 
@@ -230,13 +236,6 @@ struct Outcome {
   std::string stderr_text;
 };
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 fs::path freshDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("graspsim_perceive_test_" + name);
   fs::remove_all(dir);
@@ -250,7 +249,7 @@ Outcome runPerceive(const std::string& input, const fs::path& out) {
   command.append(" perceive '").append(input).append("' --out '").append(out.string());
   command.append("' > /dev/null 2> '").append(err.string()).append("'");
   const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(err)};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, graspsim::testing::readText(err)};
 }
 
 TEST(PerceiveCli, RealMugCloud) {
@@ -258,7 +257,7 @@ TEST(PerceiveCli, RealMugCloud) {
   const fs::path out = freshDir("mug");
   const Outcome outcome = runPerceive(kMugPcd, out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
-  const nlohmann::json j = nlohmann::json::parse(readText(out / "perception.json"));
+  const nlohmann::json j = nlohmann::json::parse(graspsim::testing::readText(out / "perception.json"));
   ASSERT_EQ(j["detections"].size(), 1u);
   EXPECT_NEAR(j["detections"][0]["radius"].get<double>(), kMugRadiusPcl, 0.0015);
   EXPECT_FALSE(fs::exists(out / "overlay.png"));  // no image behind a cloud file
@@ -269,7 +268,7 @@ TEST(PerceiveCli, RenderedScenarioWritesOverlay) {
   const Outcome outcome = runPerceive("scenarios/three_cylinders.yaml", out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
   EXPECT_TRUE(fs::exists(out / "overlay.png"));
-  const nlohmann::json j = nlohmann::json::parse(readText(out / "perception.json"));
+  const nlohmann::json j = nlohmann::json::parse(graspsim::testing::readText(out / "perception.json"));
   EXPECT_EQ(j["gt_errors"].size(), 3u);
 }
 
@@ -302,4 +301,4 @@ TEST(PerceiveCli, UnknownExtensionAndBadScenarioAreBadInput) {
 }
 
 }  // namespace
-}  // namespace graspsim::runner
+}  // namespace graspsim::cli

@@ -184,7 +184,7 @@ TEST_F(CollisionCheckerTest, HeldObjectMovesWithTheTcp) {
   const Eigen::Isometry3d X_W_put = sideGrasp(0.5, -0.2, 0.06);
   released.detach(X_W_put);
   EXPECT_FALSE(released.attached().has_value());
-  EXPECT_TRUE(released.objectPose(0).isApprox(X_W_put * holding.attached()->X_TCP_O));
+  EXPECT_TRUE(released.objectPose(0).isApprox(X_W_put * holding.attached()->X_TO));
   EXPECT_TRUE(CollisionChecker(released).isValid(solve(sideGrasp(0.5, 0.03, 0.06)), &why)) << why;
   EXPECT_FALSE(CollisionChecker(released).isValid(solve(sideGrasp(0.5, -0.17, 0.06)), &why));
   EXPECT_NE(why.find("'can'"), std::string::npos) << why;

@@ -139,7 +139,7 @@ TEST_F(RobotStagesTest, AttachKeepsTheObjectWhereItIsAndConnectOnlyJoinsTheSameH
   ASSERT_EQ(r.status, task::TaskStatus::kSuccess);
   const PlanningScene& held = endOf(r.solutions[0]).scene;
   ASSERT_TRUE(held.attached().has_value());
-  EXPECT_TRUE((X_grasp * held.attached()->X_TCP_O).isApprox(scene_.objectPose(0), 1e-9));
+  EXPECT_TRUE((X_grasp * held.attached()->X_TO).isApprox(scene_.objectPose(0), 1e-9));
 
   // A Connect between a state holding the can this way and one holding it 2 cm further up the
   // fingers (the TCP's x points down) is not attempted.
@@ -150,7 +150,7 @@ TEST_F(RobotStagesTest, AttachKeepsTheObjectWhereItIsAndConnectOnlyJoinsTheSameH
   };
   Probe probe("transport", ctx_, PlannerOptions{});
   PlanningScene other = scene_;
-  Eigen::Isometry3d lower = held.attached()->X_TCP_O;
+  Eigen::Isometry3d lower = held.attached()->X_TO;
   lower.translation().x() -= 0.02;
   other.attach(0, lower);
   const task::InterfaceState a = makeState(q, held), b = makeState(q, held), c = makeState(q, other);

@@ -20,26 +20,18 @@
 #include "record/recorder.h"
 #include "record/replay.h"
 #include "record/verify.h"
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 #include "scenario/scenario.h"
+#include "support/files.h"
 
 namespace graspsim::record {
 namespace {
 
 namespace fs = std::filesystem;
 
-class RecordingTest : public ::testing::Test {
+class RecordingTest : public graspsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("graspsim_recording_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 nlohmann::json smallHeader() { return {{"nq", 3}, {"nv", 2}, {"nu", 1}, {"seed", 1}}; }

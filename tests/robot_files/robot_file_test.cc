@@ -12,6 +12,7 @@
 #include "fixture_robots.h"
 #include "scenario/object_mesh.h"
 #include "sim/scene.h"
+#include "support/files.h"
 
 namespace graspsim::robot_files {
 
@@ -31,32 +32,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class RobotFileTest : public ::testing::Test {
+class RobotFileTest : public graspsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "graspsim_robot_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path.string();
-  }
 
   // scenarios/pick_cylinder.yaml with its robot section replaced, written to DIR/scenario.yaml.
   std::string scenarioWithRobot(const std::string& robot_section) {
-    std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_cylinder.yaml");
+    std::string text = graspsim::testing::readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_cylinder.yaml");
     const size_t start = text.find("robot:"), end = text.find("gripper:");
     return write("scenario.yaml", text.substr(0, start) + robot_section + "\n" + text.substr(end));
   }
@@ -84,14 +65,13 @@ class RobotFileTest : public ::testing::Test {
 
   // The bundled model with `from` replaced by `to`, in DIR/robot.xml.
   std::string bundledWith(const std::string& from, const std::string& to) {
-    std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml");
+    std::string text = graspsim::testing::readText(std::string(GRASPSIM_SOURCE_DIR) + "/models/ur5e_gripper.xml");
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
     return write("robot.xml", text);
   }
 
-  fs::path dir_;
 };
 
 int lineCount(const std::string& text) {

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 #include "scenario/scenario.h"
 
 namespace graspsim::runner {

@@ -17,16 +17,10 @@
 #include "planner/robot_model.h"
 #include "scenario/stage_catalogue.h"
 #include "sim/scene.h"
+#include "support/files.h"
 
 namespace graspsim::runner {
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -124,7 +118,7 @@ std::vector<std::string> stageVariants(const scenario::StageRule& rule) {
 class StageCatalogueTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const std::string text = readFile("scenarios/pick_place_cylinder.yaml");
+    const std::string text = graspsim::testing::readText("scenarios/pick_place_cylinder.yaml");
     ASSERT_NE(text.find("  type: pick_place"), std::string::npos);
     head_ = text;
     head_.replace(head_.find("  type: pick_place"), std::string("  type: pick_place").size(), "  type: custom");
@@ -140,7 +134,7 @@ class StageCatalogueTest : public ::testing::Test {
     in_.context = ctx_.get();
     in_.current = planner::stages::makeState(world_->armQ(), *planning_);
     planner::stages::GraspOption g;
-    g.X_W_TCP.translation() = instance_.objects[0].X_WO.translation();
+    g.X_WT.translation() = instance_.objects[0].X_WO.translation();
     g.width = 2 * instance_.objects[0].radius;
     in_.grasps = {g};
     in_.place_poses = {instance_.objects[0].X_WO};

@@ -1,4 +1,4 @@
-#include "runner/episode.h"
+#include "runner/run_episode.h"
 
 #include <gtest/gtest.h>
 

@@ -13,6 +13,7 @@
 #include "scenario/sample.h"
 #include "scenario/scenario.h"
 #include "sim/scene.h"
+#include "support/files.h"
 
 namespace graspsim::scenario {
 namespace {
@@ -25,26 +26,8 @@ namespace fs = std::filesystem;
 
 const std::string kObjects = std::string(GRASPSIM_SOURCE_DIR) + "/models/objects/";
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class MeshFiles : public ::testing::Test {
+class MeshFiles : public graspsim::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("graspsim_mesh_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
   // The message of readMesh on `path`, or "" when it reads.
   static std::string errorOf(const std::string& path) {
     try {
@@ -54,7 +37,6 @@ class MeshFiles : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 TEST(ObjectMeshTest, TheCerealBoxMeasuresAsTheBoxItIs) {
@@ -196,7 +178,7 @@ TEST_F(MeshFiles, AMeshWithAHugeHullWarnsThatEveryEpisodeCompilesItSlowly) {
   const auto m = loadObjectMesh(ball, {});
   EXPECT_TRUE(m->closed);
   EXPECT_GT(m->largest_hull_vertices, 20000);
-  std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_bottle.yaml");
+  std::string text = graspsim::testing::readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_bottle.yaml");
   const std::string bottle = "../models/objects/bottle.obj";
   ASSERT_NE(text.find(bottle), std::string::npos);
   text.replace(text.find(bottle), bottle.size(), ball);
@@ -214,7 +196,7 @@ TEST_F(MeshFiles, AMeshWithAHugeHullWarnsThatEveryEpisodeCompilesItSlowly) {
 // pick_mug.yaml with `from` replaced by `to`, parsed as if it were in scenarios/ (its paths are
 // relative to that folder).
 Scenario mugScenario(const std::string& from = "", const std::string& to = "") {
-  std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_mug.yaml");
+  std::string text = graspsim::testing::readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_mug.yaml");
   if (!from.empty()) {
     const std::size_t at = text.find(from);
     if (at == std::string::npos) throw std::logic_error("no '" + from + "' in pick_mug.yaml");
@@ -263,7 +245,7 @@ TEST(MeshScenarioTest, AConcaveMeshWithoutPartsWarnsWithTheHullRatio) {
   const std::vector<std::string> errors = mugErrors("    collision: [", "    colision: [");
   // An unknown key is an error; the warning is tested on a scenario without the parts.
   EXPECT_TRUE(anyContains(errors, {"unknown key 'objects[0].colision'"})) << joined(errors);
-  std::string text = readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_mug.yaml");
+  std::string text = graspsim::testing::readText(std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/pick_mug.yaml");
   // Without its `collision:` list (up to the closing bracket and its line end).
   const std::size_t from = text.find("    collision: [");
   ASSERT_NE(from, std::string::npos);

@@ -18,6 +18,7 @@
 #include "common/yaml_diagnostics.h"
 #include "scenario/perception_checks.h"
 #include "scenario/sample.h"
+#include "support/files.h"
 
 namespace graspsim::scenario {
 
@@ -76,21 +77,11 @@ std::string joined(const std::vector<std::string>& lines) {
 
 // Each test gets a fresh temporary directory holding a placeholder model file, so that model
 // path resolution is tested without the real model.
-class ScenarioFileTest : public ::testing::Test {
+class ScenarioFileTest : public graspsim::testing::TempDirTest {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "graspsim_scenario_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+    TempDirTest::SetUp();
     write("model.xml", "<mujoco/>\n");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path.string();
   }
 
   std::string file() const { return (dir_ / "bad.yaml").string(); }
@@ -132,17 +123,9 @@ class ScenarioFileTest : public ::testing::Test {
                                          << joined(errors);
   }
 
-  fs::path dir_;
 };
 
 // ---- loading valid scenarios ---------------------------------------------------------------
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void expectUniform(const Distribution& d, double lo, double hi) {
   EXPECT_EQ(d.kind, Distribution::Kind::kUniform);
@@ -160,7 +143,7 @@ void expectFixed(const Distribution& d, double v) {
 TEST_F(ScenarioFileTest, BundledScenarioLoadsWithTheValuesInTheFile) {
   write("models/ur5e_gripper.xml", "<mujoco/>\n");
   const std::string path =
-      write("scenarios/pick_cylinder.yaml", readFile("scenarios/pick_cylinder.yaml"));
+      write("scenarios/pick_cylinder.yaml", graspsim::testing::readText("scenarios/pick_cylinder.yaml"));
   const Scenario s = loadScenario(path);
   EXPECT_EQ(s.file, path);
   EXPECT_EQ(s.name, "pick_cylinder");
