@@ -211,7 +211,8 @@ json compareScenario(const std::string& name, const ResultSet& base, const Resul
   }
   out["p_value"] = p;
   if (options.exact && !only_cand.empty())
-    reasons.push_back(std::to_string(only_cand.size()) + " seeds of the candidate are not in the baseline, which cannot "
+    reasons.push_back(std::to_string(only_cand.size()) +
+                      " seeds of the candidate are not in the baseline, which cannot "
                       "vouch for them (--exact): regenerate the baseline");
   if (options.max_drop && base_rate - cand_rate > *options.max_drop)
     reasons.push_back("the rate dropped " + formatted("%.1f points", 100 * (base_rate - cand_rate)) + ", more than --max-drop " +
@@ -344,7 +345,8 @@ std::string compareText(const json& c) {
   }
   for (const json& n : c.at("notes")) s << "note: " << n.get<std::string>() << "\n";
   for (const json& n : c.value("unchecked_scenarios", json::array()))
-    s << "regression: scenario " << n.get<std::string>() << " is not in the baseline, which cannot vouch for it (--exact)\n";
+    s << "regression: scenario " << n.get<std::string>()
+      << " is not in the baseline, which cannot vouch for it (--exact)\n";
   s << "verdict: " << c.at("verdict").get<std::string>() << "\n";
   return s.str();
 }
@@ -364,8 +366,9 @@ std::string compareJunit(const json& c) {
     std::string message, text;
     for (const json& r : sc.at("reasons")) message += (message.empty() ? "" : "; ") + r.get<std::string>();
     for (const json& r : sc.contains("changed_seeds") ? sc.at("changed_seeds") : sc.at("regressed_seeds"))
-      text += "seed " + std::to_string(r.at("seed").get<uint64_t>()) + ": " + r.at("baseline_outcome").get<std::string>() +
-              " -> " + r.at("candidate_outcome").get<std::string>() + "\n  " + r.at("rerun").get<std::string>() + "\n";
+      text += "seed " + std::to_string(r.at("seed").get<uint64_t>()) + ": " +
+              r.at("baseline_outcome").get<std::string>() + " -> " + r.at("candidate_outcome").get<std::string>() +
+              "\n  " + r.at("rerun").get<std::string>() + "\n";
     cases << ">\n      <failure type=\"regression\" message=\"" << xmlEscaped(message) << "\">" << xmlEscaped(text)
           << "</failure>\n    </testcase>\n";
   }

@@ -129,7 +129,8 @@ struct Collector {
 
 std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario) {
   std::string hashes = common::sha256OfFile(scenario_file) + "\n";
-  for (const std::string& f : robot_files::prepareRobotFile(scenario.robot).files) hashes += common::sha256OfFile(f) + "\n";
+  for (const std::string& f : robot_files::prepareRobotFile(scenario.robot).files)
+    hashes += common::sha256OfFile(f) + "\n";
   for (const scenario::ObjectSpec& o : scenario.objects) {
     for (const std::string& f : o.mesh_files) hashes += common::sha256OfFile(f) + "\n";
   }

@@ -230,7 +230,8 @@ std::string computeTable(const json& summary) {
   for (const json& s : summary.at("scenarios")) {
     h << "<th>" << xmlEscaped(s.at("scenario").get<std::string>()) << "</th>";
     std::map<std::string, double> col;
-    const json phases = s.value("compute_ms_p50", json::object()), stages = s.value("stage_compute_ms_p50", json::array());
+    const json phases = s.value("compute_ms_p50", json::object()),
+               stages = s.value("stage_compute_ms_p50", json::array());
     for (const auto& [phase, ms] : phases.items()) col[phase] = ms.get<double>();
     for (const json& st : stages) {
       const std::string name = "stage: " + st.at("stage").get<std::string>();

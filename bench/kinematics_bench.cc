@@ -124,7 +124,8 @@ const scenario::Scenario& redundantScenario() {
   return scenario;
 }
 const RobotModel& redundantRobot() {
-  static const RobotModel model = RobotModel::fromMujoco(*sim::Scene::compile(scenario::sample(redundantScenario(), 1)));
+  static const RobotModel model =
+      RobotModel::fromMujoco(*sim::Scene::compile(scenario::sample(redundantScenario(), 1)));
   return model;
 }
 const ArmVector kTarget7 = (ArmVector(7) << -0.4, -0.5, -2.6, -2.1, -0.5, -0.8, -2.5).finished();

@@ -9,6 +9,7 @@
 
 #include "batch/batch.h"
 #include "batch/inputs.h"
+#include "cli/errors.h"
 
 namespace graspsim::cli {
 
@@ -57,7 +58,8 @@ int batchCommand(const BatchArgs& args) {
   const auto which = [&errors](const std::string& option, const std::string& value) {
     if (value == "all") return batch::Keep::kAll;
     if (value == "none") return batch::Keep::kNone;
-    if (value != "failures") errors.push_back(option + ": error: must be one of: all, failures, none; got '" + value + "'");
+    if (value != "failures")
+      errors.push_back(option + ": error: must be one of: all, failures, none; got '" + value + "'");
     return batch::Keep::kFailures;
   };
   const batch::Keep keep = which("--keep", args.keep), record = which("--record", args.record);
@@ -77,7 +79,7 @@ int batchCommand(const BatchArgs& args) {
   }
   if (!errors.empty()) {
     for (const std::string& e : errors) std::cerr << e << "\n";
-    return 2;
+    return kExitBadInput;
   }
   for (const std::string& n : inputs.notes) std::cerr << n << "\n";
   if (shard) inputs = batch::selectShard(inputs, *shard);

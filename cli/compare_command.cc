@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "batch/compare.h"
+#include "cli/errors.h"
 
 namespace graspsim::cli {
 
@@ -31,9 +32,11 @@ CLI::App* addCompareCommand(CLI::App& app, CompareArgs& args) {
 
 int compareCommand(const CompareArgs& args) {
   std::vector<std::string> errors;
-  if (!(args.alpha > 0 && args.alpha < 1)) errors.push_back("--alpha: error: must be in (0, 1), got " + std::to_string(args.alpha));
+  if (!(args.alpha > 0 && args.alpha < 1))
+    errors.push_back("--alpha: error: must be in (0, 1), got " + std::to_string(args.alpha));
   if (args.max_drop && !(*args.max_drop >= 0 && *args.max_drop <= 1))
-    errors.push_back("--max-drop: error: a fraction in [0, 1] (0.05 = 5 points), got " + std::to_string(*args.max_drop));
+    errors.push_back("--max-drop: error: a fraction in [0, 1] (0.05 = 5 points), got " +
+                     std::to_string(*args.max_drop));
   batch::ResultSet baseline, candidate;
   for (const auto& [side, path] : {std::pair{&baseline, args.baseline}, std::pair{&candidate, args.candidate}}) {
     try {
@@ -52,11 +55,12 @@ int compareCommand(const CompareArgs& args) {
   }
   if (!errors.empty()) {
     for (const std::string& e : errors) std::cerr << e << "\n";
-    return 2;
+    return kExitBadInput;
   }
-  const std::filesystem::path out = !args.out.empty()                            ? std::filesystem::path(args.out)
-                                    : std::filesystem::is_directory(args.candidate) ? std::filesystem::path(args.candidate) / "compare.json"
-                                                                                    : std::filesystem::path("compare.json");
+  const std::filesystem::path out = !args.out.empty() ? std::filesystem::path(args.out)
+                                    : std::filesystem::is_directory(args.candidate)
+                                        ? std::filesystem::path(args.candidate) / "compare.json"
+                                        : std::filesystem::path("compare.json");
   std::cout << batch::compareText(comparison);
   for (const auto& [file, text] : {std::pair{out.string(), comparison.dump(2) + "\n"},
                                    std::pair{args.junit, args.junit.empty() ? "" : batch::compareJunit(comparison)}}) {
@@ -65,11 +69,11 @@ int compareCommand(const CompareArgs& args) {
     f << text;
     if (!f) {
       std::cerr << file << ": error: cannot write\n";
-      return 2;
+      return kExitBadInput;
     }
   }
   std::cout << "-> " << out.string() << "\n";
-  return comparison["verdict"] == "regression" ? 1 : 0;
+  return comparison["verdict"] == "regression" ? kExitFailed : kExitSuccess;
 }
 
 }  // namespace graspsim::cli

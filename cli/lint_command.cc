@@ -36,8 +36,8 @@ int lintCommand(const LintArgs& args) {
   if (!report.readable) return kExitBadInput;
   const int errors = report.errors();
   const int warnings = static_cast<int>(report.findings.size()) - errors;
-  std::cout << args.file << ": " << report.kind << ", " << errors << " error" << (errors == 1 ? "" : "s") << ", " << warnings
-            << " warning" << (warnings == 1 ? "" : "s") << "\n";
+  std::cout << args.file << ": " << report.kind << ", " << errors << " error" << (errors == 1 ? "" : "s") << ", "
+            << warnings << " warning" << (warnings == 1 ? "" : "s") << "\n";
   return errors > 0 ? kExitFailed : kExitSuccess;
 }
 

@@ -157,7 +157,7 @@ int replayRecording(const ReplayArgs& args, const record::Recording& rec, const 
       return kExitDiffers;
     }
   }
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace

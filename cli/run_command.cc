@@ -102,8 +102,9 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& args) {
   return cmd;
 }
 
-std::optional<runner::EpisodeResult> runInto(const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world,
-                                             const fs::path& dir, Which images, int record_every) {
+std::optional<runner::EpisodeResult> runInto(const scenario::Scenario& scenario, uint64_t seed,
+                                             runner::WorldSource world, const fs::path& dir, Which images,
+                                             int record_every) {
   injectFault(scenario.name, seed);
   fs::create_directories(dir);
   runner::EpisodeResult result;
@@ -168,9 +169,9 @@ int runCommand(const RunArgs& args) {
   mm("lift_height_m", "lift");
   mm("max_slip_m", "slip");
   mm("place_error_m", "place error");
-  std::cout << fmt::format("{} seed {}: {}{}{} ({}) -> {}\n", scenario.name, seed, runner::outcomeName(result.outcome()),
-                           result.message().empty() ? "" : ": ", result.message(), figures,
-                           (dir / "result.json").string());
+  std::cout << fmt::format("{} seed {}: {}{}{} ({}) -> {}\n", scenario.name, seed,
+                           runner::outcomeName(result.outcome()), result.message().empty() ? "" : ": ",
+                           result.message(), figures, (dir / "result.json").string());
   if (args.record && fs::exists(dir / "recording")) {
     std::cout << "recording -> " << (dir / "recording").string() << " (graspsim replay " << dir.string() << ")\n";
   }

@@ -36,7 +36,8 @@ enum class Which { kAll, kFailures, kNone };  // which episodes keep their image
 // results that cannot be written (a full disk).
 // With record_every > 0 it also records the episode into DIR/recording, every record_every-th
 // control step.
-std::optional<runner::EpisodeResult> runInto(const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world,
-                                             const std::filesystem::path& dir, Which images, int record_every = 0);
+std::optional<runner::EpisodeResult> runInto(const scenario::Scenario& scenario, uint64_t seed,
+                                             runner::WorldSource world, const std::filesystem::path& dir, Which images,
+                                             int record_every = 0);
 
 }  // namespace graspsim::cli

@@ -50,9 +50,8 @@ CLI::App* addWorkerCommand(CLI::App& app, WorkerArgs& args) {
   return cmd;
 }
 
-// `graspsim worker --keep K --record R [--oracle]`, started by `graspsim batch`: reads "SEED<tab>DIR<tab>SCENARIO"
-// lines on stdin, runs each episode into DIR (its stderr into DIR/stderr.txt), answers "done"
-// or "error: ..." a line on stdout, and exits at the end of its input.
+// Each job line (batch/job_line.h) runs its episode into DIR, its stderr into DIR/stderr.txt, and
+// is answered with one line on stdout; the scenarios are loaded once per worker.
 int workerCommand(const WorkerArgs& args) {
   const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;
   const Which images = args.keep == "all" ? Which::kAll : args.keep == "none" ? Which::kNone : Which::kFailures;

@@ -128,7 +128,8 @@ float angularCoverage(const PointCloud& cloud, const std::vector<int>& inliers, 
   for (int i : inliers) {
     const Eigen::Vector3f w = cloud.points[size_t(i)] - m.point;
     const float angle = std::atan2(w.dot(v), w.dot(u));  // (-pi, pi]
-    counts[std::clamp(int((angle + float(std::numbers::pi)) / float(2 * std::numbers::pi) * kSectors), 0, kSectors - 1)]++;
+    counts[std::clamp(int((angle + float(std::numbers::pi)) / float(2 * std::numbers::pi) * kSectors), 0,
+                      kSectors - 1)]++;
   }
   const float needed = 0.25f * float(inliers.size()) / kSectors;
   int covered = 0;

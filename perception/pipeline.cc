@@ -222,7 +222,8 @@ void detectObject(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& n
     Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
     for (int i : cluster) centroid += cloud.points[size_t(i)] / float(cluster.size());
     const Eigen::Vector3f to_eye = (options.viewpoint - centroid).normalized();
-    const float elevation = std::asin(std::clamp(to_eye.dot(table.normal), -1.0f, 1.0f)) * 180.0f / float(std::numbers::pi);
+    const float elevation =
+        std::asin(std::clamp(to_eye.dot(table.normal), -1.0f, 1.0f)) * 180.0f / float(std::numbers::pi);
     const int seen = elevation >= kMinElevationDeg ? tableSeenUnderCluster(cloud, table, cluster) : -1;
     if (seen < 0 || seen > kMaxTableUnder) {
       result.notes.push_back(note(k, all + "; no fallback: it ends above the table" +

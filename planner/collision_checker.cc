@@ -194,7 +194,8 @@ std::vector<ArmVector> sampleValidConfigurations(const CollisionChecker& checker
   const sim::Scene& scene = checker.scene();
   sim::World world(checker.planningScene().modelPtr());
   const double table_top = scene.instance().scenario->table.height;
-  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi), above_horizontal(-std::numbers::pi, 0.0);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi),
+      above_horizontal(-std::numbers::pi, 0.0);
   std::vector<ArmVector> out;
   const long max_draws = 100000 + 2000L * n;
   for (long draw = 0; static_cast<int>(out.size()) < n; ++draw) {

@@ -91,7 +91,8 @@ Eigen::Isometry3d frame(const Eigen::Vector3d& origin, const Eigen::Vector3d& x,
   return X;
 }
 
-constexpr std::array<double, UrIk::kUrDof> kAlpha = {std::numbers::pi / 2, 0, 0, std::numbers::pi / 2, -std::numbers::pi / 2, 0};
+constexpr std::array<double, UrIk::kUrDof> kAlpha = {std::numbers::pi / 2,  0, 0, std::numbers::pi / 2,
+                                                     -std::numbers::pi / 2, 0};
 
 std::string jointWhat(const RobotModel& model, int i, const std::string& what) {
   std::string out = "joint '";

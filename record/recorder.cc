@@ -142,8 +142,8 @@ void FileSink::close() {
   if (!error_.empty()) throw std::runtime_error(error_);
 }
 
-Recorder::Recorder(RecordSink& sink, const scenario::Scenario& scenario, uint64_t seed, runner::WorldSource world_source,
-                   RecorderOptions options)
+Recorder::Recorder(RecordSink& sink, const scenario::Scenario& scenario, uint64_t seed,
+                   runner::WorldSource world_source, RecorderOptions options)
     : sink_(sink), scenario_(scenario), seed_(seed), world_source_(world_source), options_(options) {
   if (options_.stride < 1) throw std::invalid_argument("Recorder: the stride must be at least 1");
 }

@@ -58,12 +58,14 @@ Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::TableSpec& 
   return l;
 }
 
-std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world, const scenario::Scenario& scenario,
-                                       sim::RgbdFrame first, uint64_t seed, int capture, bool noise) {
+std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world,
+                                       const scenario::Scenario& scenario, sim::RgbdFrame first, uint64_t seed,
+                                       int capture, bool noise) {
   std::vector<sim::RgbdFrame> frames;
   frames.push_back(std::move(first));
   if (!scenario.perception.fuse_cameras) return frames;
-  const uint64_t capture_seed = common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(capture));
+  const uint64_t capture_seed =
+      common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(capture));
   for (std::size_t c = 1; c < scenario.cameras.size(); ++c) {
     std::mt19937_64 rng(common::deriveSeed(capture_seed, common::SeedStream::kCameraNoise, c));
     frames.push_back(renderer.capture(world, static_cast<int>(c), noise ? &rng : nullptr));

@@ -42,7 +42,8 @@ Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::TableSpec& 
 // The frames a look takes: `first` (the first camera's capture number `capture`), and when the
 // scenario fuses its cameras (perception.fuse_cameras), a capture of every other camera, its
 // noise (when `noise`) drawn from the capture's seed derived again with the camera index.
-std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world, const scenario::Scenario& scenario,
-                                       sim::RgbdFrame first, uint64_t seed, int capture, bool noise);
+std::vector<sim::RgbdFrame> lookFrames(sim::Renderer& renderer, const sim::World& world,
+                                       const scenario::Scenario& scenario, sim::RgbdFrame first, uint64_t seed,
+                                       int capture, bool noise);
 
 }  // namespace graspsim::runner

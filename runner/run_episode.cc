@@ -203,7 +203,8 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
     // or read the truth
     t = Clock::now();
     const bool truth = options.world == WorldSource::kGroundTruth;
-    std::mt19937_64 noise_rng(common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
+    std::mt19937_64 noise_rng(
+        common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
     const sim::RgbdFrame frame = renderer.capture(world, 0, truth ? nullptr : &noise_rng);
     if (attempt == 0) {
       result.frame = frame;

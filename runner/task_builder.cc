@@ -49,7 +49,8 @@ st::SceneChange targetTable(const TaskInputs& in, bool allow) {
 }
 
 // pick: open, connect, [approach <- grasp IK, close, attach, lift].
-void addPick(task::Task& t, const scenario::TaskSpec& spec, const scenario::SuccessSpec& success, const TaskInputs& in) {
+void addPick(task::Task& t, const scenario::TaskSpec& spec, const scenario::SuccessSpec& success,
+             const TaskInputs& in) {
   st::StageContext& ctx = *in.context;
   t.emplace<st::FixedState>("current state", in.current);
   t.emplace<st::Gripper>("open gripper", ctx, false);

@@ -80,8 +80,8 @@ namespace {
 // The box from the table up around some cloud points, aligned with their principal axes in the
 // table plane: a yawed box's world-aligned bound would reach up to 41% further out and block
 // grasps next to it.
-scenario::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points, double table_height,
-                              std::string name) {
+scenario::ObjectInstance boxAround(const perception::PointCloud& cloud, const std::vector<int>& points,
+                                   double table_height, std::string name) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (int i : points) mean += cloud.points[static_cast<std::size_t>(i)].head<2>().cast<double>();
   mean /= static_cast<double>(points.size());
@@ -213,7 +213,8 @@ WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_r
   return m;
 }
 
-WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table, int target) {
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table,
+                     int target) {
   constexpr float kSurfaceBand = 0.01f;  // m: the target's own points, which the fingers may touch
   const scenario::SceneInstance& instance = world.scene().instance();
   WorldModel m;

@@ -56,6 +56,7 @@ WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_r
 // detected one (same candidates, clearance test and score; the cloud of `frame` without the robot's
 // points gives the neighbours the fingers must miss). The same stage machine then plans and
 // executes: the oracle differs from perception only in what it is told.
-WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table, int target);
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table,
+                     int target);
 
 }  // namespace graspsim::runner

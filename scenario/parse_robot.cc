@@ -91,7 +91,9 @@ void parseFrame(Parser& p, Fields& f, std::string_view key, RobotFrame& out, Rob
   frame.allowOnly({"body", "offset"});
   const std::optional<std::string> body = frame.text("body", kRequired);
   const auto offset = frame.numbers<3>("offset", kFrameOffset);
-  if (body) out = RobotFrame{"", *body, offset ? Eigen::Vector3d((*offset)[0], (*offset)[1], (*offset)[2]) : Eigen::Vector3d::Zero()};
+  if (body)
+    out = RobotFrame{"", *body,
+                     offset ? Eigen::Vector3d((*offset)[0], (*offset)[1], (*offset)[2]) : Eigen::Vector3d::Zero()};
 }
 
 void parseRobotNames(Parser& p, const YAML::Node& n, RobotNames& names) {

@@ -20,11 +20,16 @@ using common::yaml::Parser;
 
 void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot);
 void parseGripper(Parser& p, const YAML::Node& n, GripperSpec& gripper);
+// Returns whether the table is error-free: objects are checked against it only then.
 bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table);
+// A base below the table top, inside its footprint, is an error (every motion would collide).
 void checkBaseAboveTable(Parser& p, const RobotSpec& robot, const TableSpec& table);
-void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table,                   std::vector<ObjectSpec>& objects);
+// `table`: null when the table section had errors (the objects are then not checked against it).
+void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table, std::vector<ObjectSpec>& objects);
 void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& cameras);
-void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects,                const TableSpec* table, size_t arm_dof, TaskSpec& task);
+// `arm_dof`: the arm's joint count (a joint-space stage target gives one angle per joint).
+void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects, const TableSpec* table,
+               size_t arm_dof, TaskSpec& task);
 void parseSuccess(Parser& p, const YAML::Node& n, SuccessSpec& success);
 void parseBudgets(Parser& p, const YAML::Node& n, BudgetSpec& budgets);
 

@@ -260,7 +260,8 @@ TEST(CompareTest, ExactFailsOnEveryChangedOutcomeEitherWayAndOnWhatTheBaselineLa
   ResultSet more = sideOf("cand", 1, "ssssdssssss");
   EXPECT_EQ(compareResults(base, more, {})["verdict"], "pass");
   EXPECT_EQ(compareResults(base, more, exact)["verdict"], "regression");
-  EXPECT_NE(compareResults(base, more, exact)["scenarios"][0]["reasons"].dump().find("1 seeds of the candidate are not in the baseline"),
+  EXPECT_NE(compareResults(base, more, exact)["scenarios"][0]["reasons"].dump().find(
+                "1 seeds of the candidate are not in the baseline"),
             std::string::npos);
   ResultSet shorter = sideOf("cand", 1, "ssss");  // fewer seeds than the baseline: the quick gate
   EXPECT_EQ(compareResults(base, shorter, exact)["verdict"], "pass");

@@ -296,7 +296,8 @@ TEST_F(BatchCliTest, AFullDiskKeepsTheRecordsWrittenSoFar) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  EXPECT_NE(graspsim::testing::readText(log).find("episodes.jsonl: error: cannot append a record"), std::string::npos) << graspsim::testing::readText(log);
+  EXPECT_NE(graspsim::testing::readText(log).find("episodes.jsonl: error: cannot append a record"), std::string::npos)
+      << graspsim::testing::readText(log);
   const std::string text = graspsim::testing::readText(out / "episodes.jsonl");
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');

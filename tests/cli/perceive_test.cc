@@ -172,7 +172,8 @@ TEST(Perceive, ABottleIsItsBodyAndItsNeckIsNoObstacle) {
     EXPECT_LT(std::abs(e.radius_err_m), 0.002);
     EXPECT_LT(e.center_err_m, 0.003);
     const scenario::ObjectInstance& bottle = scenario::sample(scenario, seed).objects[0];
-    const std::vector<scenario::ObjectInstance> objects = perceivedObjects(run.cloud, run.result, scenario.table.height);
+    const std::vector<scenario::ObjectInstance> objects =
+        perceivedObjects(run.cloud, run.result, scenario.table.height);
     ASSERT_EQ(objects.size(), 1u) << objects.back().name;
     const double top = objects[0].X_WO.translation().z() + objects[0].height / 2;
     EXPECT_NEAR(top, scenario.table.height + bottle.height, 0.01);

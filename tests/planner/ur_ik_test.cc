@@ -159,7 +159,8 @@ TEST_F(UrIkTest, RejectsAChainThatIsNotUrType) {
 // axis flipped in its frame, a joint off its body's origin), as MJCF and as URDF (converted on
 // load): the same kinematics, so the same DH parameters and the same solutions.
 TEST_F(UrIkTest, AUr5eInUrdfStyleFramesGivesTheBundledSolutions) {
-  static const scenario::Scenario urdf = scenario::loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
+  static const scenario::Scenario urdf =
+      scenario::loadScenario(graspsim::testing::scenarioPath("pick_cylinder_ur5e_urdf.yaml"));
   for (const scenario::Scenario* s : {&graspsim::testing::yframesScenario(), &urdf}) {
   SCOPED_TRACE(s->name);
   const auto scene = graspsim::testing::sceneOf(*s);

@@ -206,7 +206,8 @@ TEST_F(StageCatalogueTest, EveryValueTheCatalogueAllowsValidatesAndBuilds) {
 // by the parser, so that the builder never meets it.
 TEST_F(StageCatalogueTest, ChildOnlyTypesAreRejectedOutsideTheirParent) {
   try {
-    scenario::parseScenario(withStage("{type: generate_grasps}"), std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/c.yaml");
+    scenario::parseScenario(withStage("{type: generate_grasps}"),
+                            std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/c.yaml");
     FAIL() << "no ScenarioError";
   } catch (const scenario::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("a generate_grasps stage stands only inside compute_ik"), std::string::npos)

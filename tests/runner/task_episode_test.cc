@@ -45,10 +45,9 @@ const nlohmann::json* findStage(const nlohmann::json& node, const std::string& n
   return nullptr;
 }
 
-// The arms that stand for users' robots (models/, scenarios/pick_cylinder_*.yaml): the UR5e in URDF-style frames with meshes and
-// servos (analytic IK, the segmentation self filter), the same arm as URDF, a 6R arm that is
-// not UR-type and a 7R arm as MJCF and as URDF (numeric IK), on the bundled scenario's seeds
-// (bench/RESULTS.md).
+// The arms that stand for users' robots (models/, scenarios/pick_cylinder_*.yaml): the UR5e in URDF-style frames with
+// meshes and servos (analytic IK, the segmentation self filter), the same arm as URDF, a 6R arm that is not UR-type and
+// a 7R arm as MJCF and as URDF (numeric IK), on the bundled scenario's seeds (bench/RESULTS.md).
 TEST(TaskEpisodeTest, FixtureArmsPickTheBundledSeeds) {
   const std::string dir = std::string(GRASPSIM_SOURCE_DIR) + "/scenarios/";
   const scenario::Scenario yframes = scenario::loadScenario(dir + "pick_cylinder_ur5e_yframes.yaml");

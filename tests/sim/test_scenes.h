@@ -23,7 +23,8 @@ inline scenario::Scenario basicScenario() {
   s.table.height = 0.0;
   scenario::CameraSpec cam;
   cam.name = "front";
-  cam.position = {common::Distribution::fixed(1.1), common::Distribution::fixed(0.0), common::Distribution::fixed(0.65)};
+  cam.position = {common::Distribution::fixed(1.1), common::Distribution::fixed(0.0),
+                  common::Distribution::fixed(0.65)};
   cam.look_at = std::array<common::Distribution, 3>{common::Distribution::fixed(0.45), common::Distribution::fixed(0.0),
                                             common::Distribution::fixed(0.0)};
   cam.near = 0.1;
