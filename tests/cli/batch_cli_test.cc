@@ -130,6 +130,21 @@ TEST_F(BatchCliTest, CrashAndHangAreOutcomesAndRecordsDoNotDependOnTheWorkers) {
       runCli(std::string(kTwoScenarios) + " --workers 1 --timeout-s 8 --out " + (dir_ / "w1").string(), kFaults);
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_EQ(records(dir_ / "w1"), r2);
+
+  // tools/same-records, the refactors' check, agrees; and names a record that differs.
+  const std::string same = "tools/same-records " + (dir_ / "w2").string() + " " + (dir_ / "w1").string();
+  const CliRun agreed = shell(same);
+  EXPECT_EQ(agreed.exit_code, 0) << agreed.output;
+  EXPECT_NE(agreed.output.find("10 records, identical less wall-clock times"), std::string::npos) << agreed.output;
+  std::string log = graspsim::testing::readText(dir_ / "w1" / "episodes.jsonl");
+  const std::size_t at = log.find("\"sim_time_s\":");
+  ASSERT_NE(at, std::string::npos);
+  log.insert(at + 13, "1");  // one record's sim time changed
+  std::ofstream(dir_ / "w1" / "episodes.jsonl") << log;
+  const CliRun differed = shell(same);
+  EXPECT_EQ(differed.exit_code, 1) << differed.output;
+  EXPECT_NE(differed.output.find("sim_time_s differ"), std::string::npos) << differed.output;
+  EXPECT_NE(differed.output.find("1 of 10 records differ"), std::string::npos) << differed.output;
 }
 
 TEST_F(BatchCliTest, BatchKilledWithSigkillAndResumedGivesTheSameRecords) {
