@@ -4,12 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <array>
-#include <map>
-#include <memory>
 #include <optional>
 #include <string>
-#include <variant>
-#include <vector>
 
 #include "common/source_loc.h"
 

@@ -4,11 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <array>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "common/enum_names.h"

@@ -2,10 +2,8 @@
 // place, or a custom stage tree), what counts as success, and the episode's time budgets.
 #pragma once
 
-#include <Eigen/Geometry>
 #include <array>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
