@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "cli/errors.h"
+#include "cli/json_file.h"
 #include "cli/overlay.h"
 #include "common/seeds.h"
 #include "perception/pcd_io.h"
@@ -77,12 +78,6 @@ std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
   return ext;
-}
-
-void writeJson(const nlohmann::json& j, const fs::path& file) {
-  std::ofstream out(file);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
 void printSummary(const PerceiveRun& run, const fs::path& json_file) {

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "cli/errors.h"
+#include "cli/json_file.h"
 #include "cli/overlay.h"
 #include "perception/cloud.h"
 #include "perception/ply_io.h"
@@ -48,12 +49,6 @@ void writeFrame(const sim::RgbdFrame& f, const perception::PerceptionResult* see
   writeThumbnail(overlay, (dir / "thumb.jpg").string());
   perception::writePly((dir / "cloud.ply").string(),
                        perception::cloudFromDepth(f.depth.data(), f.rgb.data(), f.intrinsics, f.X_WC));
-}
-
-void writeJson(const nlohmann::json& j, const fs::path& file) {
-  std::ofstream out(file);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
 // Test-only fault injection for `graspsim batch`'s crash and hang isolation: GRASPSIM_FAULT is

@@ -13,10 +13,11 @@
 #include <vector>
 
 namespace graspsim::scenario {
-namespace {
 
 using namespace common::yaml;
 using namespace common;  // the value ranges
+
+namespace {
 
 void parseCameraNoise(Parser& p, const YAML::Node& n, const std::string& path, CameraNoise& noise) {
   Fields f(p, n, path);
@@ -99,9 +100,6 @@ void parseCamera(Parser& p, const YAML::Node& n, const std::string& path, Camera
 }
 
 }  // namespace
-
-using namespace common::yaml;
-using namespace common;
 
 void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& cameras) {
   if (!n.IsSequence()) {

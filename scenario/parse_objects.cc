@@ -17,10 +17,11 @@
 #include "scenario/object_mesh.h"
 
 namespace graspsim::scenario {
-namespace {
 
 using namespace common::yaml;
 using namespace common;  // the value ranges
+
+namespace {
 
 std::optional<ShapeKind> parseShape(Parser& p, Fields& f) {
   const std::optional<std::string> shape = f.text("shape", kRequired);
@@ -303,9 +304,6 @@ void checkCopyNames(Parser& p, const YAML::Node& list, const std::vector<ObjectS
 }
 
 }  // namespace
-
-using namespace common::yaml;
-using namespace common;
 
 // Returns whether the table is error-free: objects are checked against it only then.
 bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table) {

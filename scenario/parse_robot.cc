@@ -13,10 +13,11 @@
 #include <vector>
 
 namespace graspsim::scenario {
-namespace {
 
 using namespace common::yaml;
 using namespace common;  // the value ranges
+
+namespace {
 
 void parseModelPath(Parser& p, Fields& f, RobotSpec& robot) {
   namespace fs = std::filesystem;
@@ -152,9 +153,6 @@ void parsePackages(Parser& p, const YAML::Node& n, std::map<std::string, std::st
 }
 
 }  // namespace
-
-using namespace common::yaml;
-using namespace common;
 
 void parseRobot(Parser& p, const YAML::Node& n, RobotSpec& robot) {
   Fields f(p, n, "robot");

@@ -16,10 +16,11 @@
 #include "scenario/stage_parser.h"
 
 namespace graspsim::scenario {
-namespace {
 
 using namespace common::yaml;
 using namespace common;  // the value ranges
+
+namespace {
 
 void checkTarget(Parser& p, const YAML::Node& n, const std::string& target,
                  const std::vector<ObjectSpec>& objects) {
@@ -148,9 +149,6 @@ Misplaced misplacedTaskKeys(std::optional<TaskType> type) {
 constexpr Range kRetries{0.0, 1000.0, false, false};
 
 }  // namespace
-
-using namespace common::yaml;
-using namespace common;
 
 void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects,
                const TableSpec* table, size_t arm_dof, TaskSpec& task) {
