@@ -25,13 +25,18 @@
 #include <sstream>
 #include <thread>
 
-#include "batch/compare.h"
 #include "batch/job_line.h"
-#include "batch/report.h"
-#include "batch/stats.h"
-#include "batch/summary.h"
+#include "results/outputs.h"
+#include "results/stats.h"
+#include "results/summary.h"
 
 namespace graspsim::batch {
+
+using results::percent;
+using results::Records;
+using suite::BatchEntry;
+using suite::BatchInputs;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -269,7 +274,7 @@ class Progress {
     last_ = now;
     last_done_ = done;
     printed_ = true;
-    const auto [lo, hi] = wilsonInterval(successes, static_cast<int>(done));
+    const auto [lo, hi] = results::wilsonInterval(successes, static_cast<int>(done));
     const double rate = elapsed > 0 ? static_cast<double>(done - std::min(done, resumed_)) / elapsed : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
     char line[200];
@@ -298,94 +303,286 @@ class Progress {
   bool printed_ = false;
 };
 
-}  // namespace
+// A reason not to start the batch; what() is the whole message.
+class Refusal : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
-void writeFile(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error(file.string() + ": error: cannot write");
+// The records of an earlier run of this directory, when resumed, each checked against this
+// run: the same scenario file, the same files it reads, the same world model. Throws Refusal.
+Records previousRecords(const BatchInputs& inputs, const BatchOptions& options, const fs::path& log_file,
+                        const std::string& world_model) {
+  Records records;
+  if (!fs::exists(log_file) || fs::file_size(log_file) == 0) return records;
+  if (!options.resume) {
+    throw Refusal(log_file.string() + ": error: the directory holds another batch's results; pass --resume to " +
+                  "continue it, or choose another --out");
   }
-  fs::rename(tmp, file);  // a reader never sees half a summary
+  std::map<std::string, const BatchEntry*> by_name;
+  for (const BatchEntry& e : inputs.entries) by_name[e.name] = &e;
+  for (json& r : readRecords(log_file)) {
+    const std::string name = r.at("scenario").get<std::string>();
+    const uint64_t seed = r.at("seed").get<uint64_t>();
+    const auto it = by_name.find(name);
+    if (it != by_name.end() && r.at("sha256") != it->second->sha256) {
+      throw Refusal(it->second->file + ": error: the scenario changed since " + log_file.string() +
+                    " was written (sha256 " + r.at("sha256").get<std::string>().substr(0, 12) + " then, " +
+                    it->second->sha256.substr(0, 12) + " now); resume only an unchanged batch");
+    }
+    if (it != by_name.end() && r.contains("inputs_sha256") && r.at("inputs_sha256") != it->second->inputs_sha256) {
+      throw Refusal(it->second->file + ": error: a file the scenario reads (its robot model or an object's mesh) " +
+                    "changed since " + log_file.string() + " was written; resume only an unchanged batch");
+    }
+    if (r.value("world_model", world_model) != world_model) {
+      throw Refusal(log_file.string() + ": error: its episodes ran with the world model " +
+                    r.value("world_model", "") + ", this run would use " + world_model +
+                    "; resume with the same --oracle setting");
+    }
+    records[{name, seed}] = std::move(r);
+  }
+  return records;
 }
 
-json writeResults(const BatchInputs& inputs, const Records& records, const RunInfo& run, const fs::path& out,
-                  const OutputFiles& files) {
-  const json summary = summarise(inputs, records, run);
-  writeFile(out / "summary.json", summary.dump(2) + "\n");
-  if (!files.junit.empty()) writeFile(files.junit, junitXml(inputs, records));
-  const fs::path html = files.html.empty() ? out / "report.html" : fs::path(files.html);
-  writeFile(html, htmlReport(summary, records, out, html));
-  if (!files.baseline.empty()) {
-    std::vector<json> listed;  // the records of the listed entries, by scenario and seed
-    for (const BatchEntry& e : inputs.entries) {
-      for (uint64_t seed : e.seeds) {
-        const auto it = records.find({e.name, seed});
-        if (it != records.end()) listed.push_back(it->second);
+// The record of an episode whose worker died before it answered: killed at the timeout (hung),
+// by a signal (crashed), or exited (error).
+json deathRecord(const Job& job, int status, bool timed_out, double timeout_s, double wall_s, const fs::path& dir) {
+  if (timed_out) {
+    return processFailure(
+        job, "hung",
+        {{"reason", "timeout"}, {"message", "killed after the episode timeout of " + std::to_string(timeout_s) + " s"}},
+        wall_s, dir);
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return processFailure(
+        job, "crashed",
+        {{"reason", "signal"},
+         {"signal", sig},
+         {"message", "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")"}},
+        wall_s, dir);
+  }
+  return processFailure(job, "error",
+                        {{"reason", "exit_code"},
+                         {"exit_code", WIFEXITED(status) ? WEXITSTATUS(status) : -1},
+                         {"message", "the episode's process exited before it wrote a result"}},
+                        wall_s, dir);
+}
+
+// Ctrl-C and SIGTERM counted for the batch's life (onInterrupt); SIGPIPE ignored while workers
+// run, SIGXFSZ until the summary is written.
+class Signals {
+ public:
+  Signals() {
+    g_interrupts = 0;
+    g_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+    ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
+    ::signal(SIGXFSZ, SIG_IGN);  // a file-size limit fails the write (EFBIG), as a full disk does
+  }
+  ~Signals() { ::signal(SIGXFSZ, SIG_DFL); }  // a full disk failed the summary, not a signal
+  Signals(const Signals&) = delete;
+  Signals& operator=(const Signals&) = delete;
+
+  // The workers are gone: signals are the caller's again.
+  void workersDone() {
+    ::signal(SIGPIPE, SIG_DFL);
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {};
+};
+
+// Hands the queue's jobs to up to options.workers worker processes, one at a time each, and
+// logs each episode's record as it ends, until the queue is done, a signal stops it or the log
+// cannot be written.
+class Scheduler {
+ public:
+  Scheduler(const BatchOptions& options, const fs::path& out, const std::string& world_model, EpisodeLog& log,
+            Records& records, Progress& progress, int successes)
+      : options_(options),
+        out_(out),
+        world_model_(world_model),
+        log_(log),
+        records_(records),
+        progress_(progress),
+        successes_(successes) {}
+
+  void run(std::deque<Job> queue) {
+    queue_ = std::move(queue);
+    while (handingOut() || busy()) {
+      startWorkers();
+      for (Worker& w : workers_) {
+        if (!w.job && w.pid > 0 && handingOut() && assign(w, queue_.front(), out_)) queue_.pop_front();
+      }
+      if (g_interrupts >= 2 && !killed_) {  // a second Ctrl-C or SIGTERM: stop the running episodes too
+        for (Worker& w : workers_) {
+          if (w.job) ::kill(w.pid, SIGKILL);
+        }
+        killed_ = true;
+      }
+      serviceWorkers();
+      workers_.erase(std::remove_if(workers_.begin(), workers_.end(), [](const Worker& w) { return w.pid <= 0; }),
+                     workers_.end());
+    }
+    for (Worker& w : workers_) stopWorker(w);
+  }
+
+  int ran() const { return ran_; }
+  int successes() const { return successes_; }
+  const std::string& error() const { return error_; }  // why it stopped early, or empty
+  void setError(const std::string& error) {
+    if (error_.empty()) error_ = error;
+  }
+
+ private:
+  bool handingOut() const { return !queue_.empty() && g_interrupts == 0 && error_.empty(); }
+  bool busy() const {
+    return std::any_of(workers_.begin(), workers_.end(), [](const Worker& w) { return w.job.has_value(); });
+  }
+
+  // Starts workers while there are more jobs than idle workers.
+  void startWorkers() {
+    const auto idle = [&] {
+      return static_cast<std::size_t>(
+          std::count_if(workers_.begin(), workers_.end(), [](const Worker& w) { return !w.job; }));
+    };
+    while (handingOut() && idle() < queue_.size() && workers_.size() < static_cast<std::size_t>(options_.workers)) {
+      try {
+        workers_.push_back(startWorker(options_));
+      } catch (const std::exception& e) {
+        error_ = e.what();
       }
     }
-    writeFile(files.baseline, baselineText(baselineOf(summary, listed, files.baseline)));
   }
-  return summary;
-}
+
+  // Waits up to 20 ms for the workers, kills the ones past the timeout, reads their answers and
+  // notices the ones that died.
+  void serviceWorkers() {
+    std::vector<pollfd> fds;
+    for (const Worker& w : workers_) fds.push_back({w.pid > 0 ? w.from : -1, POLLIN, 0});
+    ::poll(fds.data(), fds.size(), 20);
+    for (std::size_t i = 0; i < workers_.size(); ++i) {
+      Worker& w = workers_[i];
+      if (w.pid <= 0) continue;
+      if (w.job && !w.timed_out && secondsSince(w.start) > options_.timeout_s) {
+        ::kill(w.pid, SIGKILL);
+        w.timed_out = true;
+      }
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buf[256];
+      const ssize_t n = ::read(w.from, buf, sizeof buf);
+      if (n > 0) {
+        w.pending.append(buf, static_cast<std::size_t>(n));
+        readAnswers(w);
+      } else {
+        reap(w);
+      }
+    }
+  }
+
+  // Each whole line the worker wrote ends its job: "done" (its result.json is the record), or
+  // why it could not run the episode.
+  void readAnswers(Worker& w) {
+    std::size_t eol;
+    while ((eol = w.pending.find('\n')) != std::string::npos && w.job) {
+      const std::string answer = w.pending.substr(0, eol);
+      w.pending.erase(0, eol + 1);
+      const Job job = *w.job;
+      w.job.reset();
+      const fs::path dir = out_ / job.dir;
+      const double wall_s = secondsSince(w.start);
+      json record;
+      try {
+        if (answer != kJobDone) throw std::runtime_error(answer);
+        record = recordFrom(job, dir, wall_s);
+      } catch (const std::exception& e) {
+        const std::string why = std::string("the episode wrote no result: ") + e.what();
+        record = processFailure(job, "error", {{"reason", "no_result"}, {"message", why}}, wall_s, dir);
+      }
+      finish(job, std::move(record));
+    }
+  }
+
+  // The worker is gone: a crash, the timeout's SIGKILL or the user's second Ctrl-C.
+  void reap(Worker& w) {
+    int status = 0;
+    ::close(w.to);
+    ::close(w.from);
+    ::waitpid(w.pid, &status, 0);
+    w.pid = -1;
+    if (!w.job || (killed_ && !w.timed_out)) return;  // stopped by the user: no record
+    const Job job = *w.job;
+    w.job.reset();
+    finish(job, deathRecord(job, status, w.timed_out, options_.timeout_s, secondsSince(w.start), out_ / job.dir));
+  }
+
+  void finish(const Job& job, json record) {
+    const bool ok = record.at("success").get<bool>();
+    record["world_model"] = world_model_;
+    try {
+      log_.append(record);
+    } catch (const std::exception& e) {
+      error_ = e.what();  // stop handing out seeds; what is written stays valid
+      return;
+    }
+    ++ran_;
+    successes_ += ok ? 1 : 0;
+    records_[{job.entry->name, job.seed}] = std::move(record);
+    progress_.update(records_.size(), successes_);
+  }
+
+  static double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+  const BatchOptions& options_;
+  const fs::path out_;
+  const std::string world_model_;
+  EpisodeLog& log_;
+  Records& records_;
+  Progress& progress_;
+  std::deque<Job> queue_;
+  std::vector<Worker> workers_;
+  int successes_ = 0, ran_ = 0;
+  std::string error_;
+  bool killed_ = false;
+};
+
+}  // namespace
 
 int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   const fs::path out(options.out);
   const fs::path log_file = out / kEpisodes;
-  Records records;
   const std::string world_model = options.oracle ? "ground_truth" : "perception";
+  Records records;
   try {
     fs::create_directories(out);
-    if (fs::exists(log_file) && fs::file_size(log_file) > 0) {
-      if (!options.resume) {
-        std::cerr << log_file.string() << ": error: the directory holds another batch's results; pass --resume to "
-                  << "continue it, or choose another --out\n";
-        return 2;
-      }
-      std::map<std::string, const BatchEntry*> by_name;
-      for (const BatchEntry& e : inputs.entries) by_name[e.name] = &e;
-      for (json& r : readRecords(log_file)) {
-        const std::string name = r.at("scenario").get<std::string>();
-        const uint64_t seed = r.at("seed").get<uint64_t>();
-        const auto it = by_name.find(name);
-        if (it != by_name.end() && r.at("sha256") != it->second->sha256) {
-          std::cerr << it->second->file << ": error: the scenario changed since " << log_file.string()
-                    << " was written (sha256 " << r.at("sha256").get<std::string>().substr(0, 12) << " then, "
-                    << it->second->sha256.substr(0, 12) << " now); resume only an unchanged batch\n";
-          return 2;
-        }
-        if (it != by_name.end() && r.contains("inputs_sha256") && r.at("inputs_sha256") != it->second->inputs_sha256) {
-          std::cerr << it->second->file << ": error: a file the scenario reads (its robot model or an object's mesh) "
-                    << "changed since " << log_file.string() << " was written; resume only an unchanged batch\n";
-          return 2;
-        }
-        if (r.value("world_model", world_model) != world_model) {
-          std::cerr << log_file.string() << ": error: its episodes ran with the world model "
-                    << r.value("world_model", "") << ", this run would use " << world_model
-                    << "; resume with the same --oracle setting\n";
-          return 2;
-        }
-        records[{name, seed}] = std::move(r);
-      }
-    }
+    records = previousRecords(inputs, options, log_file, world_model);
+  } catch (const Refusal& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << out.string() << ": error: " << e.what() << "\n";
     return 2;
   }
 
-  std::deque<Job> queue;
+  std::deque<Job> queue;  // what the records lack, in (scenario, seed) order
   std::size_t total = 0;
   int successes = 0;
   for (const BatchEntry& e : inputs.entries) {
     for (uint64_t seed : e.seeds) {
       ++total;
       const auto it = records.find({e.name, seed});
-      if (it != records.end()) {
+      if (it == records.end()) {
+        queue.push_back({&e, seed, e.name + "/" + std::to_string(seed)});
+      } else {
         successes += it->second.at("success").get<bool>() ? 1 : 0;
-        continue;
       }
-      queue.push_back({&e, seed, e.name + "/" + std::to_string(seed)});
     }
   }
   const std::size_t resumed = total - queue.size();
@@ -398,162 +595,30 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
     std::cerr << e.what() << "\n";
     return 2;
   }
-  g_interrupts = 0;
-  g_signal = 0;
-  struct sigaction action {
-  }, previous{};
-  action.sa_handler = onInterrupt;
-  sigemptyset(&action.sa_mask);
-  struct sigaction previous_term {};
-  sigaction(SIGINT, &action, &previous);
-  sigaction(SIGTERM, &action, &previous_term);
-
+  Signals signals;
   const auto batch_start = Clock::now();
-  ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
-  ::signal(SIGXFSZ, SIG_IGN);  // a file-size limit fails the write (EFBIG), as a full disk does
-  std::vector<Worker> workers;
   Progress progress(total, resumed, options.quiet);
-  int ran = 0;
-  std::string write_error;
-  bool killed = false;
-  const auto finishJob = [&](const Job& job, json record) {
-    const bool ok = record.at("success").get<bool>();
-    record["world_model"] = world_model;
-    try {
-      log->append(record);
-    } catch (const std::exception& e) {
-      write_error = e.what();  // stop handing out seeds; what is written stays valid
-      return;
-    }
-    ++ran;
-    successes += ok ? 1 : 0;
-    records[{job.entry->name, job.seed}] = std::move(record);
-    progress.update(records.size(), successes);
-  };
-  const auto handingOut = [&] { return !queue.empty() && g_interrupts == 0 && write_error.empty(); };
-  const auto busy = [&] {
-    return std::any_of(workers.begin(), workers.end(), [](const Worker& w) { return w.job.has_value(); });
-  };
-  while (handingOut() || busy()) {
-    // Start workers while there are more jobs than idle workers, and give every idle one a job.
-    const auto idle = [&] {
-      return static_cast<std::size_t>(
-          std::count_if(workers.begin(), workers.end(), [](const Worker& w) { return !w.job; }));
-    };
-    while (handingOut() && idle() < queue.size() && workers.size() < static_cast<std::size_t>(options.workers)) {
-      try {
-        workers.push_back(startWorker(options));
-      } catch (const std::exception& e) {
-        write_error = e.what();
-      }
-    }
-    for (Worker& w : workers) {
-      if (!w.job && w.pid > 0 && handingOut()) {
-        if (assign(w, queue.front(), out)) queue.pop_front();
-      }
-    }
-    if (g_interrupts >= 2 && !killed) {  // a second Ctrl-C or SIGTERM: stop the running episodes too
-      for (Worker& w : workers) {
-        if (w.job) ::kill(w.pid, SIGKILL);
-      }
-      killed = true;
-    }
-    std::vector<pollfd> fds;
-    for (const Worker& w : workers) fds.push_back({w.pid > 0 ? w.from : -1, POLLIN, 0});
-    ::poll(fds.data(), fds.size(), 20);
-    for (std::size_t i = 0; i < workers.size(); ++i) {
-      Worker& w = workers[i];
-      if (w.pid <= 0) continue;
-      if (w.job && !w.timed_out && std::chrono::duration<double>(Clock::now() - w.start).count() > options.timeout_s) {
-        ::kill(w.pid, SIGKILL);
-        w.timed_out = true;
-      }
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      char buf[256];
-      const ssize_t n = ::read(w.from, buf, sizeof buf);
-      if (n > 0) {
-        w.pending.append(buf, static_cast<std::size_t>(n));
-        std::size_t eol;
-        while ((eol = w.pending.find('\n')) != std::string::npos && w.job) {
-          const std::string answer = w.pending.substr(0, eol);
-          w.pending.erase(0, eol + 1);
-          const Job job = *w.job;
-          w.job.reset();
-          const fs::path dir = out / job.dir;
-          const double wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
-          json record;
-          try {
-            if (answer != kJobDone) throw std::runtime_error(answer);
-            record = recordFrom(job, dir, wall_s);
-          } catch (const std::exception& e) {
-            record = processFailure(
-                job, "error",
-                {{"reason", "no_result"}, {"message", std::string("the episode wrote no result: ") + e.what()}}, wall_s,
-                dir);
-          }
-          finishJob(job, std::move(record));
-        }
-        continue;
-      }
-      // The worker is gone: a crash, the timeout's SIGKILL or the user's second Ctrl-C.
-      int status = 0;
-      ::close(w.to);
-      ::close(w.from);
-      ::waitpid(w.pid, &status, 0);
-      w.pid = -1;
-      if (!w.job || (killed && !w.timed_out)) continue;  // stopped by the user: no record
-      const Job job = *w.job;
-      w.job.reset();
-      const fs::path dir = out / job.dir;
-      const double wall_s = std::chrono::duration<double>(Clock::now() - w.start).count();
-      if (w.timed_out) {
-        finishJob(job, processFailure(job, "hung",
-                                      {{"reason", "timeout"},
-                                       {"message", "killed after the episode timeout of " +
-                                                       std::to_string(options.timeout_s) + " s"}},
-                                      wall_s, dir));
-      } else if (WIFSIGNALED(status)) {
-        const int sig = WTERMSIG(status);
-        finishJob(job,
-                  processFailure(job, "crashed",
-                                 {{"reason", "signal"},
-                                  {"signal", sig},
-                                  {"message", "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")"}},
-                                 wall_s, dir));
-      } else {
-        finishJob(job, processFailure(job, "error",
-                                      {{"reason", "exit_code"},
-                                       {"exit_code", WIFEXITED(status) ? WEXITSTATUS(status) : -1},
-                                       {"message", "the episode's process exited before it wrote a result"}},
-                                      wall_s, dir));
-      }
-    }
-    workers.erase(std::remove_if(workers.begin(), workers.end(), [](const Worker& w) { return w.pid <= 0; }),
-                  workers.end());
-  }
-  for (Worker& w : workers) stopWorker(w);
-  ::signal(SIGPIPE, SIG_DFL);
-  progress.update(records.size(), successes, true);
+  Scheduler scheduler(options, out, world_model, *log, records, progress, successes);
+  scheduler.run(std::move(queue));
+  signals.workersDone();
+  progress.update(records.size(), scheduler.successes(), true);
   progress.finish();
-  sigaction(SIGINT, &previous, nullptr);
-  sigaction(SIGTERM, &previous_term, nullptr);
 
-  const double batch_wall_s = std::chrono::duration<double>(Clock::now() - batch_start).count();
+  const results::RunInfo run{options.workers, std::chrono::duration<double>(Clock::now() - batch_start).count(),
+                             scheduler.ran(), options.shard, {}, options.oracle};
   json summary;
   try {
-    summary = writeResults(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}, options.oracle}, out,
-                           options.files);
+    summary = results::writeResults(inputs, records, run, out, options.files);
   } catch (const std::exception& e) {
-    if (write_error.empty()) write_error = e.what();
-    summary = summarise(inputs, records, {options.workers, batch_wall_s, ran, options.shard, {}, options.oracle});
+    scheduler.setError(e.what());
+    summary = results::summarise(inputs, records, run);
   }
-  ::signal(SIGXFSZ, SIG_DFL);  // the summary and the report are written: a full disk failed them, not a signal
   if (!options.quiet) {
-    std::cout << summaryTable(summary) << "-> " << log_file.string() << ", " << (out / "summary.json").string() << ", "
-              << (options.files.html.empty() ? (out / "report.html").string() : options.files.html) << "\n";
+    std::cout << results::summaryTable(summary) << "-> " << log_file.string() << ", " << (out / "summary.json").string()
+              << ", " << (options.files.html.empty() ? (out / "report.html").string() : options.files.html) << "\n";
   }
-  if (!write_error.empty()) {
-    std::cerr << write_error << "\n";
+  if (!scheduler.error().empty()) {
+    std::cerr << scheduler.error() << "\n";
     return 2;
   }
   if (g_interrupts > 0) return 128 + g_signal;  // 130 for Ctrl-C, 143 for SIGTERM

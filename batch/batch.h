@@ -8,22 +8,12 @@
 
 #include <string>
 
-#include <filesystem>
-#include <nlohmann/json.hpp>
-
-#include "batch/inputs.h"
-#include "batch/summary.h"
+#include "results/outputs.h"
+#include "suite/inputs.h"
 
 namespace graspsim::batch {
 
 enum class Keep { kAll, kFailures, kNone };  // which episodes keep their images, or recordings
-
-// What a batch or a merge writes beside DIR/summary.json.
-struct OutputFiles {
-  std::string junit;     // JUnit XML, or empty
-  std::string html;      // the HTML report; empty: DIR/report.html
-  std::string baseline;  // a baseline file for `graspsim compare`, or empty
-};
 
 struct BatchOptions {
   std::string out = "out/batch";
@@ -35,7 +25,7 @@ struct BatchOptions {
   // video.mp4 for a failure); every episode records, and a success drops it under kFailures.
   Keep record = Keep::kNone;
   bool quiet = false;   // no progress lines
-  OutputFiles files;
+  results::OutputFiles files;
   std::string shard;    // "i/N" when the inputs are one shard of a suite (selectShard)
   bool oracle = false;  // the world model is the truth (`graspsim run --oracle`)
   std::string program;  // the graspsim binary that runs one episode
@@ -45,12 +35,6 @@ struct BatchOptions {
 // input or an unwritable DIR (reported on stderr), 130 interrupted by Ctrl-C or 143 by SIGTERM
 // (no more episodes start, the running ones finish; what finished is kept and summarised; a
 // second signal kills the running episodes).
-int runBatch(const BatchInputs& inputs, const BatchOptions& options);
-
-// Writes DIR/summary.json, the HTML report, and the JUnit and baseline files when asked, each
-// whole or not at all; returns the summary. Throws std::runtime_error naming a file it cannot
-// write.
-nlohmann::json writeResults(const BatchInputs& inputs, const Records& records, const RunInfo& run,
-                            const std::filesystem::path& out, const OutputFiles& files);
+int runBatch(const suite::BatchInputs& inputs, const BatchOptions& options);
 
 }  // namespace graspsim::batch

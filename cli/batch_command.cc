@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "batch/batch.h"
-#include "batch/inputs.h"
 #include "cli/errors.h"
+#include "suite/inputs.h"
 
 namespace graspsim::cli {
 
@@ -63,18 +63,18 @@ int batchCommand(const BatchArgs& args) {
     return batch::Keep::kFailures;
   };
   const batch::Keep keep = which("--keep", args.keep), record = which("--record", args.record);
-  std::optional<batch::Shard> shard;
+  std::optional<suite::Shard> shard;
   if (args.shard) {
     try {
-      shard = batch::parseShard(*args.shard);
+      shard = suite::parseShard(*args.shard);
     } catch (const std::invalid_argument& e) {
       errors.push_back(std::string("--shard: error: ") + e.what());
     }
   }
-  batch::BatchInputs inputs;
+  suite::BatchInputs inputs;
   try {
-    inputs = batch::loadBatchInputs(args.inputs, args.seeds, !args.oracle);
-  } catch (const batch::BatchInputError& e) {
+    inputs = suite::loadBatchInputs(args.inputs, args.seeds, !args.oracle);
+  } catch (const suite::BatchInputError& e) {
     errors.insert(errors.end(), e.errors().begin(), e.errors().end());
   }
   if (!errors.empty()) {
@@ -82,7 +82,7 @@ int batchCommand(const BatchArgs& args) {
     return kExitBadInput;
   }
   for (const std::string& n : inputs.notes) std::cerr << n << "\n";
-  if (shard) inputs = batch::selectShard(inputs, *shard);
+  if (shard) inputs = suite::selectShard(inputs, *shard);
   batch::BatchOptions options;
   options.out = args.out;
   options.workers = args.workers.value_or(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));

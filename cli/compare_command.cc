@@ -5,8 +5,8 @@
 #include <iostream>
 #include <vector>
 
-#include "batch/compare.h"
 #include "cli/errors.h"
+#include "results/compare.h"
 
 namespace graspsim::cli {
 
@@ -37,19 +37,19 @@ int compareCommand(const CompareArgs& args) {
   if (args.max_drop && !(*args.max_drop >= 0 && *args.max_drop <= 1))
     errors.push_back("--max-drop: error: a fraction in [0, 1] (0.05 = 5 points), got " +
                      std::to_string(*args.max_drop));
-  batch::ResultSet baseline, candidate;
+  results::ResultSet baseline, candidate;
   for (const auto& [side, path] : {std::pair{&baseline, args.baseline}, std::pair{&candidate, args.candidate}}) {
     try {
-      *side = batch::loadResults(path);
-    } catch (const batch::CompareInputError& e) {
+      *side = results::loadResults(path);
+    } catch (const results::CompareInputError& e) {
       errors.push_back(e.what());
     }
   }
   nlohmann::json comparison;
   if (errors.empty()) {
     try {
-      comparison = batch::compareResults(baseline, candidate, {args.alpha, args.max_drop, args.exact});
-    } catch (const batch::CompareInputError& e) {
+      comparison = results::compareResults(baseline, candidate, {args.alpha, args.max_drop, args.exact});
+    } catch (const results::CompareInputError& e) {
       errors.push_back(e.what());
     }
   }
@@ -61,9 +61,9 @@ int compareCommand(const CompareArgs& args) {
                                     : std::filesystem::is_directory(args.candidate)
                                         ? std::filesystem::path(args.candidate) / "compare.json"
                                         : std::filesystem::path("compare.json");
-  std::cout << batch::compareText(comparison);
+  std::cout << results::compareText(comparison);
   for (const auto& [file, text] : {std::pair{out.string(), comparison.dump(2) + "\n"},
-                                   std::pair{args.junit, args.junit.empty() ? "" : batch::compareJunit(comparison)}}) {
+                                   std::pair{args.junit, args.junit.empty() ? "" : results::compareJunit(comparison)}}) {
     if (file.empty()) continue;
     std::ofstream f(file);
     f << text;

@@ -13,7 +13,7 @@ struct CompareArgs {
   std::string baseline, candidate;  // batch directories or baseline files
   double alpha = 0.05;
   std::optional<double> max_drop;  // fraction, 0.05 = 5 points
-  bool exact = false;              // any changed outcome fails (batch::CompareOptions)
+  bool exact = false;              // any changed outcome fails (results::CompareOptions)
   std::string junit;
   std::string out;  // compare.json; empty: CANDIDATE/compare.json for a directory, else ./compare.json
 };

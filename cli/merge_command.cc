@@ -1,6 +1,6 @@
 #include "cli/merge_command.h"
 
-#include "batch/merge.h"
+#include "results/merge.h"
 
 namespace graspsim::cli {
 
@@ -21,7 +21,7 @@ CLI::App* addMergeCommand(CLI::App& app, MergeArgs& args) {
 }
 
 int mergeCommand(const MergeArgs& args) {
-  return batch::runMerge(args.dirs, args.out, args.allow_missing, {args.junit, args.html, args.baseline}, args.quiet);
+  return results::runMerge(args.dirs, args.out, args.allow_missing, {args.junit, args.html, args.baseline}, args.quiet);
 }
 
 }  // namespace graspsim::cli

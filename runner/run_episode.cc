@@ -1,5 +1,6 @@
 #include "runner/run_episode.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -112,7 +113,8 @@ nlohmann::json perceptionRecord(const Look& looked, const WorldModel& model, dou
   for (std::size_t i = 0; i < now_true.objects.size(); ++i)
     now_true.objects[i].X_WO = world.objectPose(static_cast<int>(i));
   nlohmann::json errors = nlohmann::json::array();
-  for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.detections)) errors.push_back(gtErrorJson(e));
+  for (const GroundTruthError& e : groundTruthErrors(now_true, looked.seen.detections))
+    errors.push_back(gtErrorJson(e));
   return {{"world_model", "perception"},
           {"robot_points_removed", looked.robot_points_removed},
           {"cameras", looked.cameras},
@@ -150,6 +152,59 @@ SegmentResult backOff(Executor& exec, sim::World& world, const planner::RobotMod
   return exec.follow(t, "back off: home");
 }
 
+// An attempt's world model, or why the attempt ends without one.
+struct AttemptWorld {
+  WorldModel model;
+  std::optional<FailureCause> failure;
+  // The target was not seen: a new capture (new sensor noise) and a new RANSAC seed may find it.
+  bool look_again = false;
+};
+
+// Attempt `attempt`'s look: capture number `attempt` (the first is `graspsim perceive`'s), then
+// perceive it or read the truth. Keeps the first frame and what it showed, and perception's
+// record, in `result`, its time in the "perceive" timing.
+AttemptWorld attemptWorld(const scenario::Scenario& sc, uint64_t seed, int attempt, const EpisodeOptions& options,
+                          sim::Renderer& renderer, const sim::World& world, int target, EpisodeResult& result) {
+  const Clock::time_point t = Clock::now();
+  const bool truth = options.world == WorldSource::kGroundTruth;
+  std::mt19937_64 noise_rng(common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
+  const sim::RgbdFrame frame = renderer.capture(world, 0, truth ? nullptr : &noise_rng);
+  if (attempt == 0) {
+    result.frame = frame;
+    result.has_frame = options.capture;
+  }
+  AttemptWorld out;
+  std::vector<std::string> rejections;  // perception's, of the target's grasp candidates
+  if (truth) {
+    out.model = trueWorld(world, frame, sc.table, target);
+    result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(out.model.grasps)}};
+  } else {
+    const Look looked = look(lookFrames(renderer, world, sc, frame, seed, attempt, true), sc.table, seed, attempt);
+    if (attempt == 0 && options.capture) result.first_seen = looked.seen;
+    const auto target_spec = std::find_if(sc.objects.begin(), sc.objects.end(),
+                                          [&](const scenario::ObjectSpec& o) { return o.name == sc.task.target; });
+    double colour_distance = 0;
+    out.model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);
+    result.perception = perceptionRecord(looked, out.model, colour_distance, world);
+    if (out.model.target < 0) {
+      out.failure = FailureCause{FailureReason::kNoTargetDetected, "perceive",
+                                 looked.seen.detections.empty()
+                                     ? "no object detected"
+                                     : "no detected object has the colour of '" + sc.task.target + "'"};
+      out.look_again = true;
+    }
+    rejections = looked.seen.grasps.rejections;
+  }
+  result.timings_ms["perceive"] += msSince(t);
+  if (out.failure) return out;
+  if (out.model.grasps.empty()) {
+    std::string why = "every grasp candidate of the target was rejected";
+    for (const std::string& r : rejections) why += "; " + r;
+    out.failure = FailureCause{FailureReason::kNoGraspCandidate, truth ? "ground truth" : "perceive", why};
+  }
+  return out;
+}
+
 // Failures of the grasp itself, which another look and plan may avoid.
 bool retryable(FailureReason r) {
   return r == FailureReason::kPadsMissed || r == FailureReason::kSlipped || r == FailureReason::kDropped ||
@@ -168,19 +223,15 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   if (sc.cameras.empty()) {
     throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: an episode looks through the first camera");
   }
-  Clock::time_point t = Clock::now();
+  const Clock::time_point build_start = Clock::now();
   const scenario::SceneInstance instance = scenario::sample(sc, seed);
   const auto scene = sim::Scene::compile(instance);
   result.model_notes = scene->notes();
   sim::World world(scene);
   sim::Renderer renderer(scene);
-  result.timings_ms["build"] = msSince(t);
+  result.timings_ms["build"] = msSince(build_start);
 
   const int target = instance.targetIndex();
-  const scenario::ObjectSpec* target_spec = nullptr;
-  for (const scenario::ObjectSpec& o : sc.objects) {
-    if (o.name == sc.task.target) target_spec = &o;
-  }
   const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
   Executor exec(world, controller, sc, target, wall_start, options.observer);
@@ -199,49 +250,16 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
       if (result.failure) record["failure"] = result.failure->toJson();
       result.attempts.push_back(record);
     };
-    // --- look: capture number `attempt` (the first is `graspsim perceive`'s), then perceive it
-    // or read the truth
-    t = Clock::now();
-    const bool truth = options.world == WorldSource::kGroundTruth;
-    std::mt19937_64 noise_rng(
-        common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
-    const sim::RgbdFrame frame = renderer.capture(world, 0, truth ? nullptr : &noise_rng);
-    if (attempt == 0) {
-      result.frame = frame;
-      result.has_frame = options.capture;
-    }
-    WorldModel model;
-    std::vector<std::string> rejections;  // perception's, of the target's grasp candidates
-    if (truth) {
-      model = trueWorld(world, frame, sc.table, target);
-      result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(model.grasps)}};
-    } else {
-      const Look looked = look(lookFrames(renderer, world, sc, frame, seed, attempt, true), sc.table, seed, attempt);
-      if (attempt == 0 && options.capture) result.first_seen = looked.seen;
-      double colour_distance = 0;
-      model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);
-      result.perception = perceptionRecord(looked, model, colour_distance, world);
-      if (model.target < 0) {
-        endAttempt(FailureCause{FailureReason::kNoTargetDetected, "perceive",
-                                looked.seen.detections.empty()
-                                    ? "no object detected"
-                                    : "no detected object has the colour of '" + sc.task.target + "'"});
-        result.timings_ms["perceive"] += msSince(t);
-        if (attempt == sc.task.retries) break;
-        continue;  // look again: a new capture (new sensor noise) and a new RANSAC seed may find it
-      }
-      rejections = looked.seen.grasps.rejections;
-    }
-    result.timings_ms["perceive"] += msSince(t);
-    if (model.grasps.empty()) {
-      std::string why = "every grasp candidate of the target was rejected";
-      for (const std::string& r : rejections) why += "; " + r;
-      endAttempt(FailureCause{FailureReason::kNoGraspCandidate, truth ? "ground truth" : "perceive", why});
+    const AttemptWorld seen = attemptWorld(sc, seed, attempt, options, renderer, world, target, result);
+    if (seen.failure) {
+      endAttempt(seen.failure);
+      if (seen.look_again && attempt < sc.task.retries) continue;
       break;
     }
+    const WorldModel& model = seen.model;
 
     // --- plan
-    t = Clock::now();
+    const Clock::time_point t = Clock::now();
     const std::vector<scenario::ObjectInstance>& objects = model.objects;
     const int detected = model.target;
     planner::PlanningScene planning(sc, objects);

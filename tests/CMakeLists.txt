@@ -92,7 +92,9 @@ graspsim_add_test(cli_perceive_test SOURCES cli/perceive_test.cc LIBS graspsim_c
 graspsim_runs_cli(cli_perceive_test)
 graspsim_add_test(planner_valid_ik_test SOURCES planner/valid_ik_test.cc LIBS graspsim_planner)
 
-graspsim_add_test(batch_test SOURCES batch/batch_test.cc LIBS graspsim_batch SANITIZE)
+graspsim_add_test(suite_inputs_test SOURCES suite/inputs_test.cc LIBS graspsim_suite graspsim_results SANITIZE)
+graspsim_add_test(results_test SOURCES results/results_test.cc LIBS graspsim_results SANITIZE)
+graspsim_add_test(batch_job_line_test SOURCES batch/job_line_test.cc LIBS graspsim_batch SANITIZE)
 graspsim_add_test(record_recording_test SOURCES record/recording_test.cc
   LIBS graspsim_record opencv_imgcodecs opencv_videoio SANITIZE)
 graspsim_add_test(cli_batch_test SOURCES cli/batch_cli_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-#include "batch/report.h"
+#include "results/report.h"
 
 #include <openssl/evp.h>
 
@@ -12,9 +12,9 @@
 #include <sstream>
 #include <vector>
 
-#include "batch/stats.h"
+#include "results/stats.h"
 
-namespace graspsim::batch {
+namespace graspsim::results {
 namespace {
 
 namespace fs = std::filesystem;
@@ -332,4 +332,4 @@ std::string htmlReport(const json& summary, const Records& records, const fs::pa
   return h.str();
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

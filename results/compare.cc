@@ -1,4 +1,4 @@
-#include "batch/compare.h"
+#include "results/compare.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,10 +7,10 @@
 #include <sstream>
 #include <vector>
 
-#include "batch/stats.h"
-#include "batch/summary.h"
+#include "results/stats.h"
+#include "results/summary.h"
 
-namespace graspsim::batch {
+namespace graspsim::results {
 namespace {
 
 namespace fs = std::filesystem;
@@ -387,4 +387,4 @@ std::string compareJunit(const json& c) {
   return xml.str();
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

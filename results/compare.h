@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace graspsim::batch {
+namespace graspsim::results {
 
 // Bad input: a side that cannot be read, with the file (and line) in the message.
 class CompareInputError : public std::runtime_error {
@@ -57,4 +57,4 @@ nlohmann::json compareResults(const ResultSet& baseline, const ResultSet& candid
 std::string compareText(const nlohmann::json& comparison);   // what the console shows
 std::string compareJunit(const nlohmann::json& comparison);  // a testcase per scenario
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

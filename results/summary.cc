@@ -1,4 +1,4 @@
-#include "batch/summary.h"
+#include "results/summary.h"
 
 #include <mujoco/mujoco.h>
 #include <unistd.h>
@@ -8,15 +8,20 @@
 #include <sstream>
 #include <vector>
 
-#include "batch/seed_set.h"
-#include "batch/stats.h"
 #include "graspsim_git_commit.h"  // generated at build time: GRASPSIM_GIT_COMMIT
+#include "results/stats.h"
+#include "suite/seed_set.h"
 
 #ifndef GRASPSIM_VERSION
 #define GRASPSIM_VERSION "unknown"
 #endif
 
-namespace graspsim::batch {
+namespace graspsim::results {
+
+using suite::BatchEntry;
+using suite::BatchInputs;
+using suite::formatSeedSet;
+
 namespace {
 
 using nlohmann::json;
@@ -251,4 +256,4 @@ std::string summaryTable(const json& summary) {
   return table;
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

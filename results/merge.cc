@@ -1,4 +1,4 @@
-#include "batch/merge.h"
+#include "results/merge.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,14 +6,17 @@
 #include <iostream>
 #include <map>
 
-#include "batch/compare.h"
-#include "batch/seed_set.h"
+#include "results/compare.h"
+#include "suite/seed_set.h"
 
-namespace graspsim::batch {
+namespace graspsim::results {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using suite::BatchEntry;
+using suite::BatchInputs;
+using suite::parseSeedSet;
 
 // Where a merge stops: the message, exit 2.
 struct MergeError {
@@ -148,4 +151,4 @@ int runMerge(const std::vector<std::string>& dirs, const std::string& out_dir, b
   }
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

@@ -14,7 +14,7 @@
 
 #include "scenario/scenario.h"
 
-namespace graspsim::batch {
+namespace graspsim::suite {
 
 struct BatchEntry {
   std::string name;             // the scenario's name (its results live in DIR/<name>/<seed>/)
@@ -74,4 +74,4 @@ Shard parseShard(const std::string& text);
 // seed are dropped; each kept entry remembers the suite's seeds (suite_seeds).
 BatchInputs selectShard(const BatchInputs& inputs, const Shard& shard);
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::suite

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "batch/inputs.h"
+#include "suite/inputs.h"
 
-namespace graspsim::batch {
+namespace graspsim::results {
 
 // The records of finished episodes (lines of episodes.jsonl) by (scenario name, seed).
 using Records = std::map<std::pair<std::string, uint64_t>, nlohmann::json>;
@@ -31,12 +31,12 @@ struct RunInfo {
 // summary.json: a block per entry of `inputs` (its episodes in `records`) and the total, and
 // the provenance (graspsim version and git commit, MuJoCo version, scenario hashes and seeds,
 // workers, host, date).
-nlohmann::json summarise(const BatchInputs& inputs, const Records& records, const RunInfo& run);
+nlohmann::json summarise(const suite::BatchInputs& inputs, const Records& records, const RunInfo& run);
 
 // JUnit XML as Jenkins and GitLab read it: a testsuite per scenario, a testcase per seed
 // ("pick_cylinder[seed=7]", time = the episode's wall time), a failure element per failed
 // episode with the outcome as its type and the cause in its message and text.
-std::string junitXml(const BatchInputs& inputs, const Records& records);
+std::string junitXml(const suite::BatchInputs& inputs, const Records& records);
 
 // The console table of a summary: a row per scenario with n, successes, rate, interval and
 // outcome counts.
@@ -49,4 +49,4 @@ std::string xmlEscaped(const std::string& text);
 std::string percent(double fraction);  // 0.473 -> "47.3%"
 std::string formatted(const char* format, double v);  // snprintf of one number: ("%.2f s", 1.5)
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

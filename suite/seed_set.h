@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace graspsim::batch {
+namespace graspsim::suite {
 
 struct SeedSet {
   std::vector<uint64_t> seeds;     // sorted, distinct
@@ -20,4 +20,4 @@ SeedSet parseSeedSet(const std::string& text);
 // The shortest text parseSeedSet reads back as `seeds` (sorted, distinct): {1,2,3,7} -> "1-3,7".
 std::string formatSeedSet(const std::vector<uint64_t>& seeds);
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::suite

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-namespace graspsim::batch {
+namespace graspsim::results {
 
 // Wilson score interval of a binomial proportion (successes of n) at z (1.96: 95%); [0, 1] for
 // n = 0. Keeps within [0, 1] and is sensible at 0 and n successes, unlike the normal
@@ -31,4 +31,4 @@ std::pair<double, double> newcombeIndependent(int s1, int n1, int s2, int n2, do
 // The q-quantile (0 <= q <= 1) of v by the nearest-rank rule; 0 when v is empty.
 double quantile(std::vector<double> v, double q);
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "batch/batch.h"
+#include "results/outputs.h"
 
-namespace graspsim::batch {
+namespace graspsim::results {
 
 // `graspsim merge DIR... --out OUT`: the shards (or any disjoint batches) of one suite as one
 // batch: OUT/episodes.jsonl in scenario and seed order (each record's directory relative to
@@ -16,4 +16,4 @@ namespace graspsim::batch {
 int runMerge(const std::vector<std::string>& dirs, const std::string& out, bool allow_missing,
              const OutputFiles& files, bool quiet);
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

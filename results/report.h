@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "batch/summary.h"
+#include "results/summary.h"
 
-namespace graspsim::batch {
+namespace graspsim::results {
 
 // `summary` is summarise()'s; `batch_dir` holds the episodes' directories (the records' "dir"
 // are relative to it); `report_file` is where the HTML goes, so that its links are relative to
@@ -19,4 +19,4 @@ namespace graspsim::batch {
 std::string htmlReport(const nlohmann::json& summary, const Records& records, const std::filesystem::path& batch_dir,
                        const std::filesystem::path& report_file);
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

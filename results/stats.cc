@@ -1,9 +1,9 @@
-#include "batch/stats.h"
+#include "results/stats.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace graspsim::batch {
+namespace graspsim::results {
 
 std::pair<double, double> wilsonInterval(int successes, int n, double z) {
   if (n <= 0) return {0.0, 1.0};
@@ -77,4 +77,4 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::results

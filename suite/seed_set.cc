@@ -1,10 +1,10 @@
-#include "batch/seed_set.h"
+#include "suite/seed_set.h"
 
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
 
-namespace graspsim::batch {
+namespace graspsim::suite {
 namespace {
 
 constexpr uint64_t kMaxSeeds = 1000000;  // a typo like 1-1e9 must not allocate gigabytes
@@ -73,4 +73,4 @@ std::string formatSeedSet(const std::vector<uint64_t>& seeds) {
   return text;
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::suite

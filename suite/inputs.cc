@@ -1,4 +1,4 @@
-#include "batch/inputs.h"
+#include "suite/inputs.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -11,13 +11,13 @@
 #include <memory>
 #include <sstream>
 
-#include "batch/seed_set.h"
 #include "common/sha256.h"
 #include "common/yaml_diagnostics.h"
 #include "robot_files/robot_file.h"
 #include "scenario/perception_checks.h"
+#include "suite/seed_set.h"
 
-namespace graspsim::batch {
+namespace graspsim::suite {
 namespace {
 
 namespace fs = std::filesystem;
@@ -229,4 +229,4 @@ BatchInputs selectShard(const BatchInputs& inputs, const Shard& shard) {
   return out;
 }
 
-}  // namespace graspsim::batch
+}  // namespace graspsim::suite
