@@ -47,9 +47,14 @@ graspsim_add_test(common_yaml_diagnostics_test SOURCES common/yaml_diagnostics_t
 graspsim_add_test(scenario_colour_test SOURCES scenario/colour_test.cc LIBS graspsim_scenario SANITIZE)
 graspsim_add_test(scenario_object_mesh_test SOURCES scenario/object_mesh_test.cc LIBS graspsim_scenario graspsim_sim SANITIZE)
 graspsim_add_test(scenario_test SOURCES scenario/scenario_test.cc LIBS graspsim_scenario graspsim_sim SANITIZE)
+graspsim_add_test(scenario_stage_catalogue_test SOURCES scenario/stage_catalogue_test.cc
+  LIBS graspsim_scenario SANITIZE)
+graspsim_add_test(scenario_sample_test SOURCES scenario/sample_test.cc LIBS graspsim_scenario SANITIZE)
 graspsim_add_test(sim_scene_test SOURCES sim/scene_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(robot_files_robot_file_test SOURCES robot_files/robot_file_test.cc LIBS graspsim_robot_files graspsim_sim SANITIZE)
 graspsim_add_test(robot_files_robot_lint_test SOURCES robot_files/robot_lint_test.cc LIBS graspsim_robot_files SANITIZE)
+graspsim_add_test(robot_files_urdf_to_mjcf_test SOURCES robot_files/urdf_to_mjcf_test.cc
+  LIBS graspsim_robot_files SANITIZE)
 graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS graspsim_sim)
 graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim graspsim_perception SANITIZE)
 graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception SANITIZE)
@@ -61,12 +66,16 @@ graspsim_add_test(perception_grasp_test SOURCES perception/grasp_test.cc LIBS gr
 graspsim_add_test(perception_box_test SOURCES perception/box_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_pipeline_test SOURCES perception/pipeline_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(sim_checks_test SOURCES sim/checks_test.cc LIBS graspsim_sim)
+graspsim_add_test(sim_trajectory_test SOURCES sim/trajectory_test.cc LIBS graspsim_sim SANITIZE)
 graspsim_add_test(runner_episode_test SOURCES runner/episode_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_task_episode_test SOURCES runner/task_episode_test.cc LIBS graspsim_runner)
 # Under ASan its episodes take minutes; tools/sanitize runs only its two-thread test.
 add_dependencies(sanitize_tests runner_task_episode_test)
 graspsim_add_test(runner_friction_test SOURCES runner/friction_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_task_builder_test SOURCES runner/task_builder_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_executor_test SOURCES runner/executor_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_judge_test SOURCES runner/judge_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_world_model_test SOURCES runner/world_model_test.cc LIBS graspsim_runner)
 graspsim_add_test(cli_test SOURCES cli/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 graspsim_runs_cli(cli_test)
