@@ -119,13 +119,16 @@ SegmentResult Executor::fail(FailureReason reason, const std::string& message) {
 
 SegmentResult Executor::step() {
   ++steps_;
+  const double step_end = now() + world_.model()->opt.timestep;
   try {
     sim::controlStep(world_, controller_, steps_ == nan_step_);
   } catch (const sim::MujocoError& e) {
+    diverged_at_ = step_end;
     return fail(FailureReason::kDiverged, e.what());
   }
   if (observer_) observer_->stepped(world_, steps_);
   if (const std::string fault = sim::simulationFault(world_); !fault.empty()) {
+    diverged_at_ = step_end;
     return fail(FailureReason::kDiverged, fmt::format("simulation diverged in control step {}: {}", steps_, fault));
   }
   const std::string contact = sim::unexpectedRobotContact(world_, target_);
@@ -153,7 +156,7 @@ void finishEpisode(const Executor& exec, const sim::World& world, Executor::Cloc
                    EpisodeResult& result) {
   result.stages.insert(result.stages.end(), exec.stages().begin(), exec.stages().end());
   for (const auto& [name, value] : exec.metrics()) result.metrics[name] = value;
-  result.sim_time_s = world.data()->time;
+  result.sim_time_s = exec.now();
   result.timings_ms["control"] = exec.controlMs();
   result.final_qpos.assign(world.data()->qpos, world.data()->qpos + world.model()->nq);
   result.wall_time_s = std::chrono::duration<double>(Executor::Clock::now() - wall_start).count();

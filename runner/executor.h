@@ -46,7 +46,9 @@ class Executor {
   // Fault injection (EpisodeOptions::fault_nan_step): a NaN force in control step `step`.
   void injectNanAtStep(long step) { nan_step_ = step; }
 
-  double now() const { return world_.data()->time; }
+  // The simulated time; after a divergence (MuJoCo resets the state, time included) the time of
+  // the step that diverged.
+  double now() const { return diverged_at_ ? *diverged_at_ : world_.data()->time; }
   bool holding() const { return X_TO_.has_value(); }
   double controlMs() const { return control_ms_; }
   const std::vector<ExecutedStage>& stages() const { return stages_; }
@@ -74,6 +76,7 @@ class Executor {
   double max_slip_ = 0.0, control_ms_ = 0.0, grasp_height_ = 0.0;
   long steps_ = 0;     // control steps of the episode so far
   long nan_step_ = -1;  // fault injection: the step that gets a NaN force, or none
+  std::optional<double> diverged_at_;
 };
 
 // Closes an episode's result: the executor's stage reports and metrics, the simulated time, the

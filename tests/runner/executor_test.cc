@@ -207,10 +207,10 @@ TEST_F(ExecutorTest, ANanForceInAStepIsDivergedNamingThatStep) {
   EXPECT_FALSE(exec_->stages().back().ok);
 }
 
-// DISABLED: a real bug (see the report). After the NaN, MuJoCo resets the state, time included,
-// and the executor then reads its clock off the reset state: the failed stage ends at t = 0.001 s,
-// before it began, and finishEpisode reports that as the episode's simulated time.
-TEST_F(ExecutorTest, DISABLED_ADivergedStageEndsAfterItBegan) {
+// After the NaN, MuJoCo resets the state, time included: the executor's clock stops at the step
+// that diverged, so the failed stage does not end before it began (at t = 0.001 s) and the
+// episode's simulated time is when it diverged.
+TEST_F(ExecutorTest, ADivergedStageEndsAfterItBegan) {
   build();
   ASSERT_FALSE(exec_->follow(move(liftAngle(0.1)), "first"));
   const double before = exec_->now();
@@ -218,10 +218,12 @@ TEST_F(ExecutorTest, DISABLED_ADivergedStageEndsAfterItBegan) {
   const graspsim::testing::ExpectMujocoWarnings warnings;
   ASSERT_TRUE(exec_->follow(move(liftAngle(0.2)), "second"));
   const ExecutedStage& failed = exec_->stages().back();
+  const double dt = scene_->model()->opt.timestep;
   EXPECT_GE(failed.end_s, failed.start_s);
+  EXPECT_NEAR(failed.end_s, before + 10 * dt, 1e-9);
   EpisodeResult result;
   finishEpisode(*exec_, *world_, Executor::Clock::now(), result);
-  EXPECT_GE(result.sim_time_s, before);
+  EXPECT_NEAR(result.sim_time_s, before + 10 * dt, 1e-9);
 }
 
 // The fingers open while the arm lifts (a gripper that lets go): at the end of the segment the
