@@ -6,51 +6,6 @@
 
 namespace graspsim::runner {
 
-namespace {
-struct ReasonInfo {
-  const char* name;
-  FailureLayer layer;
-  EpisodeOutcome outcome;
-};
-ReasonInfo infoOf(FailureReason reason) {
-  using L = FailureLayer;
-  using O = EpisodeOutcome;
-  switch (reason) {
-    case FailureReason::kNoTargetDetected:
-      return {"no_target_detected", L::kPerception, O::kPerceptionMiss};
-    case FailureReason::kNoGraspCandidate:
-      return {"no_grasp_candidate", L::kGrasp, O::kNoGrasp};
-    case FailureReason::kNoIkSolution:
-      return {"no_ik_solution", L::kIk, O::kIkFailed};
-    case FailureReason::kNoMotionPlan:
-      return {"no_motion_plan", L::kPlanning, O::kPlanningFailed};
-    case FailureReason::kPlanningTimeout:
-      return {"planning_timeout", L::kPlanning, O::kPlanningFailed};
-    case FailureReason::kUnplannedContact:
-      return {"unplanned_contact", L::kControl, O::kCollision};
-    case FailureReason::kPadsMissed:
-      return {"pads_missed", L::kPhysics, O::kMissedGrasp};
-    case FailureReason::kSlipped:
-      return {"slipped", L::kPhysics, O::kSlipped};
-    case FailureReason::kDropped:
-      return {"dropped", L::kPhysics, O::kDropped};
-    case FailureReason::kNotPlaced:
-      return {"not_placed", L::kPhysics, O::kPlaceFailed};
-    case FailureReason::kDiverged:
-      return {"diverged", L::kPhysics, O::kDiverged};
-    case FailureReason::kSimTimeBudget:
-      return {"sim_time_budget", L::kBudget, O::kTimeout};
-    case FailureReason::kWallTimeBudget:
-      return {"wall_time_budget", L::kBudget, O::kTimeout};
-  }
-  return {"unknown", L::kPhysics, O::kDiverged};
-}
-}  // namespace
-
-const char* reasonName(FailureReason reason) { return infoOf(reason).name; }
-FailureLayer layerOf(FailureReason reason) { return infoOf(reason).layer; }
-EpisodeOutcome outcomeOf(FailureReason reason) { return infoOf(reason).outcome; }
-
 nlohmann::json FailureCause::toJson() const {
   return {{"layer", layerName(layer())}, {"reason", reasonName(reason)}, {"stage", stage}, {"message", message}};
 }

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -89,9 +91,43 @@ enum class FailureReason {
   kSimTimeBudget,     // budget: the simulated time ran out              -> timeout
   kWallTimeBudget,    // budget: the wall-clock time ran out             -> timeout
 };
-const char* reasonName(FailureReason reason);  // "no_target_detected", ...
-FailureLayer layerOf(FailureReason reason);
-EpisodeOutcome outcomeOf(FailureReason reason);
+// Each reason's name, layer and outcome, in declaration order: one table, read by the three
+// functions below.
+struct FailureReasonInfo {
+  FailureReason reason;
+  const char* name;
+  FailureLayer layer;
+  EpisodeOutcome outcome;
+};
+inline constexpr std::array<FailureReasonInfo, 13> kFailureReasons{{
+    {FailureReason::kNoTargetDetected, "no_target_detected", FailureLayer::kPerception,
+     EpisodeOutcome::kPerceptionMiss},
+    {FailureReason::kNoGraspCandidate, "no_grasp_candidate", FailureLayer::kGrasp, EpisodeOutcome::kNoGrasp},
+    {FailureReason::kNoIkSolution, "no_ik_solution", FailureLayer::kIk, EpisodeOutcome::kIkFailed},
+    {FailureReason::kNoMotionPlan, "no_motion_plan", FailureLayer::kPlanning, EpisodeOutcome::kPlanningFailed},
+    {FailureReason::kPlanningTimeout, "planning_timeout", FailureLayer::kPlanning, EpisodeOutcome::kPlanningFailed},
+    {FailureReason::kUnplannedContact, "unplanned_contact", FailureLayer::kControl, EpisodeOutcome::kCollision},
+    {FailureReason::kPadsMissed, "pads_missed", FailureLayer::kPhysics, EpisodeOutcome::kMissedGrasp},
+    {FailureReason::kSlipped, "slipped", FailureLayer::kPhysics, EpisodeOutcome::kSlipped},
+    {FailureReason::kDropped, "dropped", FailureLayer::kPhysics, EpisodeOutcome::kDropped},
+    {FailureReason::kNotPlaced, "not_placed", FailureLayer::kPhysics, EpisodeOutcome::kPlaceFailed},
+    {FailureReason::kDiverged, "diverged", FailureLayer::kPhysics, EpisodeOutcome::kDiverged},
+    {FailureReason::kSimTimeBudget, "sim_time_budget", FailureLayer::kBudget, EpisodeOutcome::kTimeout},
+    {FailureReason::kWallTimeBudget, "wall_time_budget", FailureLayer::kBudget, EpisodeOutcome::kTimeout},
+}};
+constexpr bool reasonsInOrder() {
+  for (std::size_t i = 0; i < kFailureReasons.size(); ++i) {
+    if (static_cast<std::size_t>(kFailureReasons[i].reason) != i) return false;
+  }
+  return static_cast<std::size_t>(FailureReason::kWallTimeBudget) + 1 == kFailureReasons.size();
+}
+static_assert(reasonsInOrder());
+constexpr const FailureReasonInfo& infoOf(FailureReason reason) {
+  return kFailureReasons[static_cast<std::size_t>(reason)];
+}
+constexpr const char* reasonName(FailureReason reason) { return infoOf(reason).name; }  // "no_target_detected"
+constexpr FailureLayer layerOf(FailureReason reason) { return infoOf(reason).layer; }
+constexpr EpisodeOutcome outcomeOf(FailureReason reason) { return infoOf(reason).outcome; }
 
 struct FailureCause {
   FailureReason reason = FailureReason::kDiverged;

@@ -11,6 +11,7 @@ namespace graspsim::runner {
 
 namespace task = planner::task;
 namespace st = planner::stages;
+using T = scenario::StageType;
 
 namespace {
 
@@ -112,21 +113,21 @@ class CustomBuilder {
     text += ": error: stage '";
     text += s.name;
     text += "' (";
-    text += s.type;
+    text += scenario::stageTypeName(*s.type);
     text += "): ";
     text += what;
     throw TaskBuildError(text);
   }
 
   static bool generatesStart(const scenario::StageSpec& s) {
-    if (s.type == "compute_ik" || s.type == "current_state" || s.type == "fixed_state") return true;
-    if (s.type == "serial") {  // leading backward stages take their start from what follows
+    if (s.type == T::kComputeIk || s.type == T::kCurrentState || s.type == T::kFixedState) return true;
+    if (s.type == T::kSerial) {  // leading backward stages take their start from what follows
       for (const scenario::StageSpec& c : s.children) {
-        if (c.type != "move_relative") return generatesStart(c);
+        if (c.type != T::kMoveRelative) return generatesStart(c);
       }
       return false;
     }
-    if (s.type == "alternatives" || s.type == "fallbacks") {
+    if (s.type == T::kAlternatives || s.type == T::kFallbacks) {
       return !s.children.empty() && generatesStart(s.children.front());
     }
     return false;
@@ -136,9 +137,9 @@ class CustomBuilder {
   // before a grasp); the task core checks that such a run starts its container or follows a
   // connect.
   static bool backwardAt(const std::vector<scenario::StageSpec>& specs, std::size_t i) {
-    if (specs[i].type != "move_relative") return false;
+    if (specs[i].type != T::kMoveRelative) return false;
     for (std::size_t j = i + 1; j < specs.size(); ++j) {
-      if (specs[j].type != "move_relative") return generatesStart(specs[j]);
+      if (specs[j].type != T::kMoveRelative) return generatesStart(specs[j]);
     }
     return false;
   }
@@ -165,35 +166,35 @@ class CustomBuilder {
  public:
   // One factory per type of the stage catalogue (scenario/stage_catalogue.h); a test checks that the
   // two list the same types and that every value the catalogue allows builds.
-  static const std::map<std::string_view, Factory>& factories() {
-    static const std::map<std::string_view, Factory> table = {
-        {"serial", &CustomBuilder::container},
-        {"alternatives", &CustomBuilder::container},
-        {"fallbacks", &CustomBuilder::container},
-        {"current_state", &CustomBuilder::currentState},
-        {"fixed_state", &CustomBuilder::fixedState},
-        {"gripper", &CustomBuilder::gripper},
-        {"connect", &CustomBuilder::connect},
-        {"move_to", &CustomBuilder::moveTo},
-        {"move_relative", &CustomBuilder::moveRelative},
-        {"compute_ik", &CustomBuilder::computeIk},
-        {"modify_planning_scene", &CustomBuilder::modifyPlanningScene},
+  static const std::map<T, Factory>& factories() {
+    static const std::map<T, Factory> table = {
+        {T::kSerial, &CustomBuilder::container},
+        {T::kAlternatives, &CustomBuilder::container},
+        {T::kFallbacks, &CustomBuilder::container},
+        {T::kCurrentState, &CustomBuilder::currentState},
+        {T::kFixedState, &CustomBuilder::fixedState},
+        {T::kGripper, &CustomBuilder::gripper},
+        {T::kConnect, &CustomBuilder::connect},
+        {T::kMoveTo, &CustomBuilder::moveTo},
+        {T::kMoveRelative, &CustomBuilder::moveRelative},
+        {T::kComputeIk, &CustomBuilder::computeIk},
+        {T::kModifyPlanningScene, &CustomBuilder::modifyPlanningScene},
     };
     return table;
   }
 
  private:
   std::unique_ptr<task::Stage> build(const scenario::StageSpec& s, bool backward) {
-    const auto it = factories().find(s.type);
+    const auto it = factories().find(*s.type);
     if (it == factories().end()) fail(s, "this stage type cannot stand here");  // generate_* outside compute_ik
     return (this->*(it->second))(s, backward);
   }
 
   std::unique_ptr<task::Stage> container(const scenario::StageSpec& s, bool) {
     std::unique_ptr<task::Container> c;
-    if (s.type == "serial") c = std::make_unique<task::SerialContainer>(s.name);
-    if (s.type == "alternatives") c = std::make_unique<task::Alternatives>(s.name);
-    if (s.type == "fallbacks") c = std::make_unique<task::Fallbacks>(s.name);
+    if (s.type == T::kSerial) c = std::make_unique<task::SerialContainer>(s.name);
+    if (s.type == T::kAlternatives) c = std::make_unique<task::Alternatives>(s.name);
+    if (s.type == T::kFallbacks) c = std::make_unique<task::Fallbacks>(s.name);
     addChildren(*c, s.children);
     return c;
   }
@@ -242,7 +243,7 @@ class CustomBuilder {
     st::StageContext& ctx = *in_.context;
     const scenario::StageSpec& child = s.children.at(0);
     const int max_ik = static_cast<int>(s.number("max_ik_solutions", 8));
-    if (child.type == "generate_place_pose") {
+    if (child.type == T::kGeneratePlacePose) {
       return std::make_unique<st::PlaceIk>(s.name, ctx, now(in_).scene, now(in_).q, in_.grasps, in_.place_poses,
                                            max_ik);
     }
@@ -277,12 +278,12 @@ class CustomBuilder {
 
 }  // namespace
 
-std::vector<std::string_view> buildableStageTypes() {
-  std::vector<std::string_view> types;
+std::vector<scenario::StageType> buildableStageTypes() {
+  std::vector<scenario::StageType> types;
   for (const auto& [type, factory] : CustomBuilder::factories()) types.push_back(type);
   // Built inside compute_ik, which reads them: not stages of their own.
-  types.push_back("generate_grasps");
-  types.push_back("generate_place_pose");
+  types.push_back(T::kGenerateGrasps);
+  types.push_back(T::kGeneratePlacePose);
   return types;
 }
 

@@ -35,7 +35,7 @@ std::unique_ptr<planner::task::Task> buildTask(const scenario::Scenario& scenari
 
 // The custom stage types the builder can build, for the test that holds them
 // to the stage catalogue.
-std::vector<std::string_view> buildableStageTypes();
+std::vector<scenario::StageType> buildableStageTypes();
 
 // Candidate places for the target: the `count` points of a 3 x 3 grid over the place region
 // nearest its centre, with the target's base `clearance` above the table, its perceived

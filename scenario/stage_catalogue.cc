@@ -1,6 +1,7 @@
 #include "scenario/stage_catalogue.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -31,26 +32,26 @@ const std::vector<StageRule>& stageCatalogue() {
   const PropRule joints{.key = "joints", .kind = PropKind::kNumbers, .per_arm_joint = true};
   const PropRule named{.key = "named", .kind = PropKind::kChoice, .choices = {"home"}};
   static const std::vector<StageRule> schema = {
-      {.type = "serial", .min_children = 1, .max_children = kUnbounded},
-      {.type = "alternatives", .min_children = 1, .max_children = kUnbounded},
-      {.type = "fallbacks", .min_children = 1, .max_children = kUnbounded},
-      {.type = "current_state"},
-      {.type = "fixed_state", .props = {joints, named}, .exactly_one = {"joints", "named"}},
-      {.type = "gripper",
+      {.type = StageType::kSerial, .min_children = 1, .max_children = kUnbounded},
+      {.type = StageType::kAlternatives, .min_children = 1, .max_children = kUnbounded},
+      {.type = StageType::kFallbacks, .min_children = 1, .max_children = kUnbounded},
+      {.type = StageType::kCurrentState},
+      {.type = StageType::kFixedState, .props = {joints, named}, .exactly_one = {"joints", "named"}},
+      {.type = StageType::kGripper,
        .props = {{.key = "width",
                   .kind = PropKind::kChoice,
                   .choices = {"open", "close"},
                   .required = true,
                   .note = "the gripper is force-controlled: close grips with gripper.grip_force"}}},
-      {.type = "connect",
+      {.type = StageType::kConnect,
        .props = {{.key = "planner",
                   .kind = PropKind::kChoice,
                   .choices = {"RRTConnect", "RRTstar", "PRM", "BiTRRT", "KPIECE1"}},
                  {.key = "time_budget_s", .kind = PropKind::kNumber, .range = kPositive}}},
-      {.type = "move_to",
+      {.type = StageType::kMoveTo,
        .props = {joints, named, {.key = "position", .kind = PropKind::kNumbers, .count = 3}},
        .exactly_one = {"joints", "named", "position"}},
-      {.type = "move_relative",
+      {.type = StageType::kMoveRelative,
        .props = {{.key = "direction", .kind = PropKind::kNumbers, .count = 3, .required = true, .nonzero = true},
                  {.key = "frame", .kind = PropKind::kChoice, .choices = {"world", "tcp"}},
                  {.key = "min_distance", .kind = PropKind::kNumber, .range = kPositive, .required = true},
@@ -59,16 +60,16 @@ const std::vector<StageRule>& stageCatalogue() {
                   .range = kPositive,
                   .required = true,
                   .at_least = "min_distance"}}},
-      {.type = "compute_ik",
+      {.type = StageType::kComputeIk,
        .props = {{.key = "max_ik_solutions", .kind = PropKind::kInteger, .range = kAtLeastOne}},
        .min_children = 1,
        .max_children = 1,
-       .child_types = {"generate_grasps", "generate_place_pose"}},
-      {.type = "generate_grasps",
+       .child_types = {StageType::kGenerateGrasps, StageType::kGeneratePlacePose}},
+      {.type = StageType::kGenerateGrasps,
        .props = {{.key = "max_candidates", .kind = PropKind::kInteger, .range = kAtLeastOne},
                  {.key = "min_score", .kind = PropKind::kNumber, .range = kUnit}}},
-      {.type = "generate_place_pose", .needs_place = true},
-      {.type = "modify_planning_scene",
+      {.type = StageType::kGeneratePlacePose, .needs_place = true},
+      {.type = StageType::kModifyPlanningScene,
        .props = {{.key = "attach", .kind = PropKind::kChoice, .choices = {"target"}, .note = kTargetOnly},
                  {.key = "detach", .kind = PropKind::kChoice, .choices = {"target"}, .note = kTargetOnly},
                  {.key = "allow", .kind = PropKind::kEntities, .count = 2},
@@ -78,11 +79,11 @@ const std::vector<StageRule>& stageCatalogue() {
   return schema;
 }
 
-const StageRule* findStageRule(std::string_view type) {
+const StageRule& stageRule(StageType type) {
   for (const StageRule& r : stageCatalogue()) {
-    if (r.type == type) return &r;
+    if (r.type == type) return r;
   }
-  return nullptr;
+  throw std::logic_error(std::string("the stage catalogue lacks the type ") + stageTypeName(type));
 }
 
 }  // namespace graspsim::scenario

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/value_range.h"
+#include "scenario/task.h"
 
 namespace graspsim::scenario {
 
@@ -36,12 +37,12 @@ struct PropRule {
 };
 
 struct StageRule {
-  std::string_view type;
+  StageType type;
   std::vector<PropRule> props = {};
   std::vector<std::string_view> exactly_one = {};  // exactly one of these keys must be given
   size_t min_children = 0;
   size_t max_children = 0;                         // 0: no `children` key at all
-  std::vector<std::string_view> child_types = {};  // empty: any
+  std::vector<StageType> child_types = {};         // empty: any
   bool needs_place = false;                        // task.place must be given
 };
 
@@ -57,6 +58,6 @@ const std::vector<std::string_view>& planningEntities();
 const std::vector<PropRule>& commonStageProps();
 // The stage types, in documentation order.
 const std::vector<StageRule>& stageCatalogue();
-const StageRule* findStageRule(std::string_view type);  // nullptr: no such type
+const StageRule& stageRule(StageType type);
 
 }  // namespace graspsim::scenario

@@ -15,16 +15,16 @@ namespace {
 
 using namespace common::yaml;
 
-std::vector<std::string_view> stageTypeNames() {
+std::vector<std::string_view> namesOf(const std::vector<StageType>& types) {
   std::vector<std::string_view> names;
-  for (const StageRule& r : stageCatalogue()) names.push_back(r.type);
+  for (StageType t : types) names.push_back(stageTypeName(t));
   return names;
 }
 
 std::vector<std::string_view> typesWithChildren() {
   std::vector<std::string_view> names;
   for (const StageRule& r : stageCatalogue()) {
-    if (r.max_children > 0) names.push_back(r.type);
+    if (r.max_children > 0) names.push_back(stageTypeName(r.type));
   }
   return names;
 }
@@ -65,7 +65,7 @@ class StageParser {
   // " of move_relative stage 'approach'"
   static std::string ofStage(const StageSpec& s) {
     std::string out = " of ";
-    out.append(s.type);
+    out.append(stageTypeName(*s.type));
     out.append(" stage '");
     out.append(s.name);
     out.push_back('\'');
@@ -78,14 +78,14 @@ class StageParser {
     s.loc = p_.loc(n.Mark());
     const std::optional<std::string> type = f.text("type", kRequired);
     const std::optional<std::string> name = f.text("name");
-    if (type) s.type = *type;
-    s.name = name ? *name : s.type;
-    const StageRule* rule = type ? findStageRule(*type) : nullptr;
+    if (type) s.type = common::valueOf(kStageTypeNames, *type);
+    s.name = name ? *name : type.value_or("");
+    const StageRule* rule = s.type ? &stageRule(*s.type) : nullptr;
     if (type && !rule) {
       std::string message = "unknown stage type '" + *type + "' in ";
       message.append(keyName(f.path("type")));
       message.append("; expected one of: ");
-      message.append(join(stageTypeNames(), ", "));
+      message.append(common::namesOf(kStageTypeNames));
       p_.error(f.get("type")->Mark(), message);
     }
     if (!rule) {
@@ -105,7 +105,7 @@ class StageParser {
     checkExactlyOne(f, *rule, s);
     checkAtLeast(f, *rule, s);
     if (rule->needs_place && !has_place_) {
-      p_.error(n.Mark(), keyName(path) + ": a " + s.type + " stage needs 'task.place', which is not given");
+      p_.error(n.Mark(), keyName(path) + ": a " + stageTypeName(*s.type) + " stage needs 'task.place', which is not given");
     }
     if (rule->max_children > 0) children(f, *rule, s);
   }
@@ -119,7 +119,7 @@ class StageParser {
       keys.push_back("children");
     } else {
       std::string why = "is not allowed: a ";
-      why.append(rule.type);
+      why.append(stageTypeName(rule.type));
       why.append(" stage has no children (only ");
       why.append(join(typesWithChildren(), ", "));
       why.append(" have)");
@@ -131,7 +131,7 @@ class StageParser {
   // A type some other type lists as its only children (generate_grasps in compute_ik) stands
   // nowhere else: nothing would read it.
   void checkParent(Fields& f, const StageRule& rule, const StageRule* parent) {
-    std::vector<std::string_view> parents;
+    std::vector<StageType> parents;
     for (const StageRule& r : stageCatalogue()) {
       if (std::find(r.child_types.begin(), r.child_types.end(), rule.type) != r.child_types.end()) {
         parents.push_back(r.type);
@@ -141,8 +141,8 @@ class StageParser {
         (parent != nullptr && std::find(parents.begin(), parents.end(), parent->type) != parents.end())) {
       return;
     }
-    std::string message =
-        f.where() + ": a " + std::string(rule.type) + " stage stands only inside " + join(parents, ", ");
+    std::string message = f.where() + ": a " + std::string(stageTypeName(rule.type)) + " stage stands only inside " +
+                          join(namesOf(parents), ", ");
     p_.error(f.node().Mark(), message);
   }
 
@@ -153,7 +153,7 @@ class StageParser {
       if (f.get(key)) given.push_back(key);
     }
     if (given.size() == 1) return;
-    std::string message = f.where() + " (" + s.type + " stage '" + s.name +
+    std::string message = f.where() + " (" + stageTypeName(*s.type) + " stage '" + s.name +
                           "') must give exactly one of: " + join(rule.exactly_one, ", ");
     message.append("; got ");
     message.append(given.empty() ? std::string("none") : join(given, ", "));
@@ -192,13 +192,14 @@ class StageParser {
     if (rule.child_types.empty()) return;
     for (size_t i = 0; i < s.children.size(); ++i) {
       const StageSpec& child = s.children[i];
-      if (child.type.empty() || !findStageRule(child.type) ||
-          std::find(rule.child_types.begin(), rule.child_types.end(), child.type) != rule.child_types.end()) {
+      if (!child.type ||
+          std::find(rule.child_types.begin(), rule.child_types.end(), *child.type) != rule.child_types.end()) {
         continue;  // fine, or already reported
       }
-      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " + child.type +
-                            "; the child of a " + s.type + " stage must be one of: ";
-      message.append(join(rule.child_types, ", "));
+      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " +
+                            stageTypeName(*child.type) + "; the child of a " + stageTypeName(*s.type) +
+                            " stage must be one of: ";
+      message.append(join(namesOf(rule.child_types), ", "));
       p_.error((*n)[i]["type"].Mark(), message);
     }
   }

@@ -27,6 +27,41 @@ inline constexpr common::EnumNames<TaskType, 3> kTaskTypeNames{
 static_assert(common::coversInOrder(kTaskTypeNames));
 inline const char* taskTypeName(TaskType type) { return common::nameOf(kTaskTypeNames, type); }
 
+// The stage types of a custom task tree, as task.stages spells them (the schema below; each
+// type's rules are scenario/stage_catalogue.h's).
+enum class StageType {
+  kSerial,
+  kAlternatives,
+  kFallbacks,
+  kCurrentState,
+  kFixedState,
+  kGripper,
+  kConnect,
+  kMoveTo,
+  kMoveRelative,
+  kComputeIk,
+  kGenerateGrasps,
+  kGeneratePlacePose,
+  kModifyPlanningScene,
+};
+inline constexpr common::EnumNames<StageType, 13> kStageTypeNames{{
+    {StageType::kSerial, "serial"},
+    {StageType::kAlternatives, "alternatives"},
+    {StageType::kFallbacks, "fallbacks"},
+    {StageType::kCurrentState, "current_state"},
+    {StageType::kFixedState, "fixed_state"},
+    {StageType::kGripper, "gripper"},
+    {StageType::kConnect, "connect"},
+    {StageType::kMoveTo, "move_to"},
+    {StageType::kMoveRelative, "move_relative"},
+    {StageType::kComputeIk, "compute_ik"},
+    {StageType::kGenerateGrasps, "generate_grasps"},
+    {StageType::kGeneratePlacePose, "generate_place_pose"},
+    {StageType::kModifyPlanningScene, "modify_planning_scene"},
+}};
+static_assert(common::coversInOrder(kStageTypeNames));
+inline const char* stageTypeName(StageType type) { return common::nameOf(kStageTypeNames, type); }
+
 // Where a pick_place task puts the target down.
 struct PlaceSpec {
   std::array<double, 2> region_x{};  // world x interval [lo, hi] for the target's base centre, m
@@ -76,7 +111,8 @@ struct StageProperty {
 // The accessors read a property of the expected alternative; an absent property, or one of
 // another alternative, reads as absent / the fallback.
 struct StageSpec {
-  std::string type;   // from the schema above
+  // From the schema above; empty only while an unknown type is reported.
+  std::optional<StageType> type;
   std::string name;   // `name:` or, when absent, the type
   std::map<std::string, StageProperty> properties;  // every key except type, name, children
   std::vector<StageSpec> children;

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <vector>
 
-#include "fixture_robots.h"
 #include "planner/arm_ik.h"
 #include "planner/dls_ik.h"
 #include "planner/kinematics.h"
 #include "planner_test_util.h"
+#include "support/fixture_robots.h"
 
 namespace graspsim::planner {
 namespace {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "fixture_robots.h"
 #include "planner/arm_ik.h"
 #include "planner/kinematics.h"
 #include "planner_test_util.h"
+#include "support/fixture_robots.h"
 
 namespace graspsim::planner {
 namespace {

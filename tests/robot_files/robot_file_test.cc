@@ -9,10 +9,10 @@
 #include <regex>
 #include <sstream>
 
-#include "fixture_robots.h"
 #include "scenario/object_mesh.h"
 #include "sim/scene.h"
 #include "support/files.h"
+#include "support/fixture_robots.h"
 
 namespace graspsim::robot_files {
 

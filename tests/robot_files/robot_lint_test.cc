@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fixture_robots.h"
+#include "support/fixture_robots.h"
 
 namespace graspsim::robot_files {
 namespace {

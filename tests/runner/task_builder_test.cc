@@ -72,8 +72,8 @@ std::vector<std::string> stageVariants(const scenario::StageRule& rule) {
     if (rule.child_types.empty()) {
       children.push_back(", children: [{type: current_state}]");
     } else {
-      for (std::string_view type : rule.child_types) {
-        for (const std::string& child : stageVariants(*scenario::findStageRule(type))) {
+      for (scenario::StageType type : rule.child_types) {
+        for (const std::string& child : stageVariants(scenario::stageRule(type))) {
           children.push_back(std::string(", children: [").append(child).append("]"));
         }
       }
@@ -94,7 +94,7 @@ std::vector<std::string> stageVariants(const scenario::StageRule& rule) {
   const auto write = [&](const std::vector<std::pair<std::string_view, std::string>>& changes,
                          const std::string& kids) {
     std::string yaml = "{type: ";
-    yaml.append(rule.type);
+    yaml.append(scenario::stageTypeName(rule.type));
     std::vector<std::pair<std::string_view, std::string>> props = base;
     for (const auto& [key, value] : changes) {
       // An exactly-one key replaces the group's base key; any other replaces its own value.
@@ -165,10 +165,12 @@ class StageCatalogueTest : public ::testing::Test {
 };
 
 TEST_F(StageCatalogueTest, TheBuilderBuildsExactlyTheCatalogueTypes) {
-  std::set<std::string_view> catalogue, builder;
+  std::set<scenario::StageType> types, catalogue, builder;
+  for (const auto& [type, name] : scenario::kStageTypeNames) types.insert(type);
   for (const scenario::StageRule& r : scenario::stageCatalogue()) catalogue.insert(r.type);
-  for (std::string_view t : buildableStageTypes()) builder.insert(t);
-  EXPECT_EQ(catalogue, builder);
+  for (scenario::StageType t : buildableStageTypes()) builder.insert(t);
+  EXPECT_EQ(catalogue, types);
+  EXPECT_EQ(builder, types);
 }
 
 TEST_F(StageCatalogueTest, EveryValueTheCatalogueAllowsValidatesAndBuilds) {

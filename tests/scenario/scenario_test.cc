@@ -1087,7 +1087,7 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   const Scenario s = parseScenario(customWith(kTree), file());
   const std::vector<StageSpec>& st = s.task.stages;
   ASSERT_EQ(st.size(), 8u);
-  EXPECT_EQ(st[0].type, "current_state");
+  EXPECT_EQ(st[0].type, StageType::kCurrentState);
   EXPECT_EQ(st[0].name, "current_state");  // the type when no name is given
   EXPECT_TRUE(st[0].properties.empty());
   EXPECT_EQ(st[0].loc.str(), file() + ":19:7");
@@ -1112,7 +1112,7 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   EXPECT_EQ(connect.find("absent"), nullptr);
 
   const StageSpec& grasp = st[5];
-  EXPECT_EQ(grasp.type, "serial");
+  EXPECT_EQ(grasp.type, StageType::kSerial);
   EXPECT_EQ(grasp.name, "grasp");
   ASSERT_EQ(grasp.children.size(), 4u);
   const StageSpec& approach = grasp.children[0];
@@ -1123,10 +1123,10 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   EXPECT_EQ(approach.number("max_distance"), 0.15);
   EXPECT_EQ(approach.loc.str(), file() + ":31:11");
   const StageSpec& ik = grasp.children[1];
-  EXPECT_EQ(ik.type, "compute_ik");
+  EXPECT_EQ(ik.type, StageType::kComputeIk);
   EXPECT_EQ(ik.number("max_ik_solutions", 8), 4.0);
   ASSERT_EQ(ik.children.size(), 1u);
-  EXPECT_EQ(ik.children[0].type, "generate_grasps");
+  EXPECT_EQ(ik.children[0].type, StageType::kGenerateGrasps);
   EXPECT_EQ(ik.children[0].number("max_candidates"), 10.0);
   EXPECT_EQ(ik.children[0].number("min_score"), 0.5);
   EXPECT_EQ(ik.children[0].loc.str(), file() + ":36:15");
@@ -1135,7 +1135,7 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   EXPECT_TRUE(grasp.children[3].texts("attach").empty());
 
   const StageSpec& alternatives = st[6];
-  EXPECT_EQ(alternatives.type, "alternatives");
+  EXPECT_EQ(alternatives.type, StageType::kAlternatives);
   ASSERT_EQ(alternatives.children.size(), 3u);
   EXPECT_EQ(alternatives.children[0].text("named"), "home");
   EXPECT_EQ(alternatives.children[1].vec("position"), (std::vector<double>{0.4, 0, 0.3}));
@@ -1143,7 +1143,7 @@ TEST_F(ScenarioFileTest, CustomStageTreeParsesWithNestingAndProperties) {
   EXPECT_TRUE(alternatives.children[2].vec("position").empty());
 
   const StageSpec& fallbacks = st[7];
-  EXPECT_EQ(fallbacks.type, "fallbacks");
+  EXPECT_EQ(fallbacks.type, StageType::kFallbacks);
   ASSERT_EQ(fallbacks.children.size(), 3u);
   EXPECT_EQ(fallbacks.children[0].vec("joints"), (std::vector<double>{0, 0, 0, 0, 0, 0.5}));
   EXPECT_EQ(fallbacks.children[1].text("detach"), "target");
@@ -1560,15 +1560,15 @@ TEST(BundledScenarioTest, CustomPickSpellsOutAPick) {
   EXPECT_EQ(s.task.type, TaskType::kCustom);
   const std::vector<StageSpec>& st = s.task.stages;
   ASSERT_EQ(st.size(), 4u);
-  EXPECT_EQ(st[0].type, "current_state");
-  EXPECT_EQ(st[1].type, "gripper");
+  EXPECT_EQ(st[0].type, StageType::kCurrentState);
+  EXPECT_EQ(st[1].type, StageType::kGripper);
   EXPECT_EQ(st[1].text("width"), "open");
-  EXPECT_EQ(st[2].type, "connect");
+  EXPECT_EQ(st[2].type, StageType::kConnect);
   const StageSpec& grasp = st[3];
-  EXPECT_EQ(grasp.type, "serial");
+  EXPECT_EQ(grasp.type, StageType::kSerial);
   EXPECT_EQ(grasp.name, "grasp");
   std::vector<std::string> types;
-  for (const StageSpec& c : grasp.children) types.push_back(c.type);
+  for (const StageSpec& c : grasp.children) types.push_back(stageTypeName(*c.type));
   EXPECT_EQ(types, (std::vector<std::string>{"move_relative", "compute_ik", "modify_planning_scene", "gripper",
                                              "modify_planning_scene", "modify_planning_scene", "move_relative"}));
   const StageSpec& approach = grasp.children[0];
@@ -1577,7 +1577,7 @@ TEST(BundledScenarioTest, CustomPickSpellsOutAPick) {
   EXPECT_EQ(approach.number("min_distance"), 0.10);
   EXPECT_EQ(approach.number("max_distance"), 0.15);
   ASSERT_EQ(grasp.children[1].children.size(), 1u);
-  EXPECT_EQ(grasp.children[1].children[0].type, "generate_grasps");
+  EXPECT_EQ(grasp.children[1].children[0].type, StageType::kGenerateGrasps);
   EXPECT_EQ(grasp.children[2].texts("allow"), (std::vector<std::string>{"fingers", "target"}));
   EXPECT_EQ(grasp.children[3].text("width"), "close");
   EXPECT_EQ(grasp.children[4].text("attach"), "target");

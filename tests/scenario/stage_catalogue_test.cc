@@ -29,6 +29,13 @@ using common::yaml::join;
 bool contains(const std::vector<std::string_view>& v, std::string_view x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
+bool contains(const std::vector<StageType>& v, StageType x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+std::vector<std::string_view> names(const std::vector<StageType>& types) {
+  std::vector<std::string_view> out;
+  for (StageType t : types) out.push_back(stageTypeName(t));
+  return out;
+}
 
 const PropRule* findProp(const StageRule& rule, std::string_view key) {
   for (const PropRule& p : rule.props) {
@@ -38,25 +45,27 @@ const PropRule* findProp(const StageRule& rule, std::string_view key) {
 }
 
 // The types that list `type` as their only possible children (compute_ik for generate_grasps).
-std::vector<std::string_view> parentsOf(std::string_view type) {
+std::vector<std::string_view> parentsOf(StageType type) {
   std::vector<std::string_view> out;
   for (const StageRule& r : stageCatalogue()) {
-    if (contains(r.child_types, type)) out.push_back(r.type);
+    if (contains(r.child_types, type)) out.push_back(stageTypeName(r.type));
   }
   return out;
 }
 
 std::string str(std::string_view s) { return std::string(s); }
+std::string str(StageType t) { return stageTypeName(t); }
 
-TEST(StageCatalogueRulesTest, TypesAreUniqueAndFoundByNameOnly) {
-  std::set<std::string_view> seen;
+TEST(StageCatalogueRulesTest, EveryTypeHasOneRuleAndIsFoundByItsNameOnly) {
+  std::set<StageType> seen;
   for (const StageRule& r : stageCatalogue()) {
-    EXPECT_TRUE(seen.insert(r.type).second) << "duplicate type " << r.type;
-    EXPECT_EQ(findStageRule(r.type), &r) << r.type;
+    EXPECT_TRUE(seen.insert(r.type).second) << "duplicate type " << str(r.type);
+    EXPECT_EQ(&stageRule(r.type), &r) << str(r.type);
+    EXPECT_EQ(common::valueOf(kStageTypeNames, stageTypeName(r.type)), r.type);
   }
-  EXPECT_GE(seen.size(), 13u);
+  EXPECT_EQ(seen.size(), kStageTypeNames.size());
   for (const char* unknown : {"", "Serial", "serial ", "compute-ik", "teleport"}) {
-    EXPECT_EQ(findStageRule(unknown), nullptr) << "'" << unknown << "'";
+    EXPECT_FALSE(common::valueOf(kStageTypeNames, unknown)) << "'" << unknown << "'";
   }
 }
 
@@ -102,7 +111,7 @@ TEST(StageCatalogueRulesTest, EveryRuleRefersToWhatExists) {
       EXPECT_GE(r.exactly_one.size(), 2u) << "exactly one of one key is 'required'";
     }
     for (std::string_view k : r.exactly_one) EXPECT_NE(findProp(r, k), nullptr) << "exactly_one key " << k;
-    for (std::string_view c : r.child_types) EXPECT_NE(findStageRule(c), nullptr) << "child type " << c;
+    for (StageType c : r.child_types) EXPECT_NO_THROW(stageRule(c)) << "child type " << str(c);
     if (r.max_children > 0) {
       EXPECT_GE(r.min_children, 1u);
       EXPECT_LE(r.min_children, r.max_children);
@@ -127,9 +136,9 @@ TEST(StageCatalogueRulesTest, TheUsersReferenceAtStageSpecNamesEveryTypeAndKey) 
     const bool listed = reference.find("//   " + str(r.type) + " ") != std::string::npos ||
                         reference.find("//   " + str(r.type) + ",") != std::string::npos ||
                         reference.find(", " + str(r.type)) != std::string::npos;
-    EXPECT_TRUE(listed) << r.type;
+    EXPECT_TRUE(listed) << str(r.type);
     for (const PropRule& p : r.props) {
-      EXPECT_NE(reference.find(str(p.key)), std::string::npos) << r.type << "." << p.key;
+      EXPECT_NE(reference.find(str(p.key)), std::string::npos) << str(r.type) << "." << p.key;
       for (std::string_view c : p.choices) EXPECT_NE(reference.find(str(c)), std::string::npos) << p.key << ": " << c;
     }
   }
@@ -219,7 +228,7 @@ Props minimalProps(const StageRule& r, size_t arm_dof) {
 
 std::string minimalChildren(const StageRule& r, size_t arm_dof) {
   if (r.max_children == 0) return "";
-  const StageRule& child = *findStageRule(r.child_types.empty() ? "current_state" : r.child_types.front());
+  const StageRule& child = stageRule(r.child_types.empty() ? StageType::kCurrentState : r.child_types.front());
   std::vector<std::string> kids(r.min_children, minimalStage(child, arm_dof));
   return "[" + join(kids, ", ") + "]";
 }
@@ -272,7 +281,7 @@ TEST(StageTreeParserTest, TheSmallestStageOfEveryTypeParsesToItsSpec) {
     ASSERT_EQ(got.stages.size(), 1u);
     const StageSpec& s = parentsOf(r.type).empty() ? got.stages[0] : got.stages[0].children.at(0);
     EXPECT_EQ(s.type, r.type);
-    EXPECT_EQ(s.name, r.type);  // no name: the type
+    EXPECT_EQ(s.name, str(r.type));  // no name: the type
     EXPECT_EQ(s.children.size(), r.min_children);
     std::set<std::string> want, have;
     for (const auto& [k, v] : minimalProps(r, 6)) want.insert(k);
@@ -432,7 +441,7 @@ TEST(StageTreeParserTest, ChildrenAreAllowedOnlyWhereAndAsTheCatalogueSays) {
     EXPECT_EQ(got_bare.errors[0], at(bare, "{") + "missing required key 'task.stages[0].children' of " + str(r.type) +
                                       " stage '" + str(r.type) + "'");
     if (r.max_children != kUnbounded) {
-      const StageRule& child = *findStageRule(r.child_types.empty() ? "current_state" : r.child_types.front());
+      const StageRule& child = stageRule(r.child_types.empty() ? StageType::kCurrentState : r.child_types.front());
       std::vector<std::string> kids(r.max_children + 1, minimalStage(child));
       const std::string line = "  - " + render(r, minimalProps(r, 6), "[" + join(kids, ", ") + "]");
       const Parsed got = parse(line);
@@ -442,14 +451,14 @@ TEST(StageTreeParserTest, ChildrenAreAllowedOnlyWhereAndAsTheCatalogueSays) {
     }
     if (!r.child_types.empty()) {
       // A type outside child_types (current_state never is one) is refused at the child's type.
-      ASSERT_FALSE(contains(r.child_types, "current_state"));
+      ASSERT_FALSE(contains(r.child_types, StageType::kCurrentState));
       const std::string line = "  - " + render(r, minimalProps(r, 6), "[{type: current_state}]");
       const Parsed got = parse(line);
       ASSERT_EQ(got.errors.size(), 1u) << joined(got.errors);
       EXPECT_EQ(got.errors[0], at(line, "current_state") +
                                    "'task.stages[0].children[0].type' is current_state; the "
                                    "child of a " +
-                                   str(r.type) + " stage must be one of: " + join(r.child_types, ", "));
+                                   str(r.type) + " stage must be one of: " + join(names(r.child_types), ", "));
     }
   }
 }
@@ -479,7 +488,7 @@ TEST(StageTreeParserTest, AnUnknownTypeIsAnErrorAtItsValueAndItsChildrenAreStill
   const Parsed got = parse(line);
   ASSERT_EQ(got.errors.size(), 2u) << joined(got.errors);
   std::vector<std::string_view> types;
-  for (const StageRule& r : stageCatalogue()) types.push_back(r.type);
+  for (const StageRule& r : stageCatalogue()) types.push_back(stageTypeName(r.type));
   EXPECT_EQ(got.errors[0], at(line, "teleport") +
                                "unknown stage type 'teleport' in 'task.stages[0].type'; "
                                "expected one of: " +

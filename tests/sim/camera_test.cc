@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "fixture_robots.h"
 #include "perception/cloud.h"
 #include "sim/self_filter.h"
+#include "support/fixture_robots.h"
 #include "test_scenes.h"
 
 namespace graspsim::sim {
