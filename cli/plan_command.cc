@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "cli/errors.h"
+#include "cli/json_file.h"
 #include "common/seeds.h"
 #include "planner/arm_ik.h"
 #include "planner/collision_checker.h"
@@ -60,7 +60,8 @@ CheckTiming timeCollisionChecks(const planner::CollisionChecker& checker, std::m
 nlohmann::json ikStatistics(const std::shared_ptr<const sim::Scene>& scene,
                             const std::vector<ArmVector>& goals, const ArmVector& home, uint64_t seed) {
   const planner::RobotModel model = planner::RobotModel::fromMujoco(*scene);
-  const planner::ArmIk analytic(model);  // what the planner uses: analytic where UR-type
+  // What the planner uses: analytic where UR-type, else numeric with restarts.
+  const planner::ArmIk analytic(model, common::deriveSeed(seed, common::SeedStream::kPlanIkStarts, 1));
   const planner::DlsIk numeric(model);
   std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPlanIkStarts, 0));
   std::vector<double> analytic_us, numeric_us;
@@ -151,8 +152,13 @@ int planCommand(const PlanArgs& args) {
                       {"random_configurations_valid", checks.valid_fraction},
                       {"ik", ikStatistics(scene, goals, home_world.armQ(), seed)}};
   const std::filesystem::path dir(args.out);
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "plan.json") << j.dump(2) << "\n";
+  try {
+    std::filesystem::create_directories(dir);
+    writeJson(j, dir / "plan.json");
+  } catch (const std::exception& e) {  // an unwritable --out, a full disk
+    std::cerr << "graspsim plan: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   std::cout << fmt::format("{} seed {}: {} solved {}/{}, median {:.1f} ms, p95 {:.1f} ms, check {:.1f} us -> {}\n",
                            scenario.name, seed, args.planner, solved, args.queries, j["median_ms"].get<double>(),
                            j["p95_ms"].get<double>(), j["collision_check_us"].get<double>(),

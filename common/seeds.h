@@ -23,7 +23,12 @@ enum class SeedStream : uint64_t {
                        // index: sampler, planner, simplifier
   kPlaceYaw = 7,       // the place yaw of a pick_place episode; index 0
   kPlanQueries = 8,    // `graspsim plan`: the random start/goal states; index 0
-  kPlanIkStarts = 9,   // `graspsim plan`: the random starts of its numeric IK statistics; index 0
+  // `graspsim plan`'s IK statistics: index 0 the random starts of the numeric IK, 1 the restarts
+  // of the planner's IK.
+  kPlanIkStarts = 9,
+  // The restarts of numeric IK (planner::ArmIk) in one task plan; derived from its plan's seed
+  // (StageContext); index 0.
+  kIkRestarts = 10,
 };
 
 // SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijection of 64-bit words whose outputs

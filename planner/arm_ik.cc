@@ -5,7 +5,6 @@
 namespace graspsim::planner {
 namespace {
 
-constexpr uint64_t kRestartSeed = 0x5eed1c;
 constexpr double kDistinct = 1e-4;  // rad: numeric solutions closer than this are one
 
 // Restarts need not reach the tolerances from far away as often as the seed does; fewer
@@ -18,7 +17,7 @@ IkOptions restartOptions() {
 
 }  // namespace
 
-ArmIk::ArmIk(const RobotModel& model) : numeric_(model) {
+ArmIk::ArmIk(const RobotModel& model, uint64_t restart_seed) : numeric_(model), restart_seed_(restart_seed) {
   try {
     analytic_.emplace(model);
   } catch (const UrIkError& e) {
@@ -29,7 +28,7 @@ ArmIk::ArmIk(const RobotModel& model) : numeric_(model) {
 IkSolutions ArmIk::solveTcp(const Eigen::Isometry3d& X_WT, const ArmVector& seed) const {
   if (analytic_) return analytic_->solveTcp(X_WT, seed);
   IkSolutions out;
-  std::mt19937_64 rng(kRestartSeed);
+  std::mt19937_64 rng(restart_seed_);
   const IkOptions options = restartOptions();
   double position_error = 0, rotation_error = 0;
   int iterations = 0;

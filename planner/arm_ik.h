@@ -14,7 +14,8 @@ namespace graspsim::planner {
 
 class ArmIk {
  public:
-  explicit ArmIk(const RobotModel& model);
+  // `restart_seed` seeds the numeric restarts (unused by the analytic solver).
+  ArmIk(const RobotModel& model, uint64_t restart_seed);
 
   bool analytic() const { return analytic_.has_value(); }
   // Why the chain is not UR-type, when it is not (UrIkError's message).
@@ -23,7 +24,8 @@ class ArmIk {
 
   // Distinct solutions for the TCP pose, nearest to the seed first, each reproducing it (1e-6 m
   // and rad analytic, IkOptions' tolerances numeric). Numeric: from the seed, then from
-  // kRestarts starts drawn from a fixed seed, so that the same query gives the same answer.
+  // kRestarts starts drawn from restart_seed anew at each call, so that the same query gives the
+  // same answer.
   IkSolutions solveTcp(const Eigen::Isometry3d& X_WT, const ArmVector& seed) const;
   // The solution nearest the seed, for following a path: numeric descends from the seed only.
   std::optional<ArmVector> nearestTcp(const Eigen::Isometry3d& X_WT, const ArmVector& seed) const;
@@ -34,6 +36,7 @@ class ArmIk {
   std::optional<UrIk> analytic_;
   std::string numeric_reason_;
   DlsIk numeric_;
+  uint64_t restart_seed_;
 };
 
 }  // namespace graspsim::planner

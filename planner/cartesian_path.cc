@@ -101,7 +101,7 @@ CartesianPathResult stopped(CartesianPathResult result, CartesianStatus status,
 
 }  // namespace
 
-CartesianPlanner::CartesianPlanner(const RobotModel& model) : model_(model), ik_(model) {}
+CartesianPlanner::CartesianPlanner(const RobotModel& model) : model_(model), ik_(model, /*restart_seed=*/0) {}
 
 CartesianPathResult CartesianPlanner::plan(const ArmVector& q_start,
                                            const Eigen::Isometry3d& X_WT_goal,

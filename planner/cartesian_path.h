@@ -63,7 +63,7 @@ class CartesianPlanner {
 
  private:
   RobotModel model_;
-  ArmIk ik_;
+  ArmIk ik_;  // asked for nearestTcp only, which draws no restarts
 };
 
 }  // namespace graspsim::planner

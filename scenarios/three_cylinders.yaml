@@ -1,5 +1,5 @@
 # Three upright cylinders side by side in front of the robot, seen by a noiseless camera: the
-# perception accuracy scene (tests/tools/perceive_test.cc, bench/perception_bench.cc). Each
+# perception accuracy scene (tests/cli/perceive_test.cc, bench/perception_bench.cc). Each
 # object keeps to its own band of y so that none hides another from the camera.
 name: three_cylinders
 seed: 1

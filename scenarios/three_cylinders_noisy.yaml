@@ -1,5 +1,5 @@
 # scenarios/three_cylinders.yaml with a noisy depth camera (1 mm Gaussian depth noise, 1% of the
-# pixels dropped): the perception accuracy scene under sensor noise (tests/tools/perceive_test.cc).
+# pixels dropped): the perception accuracy scene under sensor noise (tests/cli/perceive_test.cc).
 # Each object keeps to its own band of y so that none hides another from the camera.
 name: three_cylinders_noisy
 seed: 1

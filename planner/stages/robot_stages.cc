@@ -65,7 +65,11 @@ const RobotState& robotState(const task::InterfaceState& s) {
 }
 
 StageContext::StageContext(RobotModel robot_model, int target_object, uint64_t plan_seed)
-    : robot(std::move(robot_model)), ik(robot), cartesian(robot), target(target_object), seed(plan_seed) {}
+    : robot(std::move(robot_model)),
+      ik(robot, common::deriveSeed(plan_seed, common::SeedStream::kIkRestarts, 0)),
+      cartesian(robot),
+      target(target_object),
+      seed(plan_seed) {}
 
 double StageContext::motionCost(const std::vector<ArmVector>& path, double speed, sim::JointTrajectory& out) const {
   out = timeParameterize(path, robot, {.velocity_scale = speed, .acceleration_scale = speed});

@@ -172,7 +172,7 @@ TEST_F(ClutteredSceneTest, PoseGoalsReportNoIkAndGoalsInCollision) {
   CollisionChecker checker(*scene_);
   MotionPlanner planner(checker);
   const RobotModel robot = RobotModel::fromMujoco(scene_->model());
-  const ArmIk ik(robot);
+  const ArmIk ik(robot, 1);
   const ArmVector start = validConfigurations(checker, 1, 4)[0];
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
   X_WT.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();  // pointing down

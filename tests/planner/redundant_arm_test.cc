@@ -76,7 +76,7 @@ TEST(RedundantArmTest, TheUrdfOfTheArmHasTheSameKinematics) {
 // Random reachable poses from random seeds: solved, within limits, the same answer twice.
 TEST(RedundantArmTest, NumericIkReachesRandomPosesDeterministically) {
   const RobotModel model = RobotModel::fromMujoco(*graspsim::testing::sceneOf(scenario7()));
-  const ArmIk ik(model);
+  const ArmIk ik(model, 1);
   EXPECT_FALSE(ik.analytic());
   EXPECT_NE(ik.numericReason().find("7 joints"), std::string::npos) << ik.numericReason();
   std::mt19937_64 rng(11);
@@ -96,7 +96,7 @@ TEST(RedundantArmTest, NumericIkReachesRandomPosesDeterministically) {
 // and a seed that already reaches the pose is the answer.
 TEST(RedundantArmTest, EachSeedGetsItsOwnSolutionOfThePose) {
   const RobotModel model = RobotModel::fromMujoco(*graspsim::testing::sceneOf(scenario7()));
-  const ArmIk ik(model);
+  const ArmIk ik(model, 1);
   std::mt19937_64 rng(5);
   int distinct = 0;
   for (int n = 0; n < 50; ++n) {
@@ -117,14 +117,14 @@ TEST(RedundantArmTest, EachSeedGetsItsOwnSolutionOfThePose) {
   // A seed of another arm's size is refused, by the numeric IK and by the analytic one.
   EXPECT_THROW(ik.solveTcp(tcpPose(model, ArmVector::Zero(7)), ArmVector::Zero(6)), std::invalid_argument);
   const RobotModel ur = RobotModel::fromMujoco(*testing::robotScene());
-  EXPECT_THROW(ArmIk(ur).solveTcp(tcpPose(ur, ArmVector::Zero(6)), ArmVector::Zero(7)), std::invalid_argument);
+  EXPECT_THROW(ArmIk(ur, 1).solveTcp(tcpPose(ur, ArmVector::Zero(6)), ArmVector::Zero(7)), std::invalid_argument);
 }
 
 // A straight TCP line solved pose by pose (as planner/cartesian_path does) stays on one branch:
 // no joint jumps between neighbouring poses 1 mm apart.
 TEST(RedundantArmTest, FollowingALineStaysOnOneBranch) {
   const RobotModel model = RobotModel::fromMujoco(*graspsim::testing::sceneOf(scenario7()));
-  const ArmIk ik(model);
+  const ArmIk ik(model, 1);
   const ArmVector home = Eigen::Map<const ArmVector>(scenario7().robot.home.data(), 7);
   Eigen::Isometry3d X = tcpPose(model, home);
   ArmVector q = home;

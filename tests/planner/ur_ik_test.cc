@@ -212,7 +212,7 @@ TEST(ArmIkTest, NumericForANonUrArmReachesRandomPosesDeterministically) {
   const auto scene = graspsim::testing::sceneOf(graspsim::testing::generic6rScenario());
   const RobotModel model = RobotModel::fromMujoco(*scene);
   EXPECT_THROW(UrIk{model}, UrIkError);
-  const ArmIk ik(model);
+  const ArmIk ik(model, 1);
   EXPECT_FALSE(ik.analytic());
   EXPECT_NE(ik.numericReason().find("joint_4"), std::string::npos) << ik.numericReason();
   std::mt19937_64 rng(11);

@@ -16,7 +16,7 @@ class ValidIkTest : public ::testing::Test {
   CollisionChecker checker_{PlanningScene(scenario_, {})};
   const std::shared_ptr<const sim::Scene>& scene_ = checker_.planningScene().modelPtr();
   RobotModel model_ = RobotModel::fromMujoco(*scene_);
-  ArmIk ik_{model_};
+  ArmIk ik_{model_, 1};
 };
 
 TEST_F(ValidIkTest, KeepsOnlyCollisionFreeSolutionsNearestFirst) {
