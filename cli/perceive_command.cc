@@ -11,9 +11,9 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "api/json_file.h"
+#include "api/overlay.h"
 #include "cli/errors.h"
-#include "cli/json_file.h"
-#include "cli/overlay.h"
 #include "common/seeds.h"
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
@@ -205,7 +205,7 @@ nlohmann::json toJson(const PerceiveRun& run) {
 
 void writeOverlayPng(const PerceiveRun& run, const std::string& path, int max_grasps) {
   if (!run.frame) throw std::invalid_argument("writeOverlayPng: the run has no rendered image");
-  writeImage(overlayImage(*run.frame, &run.result, max_grasps), path);
+  api::writeImage(api::overlayImage(*run.frame, &run.result, max_grasps), path);
 }
 
 int perceiveCommand(const PerceiveArgs& args) {
@@ -213,7 +213,7 @@ int perceiveCommand(const PerceiveArgs& args) {
   if (!run) return kExitBadInput;
   const fs::path dir(args.out);
   fs::create_directories(dir);
-  writeJson(toJson(*run), dir / "perception.json");
+  api::writeJson(toJson(*run), dir / "perception.json");
   if (run->frame) writeOverlayPng(*run, (dir / "overlay.png").string());
   printSummary(*run, dir / "perception.json");
   return kExitRan;

@@ -13,8 +13,8 @@
 #include <random>
 #include <vector>
 
+#include "api/json_file.h"
 #include "cli/errors.h"
-#include "cli/json_file.h"
 #include "common/seeds.h"
 #include "planner/arm_ik.h"
 #include "planner/collision_checker.h"
@@ -154,7 +154,7 @@ int planCommand(const PlanArgs& args) {
   const std::filesystem::path dir(args.out);
   try {
     std::filesystem::create_directories(dir);
-    writeJson(j, dir / "plan.json");
+    api::writeJson(j, dir / "plan.json");
   } catch (const std::exception& e) {  // an unwritable --out, a full disk
     std::cerr << "graspsim plan: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -2,54 +2,22 @@
 
 #include <fmt/format.h>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
+#include "api/episode_files.h"
 #include "cli/errors.h"
-#include "cli/json_file.h"
-#include "cli/overlay.h"
-#include "perception/cloud.h"
-#include "perception/ply_io.h"
-#include "record/recorder.h"
-#include "runner/run_episode.h"
 
 namespace graspsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Writes rgb.png, depth.png (16-bit, millimetres, 0 = no return), cloud.ply (world frame), and
-// overlay.png with perception's findings (`seen`, may be null) and its thumbnail thumb.jpg.
-void writeFrame(const sim::RgbdFrame& f, const perception::PerceptionResult* seen, const fs::path& dir) {
-  const int W = f.intrinsics.width, H = f.intrinsics.height;
-  cv::Mat rgb(H, W, CV_8UC3, const_cast<uint8_t*>(f.rgb.data())), bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::Mat depth_mm(H, W, CV_16UC1);
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const double z = f.depth[static_cast<size_t>(v) * W + u] * 1000.0;
-      depth_mm.at<uint16_t>(v, u) = static_cast<uint16_t>(std::clamp(std::lround(z), 0L, 65535L));
-    }
-  }
-  writeImage(bgr, (dir / "rgb.png").string());
-  writeImage(depth_mm, (dir / "depth.png").string());
-  const cv::Mat overlay = overlayImage(f, seen);
-  writeImage(overlay, (dir / "overlay.png").string());
-  writeThumbnail(overlay, (dir / "thumb.jpg").string());
-  perception::writePly((dir / "cloud.ply").string(),
-                       perception::cloudFromDepth(f.depth.data(), f.rgb.data(), f.intrinsics, f.X_WC));
-}
 
 // Test-only fault injection for `graspsim batch`'s crash and hang isolation: GRASPSIM_FAULT is
 // a comma-separated list of crash:SCENARIO:SEED and hang:SCENARIO:SEED; the matching episode
@@ -101,38 +69,18 @@ std::optional<runner::EpisodeResult> runInto(const scenario::Scenario& scenario,
                                              runner::WorldSource world, const fs::path& dir, Which images,
                                              int record_every) {
   injectFault(scenario.name, seed);
-  fs::create_directories(dir);
   runner::EpisodeResult result;
-  std::optional<record::FileSink> sink;
-  std::optional<record::Recorder> recorder;
-  if (record_every > 0) {
-    sink.emplace((dir / "recording").string());
-    recorder.emplace(*sink, scenario, seed, world, record::RecorderOptions{.stride = record_every});
-  }
-  const bool ran = reportRunErrors([&] {
-    result = runner::runEpisode(scenario, seed,
-                                {.capture = images != Which::kNone,
-                                 .world = world,
-                                 .observer = recorder ? &*recorder : nullptr});
-  });
-  if (!ran) return std::nullopt;
-  for (const std::string& note : result.model_notes) std::cerr << note << "\n";
-  if (sink) {
-    try {
-      sink->close();
-    } catch (const std::runtime_error& e) {
-      std::cerr << e.what() << " (the recording is incomplete; the episode's result stands)\n";
-    }
-  }
+  std::vector<std::string> warnings;
   try {
-    writeJson(runner::toJson(result), dir / "result.json");
-    if (result.has_frame && (images == Which::kAll || (images == Which::kFailures && !result.success()))) {
-      writeFrame(result.frame, result.first_seen ? &*result.first_seen : nullptr, dir);
-    }
+    const bool ran = reportRunErrors(
+        [&] { result = api::runEpisodeInto(scenario, seed, world, {dir, images, record_every}, warnings); });
+    if (!ran) return std::nullopt;
   } catch (const std::runtime_error& e) {  // a full disk or an unwritable --out
     std::cerr << "error: " << e.what() << ": the episode's results are incomplete\n";
     return std::nullopt;
   }
+  for (const std::string& note : result.model_notes) std::cerr << note << "\n";
+  for (const std::string& warning : warnings) std::cerr << warning << "\n";
   return result;
 }
 

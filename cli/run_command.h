@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "api/episode_files.h"
 #include "runner/episode.h"
 #include "scenario/scenario.h"
 
@@ -29,7 +30,7 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& args);
 // Exit code: 0 success, 1 the episode failed, 2 bad input.
 int runCommand(const RunArgs& args);
 
-enum class Which { kAll, kFailures, kNone };  // which episodes keep their images, or a recording
+using api::Which;
 
 // Runs one episode and writes DIR/result.json and the images; nullopt, with the reason on stderr,
 // for input the scenario's validation could not catch (a scene that cannot be sampled) and for

@@ -116,6 +116,12 @@ set_tests_properties(SlurmOneNodeCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 
 # Malformed clouds, scenarios and robot models (tests/corpus, written by make_corpus.py): each
 # one's exit code and message, under a memory and a time limit.
+# The public API through libgraspsim, as outside code links it.
+graspsim_add_test(api_test SOURCES api/api_test.cc LIBS graspsim_library)
+# The installed package: an outside project (examples/embed) built against a temporary prefix.
+add_test(NAME InstalledPackageBuildsAnOutsideProject
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(InstalledPackageBuildsAnOutsideProject PROPERTIES TIMEOUT 600)
 add_test(NAME CorpusOfMalformedFiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:graspsim> 2
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(CorpusOfMalformedFiles PROPERTIES TIMEOUT 900 LABELS sanitize)

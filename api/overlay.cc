@@ -1,4 +1,4 @@
-#include "cli/overlay.h"
+#include "api/overlay.h"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
-namespace graspsim::cli {
+namespace graspsim::api {
 namespace {
 
 using perception::GraspCandidate;
@@ -97,4 +97,4 @@ void writeThumbnail(const cv::Mat& image, const std::string& path, int width) {
   if (!cv::imwrite(path, small, {cv::IMWRITE_JPEG_QUALITY, 80})) throw std::runtime_error("cannot write " + path);
 }
 
-}  // namespace graspsim::cli
+}  // namespace graspsim::api

@@ -10,7 +10,7 @@
 #include "perception/pipeline.h"
 #include "sim/camera.h"
 
-namespace graspsim::cli {
+namespace graspsim::api {
 
 // BGR image; `seen` may be null (an image without findings, e.g. the ground-truth world).
 cv::Mat overlayImage(const sim::RgbdFrame& frame, const perception::PerceptionResult* seen, int max_grasps = 5);
@@ -20,4 +20,4 @@ cv::Mat overlayImage(const sim::RgbdFrame& frame, const perception::PerceptionRe
 void writeImage(const cv::Mat& image, const std::string& path);
 void writeThumbnail(const cv::Mat& image, const std::string& path, int width = 320);
 
-}  // namespace graspsim::cli
+}  // namespace graspsim::api

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The installed package as an outside project sees it: `cmake --install` into a temporary
+# prefix; what it holds (the public headers only, libgraspsim with its soname, the CMake package,
+# the bundled data); the installed program running a bundled scenario away from the source tree;
+# examples/embed configured and built against the prefix with find_package(graspsim), run on a
+# bundled scenario from PREFIX/share/graspsim, its result.json the program's for the same seed.
+#
+#   tests/install/install_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+fail() { echo "install_test: FAIL: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$prefix" >/dev/null
+for f in bin/graspsim lib/cmake/graspsim/graspsimConfig.cmake lib/cmake/graspsim/graspsimConfigVersion.cmake \
+         lib/cmake/graspsim/graspsimTargets.cmake include/graspsim/graspsim.h include/graspsim/version.h \
+         share/graspsim/scenarios/pick_cylinder.yaml share/graspsim/models/ur5e_gripper.xml \
+         share/graspsim/suites/regression.yaml share/graspsim/suites/baselines/regression.json; do
+  [ -e "$prefix/$f" ] || fail "$f is not installed"
+done
+# The public headers and nothing internal.
+headers=$(cd "$prefix/include" && find . -type f | sort | tr '\n' ' ')
+[ "$headers" = "./graspsim/episode.h ./graspsim/errors.h ./graspsim/graspsim.h ./graspsim/scenario.h ./graspsim/version.h " ] ||
+  fail "installed headers: $headers"
+version=$(sed -n 's/^project(graspsim VERSION \([0-9]*\.[0-9]*\)\..*/\1/p' "$src/CMakeLists.txt")
+soname=$(objdump -p "$prefix/lib/libgraspsim.so" | awk '/SONAME/ {print $2}')
+[ "$soname" = "libgraspsim.so.$version" ] || fail "soname $soname, expected libgraspsim.so.$version"
+linked=$(ldd "$prefix/bin/graspsim" | awk '/libgraspsim/ {print $3}')
+[ -n "$linked" ] && [ "$(realpath "$linked")" = "$(realpath "$prefix/lib/libgraspsim.so.$version")" ] ||
+  fail "the installed program does not link the installed library: $linked"
+
+# The installed program, from a directory outside the source tree.
+cd "$tmp"
+scenario=$prefix/share/graspsim/scenarios/pick_cylinder.yaml
+"$prefix/bin/graspsim" run "$scenario" --seed 2 --out program >/dev/null || fail "graspsim run exited $?"
+
+# The outside project.
+cmake -S "$src/examples/embed" -B embed -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" > cmake.txt 2>&1 || fail "configuring examples/embed: $(cat cmake.txt)"
+cmake --build embed >/dev/null
+embed/run_seeds pick_cylinder 1-2 > run_seeds.txt || fail "run_seeds exited $?: $(cat run_seeds.txt)"
+grep -q "data $prefix/share/graspsim$" run_seeds.txt || fail "data directory: $(head -1 run_seeds.txt)"
+grep -q "^pick_cylinder seed 1: success, lift" run_seeds.txt || fail "seed 1: $(cat run_seeds.txt)"
+grep -q "^pick_cylinder seed 2: success, lift" run_seeds.txt || fail "seed 2: $(cat run_seeds.txt)"
+python3 - program/result.json out/pick_cylinder/result.json <<'PY' || fail "the API's result.json differs from the program's"
+import json, sys
+def strip(v):  # less what depends on the wall clock
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in v.items() if k not in ("wall_time_s", "timings_ms", "time_ms")}
+    if isinstance(v, list):
+        return [strip(x) for x in v]
+    return v
+a, b = (strip(json.load(open(f))) for f in sys.argv[1:])
+if a != b:
+    print({k: (a.get(k), b.get(k)) for k in set(a) | set(b) if a.get(k) != b.get(k)}, file=sys.stderr)
+    sys.exit(1)
+PY
+# Bad input: an unknown bundled scenario is exit 2, naming what is bundled.
+set +e
+embed/run_seeds no_such_scenario 1 2> bad.txt
+code=$?
+set -e
+[ "$code" = 2 ] || fail "an unknown scenario exited $code"
+grep -q "no bundled scenario 'no_such_scenario'; bundled are: .*pick_cylinder" bad.txt || fail "message: $(cat bad.txt)"
+echo "install_test: ok ($prefix)"
