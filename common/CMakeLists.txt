@@ -4,6 +4,7 @@
 find_package(OpenSSL REQUIRED)
 
 add_library(graspsim_common
+  json_reader.cc
   pinhole_intrinsics.cc
   sha256.cc
   source_loc.cc
@@ -11,4 +12,4 @@ add_library(graspsim_common
 )
 target_include_directories(graspsim_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_common PRIVATE ${GRASPSIM_WARNINGS})
-target_link_libraries(graspsim_common PUBLIC Eigen3::Eigen yaml-cpp PRIVATE OpenSSL::Crypto)
+target_link_libraries(graspsim_common PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/json_reader.h"
 #include "results/stats.h"
 #include "results/summary.h"
 
@@ -30,16 +31,35 @@ json readJson(const fs::path& file) {
   }
 }
 
-// A record as compare needs it; throws naming what is missing.
-void addRecord(ResultSet& set, const json& r, const std::string& where) {
+// A record as compare needs it; throws naming the field that is missing or of another type.
+void addRecord(ResultSet& set, const json& r, const std::string& where, const std::string& path = "") {
   try {
-    const std::string name = r.at("scenario").get<std::string>();
-    const uint64_t seed = r.at("seed").get<uint64_t>();
-    r.at("success").get<bool>();
-    r.at("outcome").get<std::string>();
+    const common::JsonReader record(r, where, path);
+    const std::string name = record.text("scenario");
+    const uint64_t seed = record.count("seed");
+    record.flag("success");
+    record.text("outcome");
+    record.number("wall_time_s", 0.0);
+    record.text("dir", "");
     set.records[name][seed] = r;
-  } catch (const json::exception& e) {
-    throw CompareInputError(where + ": error: not an episode record: " + e.what());
+  } catch (const common::JsonInputError& e) {
+    throw CompareInputError(e.what());
+  }
+}
+
+// A summary's scenarios (summary.json's, or a baseline's) into `set`; `folder` makes their
+// files absolute (a baseline's are relative to it).
+void addScenarios(ResultSet& set, const common::JsonReader& summary, const fs::path& folder) {
+  try {
+    for (const common::JsonReader& s : summary.objects("scenarios")) {
+      const std::string name = s.text("scenario");
+      set.sha256[name] = s.text("sha256", "");
+      set.inputs_sha256[name] = s.text("inputs_sha256", "");
+      const std::string file = s.text("file", "");
+      set.file[name] = folder.empty() ? file : (folder / file).lexically_normal().string();
+    }
+  } catch (const common::JsonInputError& e) {
+    throw CompareInputError(e.what());
   }
 }
 
@@ -47,11 +67,7 @@ ResultSet loadBatchDir(const fs::path& dir) {
   ResultSet set;
   set.source = dir.string();
   const json summary = readJson(dir / "summary.json");
-  for (const json& s : summary.value("scenarios", json::array())) {
-    set.sha256[s.value("scenario", "")] = s.value("sha256", "");
-    set.inputs_sha256[s.value("scenario", "")] = s.value("inputs_sha256", "");
-    set.file[s.value("scenario", "")] = s.value("file", "");
-  }
+  addScenarios(set, common::JsonReader(summary, (dir / "summary.json").string()), {});
   const fs::path log = dir / "episodes.jsonl";
   std::ifstream in(log, std::ios::binary);
   if (!in) throw CompareInputError(log.string() + ": error: cannot read");
@@ -75,19 +91,19 @@ ResultSet loadBaseline(const fs::path& file) {
   const json b = readJson(file);
   if (!b.is_object() || b.value("format", "") != kBaselineFormat)
     throw CompareInputError(file.string() + ": error: neither a batch directory nor a graspsim baseline file");
-  if (b.value("version", 0) > kBaselineVersion)
-    throw CompareInputError(file.string() + ": error: baseline version " + std::to_string(b.value("version", 0)) +
-                            " is newer than this graspsim reads (" + std::to_string(kBaselineVersion) + ")");
+  const common::JsonReader baseline(b, file.string());
   ResultSet set;
   set.source = file.string();
-  const fs::path folder = fs::absolute(file).parent_path();
-  for (const json& s : b.at("summary").value("scenarios", json::array())) {
-    set.sha256[s.value("scenario", "")] = s.value("sha256", "");
-    set.inputs_sha256[s.value("scenario", "")] = s.value("inputs_sha256", "");
-    set.file[s.value("scenario", "")] = (folder / s.value("file", "")).lexically_normal().string();
+  try {
+    const int64_t version = baseline.integer("version", 0);
+    if (version > kBaselineVersion)
+      throw CompareInputError(file.string() + ": error: baseline version " + std::to_string(version) +
+                              " is newer than this graspsim reads (" + std::to_string(kBaselineVersion) + ")");
+    addScenarios(set, baseline.object("summary"), fs::absolute(file).parent_path());
+    for (const common::JsonReader& r : baseline.objects("episodes")) addRecord(set, r.value(), file.string(), r.path());
+  } catch (const common::JsonInputError& e) {
+    throw CompareInputError(e.what());
   }
-  int i = 0;
-  for (const json& r : b.value("episodes", json::array())) addRecord(set, r, file.string() + ": episodes[" + std::to_string(i++) + "]");
   return set;
 }
 

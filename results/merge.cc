@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "common/json_reader.h"
 #include "results/compare.h"
 #include "suite/seed_set.h"
 
@@ -32,30 +33,21 @@ struct Merged {
   std::string world_model;  // "perception" or "ground_truth" (--oracle), the same in every DIR
 };
 
-// DIR/summary.json's scenarios into `m`: the same file and inputs as in the DIRs before, the
-// union of their suite seeds.
-void mergeSummary(const std::string& dir, const std::string& first, Merged& m) {
-  const fs::path file = fs::path(dir) / "summary.json";
-  std::ifstream in(file);
-  if (!in) throw MergeError{file.string() + ": error: cannot read (not a batch directory?)"};
-  json summary;
-  try {
-    summary = json::parse(in);
-  } catch (const json::exception& e) {
-    throw MergeError{file.string() + ": error: not JSON: " + e.what()};
-  }
-  const std::string world = summary.value("provenance", json::object()).value("world_model", "perception");
+// A summary's scenarios into `m`: the same file and inputs as in the DIRs before, the union of
+// their suite seeds.
+void mergeScenarios(const std::string& dir, const std::string& first, const common::JsonReader& summary, Merged& m) {
+  const std::string world = summary.objectOrEmpty("provenance").text("world_model", "perception");
   if (m.world_model.empty()) m.world_model = world;
   if (world != m.world_model)
     throw MergeError{dir + ": error: its episodes' world model is " + world + ", that of " + first + " " +
                      m.world_model + "; merge only batches of one kind"};
-  for (const json& s : summary.value("scenarios", json::array())) {
-    const std::string name = s.value("scenario", "");
-    BatchEntry e{name, s.value("file", ""), s.value("sha256", ""), s.value("inputs_sha256", ""), {}, {}};
+  for (const common::JsonReader& s : summary.objects("scenarios")) {
+    const std::string name = s.text("scenario");
+    BatchEntry e{name, s.text("file", ""), s.text("sha256", ""), s.text("inputs_sha256", ""), {}, {}};
     try {
-      e.seeds = parseSeedSet(s.value("suite_seeds", s.value("seeds", ""))).seeds;
+      e.seeds = parseSeedSet(s.text("suite_seeds", s.text("seeds", ""))).seeds;
     } catch (const std::invalid_argument& err) {
-      throw MergeError{file.string() + ": error: scenario " + name + ": " + err.what()};
+      s.fail("suite_seeds", err.what());
     }
     const auto [it, fresh] = m.entries.emplace(name, e);
     if (fresh) {
@@ -74,6 +66,24 @@ void mergeSummary(const std::string& dir, const std::string& first, Merged& m) {
     std::sort(all.begin(), all.end());
     all.erase(std::unique(all.begin(), all.end()), all.end());
     it->second.seeds = std::move(all);
+  }
+}
+
+// DIR/summary.json's scenarios into `m` (mergeScenarios).
+void mergeSummary(const std::string& dir, const std::string& first, Merged& m) {
+  const fs::path file = fs::path(dir) / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw MergeError{file.string() + ": error: cannot read (not a batch directory?)"};
+  json summary;
+  try {
+    summary = json::parse(in);
+  } catch (const json::exception& e) {
+    throw MergeError{file.string() + ": error: not JSON: " + e.what()};
+  }
+  try {
+    mergeScenarios(dir, first, common::JsonReader(summary, file.string()), m);
+  } catch (const common::JsonInputError& e) {
+    throw MergeError{e.what()};
   }
 }
 

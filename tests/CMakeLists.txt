@@ -44,6 +44,7 @@ function(graspsim_runs_cli name)
 endfunction()
 
 graspsim_add_test(common_yaml_diagnostics_test SOURCES common/yaml_diagnostics_test.cc LIBS graspsim_common SANITIZE)
+graspsim_add_test(common_json_reader_test SOURCES common/json_reader_test.cc LIBS graspsim_common SANITIZE)
 graspsim_add_test(scenario_colour_test SOURCES scenario/colour_test.cc LIBS graspsim_scenario SANITIZE)
 graspsim_add_test(scenario_object_mesh_test SOURCES scenario/object_mesh_test.cc LIBS graspsim_scenario graspsim_sim SANITIZE)
 graspsim_add_test(scenario_test SOURCES scenario/scenario_test.cc LIBS graspsim_scenario graspsim_sim SANITIZE)

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "results/compare.h"
+#include "results/merge.h"
 #include "results/report.h"
 #include "results/stats.h"
 #include "results/summary.h"
@@ -280,6 +281,46 @@ TEST_F(BaselineTest, BaselineFilesReadBackAndBadOnesAreRefused) {
   std::ofstream(dir_ / "other.json") << "{\"a\": 1}";
   EXPECT_THROW(loadResults((dir_ / "other.json").string()), CompareInputError);
   EXPECT_THROW(loadResults((dir_ / "nothing").string()), CompareInputError);
+}
+
+// A batch directory whose summary or records were damaged or written by something else: compare
+// and merge refuse it naming the file, the line and the field, not with the JSON library's words
+// (which once made compare exit 3, an internal error).
+TEST_F(BaselineTest, DamagedBatchFilesAreRefusedNamingTheField) {
+  const auto side = [&](const std::string& name, const std::string& summary, const std::string& records) {
+    fs::create_directories(dir_ / name);
+    std::ofstream(dir_ / name / "summary.json") << summary;
+    std::ofstream(dir_ / name / "episodes.jsonl") << records;
+    return (dir_ / name).string();
+  };
+  const auto refusal = [](const std::string& dir) -> std::string {
+    try {
+      loadResults(dir);
+    } catch (const CompareInputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string good = R"({"scenario": "pick", "seed": 7, "success": true, "outcome": "success"})";
+  const std::string scenarios = side("scenarios", R"({"scenarios": 3})", good + "\n");
+  EXPECT_EQ(refusal(scenarios), (dir_ / "scenarios" / "summary.json").string() +
+                                    ": error: 'scenarios' must be a list of objects, got the number 3");
+  const std::string bad_seed = R"({"scenario": "pick", "seed": "7"})";
+  const std::string seed = side("seed", R"({"scenarios": []})", good + "\n" + bad_seed + "\n");
+  EXPECT_EQ(refusal(seed), (dir_ / "seed" / "episodes.jsonl").string() +
+                               ":2: error: 'seed' must be an unsigned integer, got the string \"7\"");
+  const std::string success = side("success", R"({"scenarios": [{"scenario": "pick", "sha256": 5}]})", good + "\n");
+  EXPECT_EQ(refusal(success), (dir_ / "success" / "summary.json").string() +
+                                  ": error: 'scenarios[0].sha256' must be a string, got the number 5");
+  EXPECT_EQ(runMerge({scenarios}, (dir_ / "merged").string(), false, {}, true), 2);
+  EXPECT_EQ(runMerge({seed}, (dir_ / "merged").string(), false, {}, true), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "summary.json"));
+  // A baseline's episodes are named by their place in the file.
+  std::ofstream(dir_ / "base.json") << R"({"format": "graspsim-baseline", "version": 1,
+                                          "summary": {"scenarios": []}, "episodes": [)" +
+                                           good + R"(, {"scenario": "pick", "seed": 8, "success": 1}]})";
+  EXPECT_EQ(refusal((dir_ / "base.json").string()),
+            (dir_ / "base.json").string() + ": error: 'episodes[1].success' must be true or false, got the number 1");
 }
 
 }  // namespace
