@@ -89,12 +89,12 @@ ResultSet loadBatchDir(const fs::path& dir) {
 
 ResultSet loadBaseline(const fs::path& file) {
   const json b = readJson(file);
-  if (!b.is_object() || b.value("format", "") != kBaselineFormat)
-    throw CompareInputError(file.string() + ": error: neither a batch directory nor a graspsim baseline file");
   const common::JsonReader baseline(b, file.string());
   ResultSet set;
   set.source = file.string();
   try {
+    if (!b.is_object() || baseline.text("format", "") != kBaselineFormat)
+      throw CompareInputError(file.string() + ": error: neither a batch directory nor a graspsim baseline file");
     const int64_t version = baseline.integer("version", 0);
     if (version > kBaselineVersion)
       throw CompareInputError(file.string() + ": error: baseline version " + std::to_string(version) +

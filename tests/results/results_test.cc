@@ -321,6 +321,9 @@ TEST_F(BaselineTest, DamagedBatchFilesAreRefusedNamingTheField) {
                                            good + R"(, {"scenario": "pick", "seed": 8, "success": 1}]})";
   EXPECT_EQ(refusal((dir_ / "base.json").string()),
             (dir_ / "base.json").string() + ": error: 'episodes[1].success' must be true or false, got the number 1");
+  std::ofstream(dir_ / "format.json") << R"({"format": 1})";
+  EXPECT_EQ(refusal((dir_ / "format.json").string()),
+            (dir_ / "format.json").string() + ": error: 'format' must be a string, got the number 1");
 }
 
 }  // namespace
