@@ -55,10 +55,15 @@ endif()
 # Where the program finds models/ and scenarios/ when no absolute path is given.
 set(GRASPSIM_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
+# Generated public headers (graspsim/version.h, from api/version.h.in).
+set(GRASPSIM_GENERATED_INCLUDE ${CMAKE_BINARY_DIR}/include)
+configure_file(api/version.h.in ${GRASPSIM_GENERATED_INCLUDE}/graspsim/version.h @ONLY)
+
 add_subdirectory(common)
 add_subdirectory(scenario)
 add_subdirectory(robot_files)
 add_subdirectory(perception)
+add_subdirectory(extensions)
 add_subdirectory(sim)
 add_subdirectory(planner)
 add_subdirectory(runner)
@@ -66,8 +71,6 @@ add_subdirectory(record)
 add_subdirectory(suite)
 add_subdirectory(results)
 add_subdirectory(batch)
-# Generated public headers (graspsim/version.h).
-set(GRASPSIM_GENERATED_INCLUDE ${CMAKE_BINARY_DIR}/include)
 add_subdirectory(api)
 add_subdirectory(cli)
 # The build tree's share/graspsim, like an installed prefix's (graspsim::dataDir), links to the

@@ -2,8 +2,6 @@
 # and an episode's files as every caller writes them (episode_files: result.json, the first
 # capture's images, a recording; overlay: the image of what perception found). Linked into
 # libgraspsim (cli/CMakeLists.txt) whole.
-configure_file(version.h.in ${GRASPSIM_GENERATED_INCLUDE}/graspsim/version.h @ONLY)
-
 add_library(graspsim_api episode_files.cc graspsim.cc overlay.cc)
 target_include_directories(graspsim_api PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
                                                ${GRASPSIM_GENERATED_INCLUDE})

@@ -10,6 +10,7 @@
 
 #include "api/episode_files.h"
 #include "runner/episode.h"
+#include "runner/extensions.h"
 #include "runner/run_episode.h"
 #include "runner/task_builder.h"
 #include "scenario/perception_checks.h"
@@ -23,14 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
-  return out;
-}
-
 // The public outcomes are the runner's, in its order and by its names.
-constexpr std::array<std::pair<Outcome, std::string_view>, 12> kPublicOutcomes{{
+constexpr std::array<std::pair<Outcome, std::string_view>, 13> kPublicOutcomes{{
     {Outcome::kSuccess, "success"},
     {Outcome::kPerceptionMiss, "perception_miss"},
     {Outcome::kNoGrasp, "no_grasp"},
@@ -43,6 +38,7 @@ constexpr std::array<std::pair<Outcome, std::string_view>, 12> kPublicOutcomes{{
     {Outcome::kDiverged, "diverged"},
     {Outcome::kTimeout, "timeout"},
     {Outcome::kPlaceFailed, "place_failed"},
+    {Outcome::kPluginError, "plugin_error"},
 }};
 constexpr bool sameOutcomes() {
   if (kPublicOutcomes.size() != runner::kOutcomeNames.size()) return false;
@@ -85,9 +81,6 @@ fs::path ownFile() {
 
 }  // namespace
 
-InputError::InputError(std::vector<std::string> errors)
-    : std::runtime_error(joined(errors)), errors_(std::move(errors)) {}
-
 struct Scenario::Data {
   scenario::Scenario scenario;
 };
@@ -100,11 +93,16 @@ uint64_t Scenario::seed() const { return data_->scenario.seed; }
 const std::vector<std::string>& Scenario::warnings() const { return data_->scenario.warnings; }
 
 Scenario loadScenario(const std::string& path) {
+  scenario::Scenario loaded;
   try {
-    return Scenario(std::make_shared<const Scenario::Data>(Scenario::Data{scenario::loadScenario(path)}));
+    loaded = scenario::loadScenario(path);
   } catch (const scenario::ScenarioError& e) {
     throw InputError(e.errors());
   }
+  if (std::vector<std::string> errors = runner::extensionNameErrors(loaded); !errors.empty()) {
+    throw InputError(std::move(errors));
+  }
+  return Scenario(std::make_shared<const Scenario::Data>(Scenario::Data{std::move(loaded)}));
 }
 
 // lib/libgraspsim.so or bin/PROGRAM -> share/graspsim: the same in an installed prefix and in

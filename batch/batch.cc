@@ -211,6 +211,15 @@ Worker startWorker(const BatchOptions& options) {
   if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) {
     throw std::runtime_error(std::string("cannot start a worker: pipe: ") + std::strerror(errno));
   }
+  // Built before the fork: the child only execs.
+  std::vector<const char*> argv = {options.program.c_str(), "worker", "--keep", keepName(options.keep), "--record",
+                                   keepName(options.record)};
+  if (options.oracle) argv.push_back("--oracle");
+  for (const std::string& f : options.plugin_files) {
+    argv.push_back("--plugin");
+    argv.push_back(f.c_str());
+  }
+  argv.push_back(nullptr);
   const pid_t batch_pid = ::getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("cannot start a worker: fork: ") + std::strerror(errno));
@@ -221,9 +230,7 @@ Worker startWorker(const BatchOptions& options) {
     ::dup2(out[1], STDOUT_FILENO);
     ::signal(SIGINT, SIG_IGN);  // Ctrl-C and SIGTERM are the batch's: the episode finishes, or is killed
     ::signal(SIGTERM, SIG_IGN);
-    const char* argv[] = {options.program.c_str(), "worker", "--keep", keepName(options.keep), "--record",
-                          keepName(options.record), options.oracle ? "--oracle" : nullptr, nullptr};
-    ::execv(options.program.c_str(), const_cast<char* const*>(argv));
+    ::execv(options.program.c_str(), const_cast<char* const*>(argv.data()));
     std::fprintf(stderr, "graspsim batch: cannot run %s: %s\n", options.program.c_str(), std::strerror(errno));
     ::_exit(127);
   }
@@ -331,7 +338,8 @@ Records previousRecords(const BatchInputs& inputs, const BatchOptions& options, 
                     it->second->sha256.substr(0, 12) + " now); resume only an unchanged batch");
     }
     if (it != by_name.end() && r.contains("inputs_sha256") && r.at("inputs_sha256") != it->second->inputs_sha256) {
-      throw Refusal(it->second->file + ": error: a file the scenario reads (its robot model or an object's mesh) " +
+      throw Refusal(it->second->file +
+                    ": error: a file the episodes read (the robot model, an object's mesh or a --plugin file) "
                     "changed since " + log_file.string() + " was written; resume only an unchanged batch");
     }
     if (r.value("world_model", world_model) != world_model) {
@@ -605,7 +613,7 @@ int runBatch(const BatchInputs& inputs, const BatchOptions& options) {
   progress.finish();
 
   const results::RunInfo run{options.workers, std::chrono::duration<double>(Clock::now() - batch_start).count(),
-                             scheduler.ran(), options.shard, {}, options.oracle};
+                             scheduler.ran(), options.shard, {}, options.oracle, options.plugins};
   json summary;
   try {
     summary = results::writeResults(inputs, records, run, out, options.files);

@@ -29,6 +29,9 @@ struct BatchOptions {
   std::string shard;    // "i/N" when the inputs are one shard of a suite (selectShard)
   bool oracle = false;  // the world model is the truth (`graspsim run --oracle`)
   std::string program;  // the graspsim binary that runs one episode
+  // The --plugin files every worker loads, and what the provenance says of them (RunInfo::plugins).
+  std::vector<std::string> plugin_files;
+  nlohmann::json plugins = nlohmann::json::array();
 };
 
 // Runs the batch; returns the exit code: 0 every episode ran (whatever its outcome), 2 bad

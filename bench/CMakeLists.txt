@@ -13,6 +13,11 @@ add_executable(pad_contact_study pad_contact_study.cc)
 target_compile_options(pad_contact_study PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(pad_contact_study PRIVATE graspsim_runner)
 
+add_executable(extensions_bench extensions_bench.cc)
+target_compile_options(extensions_bench PRIVATE ${GRASPSIM_WARNINGS})
+target_include_directories(extensions_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/grasp_request.h
+target_link_libraries(extensions_bench PRIVATE graspsim_runner benchmark::benchmark)
+
 add_executable(kinematics_bench kinematics_bench.cc)
 target_compile_options(kinematics_bench PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(kinematics_bench PRIVATE graspsim_planner benchmark::benchmark)

@@ -44,6 +44,8 @@ if(NOT GRASPSIM_BUILD_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND (
   target_link_options(graspsim_library PRIVATE "LINKER:--no-undefined")
 endif()
 target_link_libraries(graspsim_library PRIVATE $<BUILD_INTERFACE:graspsim_cli>)
+# The public headers speak Eigen (poses, points): users get it with the target.
+target_link_libraries(graspsim_library PUBLIC Eigen3::Eigen)
 
 add_executable(graspsim main.cc)
 target_compile_options(graspsim PRIVATE ${GRASPSIM_WARNINGS})

@@ -7,8 +7,11 @@
 #include <iostream>
 #include <thread>
 
+#include <graspsim/plugin.h>
+
 #include "batch/batch.h"
 #include "cli/errors.h"
+#include "runner/extensions.h"
 #include "suite/inputs.h"
 
 namespace graspsim::cli {
@@ -71,9 +74,20 @@ int batchCommand(const BatchArgs& args) {
       errors.push_back(std::string("--shard: error: ") + e.what());
     }
   }
+  // The plugins are loaded (cli/program.cc): the scenarios' names are checked against the
+  // registry, and each plugin file is part of every entry's inputs_sha256.
+  suite::ExtraChecks extra;
+  extra.errors = runner::extensionNameErrors;
+  nlohmann::json plugins = nlohmann::json::array();
+  std::vector<std::string> plugin_files;
+  for (const PluginInfo& p : loadedPlugins()) {
+    extra.plugin_sha256s.push_back(p.sha256);
+    plugin_files.push_back(p.file);
+    plugins.push_back({{"file", p.file}, {"sha256", p.sha256}, {"built_against", p.built_against}, {"names", p.names}});
+  }
   suite::BatchInputs inputs;
   try {
-    inputs = suite::loadBatchInputs(args.inputs, args.seeds, !args.oracle);
+    inputs = suite::loadBatchInputs(args.inputs, args.seeds, !args.oracle, extra);
   } catch (const suite::BatchInputError& e) {
     errors.insert(errors.end(), e.errors().begin(), e.errors().end());
   }
@@ -95,6 +109,8 @@ int batchCommand(const BatchArgs& args) {
   options.oracle = args.oracle;
   if (shard) options.shard = std::to_string(shard->index) + "/" + std::to_string(shard->count);
   options.program = std::filesystem::read_symlink("/proc/self/exe").string();  // this graspsim
+  options.plugin_files = std::move(plugin_files);
+  options.plugins = std::move(plugins);
   return batch::runBatch(inputs, options);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/extensions.h"
 #include "runner/task_builder.h"
 #include "scenario/perception_checks.h"
 #include "scenario/sample.h"
@@ -21,12 +22,16 @@ namespace graspsim::cli {
 // lint an error, 2 bad input or usage, 3 an internal error.
 inline constexpr int kExitSuccess = 0, kExitFailed = 1, kExitBadInput = 2, kExitInternalError = 3;
 
-// Loads a scenario; on validation errors prints every one of them to stderr and returns nullopt
-// (the caller exits with 2). Its warnings go to stderr too.
+// Loads a scenario; on validation errors, and for a detector or grasp generator it names that
+// nothing registered (the plugins are loaded first), prints every one of them to stderr and
+// returns nullopt (the caller exits with 2). Its warnings go to stderr too.
 inline std::optional<scenario::Scenario> loadScenarioOrReport(const std::string& path) {
   try {
     scenario::Scenario scenario = scenario::loadScenario(path);
     for (const std::string& warning : scenario.warnings) std::cerr << warning << "\n";
+    const std::vector<std::string> unregistered = runner::extensionNameErrors(scenario);
+    for (const std::string& err : unregistered) std::cerr << err << "\n";
+    if (!unregistered.empty()) return std::nullopt;
     return scenario;
   } catch (const scenario::ScenarioError& e) {
     for (const std::string& err : e.errors()) std::cerr << err << "\n";

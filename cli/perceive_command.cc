@@ -17,7 +17,9 @@
 #include "common/seeds.h"
 #include "perception/pcd_io.h"
 #include "perception/ply_io.h"
+#include "perception/public_types.h"
 #include "runner/look.h"
+#include "runner/world_model.h"
 #include "sim/scene.h"
 
 namespace graspsim::cli {
@@ -164,6 +166,7 @@ PerceiveRun perceiveScenario(const scenario::Scenario& scenario, uint64_t seed) 
   if (scenario.cameras.empty()) {
     throw std::invalid_argument(scenario.file + ": error: perceive needs a camera; the scenario has none");
   }
+  runner::EpisodeExtensions extensions(scenario);
   PerceiveRun run;
   run.input = scenario.file;
   run.seed = seed;
@@ -176,10 +179,28 @@ PerceiveRun perceiveScenario(const scenario::Scenario& scenario, uint64_t seed) 
   run.frame = renderer.capture(world, 0, &noise_rng);
   const std::vector<sim::RgbdFrame> frames = runner::lookFrames(renderer, world, scenario, *run.frame, seed, 0, true);
   run.render_ms = msSince(start);
-  runner::Look first = runner::look(frames, scenario.table, seed, 0);
+  // The episode's first look, then the generator's candidates on every detection (the best 24 of
+  // each, as the planner would be handed them).
+  const auto look_start = std::chrono::steady_clock::now();
+  runner::Look first = runner::look(frames, scenario, seed, 0, extensions);
+  run.result = first.seen;
+  run.result.timings.objects = msSince(look_start);
+  const auto grasps_start = std::chrono::steady_clock::now();
+  const std::vector<scenario::ObjectInstance> objects =
+      runner::perceivedObjects(first.cloud, first.seen, scenario.table.height);
+  for (std::size_t d = 0; d < first.found.objects.size(); ++d) {
+    std::vector<std::string> notes;
+    const uint64_t grasp_seed = common::deriveSeed(seed, common::SeedStream::kGraspGenerator, 0);
+    const runner::GraspQuery query{first, static_cast<int>(d), objects, scenario::basePose(scenario.robot), grasp_seed};
+    for (const planner::stages::GraspOption& g : runner::graspsFor(extensions, query, notes))
+      run.result.grasps.candidates.push_back(runner::asCandidate(g, static_cast<int>(d)));
+    for (std::string& n : notes) run.result.grasps.rejections.push_back(std::move(n));
+  }
+  perception::sortCandidates(run.result.grasps);
+  run.result.timings.grasps = msSince(grasps_start);
+  run.result.timings.total = msSince(look_start);
+  run.options = perception::worldFrameOptions(first.table, frames.front().X_WC);
   run.cloud = std::move(first.cloud);
-  run.options = first.options;
-  run.result = std::move(first.seen);
   run.gt_errors = runner::groundTruthErrors(instance, run.result.detections);
   return run;
 }
@@ -209,7 +230,13 @@ void writeOverlayPng(const PerceiveRun& run, const std::string& path, int max_gr
 }
 
 int perceiveCommand(const PerceiveArgs& args) {
-  const std::optional<PerceiveRun> run = runInput(args);
+  std::optional<PerceiveRun> run;
+  try {
+    run = runInput(args);
+  } catch (const runner::PluginFailure& e) {  // not bad input: the plugin's code failed
+    std::cerr << "graspsim perceive: error: " << e.what() << "\n";
+    return kExitFailed;
+  }
   if (!run) return kExitBadInput;
   const fs::path dir(args.out);
   fs::create_directories(dir);
@@ -226,7 +253,8 @@ CLI::App* addPerceiveCommand(CLI::App& app, PerceiveArgs& args) {
       "INPUT is a .pcd/.ply cloud in the camera frame, or a scenario .yaml whose first\n"
       "camera renders the sampled scene (world frame, scored against the true objects).\n"
       "Writes DIR/perception.json, and DIR/overlay.png for a scenario.\n"
-      "Exit code: 0 it ran (even if nothing was found), 2 bad input or usage.");
+      "Exit code: 0 it ran (even if nothing was found), 1 a plugin's detector or grasp generator\n"
+      "failed, 2 bad input or usage.");
   cmd->add_option("input", args.input, "Cloud (.pcd, .ply) or scenario (.yaml) file")->required();
   cmd->add_option("--seed", args.seed,
                   "Seed of the scene sample, camera noise and RANSAC (default: the scenario's "

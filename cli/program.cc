@@ -1,6 +1,7 @@
 // The graspsim program: its subcommands parsed and dispatched.
 //
 //   graspsim run SCENARIO [--seed N] [--out DIR] [--oracle] [--explain] [--record [--record-every K]]
+//   (run, replay, perceive, plan, batch: [--plugin FILE.so]...)
 //   graspsim replay DIR [--video FILE] [--frames FILE] [--plot FILE] [--csv FILE] [--camera NAME]
 //                   [--fps F] [--size WxH] [--shadows] [--verify] [--scenario FILE] [--force]
 //   graspsim perceive INPUT [--seed N] [--out DIR]
@@ -40,7 +41,57 @@
 #include "cli/worker_command.h"
 #include "sim/mujoco_setup.h"
 
+#include <graspsim/plugin.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
+
 namespace graspsim::cli {
+
+namespace {
+
+// Loads each plugin in a child process first: a plugin that crashes while registering is a clear
+// error before any worker starts, not a dead batch. False after printing why.
+bool pluginsLoadInAChild(const std::vector<std::string>& files) {
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) return true;  // no child: the load in the batch itself reports what it finds
+  if (pid == 0) {
+    try {
+      for (const std::string& f : files) loadPlugin(f);
+    } catch (const InputError& e) {
+      ::_exit(kExitBadInput);  // the batch's own load prints it
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    std::cerr << "graspsim batch: error: a plugin crashed while registering (" << ::strsignal(WTERMSIG(status))
+              << "): " << (files.size() == 1 ? files.front() : "one of the --plugin files, named above") << "\n";
+    return false;
+  }
+  return true;
+}
+
+// The --plugin files, loaded before the command runs; false after printing why.
+bool loadPlugins(const std::vector<std::string>& files, bool in_a_child_first) {
+  if (files.empty()) return true;
+  if (in_a_child_first && !pluginsLoadInAChild(files)) return false;
+  try {
+    for (const std::string& f : files) loadPlugin(f);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 int runProgram(int argc, char** argv) {
   if (const std::string mismatch = sim::mujocoVersionMismatch(); !mismatch.empty()) {
@@ -61,25 +112,41 @@ int runProgram(int argc, char** argv) {
   MergeArgs merge;
   LintArgs lint;
   WorkerArgs worker;
-  const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
-      {addRunCommand(app, run), [&] { return runCommand(run); }},
-      {addReplayCommand(app, replay), [&] { return replayCommand(replay); }},
-      {addPerceiveCommand(app, perceive), [&] { return perceiveCommand(perceive); }},
-      {addPlanCommand(app, plan), [&] { return planCommand(plan); }},
-      {addBatchCommand(app, batch), [&] { return batchCommand(batch); }},
+  struct Command {
+    CLI::App* app;
+    std::function<int()> run;
+    bool plugins = false;  // runs episodes (or plans, or perceives): takes --plugin
+  };
+  const std::vector<Command> commands = {
+      {addRunCommand(app, run), [&] { return runCommand(run); }, true},
+      {addReplayCommand(app, replay), [&] { return replayCommand(replay); }, true},
+      {addPerceiveCommand(app, perceive), [&] { return perceiveCommand(perceive); }, true},
+      {addPlanCommand(app, plan), [&] { return planCommand(plan); }, true},
+      {addBatchCommand(app, batch), [&] { return batchCommand(batch); }, true},
       {addCompareCommand(app, compare), [&] { return compareCommand(compare); }},
       {addMergeCommand(app, merge), [&] { return mergeCommand(merge); }},
       {addLintCommand(app, lint), [&] { return lintCommand(lint); }},
-      {addWorkerCommand(app, worker), [&] { return workerCommand(worker); }},
+      {addWorkerCommand(app, worker), [&] { return workerCommand(worker); }, true},
   };
+  // Plugins load from the command line only: a scenario never names native code to run.
+  std::vector<std::string> plugin_files;
+  for (const Command& command : commands) {
+    if (!command.plugins) continue;
+    command.app->add_option("--plugin", plugin_files,
+                        "A plugin (a shared library built with <graspsim/plugin.h>) whose detectors and grasp "
+                        "generators the scenarios may name; repeatable");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kExitSuccess : kExitBadInput;
   }
+  // batch loads them in a child first, then itself (to check the scenarios' names), then each
+  // worker (given the same --plugin files).
+  if (!loadPlugins(plugin_files, app.got_subcommand("batch"))) return kExitBadInput;
   try {
-    for (const auto& [command, runIt] : commands) {
-      if (command->parsed()) return runIt();
+    for (const Command& command : commands) {
+      if (command.app->parsed()) return command.run();
     }
   } catch (const std::exception& e) {
     // Bad input is reported where it is read; anything else reaching here is our bug.

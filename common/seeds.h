@@ -29,6 +29,9 @@ enum class SeedStream : uint64_t {
   // The restarts of numeric IK (planner::ArmIk) in one task plan; derived from its plan's seed
   // (StageContext); index 0.
   kIkRestarts = 10,
+  // What an episode's detector and grasp generator are handed as their seed (a plugin's own
+  // randomness); index: the look (attempt) number. The built-in detector's RANSAC is kPerception's.
+  kGraspGenerator = 11,
 };
 
 // SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijection of 64-bit words whose outputs

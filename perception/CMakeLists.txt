@@ -17,8 +17,9 @@ add_library(graspsim_perception
   pipeline.cc
   plane.cc
   ply_io.cc
+  public_types.cc
 )
-target_include_directories(graspsim_perception PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(graspsim_perception PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(graspsim_perception PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_perception
   PUBLIC graspsim_common Eigen3::Eigen

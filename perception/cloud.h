@@ -8,17 +8,15 @@
 #include <cstdint>
 #include <vector>
 
+#include <graspsim/perception.h>
+
 #include "common/pinhole_intrinsics.h"
 
 namespace graspsim::perception {
 
-struct PointCloud {
-  int width = 0, height = 0;  // organized: width*height points in image order; unorganized: height 1
-  std::vector<Eigen::Vector3f> points;         // NaN for invalid points of an organized cloud
-  std::vector<std::array<uint8_t, 3>> colors;  // empty, or one RGB per point
-  bool organized() const { return height > 1; }
-  size_t size() const { return points.size(); }
-};
+// The public API's cloud (include/graspsim/perception.h): what a detector or grasp generator of
+// a plugin is handed is perception's own, with no copy.
+using PointCloud = graspsim::PointCloud;
 
 // Depth image (row-major, row 0 at the top, metres, 0 or non-finite = no return), optional RGB
 // (row-major, 3 bytes per pixel, may be nullptr) -> organized cloud in the frame X_WC maps into

@@ -245,7 +245,8 @@ namespace {
 // The pipeline from the plane on; the timer runs since the crop.
 PerceptionResult fromPlane(const PointCloud& cloud, const std::vector<int>& selected,
                            const std::vector<Eigen::Vector3f>& normals, const PipelineOptions& options,
-                           std::mt19937_64& rng, PerceptionResult result, Stopwatch& total, Stopwatch& step) {
+                           std::mt19937_64& rng, PerceptionResult result, Stopwatch& total, Stopwatch& step,
+                           bool grasps = true) {
   result.plane = fitPlane(cloud, normals, selected, options.viewpoint, options.plane, rng);
   result.timings.plane = step.lap();
   if (!result.plane) {
@@ -259,6 +260,10 @@ PerceptionResult fromPlane(const PointCloud& cloud, const std::vector<int>& sele
   result.timings.clusters = step.lap();
   for (size_t k = 0; k < result.clusters.size(); ++k) detectObject(cloud, normals, k, options, rng, result);
   result.timings.objects = step.lap();
+  if (!grasps) {
+    result.timings.total = total.lap();
+    return result;
+  }
   for (size_t d = 0; d < result.detections.size(); ++d) {
     const Detection& object = result.detections[d];
     addGrasps(cloud, object, int(d), result.clusters[size_t(object.cluster)], options.viewpoint, options.grasps,
@@ -282,13 +287,13 @@ PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& opt
   return fromPlane(cloud, selected, normals, options, rng, std::move(result), total, step);
 }
 
-PerceptionResult runPipeline(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
-                             const PipelineOptions& options, std::mt19937_64& rng) {
+PerceptionResult detectObjects(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
+                               const PipelineOptions& options, std::mt19937_64& rng) {
   PerceptionResult result;
   Stopwatch total, step;
   const std::vector<int> selected = cropBox(cloud, options.crop);
   result.timings.crop = step.lap();
-  return fromPlane(cloud, selected, normals, options, rng, std::move(result), total, step);
+  return fromPlane(cloud, selected, normals, options, rng, std::move(result), total, step, false);
 }
 
 }  // namespace graspsim::perception

@@ -65,9 +65,11 @@ struct PerceptionResult {
 // Same cloud, options and generator state -> same result (timings aside).
 PerceptionResult runPipeline(const PointCloud& cloud, const PipelineOptions& options, std::mt19937_64& rng);
 
-// The same with the normals given (one per cloud point, NaN where unknown): for clouds fused from several sensors, each point's normal estimated in its own
-// sensor's organized image and oriented toward that sensor.
-PerceptionResult runPipeline(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
-                             const PipelineOptions& options, std::mt19937_64& rng);
+// The same up to the detections, without grasp candidates, and with the normals given (one per
+// cloud point, NaN where unknown: for clouds fused from several sensors, each point's normal
+// estimated in its own sensor's organized image and oriented toward it): the registry's
+// "ransac" detector (a grasp generator proposes the target's grasps).
+PerceptionResult detectObjects(const PointCloud& cloud, const std::vector<Eigen::Vector3f>& normals,
+                               const PipelineOptions& options, std::mt19937_64& rng);
 
 }  // namespace graspsim::perception

@@ -133,9 +133,9 @@ json inputWarnings(const std::string& name, const ResultSet& base, const ResultS
     warnings.push_back("the scenario file differs from the baseline's (sha256 " + base_sha.substr(0, 12) + " then, " +
                        cand_sha.substr(0, 12) + " now): the same seed may be a different scene");
   } else if (!base_inputs.empty() && !cand_inputs.empty() && base_inputs != cand_inputs) {
-    warnings.push_back("a file the scenario reads (its robot model or an object's mesh) differs from the baseline's "
-                       "(inputs_sha256 " + base_inputs.substr(0, 12) + " then, " + cand_inputs.substr(0, 12) +
-                       " now): the same seed may be a different scene");
+    warnings.push_back("a file the episodes read (the robot model, an object's mesh or a --plugin file) differs "
+                       "from the baseline's (inputs_sha256 " + base_inputs.substr(0, 12) + " then, " +
+                       cand_inputs.substr(0, 12) + " now): the same seed may be a different scene");
   }
   return warnings;
 }

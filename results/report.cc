@@ -33,7 +33,7 @@ std::string outcomeColour(const std::string& outcome) {
       {"missed_grasp", "#ef6c00"},    {"slipped", "#ffa726"},         {"dropped", "#d84315"},
       {"collision", "#c62828"},       {"ik_failed", "#1565c0"},       {"planning_failed", "#42a5f5"},
       {"diverged", "#6d4c41"},        {"timeout", "#757575"},         {"place_failed", "#f9a825"},
-      {"crashed", "#000000"},         {"hung", "#424242"},            {"error", "#9e9e9e"}};
+      {"plugin_error", "#00838f"},    {"crashed", "#000000"},         {"hung", "#424242"},            {"error", "#9e9e9e"}};
   const auto it = colours.find(outcome);
   return it != colours.end() ? it->second : "#bdbdbd";
 }

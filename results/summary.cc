@@ -136,6 +136,7 @@ json summarise(const BatchInputs& inputs, const Records& records, const RunInfo&
                      {"host", host},
                      {"date", utcNow()}};
   if (!run.shard.empty()) provenance["shard"] = run.shard;
+  if (!run.plugins.empty()) provenance["plugins"] = run.plugins;
   if (!run.merged_from.empty()) provenance["merged_from"] = run.merged_from;
   return {{"scenarios", scenarios}, {"total", total}, {"provenance", provenance}};
 }

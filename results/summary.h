@@ -26,6 +26,8 @@ struct RunInfo {
   std::string shard;    // "i/N" for a shard of a suite; empty for a whole batch
   std::vector<std::string> merged_from;  // `graspsim merge`: the batch directories
   bool oracle = false;                   // the episodes' world model was the truth
+  // The --plugin files the episodes ran with: each {file, sha256, built_against, names}.
+  nlohmann::json plugins = nlohmann::json::array();
 };
 
 // summary.json: a block per entry of `inputs` (its episodes in `records`) and the total, and

@@ -3,10 +3,10 @@
 # perception's or the truth), perception scored against the truth (perception_score), the task
 # builder (scenario task section -> stage tree), the executor with its physical checks, the
 # judge, and runEpisode (run_episode.cc). The command line (cli/) and the tests call it.
-add_library(graspsim_runner episode.cc executor.cc judge.cc look.cc perception_score.cc run_episode.cc task_builder.cc
+add_library(graspsim_runner episode.cc executor.cc extensions.cc judge.cc look.cc perception_score.cc run_episode.cc task_builder.cc
   world_model.cc)
 target_include_directories(graspsim_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(graspsim_runner PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_runner
-  PUBLIC graspsim_sim graspsim_planner graspsim_perception nlohmann_json::nlohmann_json
+  PUBLIC graspsim_sim graspsim_planner graspsim_perception graspsim_extensions nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)

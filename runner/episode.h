@@ -35,8 +35,9 @@ enum class EpisodeOutcome {
   kDiverged,        // the simulation produced NaN/Inf or MuJoCo reported an instability
   kTimeout,         // the simulated or wall-clock time budget ran out
   kPlaceFailed,     // after release the target is not at the place pose, upright and free
+  kPluginError,     // a plugin's detector or grasp generator threw or answered what is not valid
 };
-inline constexpr common::EnumNames<EpisodeOutcome, 12> kOutcomeNames{{
+inline constexpr common::EnumNames<EpisodeOutcome, 13> kOutcomeNames{{
     {EpisodeOutcome::kSuccess, "success"},
     {EpisodeOutcome::kPerceptionMiss, "perception_miss"},
     {EpisodeOutcome::kNoGrasp, "no_grasp"},
@@ -49,6 +50,7 @@ inline constexpr common::EnumNames<EpisodeOutcome, 12> kOutcomeNames{{
     {EpisodeOutcome::kDiverged, "diverged"},
     {EpisodeOutcome::kTimeout, "timeout"},
     {EpisodeOutcome::kPlaceFailed, "place_failed"},
+    {EpisodeOutcome::kPluginError, "plugin_error"},
 }};
 static_assert(common::coversInOrder(kOutcomeNames));
 inline const char* outcomeName(EpisodeOutcome outcome) { return common::nameOf(kOutcomeNames, outcome); }
@@ -90,6 +92,9 @@ enum class FailureReason {
   kDiverged,          // physics: NaN/Inf or a MuJoCo instability        -> diverged
   kSimTimeBudget,     // budget: the simulated time ran out              -> timeout
   kWallTimeBudget,    // budget: the wall-clock time ran out             -> timeout
+  // A plugin's extension threw or answered what is not valid            -> plugin_error
+  kDetectorError,        // perception: the detector
+  kGraspGeneratorError,  // grasp: the grasp generator
 };
 // Each reason's name, layer and outcome, in declaration order: one table, read by the three
 // functions below.
@@ -99,7 +104,7 @@ struct FailureReasonInfo {
   FailureLayer layer;
   EpisodeOutcome outcome;
 };
-inline constexpr std::array<FailureReasonInfo, 13> kFailureReasons{{
+inline constexpr std::array<FailureReasonInfo, 15> kFailureReasons{{
     {FailureReason::kNoTargetDetected, "no_target_detected", FailureLayer::kPerception,
      EpisodeOutcome::kPerceptionMiss},
     {FailureReason::kNoGraspCandidate, "no_grasp_candidate", FailureLayer::kGrasp, EpisodeOutcome::kNoGrasp},
@@ -114,12 +119,14 @@ inline constexpr std::array<FailureReasonInfo, 13> kFailureReasons{{
     {FailureReason::kDiverged, "diverged", FailureLayer::kPhysics, EpisodeOutcome::kDiverged},
     {FailureReason::kSimTimeBudget, "sim_time_budget", FailureLayer::kBudget, EpisodeOutcome::kTimeout},
     {FailureReason::kWallTimeBudget, "wall_time_budget", FailureLayer::kBudget, EpisodeOutcome::kTimeout},
+    {FailureReason::kDetectorError, "plugin_error", FailureLayer::kPerception, EpisodeOutcome::kPluginError},
+    {FailureReason::kGraspGeneratorError, "plugin_error", FailureLayer::kGrasp, EpisodeOutcome::kPluginError},
 }};
 constexpr bool reasonsInOrder() {
   for (std::size_t i = 0; i < kFailureReasons.size(); ++i) {
     if (static_cast<std::size_t>(kFailureReasons[i].reason) != i) return false;
   }
-  return static_cast<std::size_t>(FailureReason::kWallTimeBudget) + 1 == kFailureReasons.size();
+  return static_cast<std::size_t>(FailureReason::kGraspGeneratorError) + 1 == kFailureReasons.size();
 }
 static_assert(reasonsInOrder());
 constexpr const FailureReasonInfo& infoOf(FailureReason reason) {

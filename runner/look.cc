@@ -5,6 +5,7 @@
 #include "common/seeds.h"
 #include "perception/filters.h"
 #include "perception/normals.h"
+#include "perception/public_types.h"
 #include "sim/self_filter.h"
 
 namespace graspsim::runner {
@@ -13,48 +14,56 @@ perception::PointCloud cloudOf(const sim::RgbdFrame& f) {
   return perception::cloudFromDepth(f.depth.data(), f.rgb.data(), f.intrinsics, f.X_WC);
 }
 
-perception::PipelineOptions worldFrameOptions(const scenario::TableSpec& table, const Eigen::Isometry3d& X_WC) {
-  perception::PipelineOptions options;
-  options.viewpoint = X_WC.translation().cast<float>();
-  const Eigen::Vector2d half_size(0.5 * table.size[0], 0.5 * table.size[1]);
-  const Eigen::Vector2d lo = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]) - half_size;
-  const Eigen::Vector2d hi = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]) + half_size;
-  options.crop = Eigen::AlignedBox3f(Eigen::Vector3f(float(lo.x()), float(lo.y()), float(table.height - 0.05)),
-                                     Eigen::Vector3f(float(hi.x()), float(hi.y()), float(table.height + 0.5)));
-  return options;
+TableView tableView(const scenario::TableSpec& table) {
+  TableView v;
+  v.height = table.height;
+  v.center = Eigen::Vector2d(table.center_xy[0], table.center_xy[1]);
+  v.size = Eigen::Vector2d(table.size[0], table.size[1]);
+  return v;
 }
 
-Look look(const sim::RgbdFrame& frame, const scenario::TableSpec& table, uint64_t seed,
-          int look_index) {
-  Look l;
-  l.cloud = cloudOf(frame);
-  l.robot_points_removed = sim::removeRobotPoints(frame, l.cloud.points);
-  l.options = worldFrameOptions(table, frame.X_WC);
-  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
-  l.seen = perception::runPipeline(l.cloud, l.options, rng);
-  return l;
+CameraView cameraView(const sim::RgbdFrame& frame, const std::string& name) {
+  const common::PinholeIntrinsics& k = frame.intrinsics;
+  return CameraView{name, k.width, k.height, k.fx, k.fy, k.cx, k.cy, frame.X_WC};
 }
 
-Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::TableSpec& table, uint64_t seed, int look_index) {
-  if (frames.size() == 1) return look(frames.front(), table, seed, look_index);
+Look lookAt(const std::vector<sim::RgbdFrame>& frames, const scenario::Scenario& sc) {
   Look l;
-  l.cameras = static_cast<int>(frames.size());
-  l.options = worldFrameOptions(table, frames.front().X_WC);
-  std::vector<Eigen::Vector3f> normals;
-  for (const sim::RgbdFrame& frame : frames) {
+  l.table = tableView(sc.table);
+  // The working volume whose points get normals: the built-in detector's.
+  const perception::PipelineOptions options = perception::worldFrameOptions(l.table, frames.front().X_WC);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const sim::RgbdFrame& frame = frames[f];
+    l.cameras.push_back(cameraView(frame, sc.cameras[f].name));
     perception::PointCloud c = cloudOf(frame);
     l.robot_points_removed += sim::removeRobotPoints(frame, c.points);
     const std::vector<Eigen::Vector3f> n = perception::estimateNormals(
-        c, perception::cropBox(c, l.options.crop), frame.X_WC.translation().cast<float>(), l.options.normals);
+        c, perception::cropBox(c, options.crop), frame.X_WC.translation().cast<float>(), options.normals);
+    if (frames.size() == 1) {
+      l.cloud = std::move(c);
+      l.normals = n;
+      break;
+    }
     l.cloud.points.insert(l.cloud.points.end(), c.points.begin(), c.points.end());
     l.cloud.colors.insert(l.cloud.colors.end(), c.colors.begin(), c.colors.end());
-    normals.insert(normals.end(), n.begin(), n.end());
+    l.normals.insert(l.normals.end(), n.begin(), n.end());
   }
-  l.cloud.width = static_cast<int>(l.cloud.points.size());
-  l.cloud.height = 1;
-  if (l.cloud.colors.size() != l.cloud.points.size()) l.cloud.colors.clear();
-  std::mt19937_64 rng(common::deriveSeed(seed, common::SeedStream::kPerception, static_cast<uint64_t>(look_index)));
-  l.seen = perception::runPipeline(l.cloud, normals, l.options, rng);
+  if (frames.size() > 1) {
+    l.cloud.width = static_cast<int>(l.cloud.points.size());
+    l.cloud.height = 1;
+    if (l.cloud.colors.size() != l.cloud.points.size()) l.cloud.colors.clear();
+  }
+  return l;
+}
+
+Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::Scenario& sc, uint64_t seed, int look_index,
+          EpisodeExtensions& extensions) {
+  Look l = lookAt(frames, sc);
+  const DetectionRequest request{
+      l.cloud, l.normals, l.cameras, l.table,
+      common::deriveSeed(seed, common::SeedStream::kPerception, static_cast<uint64_t>(look_index))};
+  l.found = extensions.detect(request);
+  l.seen = perception::fromPublic(l.found);
   return l;
 }
 

@@ -1,12 +1,16 @@
-// One look at the scene: the frames a look takes, their clouds in the world frame without the
-// robot's own points, and what the perception pipeline finds in them.
+// One look at the scene: the frames a look takes, their cloud in the world frame without the
+// robot's own points, and what the scenario's detector (the registry's; "ransac" by default)
+// finds in it.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include <graspsim/perception.h>
+
 #include "perception/cloud.h"
 #include "perception/pipeline.h"
+#include "runner/extensions.h"
 #include "scenario/scenario.h"
 #include "sim/camera.h"
 #include "sim/scene.h"
@@ -16,28 +20,30 @@ namespace graspsim::runner {
 // The organized, coloured cloud of a frame, in the world frame.
 perception::PointCloud cloudOf(const sim::RgbdFrame& frame);
 
-// Pipeline options for a cloud in the world frame seen from X_WC: the camera position as the
-// viewpoint, the working volume over the table's x/y extent from 5 cm below its top to 50 cm
-// above (robot links inside it stand on nothing and are dropped by the pipeline's upright_only).
-perception::PipelineOptions worldFrameOptions(const scenario::TableSpec& table, const Eigen::Isometry3d& X_WC);
+TableView tableView(const scenario::TableSpec& table);
+CameraView cameraView(const sim::RgbdFrame& frame, const std::string& name);
 
-// One look at the scene: a frame's cloud without the robot's own points (at the world's joint
-// state) and what the pipeline found in it, with RANSAC seeded for look number `look` of the
-// episode seeded with `seed` (common/seeds.h).
+// A look: the cloud of its frames (the first camera's first) without their robot pixels, the
+// normals of each frame estimated in its own image and oriented toward its camera, and the
+// detector's findings. One frame gives its organized cloud; several one unorganized cloud whose
+// first points are the first frame's pixels in image order.
 struct Look {
   perception::PointCloud cloud;  // world frame; robot points are NaN
-  perception::PipelineOptions options;
-  perception::PerceptionResult seen;
+  std::vector<Eigen::Vector3f> normals;
+  std::vector<CameraView> cameras;
+  TableView table;
+  Detections found;                   // the detector's, checked
+  perception::PerceptionResult seen;  // `found` in perception's types (no grasps, no plane)
   int robot_points_removed = 0;
-  int cameras = 1;  // frames fused
 };
-Look look(const sim::RgbdFrame& frame, const scenario::TableSpec& table, uint64_t seed, int look);
 
-// One look through several cameras (frames of the same instant, the first camera's first):
-// each frame's cloud without its robot pixels, its normals estimated in its own image and
-// oriented toward its camera, then one unorganized cloud in the world frame, whose first
-// points are the first frame's pixels in image order. One frame is look(frame).
-Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::TableSpec& table, uint64_t seed, int look);
+// The cloud and normals of the frames, without detections: what a detector is handed.
+Look lookAt(const std::vector<sim::RgbdFrame>& frames, const scenario::Scenario& scenario);
+
+// lookAt, then the detector, seeded for look number `look` of the episode seeded with `seed`
+// (common/seeds.h: the built-in's RANSAC from kPerception). Throws PluginFailure.
+Look look(const std::vector<sim::RgbdFrame>& frames, const scenario::Scenario& scenario, uint64_t seed, int look,
+          EpisodeExtensions& extensions);
 
 // The frames a look takes: `first` (the first camera's capture number `capture`), and when the
 // scenario fuses its cameras (perception.fuse_cameras), a capture of every other camera, its

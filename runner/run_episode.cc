@@ -7,6 +7,7 @@
 #include <random>
 
 #include "common/seeds.h"
+#include "extensions/builtin.h"
 #include "perception/pipeline.h"
 #include "planner/cartesian_path.h"
 #include "planner/motion_planner.h"
@@ -117,7 +118,7 @@ nlohmann::json perceptionRecord(const Look& looked, const WorldModel& model, dou
     errors.push_back(gtErrorJson(e));
   return {{"world_model", "perception"},
           {"robot_points_removed", looked.robot_points_removed},
-          {"cameras", looked.cameras},
+          {"cameras", looked.cameras.size()},
           {"detections", looked.seen.detections.size()},
           {"clusters", looked.seen.clusters.size()},
           {"target_detection", model.target},
@@ -160,13 +161,44 @@ struct AttemptWorld {
   bool look_again = false;
 };
 
+// The look of an attempt and its world model: perception's or the truth's, without grasps.
+struct Seen {
+  Look look;
+  WorldModel model;
+  int detection = -1;  // the target's in look.found
+};
+
+Seen perceive(const scenario::Scenario& sc, uint64_t seed, int attempt, sim::Renderer& renderer,
+              const sim::World& world, const sim::RgbdFrame& frame, EpisodeExtensions& extensions,
+              EpisodeResult& result, AttemptWorld& out) {
+  Seen seen;
+  seen.look = look(lookFrames(renderer, world, sc, frame, seed, attempt, true), sc, seed, attempt, extensions);
+  const auto target_spec = std::find_if(sc.objects.begin(), sc.objects.end(),
+                                        [&](const scenario::ObjectSpec& o) { return o.name == sc.task.target; });
+  double colour_distance = 0;
+  seen.model = perceivedWorld(seen.look, target_spec->rgba, sc.table.height, colour_distance);
+  seen.detection = seen.model.target;
+  result.perception = perceptionRecord(seen.look, seen.model, colour_distance, world);
+  if (seen.model.target < 0) {
+    out.failure = FailureCause{FailureReason::kNoTargetDetected, "perceive",
+                               seen.look.found.objects.empty()
+                                   ? "no object detected"
+                                   : "no detected object has the colour of '" + sc.task.target + "'"};
+    out.look_again = true;
+  }
+  return seen;
+}
+
 // Attempt `attempt`'s look: capture number `attempt` (the first is `graspsim perceive`'s), then
-// perceive it or read the truth. Keeps the first frame and what it showed, and perception's
-// record, in `result`, its time in the "perceive" timing.
+// perceive it or read the truth, and the grasp generator's candidates for the target. Keeps the
+// first frame and what it showed, and perception's record, in `result`, its time in the
+// "perceive" timing.
 AttemptWorld attemptWorld(const scenario::Scenario& sc, uint64_t seed, int attempt, const EpisodeOptions& options,
-                          sim::Renderer& renderer, const sim::World& world, int target, EpisodeResult& result) {
+                          sim::Renderer& renderer, const sim::World& world, int target, EpisodeExtensions& extensions,
+                          EpisodeResult& result) {
   const Clock::time_point t = Clock::now();
   const bool truth = options.world == WorldSource::kGroundTruth;
+  const char* stage = truth ? "ground truth" : "perceive";
   std::mt19937_64 noise_rng(common::deriveSeed(seed, common::SeedStream::kCameraNoise, static_cast<uint64_t>(attempt)));
   const sim::RgbdFrame frame = renderer.capture(world, 0, truth ? nullptr : &noise_rng);
   if (attempt == 0) {
@@ -174,33 +206,41 @@ AttemptWorld attemptWorld(const scenario::Scenario& sc, uint64_t seed, int attem
     result.has_frame = options.capture;
   }
   AttemptWorld out;
-  std::vector<std::string> rejections;  // perception's, of the target's grasp candidates
-  if (truth) {
-    out.model = trueWorld(world, frame, sc.table, target);
-    result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(out.model.grasps)}};
-  } else {
-    const Look looked = look(lookFrames(renderer, world, sc, frame, seed, attempt, true), sc.table, seed, attempt);
-    if (attempt == 0 && options.capture) result.first_seen = looked.seen;
-    const auto target_spec = std::find_if(sc.objects.begin(), sc.objects.end(),
-                                          [&](const scenario::ObjectSpec& o) { return o.name == sc.task.target; });
-    double colour_distance = 0;
-    out.model = perceivedWorld(looked, target_spec->rgba, sc.table.height, colour_distance);
-    result.perception = perceptionRecord(looked, out.model, colour_distance, world);
-    if (out.model.target < 0) {
-      out.failure = FailureCause{FailureReason::kNoTargetDetected, "perceive",
-                                 looked.seen.detections.empty()
-                                     ? "no object detected"
-                                     : "no detected object has the colour of '" + sc.task.target + "'"};
-      out.look_again = true;
+  std::vector<std::string> notes;  // the generator's, on the target's candidates
+  try {
+    Seen seen;
+    if (truth) {
+      seen.model = trueWorld(world, frame, sc, target, seen.look);
+      seen.detection = 0;
+    } else {
+      seen = perceive(sc, seed, attempt, renderer, world, frame, extensions, result, out);
     }
-    rejections = looked.seen.grasps.rejections;
+    if (!out.failure) {
+      const uint64_t grasp_seed =
+          common::deriveSeed(seed, common::SeedStream::kGraspGenerator, static_cast<uint64_t>(attempt));
+      const GraspQuery query{seen.look, seen.detection, seen.model.objects, scenario::basePose(sc.robot), grasp_seed};
+      seen.model.grasps = graspsFor(extensions, query, notes);
+    }
+    if (truth) result.perception = {{"world_model", "ground_truth"}, {"grasp_scores", scoreSummary(seen.model.grasps)}};
+    else if (!out.failure) result.perception["grasp_scores"] = scoreSummary(seen.model.grasps);
+    if (attempt == 0 && options.capture && !truth) {
+      result.first_seen = seen.look.seen;  // with the planner's grasps, for the overlay
+      for (const st::GraspOption& g : seen.model.grasps)
+        result.first_seen->grasps.candidates.push_back(asCandidate(g, seen.detection));
+    }
+    out.model = std::move(seen.model);
+  } catch (const PluginFailure& e) {
+    out.failure = FailureCause{e.reason(), stage, e.what()};
   }
   result.timings_ms["perceive"] += msSince(t);
   if (out.failure) return out;
   if (out.model.grasps.empty()) {
-    std::string why = "every grasp candidate of the target was rejected";
-    for (const std::string& r : rejections) why += "; " + r;
-    out.failure = FailureCause{FailureReason::kNoGraspCandidate, truth ? "ground truth" : "perceive", why};
+    // The built-in generator rejects candidates (a finger in a neighbour, an object too wide); another proposes.
+    std::string why = extensions.generatorName() == graspsim::extensions::kBuiltinGraspGenerator
+                          ? "every grasp candidate of the target was rejected"
+                          : "the grasp generator '" + extensions.generatorName() + "' proposed no candidate";
+    for (const std::string& n : notes) why += "; " + n;
+    out.failure = FailureCause{FailureReason::kNoGraspCandidate, stage, why};
   }
   return out;
 }
@@ -209,6 +249,17 @@ AttemptWorld attemptWorld(const scenario::Scenario& sc, uint64_t seed, int attem
 bool retryable(FailureReason r) {
   return r == FailureReason::kPadsMissed || r == FailureReason::kSlipped || r == FailureReason::kDropped ||
          r == FailureReason::kNotPlaced;
+}
+
+// An episode whose grasp failed and whose retries failed too fails as its grasp did: what
+// follows a drop (the fallen can out of reach: ik_failed) is its consequence, not its cause.
+// The attempts keep every failure.
+void blameTheFirstGraspFailure(const std::optional<FailureCause>& first_grasp_failure, EpisodeResult& result) {
+  if (result.failure && first_grasp_failure && result.failure->reason != first_grasp_failure->reason) {
+    FailureCause cause = *first_grasp_failure;
+    cause.message += "; the retries ended " + std::string(outcomeName(result.outcome())) + ": " + result.message();
+    result.failure = std::move(cause);
+  }
 }
 
 }  // namespace
@@ -223,6 +274,7 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   if (sc.cameras.empty()) {
     throw std::invalid_argument(sc.file + ": error: 'cameras' is empty: an episode looks through the first camera");
   }
+  EpisodeExtensions extensions(sc);  // fresh instances: nothing of another episode's
   const Clock::time_point build_start = Clock::now();
   const scenario::SceneInstance instance = scenario::sample(sc, seed);
   const auto scene = sim::Scene::compile(instance);
@@ -250,7 +302,7 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
       if (result.failure) record["failure"] = result.failure->toJson();
       result.attempts.push_back(record);
     };
-    const AttemptWorld seen = attemptWorld(sc, seed, attempt, options, renderer, world, target, result);
+    const AttemptWorld seen = attemptWorld(sc, seed, attempt, options, renderer, world, target, extensions, result);
     if (seen.failure) {
       endAttempt(seen.failure);
       if (seen.look_again && attempt < sc.task.retries) continue;
@@ -301,14 +353,7 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
       break;
     }
   }
-  // An episode whose grasp failed and whose retries failed too fails as its grasp did: what
-  // follows a drop (the fallen can out of reach: ik_failed) is its consequence, not its cause.
-  // The attempts keep every failure.
-  if (result.failure && first_grasp_failure && result.failure->reason != first_grasp_failure->reason) {
-    FailureCause cause = *first_grasp_failure;
-    cause.message += "; the retries ended " + std::string(outcomeName(result.outcome())) + ": " + result.message();
-    result.failure = std::move(cause);
-  }
+  blameTheFirstGraspFailure(first_grasp_failure, result);
   finishEpisode(exec, world, wall_start, result);
   if (options.observer) options.observer->finished(result);
   return result;

@@ -6,14 +6,13 @@
 
 #include "perception/clustering.h"
 #include "perception/grasp.h"
+#include "perception/public_types.h"
 #include "scenario/colour.h"
 #include "scenario/object_mesh.h"
 #include "sim/self_filter.h"
 
 namespace graspsim::runner {
 namespace {
-
-constexpr std::size_t kMaxGrasps = 24;             // best perception candidates handed to the planner
 
 // The true object as the detection it should have been (no inliers).
 perception::Detection asDetection(const scenario::ObjectInstance& truth) {
@@ -190,18 +189,53 @@ std::vector<scenario::ObjectInstance> perceivedObjects(const perception::PointCl
   return objects;
 }
 
-std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int detection) {
-  std::vector<planner::stages::GraspOption> out;
-  for (const perception::GraspCandidate& g : seen.grasps.candidates) {
-    if (g.object != detection || out.size() >= kMaxGrasps) continue;
-    planner::stages::GraspOption o;
-    o.X_WT.translation() = g.position.cast<double>();
-    o.X_WT.linear() = g.orientation.cast<double>().toRotationMatrix();
-    o.score = g.score;
-    o.width = g.object_width;
-    out.push_back(o);
+namespace {
+
+SceneObject sceneObject(const scenario::ObjectInstance& o) {
+  SceneObject out;
+  out.name = o.name;
+  out.pose = o.X_WO;
+  if (o.shape == scenario::ShapeKind::kCylinder) {
+    out.shape = Shape::kCylinder;
+    out.size = Eigen::Vector3d(2 * o.radius, 2 * o.radius, o.height);
+  } else {
+    out.shape = Shape::kBox;
+    out.size = o.size;
   }
   return out;
+}
+
+GripperView gripperView() {
+  const perception::GripperSpec g;
+  return GripperView{g.max_stroke, g.finger_length, g.finger_width, g.finger_thickness};
+}
+
+}  // namespace
+
+std::vector<planner::stages::GraspOption> graspsFor(EpisodeExtensions& extensions, const GraspQuery& q,
+                                                    std::vector<std::string>& notes) {
+  std::vector<SceneObject> objects;
+  for (const scenario::ObjectInstance& o : q.scene) objects.push_back(sceneObject(primitiveOf(o)));
+  const GripperView gripper = gripperView();
+  const GraspRequest request{q.look.found.objects.at(static_cast<std::size_t>(q.detection)),
+                             q.detection,
+                             q.look.found,
+                             q.look.cloud,
+                             q.look.cameras,
+                             q.look.table,
+                             objects,
+                             gripper,
+                             q.robot_base,
+                             q.seed};
+  return extensions.grasps(request, notes);
+}
+
+perception::GraspCandidate asCandidate(const planner::stages::GraspOption& grasp, int object) {
+  GraspCandidate c;
+  c.pose = grasp.X_WT;
+  c.width = grasp.width;
+  c.score = grasp.score;
+  return perception::fromPublic(c, object, perception::GripperSpec{});
 }
 
 WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_rgba, double table_height,
@@ -209,12 +243,11 @@ WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_r
   WorldModel m;
   m.objects = perceivedObjects(look.cloud, look.seen, table_height);
   m.target = matchTarget(look.cloud, look.seen.detections, target_rgba, colour_distance);
-  if (m.target >= 0) m.grasps = graspsFor(look.seen, m.target);
   return m;
 }
 
-WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table,
-                     int target) {
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::Scenario& sc, int target,
+                     Look& truth) {
   constexpr float kSurfaceBand = 0.01f;  // m: the target's own points, which the fingers may touch
   const scenario::SceneInstance& instance = world.scene().instance();
   WorldModel m;
@@ -224,22 +257,22 @@ WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const
     m.objects.push_back(primitiveOf(o));  // the planner's obstacles are primitives
   }
   m.target = target;
-  const scenario::ObjectInstance& truth = m.objects[static_cast<std::size_t>(target)];
-  perception::Detection d = asDetection(truth);
-  perception::PointCloud cloud = cloudOf(frame);
-  sim::removeRobotPoints(frame, cloud.points);
+  perception::Detection d = asDetection(m.objects[static_cast<std::size_t>(target)]);
+  truth = Look{};
+  truth.table = tableView(sc.table);
+  truth.cameras.push_back(cameraView(frame, sc.cameras.front().name));
+  truth.cloud = cloudOf(frame);
+  truth.robot_points_removed = sim::removeRobotPoints(frame, truth.cloud.points);
   std::vector<int>& inliers = d.shape == perception::Shape::kCylinder ? d.cylinder.inliers : d.box.inliers;
-  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    const Eigen::Vector3f& p = cloud.points[i];
+  for (std::size_t i = 0; i < truth.cloud.points.size(); ++i) {
+    const Eigen::Vector3f& p = truth.cloud.points[i];
     if (!p.allFinite()) continue;
     if (d.signedDistance(p) <= kSurfaceBand) inliers.push_back(static_cast<int>(i));
   }
-  const perception::PipelineOptions options = worldFrameOptions(table, frame.X_WC);
-  perception::PerceptionResult seen;
-  perception::addGrasps(cloud, d, 0, d.inliers(), options.viewpoint, options.grasps, seen.grasps);
-  perception::sortCandidates(seen.grasps);
-  seen.detections.push_back(std::move(d));
-  m.grasps = graspsFor(seen, 0);
+  d.cluster = 0;
+  truth.seen.clusters.push_back(inliers);
+  truth.seen.detections.push_back(std::move(d));
+  truth.found = perception::toPublic(truth.seen);
   return m;
 }
 

@@ -8,6 +8,7 @@
 
 #include "perception/pipeline.h"
 #include "planner/stages/robot_stages.h"
+#include "runner/extensions.h"
 #include "runner/look.h"
 #include "scenario/sample.h"
 #include "scenario/scenario.h"
@@ -34,10 +35,6 @@ int matchTarget(const perception::PointCloud& cloud, const std::vector<perceptio
 std::vector<scenario::ObjectInstance> perceivedObjects(const perception::PointCloud& cloud,
                                                   const perception::PerceptionResult& seen, double table_height);
 
-// The target's grasp candidates (at most 24), best first; the width between the pads once
-// closed is the detected object's width across the closing direction.
-std::vector<planner::stages::GraspOption> graspsFor(const perception::PerceptionResult& seen, int detection);
-
 // What the planner is told about the world, by perception or by the truth: the objects
 // (obstacles and the target), which one is the target, and the target's grasp options.
 struct WorldModel {
@@ -46,17 +43,34 @@ struct WorldModel {
   std::vector<planner::stages::GraspOption> grasps;  // best first
 };
 
-// Perception's world model from a look: perceivedObjects, the target by colour (matchTarget,
-// its colour distance in `colour_distance`) and its grasps.
+// Perception's world model from a look: perceivedObjects and the target by colour (matchTarget,
+// its colour distance in `colour_distance`); its grasps are the generator's (graspsFor).
 WorldModel perceivedWorld(const Look& look, const std::array<float, 4>& target_rgba, double table_height,
                           double& colour_distance);
 
-// The oracle's world model: the true objects where they are now and the true target, with grasp
-// candidates generated on the true cylinder or box exactly as perception generates them on a
-// detected one (same candidates, clearance test and score; the cloud of `frame` without the robot's
-// points gives the neighbours the fingers must miss). The same stage machine then plans and
-// executes: the oracle differs from perception only in what it is told.
-WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::TableSpec& table,
-                     int target);
+// The oracle's world model: the true objects where they are now and the true target; and in
+// `truth` the look a grasp generator is shown on it: the cloud of `frame` without the robot's
+// points, the true cylinder or box as its one detection, whose cluster is the points within 1 cm
+// of its surface (the target's own points, which the fingers may touch; every other point gives
+// the neighbours they must miss). The same generator, stage machine and judge then run: the
+// oracle differs from perception only in what it is told.
+WorldModel trueWorld(const sim::World& world, const sim::RgbdFrame& frame, const scenario::Scenario& scenario,
+                     int target, Look& truth);
+
+// The planner's grasps for detection `detection` of `look`: the scenario's grasp generator's
+// candidates (EpisodeExtensions::grasps), asked with the world model's objects as the scene and
+// the robot's base pose. The generator's notes in `notes`. Throws PluginFailure.
+struct GraspQuery {
+  const Look& look;
+  int detection;
+  const std::vector<scenario::ObjectInstance>& scene;
+  Eigen::Isometry3d robot_base;
+  uint64_t seed;
+};
+std::vector<planner::stages::GraspOption> graspsFor(EpisodeExtensions& extensions, const GraspQuery& query,
+                                                    std::vector<std::string>& notes);
+
+// A planner's grasp as perception's candidate on detection `object`, to draw or print it.
+perception::GraspCandidate asCandidate(const planner::stages::GraspOption& grasp, int object);
 
 }  // namespace graspsim::runner

@@ -39,6 +39,12 @@ struct PerceptionSpec {
   // world frame (each camera's normals oriented toward it, its robot pixels removed); otherwise
   // only the first camera looks.
   bool fuse_cameras = false;
+  // The registry's names (include/graspsim/registry.h) of what turns a look into detections and
+  // the target's detection into grasp candidates: built-in, or a plugin's loaded with --plugin.
+  std::string detector = "ransac";
+  SourceLoc detector_loc;
+  std::string grasp_generator = "builtin";
+  SourceLoc grasp_generator_loc;
 };
 
 }  // namespace graspsim::scenario

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -71,5 +72,11 @@ struct GripperSpec {
   double open_force = 20.0;   // opening force, N
   SourceLoc loc;
 };
+
+// The arm's base frame in the world: the scenario's base position, turned by its yaw about z.
+inline Eigen::Isometry3d basePose(const RobotSpec& robot) {
+  return Eigen::Translation3d(robot.base_position) *
+         Eigen::AngleAxisd(robot.base_yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ());
+}
 
 }  // namespace graspsim::scenario

@@ -58,8 +58,12 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   if (const auto n = f.get("perception")) {
     Fields pf(p, *n, "perception");
     if (pf.isMap()) {
-      pf.allowOnly({"fuse_cameras"});
+      pf.allowOnly({"fuse_cameras", "detector", "grasp_generator"});
       assign(s.perception.fuse_cameras, pf.boolean("fuse_cameras"));
+      if (const auto d = pf.get("detector")) s.perception.detector_loc = p.loc(d->Mark());
+      assign(s.perception.detector, pf.name("detector"));
+      if (const auto g = pf.get("grasp_generator")) s.perception.grasp_generator_loc = p.loc(g->Mark());
+      assign(s.perception.grasp_generator, pf.name("grasp_generator"));
     }
   }
   if (const auto n = f.get("task", kRequired)) {

@@ -34,6 +34,7 @@ std::string join(const std::vector<std::string>& lines) {
 
 struct Collector {
   bool perceives = true;  // the episodes perceive: their targets must be perceivable
+  const ExtraChecks* extra = nullptr;
   std::vector<std::string> errors, notes;
   std::map<std::string, BatchEntry> by_file;  // absolute path -> entry
 
@@ -56,12 +57,19 @@ struct Collector {
             return;
           }
         }
+        if (extra->errors) {
+          const std::vector<std::string> more = extra->errors(scenario);
+          if (!more.empty()) {
+            errors.insert(errors.end(), more.begin(), more.end());
+            return;
+          }
+        }
         notes.insert(notes.end(), scenario.warnings.begin(), scenario.warnings.end());
         BatchEntry e;
         e.name = scenario.name;
         e.file = file;
         e.sha256 = common::sha256OfFile(file);
-        e.inputs_sha256 = inputsSha256(file, scenario);
+        e.inputs_sha256 = inputsSha256(file, scenario, extra->plugin_sha256s);
         it = by_file.emplace(file, std::move(e)).first;
       } catch (const scenario::ScenarioError& err) {
         errors.insert(errors.end(), err.errors().begin(), err.errors().end());
@@ -127,13 +135,15 @@ struct Collector {
 
 }  // namespace
 
-std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario) {
+std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario,
+                         const std::vector<std::string>& also) {
   std::string hashes = common::sha256OfFile(scenario_file) + "\n";
   for (const std::string& f : robot_files::prepareRobotFile(scenario.robot).files)
     hashes += common::sha256OfFile(f) + "\n";
   for (const scenario::ObjectSpec& o : scenario.objects) {
     for (const std::string& f : o.mesh_files) hashes += common::sha256OfFile(f) + "\n";
   }
+  for (const std::string& h : also) hashes += h + "\n";
   return common::sha256Of(hashes);
 }
 
@@ -141,9 +151,10 @@ BatchInputError::BatchInputError(std::vector<std::string> errors)
     : std::runtime_error(join(errors)), errors_(std::move(errors)) {}
 
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds,
-                            bool perceives) {
+                            bool perceives, const ExtraChecks& extra) {
   Collector c;
   c.perceives = perceives;
+  c.extra = &extra;
   std::optional<SeedSet> scenario_seeds;
   if (seeds) {
     try {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -32,7 +33,10 @@ struct BatchEntry {
 // (robot_files::RobotFile::files) and of each object's mesh files, in that order: only the bytes count,
 // not where the files are, so a moved checkout keeps its identity. Throws robot_files::RobotFileError for a
 // robot model that cannot be prepared, std::runtime_error for a file that cannot be read.
-std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario);
+// `also`: the sha256s of files every episode runs besides (the --plugin files), after those; none
+// leaves the hash as it was without them.
+std::string inputsSha256(const std::string& scenario_file, const scenario::Scenario& scenario,
+                         const std::vector<std::string>& also = {});
 
 // Every error of every file, each "file:line:column: error: ...", and the notes (merged seeds).
 class BatchInputError : public std::runtime_error {
@@ -56,8 +60,16 @@ struct BatchInputs {
 // with the same scenario name are an error. When the episodes perceive (not --oracle), every
 // scenario's target must be perceivable (scenario::targetPerceptionErrors). Throws BatchInputError
 // with all errors.
+//
+// `extra`: what the layers above add: the errors of a loaded scenario this layer cannot judge (a
+// detector or grasp generator nothing registered), and the sha256s of the plugin files, which
+// join every entry's inputs_sha256.
+struct ExtraChecks {
+  std::function<std::vector<std::string>(const scenario::Scenario&)> errors;
+  std::vector<std::string> plugin_sha256s;
+};
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds,
-                            bool perceives = true);
+                            bool perceives = true, const ExtraChecks& extra = {});
 
 // One of `count` disjoint parts of a batch: "i/N" with 0 <= i < N, as Slurm array task ids and
 // Kubernetes completion indices count.

@@ -59,6 +59,7 @@ graspsim_add_test(robot_files_urdf_to_mjcf_test SOURCES robot_files/urdf_to_mjcf
 graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS graspsim_sim)
 graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim graspsim_perception SANITIZE)
 graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception SANITIZE)
+graspsim_add_test(perception_public_types_test SOURCES perception/public_types_test.cc LIBS graspsim_perception)
 graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
@@ -77,6 +78,8 @@ graspsim_add_test(runner_task_builder_test SOURCES runner/task_builder_test.cc L
 graspsim_add_test(runner_executor_test SOURCES runner/executor_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_judge_test SOURCES runner/judge_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_world_model_test SOURCES runner/world_model_test.cc LIBS graspsim_runner)
+graspsim_add_test(runner_extensions_test SOURCES runner/extensions_test.cc LIBS graspsim_runner)
+graspsim_add_test(extensions_registry_test SOURCES extensions/registry_test.cc LIBS graspsim_extensions)
 graspsim_add_test(cli_test SOURCES cli/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 graspsim_runs_cli(cli_test)
@@ -119,6 +122,8 @@ set_tests_properties(SlurmOneNodeCluster PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 # one's exit code and message, under a memory and a time limit.
 # The public API through libgraspsim, as outside code links it.
 graspsim_add_test(api_test SOURCES api/api_test.cc LIBS graspsim_library)
+add_dependencies(api_test graspsim_test_plugin)
+target_compile_definitions(api_test PRIVATE GRASPSIM_TEST_PLUGIN="$<TARGET_FILE:graspsim_test_plugin>")
 # The installed package: an outside project (examples/embed) built against a temporary prefix.
 add_test(NAME InstalledPackageBuildsAnOutsideProject
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
@@ -131,3 +136,21 @@ if(GRASPSIM_SANITIZE)
   set_tests_properties(CorpusOfMalformedFiles PROPERTIES
     ENVIRONMENT "GRASPSIM_SANITIZED=1;${GRASPSIM_TEST_ENVIRONMENT}")
 endif()
+
+# Plugins for the plugin tests: one that works (tests/plugins/test_plugin.cc) and five that must
+# be refused. Linked to libgraspsim, as a user's plugin is.
+add_library(graspsim_test_plugin MODULE plugins/test_plugin.cc)
+target_compile_options(graspsim_test_plugin PRIVATE ${GRASPSIM_WARNINGS})
+target_link_libraries(graspsim_test_plugin PRIVATE graspsim_library)
+foreach(bad RANGE 1 5)
+  add_library(graspsim_bad_plugin_${bad} MODULE plugins/bad_plugins.cc)
+  target_compile_definitions(graspsim_bad_plugin_${bad} PRIVATE BAD_PLUGIN=${bad})
+  target_compile_options(graspsim_bad_plugin_${bad} PRIVATE ${GRASPSIM_WARNINGS})
+  target_link_libraries(graspsim_bad_plugin_${bad} PRIVATE graspsim_library)
+endforeach()
+graspsim_add_test(cli_plugin_test SOURCES cli/plugin_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+graspsim_runs_cli(cli_plugin_test)
+add_dependencies(cli_plugin_test graspsim_test_plugin graspsim_bad_plugin_1 graspsim_bad_plugin_2 graspsim_bad_plugin_3
+                 graspsim_bad_plugin_4 graspsim_bad_plugin_5)
+target_compile_definitions(cli_plugin_test PRIVATE GRASPSIM_TEST_PLUGIN="$<TARGET_FILE:graspsim_test_plugin>"
+                           GRASPSIM_BAD_PLUGIN_DIR="$<TARGET_FILE_DIR:graspsim_bad_plugin_1>")

@@ -1,23 +1,36 @@
 // Runs seeds of a bundled scenario (or a scenario file) through graspsim's public API and prints
 // one line per episode; the last episode's result.json goes to out/<scenario>/.
 //
-//   run_seeds [SCENARIO_OR_FILE] [FIRST-LAST] [--oracle]     (default: pick_cylinder 1-3)
+//   run_seeds [SCENARIO_OR_FILE] [FIRST-LAST] [--oracle] [--plugin FILE.so]...
+//                                                 (default: pick_cylinder 1-3)
 //
 // Exit code: 0 every episode succeeded, 1 one failed, 2 bad input.
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <graspsim/graspsim.h>
 
 int main(int argc, char** argv) {
   std::string which = argc > 1 ? argv[1] : "pick_cylinder";
   const std::string range = argc > 2 ? argv[2] : "1-3";
-  const bool oracle = argc > 3 && std::string(argv[3]) == "--oracle";
+  bool oracle = false;
+  std::vector<std::string> plugins;
+  for (int i = 3; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--oracle") oracle = true;
+    if (arg == "--plugin" && i + 1 < argc) plugins.push_back(argv[++i]);
+  }
   const std::size_t dash = range.find('-');
   const uint64_t first = std::stoull(range.substr(0, dash));
   const uint64_t last = dash == std::string::npos ? first : std::stoull(range.substr(dash + 1));
   try {
+    // Before the scenario: it may name what a plugin registers.
+    for (const std::string& p : plugins) {
+      const graspsim::PluginInfo& info = graspsim::loadPlugin(p);
+      for (const std::string& name : info.names) std::cout << "plugin " << info.file << ": " << name << "\n";
+    }
     // A bare name is a bundled scenario, from the installed share/graspsim.
     const std::string file = which.find('/') == std::string::npos && which.find(".yaml") == std::string::npos
                                  ? graspsim::bundledScenario(which)

@@ -26,6 +26,7 @@ enum class Outcome {
   kDiverged,
   kTimeout,
   kPlaceFailed,
+  kPluginError,
 };
 const char* outcomeName(Outcome outcome);  // "success", "perception_miss", ...
 

@@ -13,5 +13,8 @@
 
 #include <graspsim/episode.h>
 #include <graspsim/errors.h>
+#include <graspsim/perception.h>
+#include <graspsim/plugin.h>
+#include <graspsim/registry.h>
 #include <graspsim/scenario.h>
 #include <graspsim/version.h>

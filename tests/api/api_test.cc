@@ -99,4 +99,33 @@ TEST_F(ApiTest, AFailedEpisodeNamesItsLayerAndStage) {
   EXPECT_EQ(r.message(), r.failure->message);
 }
 
+// A plugin loaded by a program: its generator is the scenario's, its failures typed; a file that
+// is not a plugin is an InputError naming it.
+TEST_F(ApiTest, APluginLoadedByAProgramServesItsScenariosAndItsFailuresAreTyped) {
+  try {
+    graspsim::loadPlugin(write("text.so", "text"));
+    FAIL() << "no InputError";
+  } catch (const graspsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("text.so: error: cannot load it as a shared library"), std::string::npos)
+        << e.what();
+  }
+  std::string text = graspsim::testing::readText(graspsim::bundledScenario("pick_cylinder"));
+  text.replace(text.find("../models/"), 10, graspsim::dataDir() + "/models/");
+  const std::string file = write("mine.yaml", text + "\nperception:\n  grasp_generator: test_throws\n");
+  EXPECT_THROW(graspsim::loadScenario(file), graspsim::InputError) << "before the plugin, nothing registered it";
+
+  const graspsim::PluginInfo& info = graspsim::loadPlugin(GRASPSIM_TEST_PLUGIN);
+  EXPECT_EQ(info.built_against, GRASPSIM_VERSION_STRING);
+  EXPECT_EQ(info.sha256.size(), 64u);
+  EXPECT_EQ(&graspsim::loadPlugin(GRASPSIM_TEST_PLUGIN), &info) << "loaded once";
+  EXPECT_EQ(graspsim::loadedPlugins().size(), 1u);
+  EXPECT_EQ(graspsim::registry().origin(graspsim::ExtensionKind::kGraspGenerator, "test_throws"), info.file);
+  const graspsim::EpisodeResult r = graspsim::runEpisode(graspsim::loadScenario(file), 1);
+  EXPECT_EQ(r.outcome, graspsim::Outcome::kPluginError);
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_EQ(r.failure->layer, "grasp");
+  EXPECT_EQ(r.failure->reason, "plugin_error");
+  EXPECT_NE(r.message().find("threw: the model file grasps.onnx is missing"), std::string::npos) << r.message();
+}
+
 }  // namespace

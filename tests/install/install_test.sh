@@ -23,7 +23,7 @@ for f in bin/graspsim lib/cmake/graspsim/graspsimConfig.cmake lib/cmake/graspsim
 done
 # The public headers and nothing internal.
 headers=$(cd "$prefix/include" && find . -type f | sort | tr '\n' ' ')
-[ "$headers" = "./graspsim/episode.h ./graspsim/errors.h ./graspsim/graspsim.h ./graspsim/scenario.h ./graspsim/version.h " ] ||
+[ "$headers" = "./graspsim/episode.h ./graspsim/errors.h ./graspsim/graspsim.h ./graspsim/perception.h ./graspsim/plugin.h ./graspsim/registry.h ./graspsim/scenario.h ./graspsim/version.h " ] ||
   fail "installed headers: $headers"
 version=$(sed -n 's/^project(graspsim VERSION \([0-9]*\.[0-9]*\)\..*/\1/p' "$src/CMakeLists.txt")
 soname=$(objdump -p "$prefix/lib/libgraspsim.so" | awk '/SONAME/ {print $2}')
@@ -57,6 +57,24 @@ if a != b:
     print({k: (a.get(k), b.get(k)) for k in set(a) | set(b) if a.get(k) != b.get(k)}, file=sys.stderr)
     sys.exit(1)
 PY
+# The outside project's plugin: its generator, which wraps the built-in one, picked by a
+# scenario of the user's (the bundled one with its models found in the prefix).
+sed "s|\.\./models/|$prefix/share/graspsim/models/|" "$scenario" > mine.yaml
+printf '\nperception:\n  grasp_generator: reach_first\n' >> mine.yaml
+embed/run_seeds mine.yaml 1-2 --plugin embed/libreach_first.so > plugin.txt || fail "run_seeds --plugin exited $?: $(cat plugin.txt)"
+grep -q "^plugin .*libreach_first.so: grasp generator 'reach_first'$" plugin.txt || fail "plugin: $(cat plugin.txt)"
+grep -q "^pick_cylinder seed 1: success, lift" plugin.txt || fail "plugin seed 1: $(cat plugin.txt)"
+# The installed program loads it too; without it the scenario's name is exit 2 at its line.
+"$prefix/bin/graspsim" run mine.yaml --seed 2 --plugin embed/libreach_first.so --out plugin_run >/dev/null ||
+  fail "graspsim run --plugin exited $?"
+set +e
+"$prefix/bin/graspsim" run mine.yaml --seed 2 2> unregistered.txt
+code=$?
+set -e
+[ "$code" = 2 ] || fail "an unregistered generator exited $code"
+grep -q "mine.yaml:[0-9]*:[0-9]*: error: 'perception.grasp_generator': no grasp generator is registered as 'reach_first'" \
+  unregistered.txt || fail "message: $(cat unregistered.txt)"
+
 # Bad input: an unknown bundled scenario is exit 2, naming what is bundled.
 set +e
 embed/run_seeds no_such_scenario 1 2> bad.txt

@@ -120,7 +120,7 @@ TEST(CompareTest, ChangedInputsWarnThatASeedMayBeADifferentScene) {
   base.inputs_sha256["pick"] = std::string(64, 'b');
   EXPECT_EQ(warnings(), "[]");  // an old baseline
   cand.inputs_sha256["pick"] = std::string(64, 'c');
-  EXPECT_NE(warnings().find("a file the scenario reads (its robot model or an object's mesh) differs"),
+  EXPECT_NE(warnings().find("a file the episodes read (the robot model, an object's mesh or a --plugin file) differs"),
             std::string::npos)
       << warnings();
   cand.sha256["pick"] = std::string(64, 'd');

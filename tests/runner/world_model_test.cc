@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/public_types.h"
 #include "scenario/colour.h"
 #include "scenario/object_mesh.h"
 #include "sim/camera.h"
@@ -159,41 +160,20 @@ TEST(PerceivedObjectsTest, DetectionsNeighboursAndUnexplainedClustersAreObstacle
   EXPECT_NEAR(box.X_WO.linear().determinant(), 1.0, 1e-9);
 }
 
-perception::GraspCandidate candidate(int object, float score, float x) {
-  perception::GraspCandidate g;
-  g.object = object;
-  g.score = score;
-  g.position = Eigen::Vector3f(x, 0.1f, 0.2f);
-  g.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(x, Eigen::Vector3f::UnitZ()));
-  g.width = 0.07f;
-  g.object_width = 0.06f;
-  return g;
+// A look's public side as the detector would give it: its findings, a camera above the table
+// (the built-in generator prefers approaches from the sensor's side) and the table.
+void finish(Look& look) {
+  look.found = perception::toPublic(look.seen);
+  CameraView camera;
+  camera.name = "above";
+  camera.X_WC.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
+  look.cameras = {camera};
+  look.table.height = kTable;
+  look.table.center = Eigen::Vector2d(0.5, 0.0);
+  look.table.size = Eigen::Vector2d(0.8, 1.2);
 }
 
-TEST(GraspsForTest, TheTargetsBestTwentyFourInOrderWithTheObjectsWidth) {
-  perception::PerceptionResult seen;
-  for (int i = 0; i < 40; ++i) {  // every fourth is another object's, scores falling
-    seen.grasps.candidates.push_back(candidate(i % 4 == 0 ? 1 : 0, 1.0f - 0.01f * i, 0.01f * i));
-  }
-  const std::vector<planner::stages::GraspOption> grasps = graspsFor(seen, 0);
-  ASSERT_EQ(grasps.size(), 24u);
-  std::vector<perception::GraspCandidate> want;
-  for (const perception::GraspCandidate& g : seen.grasps.candidates) {
-    if (g.object == 0 && want.size() < 24) want.push_back(g);
-  }
-  for (size_t i = 0; i < grasps.size(); ++i) {
-    SCOPED_TRACE(i);
-    EXPECT_FLOAT_EQ(static_cast<float>(grasps[i].score), want[i].score);
-    EXPECT_TRUE(grasps[i].X_WT.translation().isApprox(want[i].position.cast<double>()));
-    EXPECT_TRUE(grasps[i].X_WT.linear().isApprox(want[i].orientation.cast<double>().toRotationMatrix(), 1e-6));
-    // The pads' gap once closed, not the opening before closing.
-    EXPECT_FLOAT_EQ(static_cast<float>(grasps[i].width), 0.06f);
-  }
-  EXPECT_EQ(graspsFor(seen, 1).size(), 10u);
-  EXPECT_TRUE(graspsFor(seen, 2).empty());
-}
-
-TEST(PerceivedWorldTest, TheTargetIsFoundByColourAndOnlyItsGraspsAreKept) {
+TEST(PerceivedWorldTest, TheTargetIsFoundByColourAndTheGeneratorProposesOnlyItsGrasps) {
   Synthetic s;
   const std::vector<int> red = s.cylinderSide(0.5f, 0.0f, 0.03f, 0.1f, kRed);
   const std::vector<int> blue = s.cylinderSide(0.5f, 0.2f, 0.03f, 0.1f, kBlue);
@@ -202,19 +182,33 @@ TEST(PerceivedWorldTest, TheTargetIsFoundByColourAndOnlyItsGraspsAreKept) {
   look.seen.clusters = {blue, red};
   look.seen.detections = {cylinderDetection(0.5f, 0.2f, 0.03f, 0.1f, blue, 0),
                           cylinderDetection(0.5f, 0.0f, 0.03f, 0.1f, red, 1)};
-  for (int i = 0; i < 6; ++i) look.seen.grasps.candidates.push_back(candidate(i % 2, 1.0f - 0.1f * i, 0.1f * i));
+  finish(look);
   double distance = -1;
   const WorldModel red_world = perceivedWorld(look, kRedRgba, kTable, distance);
   ASSERT_EQ(red_world.objects.size(), 2u);
   EXPECT_EQ(red_world.target, 1);
   EXPECT_EQ(red_world.objects[1].name, "cylinder_1");
-  // Candidates 1, 3 and 5 are the red one's (object 1).
-  ASSERT_EQ(red_world.grasps.size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(red_world.grasps[static_cast<size_t>(k)].score, 0.9 - 0.2 * k, 1e-6) << k;
   EXPECT_LE(distance, scenario::kMaxSameColourDistance);
+  EXPECT_TRUE(red_world.grasps.empty()) << "the grasps are the generator's";
+
+  EpisodeExtensions builtin(sim::testing::basicScenario());
+  std::vector<std::string> notes;
+  const std::vector<planner::stages::GraspOption> grasps =
+      graspsFor(builtin, {look, red_world.target, red_world.objects, Eigen::Isometry3d::Identity(), 0}, notes);
+  ASSERT_FALSE(grasps.empty());
+  EXPECT_LE(grasps.size(), kMaxGrasps);
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    SCOPED_TRACE(i);
+    // On the red cylinder's axis, the pads its diameter apart, best first.
+    EXPECT_LT((grasps[i].X_WT.translation().head<2>() - Eigen::Vector2d(0.5, 0.0)).norm(), 1e-3);
+    EXPECT_NEAR(grasps[i].width, 0.06, 1e-6);
+    if (i > 0) {
+      EXPECT_LE(grasps[i].score, grasps[i - 1].score);
+    }
+  }
+
   const WorldModel green_world = perceivedWorld(look, kGreenRgba, kTable, distance);
   EXPECT_EQ(green_world.target, -1);
-  EXPECT_TRUE(green_world.grasps.empty()) << "no target, no grasps";
   EXPECT_EQ(green_world.objects.size(), 2u) << "the obstacles are still there";
 }
 
@@ -277,7 +271,13 @@ class TrueWorldTest : public ::testing::Test {
     world_->forward();
     sim::Renderer renderer(scene_);
     const sim::RgbdFrame frame = renderer.capture(*world_, 0);
-    return trueWorld(*world_, frame, s.table, 1);
+    Look truth;
+    WorldModel m = trueWorld(*world_, frame, s, 1, truth);
+    EXPECT_EQ(truth.found.objects.size(), 1u);
+    EpisodeExtensions builtin(s);
+    std::vector<std::string> notes;
+    m.grasps = graspsFor(builtin, {truth, 0, m.objects, Eigen::Isometry3d::Identity(), 0}, notes);
+    return m;
   }
 
   std::shared_ptr<const sim::Scene> scene_;
