@@ -1,11 +1,12 @@
 // What the registry costs an episode per call (bench/RESULTS.md): making an instance by name,
 // one virtual call, and an episode's whole call of its grasp generator (the call guarded, the
 // answer checked, sorted and converted for the planner), each on a generator that does nothing,
-// so that only the dispatch is timed; and the built-in generator's own work beside them.
+// so that only the dispatch is timed; and a grasp process's round trip.
 #include <benchmark/benchmark.h>
 
 #include <graspsim/registry.h>
 
+#include "extensions/grasp_process.h"
 #include "runner/extensions.h"
 #include "scenario/scenario.h"
 #include "support/grasp_request.h"
@@ -58,6 +59,34 @@ void BM_EpisodeGrasps(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(extensions.grasps(request, notes));
 }
 BENCHMARK(BM_EpisodeGrasps);
+
+// One request to examples/grasp_server.py (plain Python) and its answer, on a 640 x 480 cloud whose
+// target has 5,000 points: the cloud written as PLY, the request's JSON line, the server's answer of
+// 16 candidates read back. Run from the source root.
+void BM_ProcessRoundTrip(benchmark::State& state) {
+  Request r;
+  r.cloud.width = 640;
+  r.cloud.height = 480;
+  for (int i = 0; i < 640 * 480; ++i) {
+    r.cloud.points.emplace_back(0.001f * float(i % 640), 0.001f * float(i / 640), 0.8f);
+    r.cloud.colors.push_back({100, 120, 140});
+  }
+  r.detections.clusters.emplace_back();
+  for (int i = 0; i < 5000; ++i) r.detections.clusters[0].push_back(100000 + i);
+  r.target.cluster = 0;
+  r.target.size = Eigen::Vector3d(0.06, 0.06, 0.12);
+  r.target.center = Eigen::Vector3d(0.5, 0.0, 0.06);
+  r.gripper.max_stroke = 0.085;
+  r.detections.objects = {r.target};
+  const GraspRequest request = r.get();
+  std::unique_ptr<GraspGenerator> g =
+      extensions::makeProcessGraspGenerator({"python3", "examples/grasp_server.py"}, 10.0);
+  for (auto _ : state) {
+    const std::vector<GraspCandidate> candidates = g->generate(request);
+    if (candidates.size() != 16) state.SkipWithError("the server did not answer its 16 candidates");
+  }
+}
+BENCHMARK(BM_ProcessRoundTrip)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 BENCHMARK_MAIN();

@@ -1,5 +1,7 @@
 #include "common/json_reader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace graspsim::common {
@@ -103,6 +105,22 @@ double JsonReader::number(std::string_view key, double fallback) const {
   if (v == nullptr) return fallback;
   if (!v->is_number()) wrongType(key, "a number", *v);
   return v->get<double>();
+}
+
+double JsonReader::number(std::string_view key) const {
+  const json& v = required(key, "a finite number");
+  if (!v.is_number() || !std::isfinite(v.get<double>())) wrongType(key, "a finite number", v);
+  return v.get<double>();
+}
+
+std::vector<double> JsonReader::numbers(std::string_view key, std::size_t size) const {
+  const std::string must_be = "a list of " + std::to_string(size) + " finite numbers";
+  const json& v = required(key, must_be.c_str());
+  const auto ok = [](const json& x) { return x.is_number() && std::isfinite(x.get<double>()); };
+  if (!v.is_array() || v.size() != size || !std::all_of(v.begin(), v.end(), ok)) wrongType(key, must_be.c_str(), v);
+  std::vector<double> out;
+  for (const json& x : v) out.push_back(x.get<double>());
+  return out;
 }
 
 bool JsonReader::flag(std::string_view key) const {

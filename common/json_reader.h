@@ -44,6 +44,8 @@ class JsonReader {
   uint64_t count(std::string_view key) const;                               // an unsigned integer
   int64_t integer(std::string_view key, int64_t fallback) const;            // absent: fallback
   double number(std::string_view key, double fallback) const;               // absent: fallback
+  double number(std::string_view key) const;                                // a finite number
+  std::vector<double> numbers(std::string_view key, std::size_t size) const;  // `size` finite numbers
   bool flag(std::string_view key) const;
   JsonReader object(std::string_view key) const;
   JsonReader objectOrEmpty(std::string_view key) const;  // absent: an empty object

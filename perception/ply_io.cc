@@ -283,10 +283,10 @@ void readBinaryBody(std::istream& in, const Header& header, const std::string& p
 
 }  // namespace
 
-void writePly(const std::string& path, const PointCloud& cloud) {
+void writePly(const std::string& path, const PointCloud& cloud, bool keep_invalid) {
   const bool with_color = cloud.colors.size() == cloud.points.size() && !cloud.points.empty();
   size_t finite = 0;
-  for (const auto& p : cloud.points) finite += isFinite(p);
+  for (const auto& p : cloud.points) finite += keep_invalid || isFinite(p);
 
   std::ofstream out(path, std::ios::binary);
   if (!out) fail(path, "", "cannot open for writing");
@@ -295,7 +295,7 @@ void writePly(const std::string& path, const PointCloud& cloud) {
   if (with_color) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out << "end_header\n";
   for (size_t i = 0; i < cloud.points.size(); ++i) {
-    if (!isFinite(cloud.points[i])) continue;
+    if (!keep_invalid && !isFinite(cloud.points[i])) continue;
     out.write(reinterpret_cast<const char*>(cloud.points[i].data()), 3 * sizeof(float));
     if (with_color) out.write(reinterpret_cast<const char*>(cloud.colors[i].data()), 3);
   }

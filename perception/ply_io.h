@@ -8,9 +8,10 @@
 
 namespace graspsim::perception {
 
-// Binary little-endian, finite points only, float x y z and uchar red green blue when the cloud
-// has colours. Throws CloudIoError when the file cannot be written.
-void writePly(const std::string& path, const PointCloud& cloud);
+// Binary little-endian, finite points only (`keep_invalid`: every point, NaN ones too, so that
+// vertex i is cloud point i), float x y z and uchar red green blue when the cloud has colours.
+// Throws CloudIoError when the file cannot be written.
+void writePly(const std::string& path, const PointCloud& cloud, bool keep_invalid = false);
 
 // ascii and binary_little_endian; the vertex element's x y z [red green blue] properties of any
 // scalar type are read, other properties and elements after the vertices are ignored. Returns an

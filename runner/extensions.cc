@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "extensions/grasp_process.h"
 #include "extensions/plugins.h"
 #include "extensions/registry_impl.h"
 
@@ -14,28 +15,40 @@ namespace graspsim::runner {
 
 namespace {
 
-// "the grasp generator 'rerank' (of plugins/librerank.so)"
-std::string who(ExtensionKind kind, const std::string& name) {
-  const std::string origin = registry().origin(kind, name);
-  return fmt::format("the {} '{}'{}", extensionKindName(kind), name,
-                     origin.empty() || origin == extensions::kBuiltInOrigin ? "" : " (of " + origin + ")");
+}  // namespace
+
+ExtensionIdentity ExtensionIdentity::registered(ExtensionKind kind, const std::string& name) {
+  ExtensionIdentity id;
+  id.origin = registry().origin(kind, name);
+  if (id.origin == extensions::kBuiltInOrigin) id.origin.clear();
+  id.crash_name = fmt::format("{} '{}'", extensionKindName(kind), name);
+  id.text = "the " + id.crash_name + (id.origin.empty() ? "" : " (of " + id.origin + ")");
+  return id;
 }
+
+ExtensionIdentity ExtensionIdentity::process(const std::string& command) {
+  ExtensionIdentity id;
+  id.text = "the grasp process '" + command + "'";
+  id.failed = ": ";
+  return id;
+}
+
+namespace {
 
 // Runs a call into an extension: what it throws becomes a PluginFailure, and while a plugin's
 // code runs a crash names it on stderr.
 template <class Call>
-auto guarded(ExtensionKind kind, const std::string& name, FailureReason reason, Call&& call) {
-  const std::string origin = registry().origin(kind, name);
+auto guarded(const ExtensionIdentity& who, FailureReason reason, Call&& call) {
   std::optional<extensions::RunningPluginCode> running;
-  if (!origin.empty() && origin != extensions::kBuiltInOrigin) running.emplace(fmt::format("{} '{}'", extensionKindName(kind), name), origin);
+  if (!who.origin.empty()) running.emplace(who.crash_name, who.origin);
   try {
     return call();
   } catch (const PluginFailure&) {
     throw;
   } catch (const std::exception& e) {
-    throw PluginFailure(reason, who(kind, name) + " threw: " + e.what());
+    throw PluginFailure(reason, who.text + who.failed + e.what());
   } catch (...) {
-    throw PluginFailure(reason, who(kind, name) + " threw something that is not a std::exception");
+    throw PluginFailure(reason, who.text + " threw something that is not a std::exception");
   }
 }
 
@@ -110,31 +123,38 @@ std::string invalidCandidate(const GraspCandidate& g, std::size_t index) {
 
 std::vector<std::string> extensionNameErrors(const scenario::Scenario& sc) {
   std::vector<std::string> errors;
+  const bool process = sc.perception.grasp_process.has_value();
   for (std::string e : {unregistered(ExtensionKind::kDetector, sc.perception.detector, sc.perception.detector_loc,
                                      sc.file, "detector"),
-                        unregistered(ExtensionKind::kGraspGenerator, sc.perception.grasp_generator,
-                                     sc.perception.grasp_generator_loc, sc.file, "grasp_generator")}) {
+                        process ? "" : unregistered(ExtensionKind::kGraspGenerator, sc.perception.grasp_generator,
+                                                    sc.perception.grasp_generator_loc, sc.file, "grasp_generator")}) {
     if (!e.empty()) errors.push_back(std::move(e));
   }
   return errors;
 }
 
 EpisodeExtensions::EpisodeExtensions(const scenario::Scenario& sc)
-    : detector_name_(sc.perception.detector), generator_name_(sc.perception.grasp_generator) {
+    : detector_name_(sc.perception.detector),
+      generator_name_(sc.perception.grasp_process ? extensions::processName(sc.perception.grasp_process->command)
+                                                  : sc.perception.grasp_generator),
+      process_(sc.perception.grasp_process) {
   if (const std::vector<std::string> errors = extensionNameErrors(sc); !errors.empty()) {
     throw std::invalid_argument(errors.front());
   }
+  detector_who_ = ExtensionIdentity::registered(ExtensionKind::kDetector, detector_name_);
+  generator_who_ = process_ ? ExtensionIdentity::process(generator_name_)
+                            : ExtensionIdentity::registered(ExtensionKind::kGraspGenerator, generator_name_);
 }
 
 Detections EpisodeExtensions::detect(const DetectionRequest& request) {
   constexpr FailureReason kReason = FailureReason::kDetectorError;
   // Made at its first call: a factory that throws or makes nothing fails the episode there.
-  Detections found = guarded(ExtensionKind::kDetector, detector_name_, kReason, [&] {
+  Detections found = guarded(detector_who_, kReason, [&] {
     if (!detector_) detector_ = registry().makeDetector(detector_name_);
     return detector_->detect(request);
   });
   if (std::string why = invalidDetections(found, request.cloud.size()); !why.empty()) {
-    throw PluginFailure(kReason, who(ExtensionKind::kDetector, detector_name_) + " answered " + why);
+    throw PluginFailure(kReason, detector_who_.text + " answered " + why);
   }
   return found;
 }
@@ -142,15 +162,18 @@ Detections EpisodeExtensions::detect(const DetectionRequest& request) {
 std::vector<planner::stages::GraspOption> EpisodeExtensions::grasps(const GraspRequest& request,
                                                                     std::vector<std::string>& notes) {
   constexpr FailureReason kReason = FailureReason::kGraspGeneratorError;
-  std::vector<GraspCandidate> proposed = guarded(ExtensionKind::kGraspGenerator, generator_name_, kReason, [&] {
-    if (!generator_) generator_ = registry().makeGraspGenerator(generator_name_);
+  std::vector<GraspCandidate> proposed = guarded(generator_who_, kReason, [&] {
+    if (!generator_) {
+      generator_ = process_ ? extensions::makeProcessGraspGenerator(process_->command, process_->timeout_s)
+                            : registry().makeGraspGenerator(generator_name_);
+    }
     generator_->clearNotes();
     return generator_->generate(request);
   });
   notes = generator_->notes();
   for (std::size_t i = 0; i < proposed.size(); ++i) {
     if (std::string why = invalidCandidate(proposed[i], i); !why.empty()) {
-      throw PluginFailure(kReason, who(ExtensionKind::kGraspGenerator, generator_name_) + " answered " + why);
+      throw PluginFailure(kReason, generator_who_.text + " answered " + why);
     }
   }
   std::stable_sort(proposed.begin(), proposed.end(),

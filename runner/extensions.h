@@ -5,11 +5,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <graspsim/perception.h>
+#include <graspsim/registry.h>
 
 #include "planner/stages/robot_stages.h"
 #include "runner/episode.h"
@@ -28,6 +30,16 @@ class PluginFailure : public std::runtime_error {
 
  private:
   FailureReason reason_;
+};
+
+// Who an extension is, for its messages and for the line a crash in its code leaves.
+struct ExtensionIdentity {
+  std::string text;        // "the grasp generator 'rerank' (of /x/librerank.so)", "the grasp process 'python3 x.py'"
+  std::string crash_name;  // "grasp generator 'rerank'"
+  std::string origin;      // the plugin's file; empty for graspsim's own and for a process
+  const char* failed = " threw: ";  // what its error's message follows
+  static ExtensionIdentity registered(ExtensionKind kind, const std::string& name);
+  static ExtensionIdentity process(const std::string& command);
 };
 
 // "file:line:column: error: 'perception.detector': no detector is registered as ..." for each
@@ -50,7 +62,9 @@ class EpisodeExtensions {
   const std::string& generatorName() const { return generator_name_; }
 
  private:
-  std::string detector_name_, generator_name_;
+  std::string detector_name_, generator_name_;  // a process's is its command
+  std::optional<scenario::PerceptionSpec::GraspProcess> process_;
+  ExtensionIdentity detector_who_, generator_who_;
   std::unique_ptr<Detector> detector_;
   std::unique_ptr<GraspGenerator> generator_;
 };

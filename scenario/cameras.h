@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/source_loc.h"
 
@@ -45,6 +46,14 @@ struct PerceptionSpec {
   SourceLoc detector_loc;
   std::string grasp_generator = "builtin";
   SourceLoc grasp_generator_loc;
+  // Or a grasp generator that is a process, in any language (docs/protocol.md):
+  //   grasp_generator: {process: [python3, my_grasps.py], timeout_s: 5}
+  struct GraspProcess {
+    std::vector<std::string> command;  // arguments that are files relative to the scenario: absolute
+    std::vector<std::string> files;    // those files: part of the batch's inputs_sha256
+    double timeout_s = 5.0;            // per request, and to start
+  };
+  std::optional<GraspProcess> grasp_process;
 };
 
 }  // namespace graspsim::scenario

@@ -33,6 +33,42 @@ std::optional<uint64_t> parseSeed(Parser& p, const YAML::Node& n) {
   return std::nullopt;
 }
 
+// grasp_generator: {process: [PROGRAM, ARGS...], timeout_s: T}. An argument that names a file
+// relative to the scenario's folder becomes its absolute path (and is hashed with the inputs); a
+// program with a '/' is relative to that folder too, one without is looked up in PATH.
+std::optional<PerceptionSpec::GraspProcess> parseGraspProcess(Parser& p, const YAML::Node& n) {
+  namespace fs = std::filesystem;
+  Fields f(p, n, "perception.grasp_generator");
+  if (!f.isMap() || !f.allowOnly({"process", "timeout_s"})) return std::nullopt;
+  PerceptionSpec::GraspProcess out;
+  const std::optional<YAML::Node> command = f.get("process", kRequired);
+  if (!command) return std::nullopt;
+  if (!command->IsSequence() || command->size() == 0 || command->size() > 64) {
+    p.error(command->Mark(), "'perception.grasp_generator.process' must be a list of 1 to 64 words (the program "
+                             "and its arguments), got " + describe(*command));
+    return std::nullopt;
+  }
+  const fs::path folder = fs::absolute(fs::path(p.file()).parent_path());
+  for (std::size_t i = 0; i < command->size(); ++i) {
+    const std::optional<std::string> word =
+        p.text((*command)[i], "perception.grasp_generator.process[" + std::to_string(i) + "]");
+    if (!word) return std::nullopt;
+    std::error_code ec;
+    const fs::path there = (folder / *word).lexically_normal();
+    const bool is_file = fs::path(*word).is_relative() && fs::is_regular_file(there, ec);
+    if (is_file && (i > 0 || word->find('/') != std::string::npos)) {
+      out.command.push_back(there.string());
+      out.files.push_back(there.string());
+    } else {
+      out.command.push_back(*word);
+      if (fs::path(*word).is_absolute() && fs::is_regular_file(*word, ec)) out.files.push_back(*word);
+    }
+  }
+  constexpr common::Range kTimeout{0.0, 600.0, true, false};  // s
+  assign(out.timeout_s, f.number("timeout_s", kTimeout));
+  return out;
+}
+
 void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   Fields f(p, root, "");
   if (!f.isMap()) return;
@@ -62,8 +98,14 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
       assign(s.perception.fuse_cameras, pf.boolean("fuse_cameras"));
       if (const auto d = pf.get("detector")) s.perception.detector_loc = p.loc(d->Mark());
       assign(s.perception.detector, pf.name("detector"));
-      if (const auto g = pf.get("grasp_generator")) s.perception.grasp_generator_loc = p.loc(g->Mark());
-      assign(s.perception.grasp_generator, pf.name("grasp_generator"));
+      if (const auto g = pf.get("grasp_generator")) {
+        s.perception.grasp_generator_loc = p.loc(g->Mark());
+        if (g->IsMap()) {
+          s.perception.grasp_process = parseGraspProcess(p, *g);
+        } else {
+          assign(s.perception.grasp_generator, pf.name("grasp_generator"));
+        }
+      }
     }
   }
   if (const auto n = f.get("task", kRequired)) {

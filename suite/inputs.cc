@@ -143,6 +143,9 @@ std::string inputsSha256(const std::string& scenario_file, const scenario::Scena
   for (const scenario::ObjectSpec& o : scenario.objects) {
     for (const std::string& f : o.mesh_files) hashes += common::sha256OfFile(f) + "\n";
   }
+  if (scenario.perception.grasp_process) {
+    for (const std::string& f : scenario.perception.grasp_process->files) hashes += common::sha256OfFile(f) + "\n";
+  }
   for (const std::string& h : also) hashes += h + "\n";
   return common::sha256Of(hashes);
 }

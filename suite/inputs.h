@@ -30,7 +30,8 @@ struct BatchEntry {
 };
 
 // The sha256 of the sha256s of the scenario file, then of each file of its robot model
-// (robot_files::RobotFile::files) and of each object's mesh files, in that order: only the bytes count,
+// (robot_files::RobotFile::files), of each object's mesh files and of the files its grasp
+// process names (perception.grasp_generator.process), in that order: only the bytes count,
 // not where the files are, so a moved checkout keeps its identity. Throws robot_files::RobotFileError for a
 // robot model that cannot be prepared, std::runtime_error for a file that cannot be read.
 // `also`: the sha256s of files every episode runs besides (the --plugin files), after those; none

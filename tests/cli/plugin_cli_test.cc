@@ -203,4 +203,47 @@ TEST_F(PluginCliTest, APluginThatCrashesOrHangsInABatchIsThatEpisodesRecordAndTh
   EXPECT_NE(got.at("fine#1")["outcome"], "crashed");
 }
 
+// A grasp generator that is a process: examples/grasp_server.py, in plain Python, proposes the
+// episode's candidates; processes that misbehave are plugin_error naming the process, and nothing
+// hangs.
+TEST_F(PluginCliTest, AGraspProcessProposesTheCandidatesAndOneThatMisbehavesIsNamed) {
+  const std::string server = std::string(GRASPSIM_SOURCE_DIR) + "/examples/grasp_server.py";
+  const std::string good =
+      scenario("process", "grasp_generator", "{process: [python3, " + server + "], timeout_s: 5}");
+  const CliRun r = runCli("run " + good + " --seed 1 --out " + (dir_ / "good").string());
+  EXPECT_EQ(r.exitCode(), 0) << r.output;
+  const json j = result((dir_ / "good").string());
+  EXPECT_EQ(j["outcome"], "success");
+  EXPECT_EQ(j["perception"]["grasp_scores"]["count"], 16) << "the server's 16 side grasps";
+
+  const std::string bad = std::string(GRASPSIM_SOURCE_DIR) + "/tests/processes/bad_grasp_server.py";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"garbage", "the grasp process 'python3 bad_grasp_server.py garbage': answered what is not a JSON line: "
+                  "'this is not json'"},
+      {"die", "ended before it answered: it exited with status 3"},
+      {"hang", "did not answer within 1 s (timeout_s); it was killed"},
+      {"wrong_type", "'candidates[0].score' must be a finite number, got the string \"high\""},
+      {"error", "answered an error: the model is still loading"},
+      {"wrong_id", "its answer to request 1: error: 'id' must be 1 (the request's), got the number 2"},
+  };
+  for (const auto& [mode, want] : cases) {
+    SCOPED_TRACE(mode);
+    const std::string file =
+        scenario(mode, "grasp_generator", "{process: [python3, " + bad + ", " + mode + "], timeout_s: 1}");
+    const std::string out = (dir_ / mode).string();
+    const CliRun run = runCli("run " + file + " --seed 1 --out " + out);
+    EXPECT_EQ(run.exitCode(), 1) << run.output;
+    const json k = result(out);
+    EXPECT_EQ(k["outcome"], "plugin_error");
+    EXPECT_EQ(k["failure"]["layer"], "grasp");
+    EXPECT_NE(k["message"].get<std::string>().find(want), std::string::npos) << k["message"];
+  }
+  const std::string missing = scenario("missing", "grasp_generator", "{process: [no_such_program_here]}");
+  const CliRun m = runCli("run " + missing + " --seed 1 --out " + (dir_ / "missing").string());
+  EXPECT_EQ(m.exitCode(), 1) << m.output;
+  EXPECT_NE(result((dir_ / "missing").string())["message"].get<std::string>().find(
+                "cannot start 'no_such_program_here': No such file or directory"),
+            std::string::npos);
+}
+
 }  // namespace
