@@ -59,7 +59,7 @@ graspsim_add_test(robot_files_urdf_to_mjcf_test SOURCES robot_files/urdf_to_mjcf
 graspsim_add_test(sim_controller_test SOURCES sim/controller_test.cc LIBS graspsim_sim)
 graspsim_add_test(sim_camera_test SOURCES sim/camera_test.cc LIBS graspsim_sim graspsim_perception SANITIZE)
 graspsim_add_test(perception_cloud_test SOURCES perception/cloud_test.cc LIBS graspsim_perception SANITIZE)
-graspsim_add_test(perception_public_types_test SOURCES perception/public_types_test.cc LIBS graspsim_perception)
+graspsim_add_test(perception_public_types_test SOURCES perception/public_types_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_ply_io_test SOURCES perception/ply_io_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_pcd_io_test SOURCES perception/pcd_io_test.cc LIBS graspsim_perception SANITIZE)
 graspsim_add_test(perception_filters_test SOURCES perception/filters_test.cc LIBS graspsim_perception)
@@ -79,7 +79,7 @@ graspsim_add_test(runner_executor_test SOURCES runner/executor_test.cc LIBS gras
 graspsim_add_test(runner_judge_test SOURCES runner/judge_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_world_model_test SOURCES runner/world_model_test.cc LIBS graspsim_runner)
 graspsim_add_test(runner_extensions_test SOURCES runner/extensions_test.cc LIBS graspsim_runner)
-graspsim_add_test(extensions_registry_test SOURCES extensions/registry_test.cc LIBS graspsim_extensions)
+graspsim_add_test(extensions_registry_test SOURCES extensions/registry_test.cc LIBS graspsim_extensions SANITIZE)
 graspsim_add_test(cli_test SOURCES cli/cli_test.cc
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 graspsim_runs_cli(cli_test)
