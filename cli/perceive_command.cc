@@ -183,14 +183,15 @@ PerceiveRun perceiveScenario(const scenario::Scenario& scenario, uint64_t seed) 
   // each, as the planner would be handed them).
   const auto look_start = std::chrono::steady_clock::now();
   runner::Look first = runner::look(frames, scenario, seed, 0, extensions);
-  run.result = first.seen;
-  run.result.timings.objects = msSince(look_start);
+  const double look_ms = msSince(look_start);
   const auto grasps_start = std::chrono::steady_clock::now();
   const std::vector<scenario::ObjectInstance> objects =
       runner::perceivedObjects(first.cloud, first.seen, scenario.table.height);
+  run.result = std::move(first.seen);
+  run.result.timings.objects = look_ms;
+  const uint64_t grasp_seed = common::deriveSeed(seed, common::SeedStream::kGraspGenerator, 0);
   for (std::size_t d = 0; d < first.found.objects.size(); ++d) {
     std::vector<std::string> notes;
-    const uint64_t grasp_seed = common::deriveSeed(seed, common::SeedStream::kGraspGenerator, 0);
     const runner::GraspQuery query{first, static_cast<int>(d), objects, scenario::basePose(scenario.robot), grasp_seed};
     for (const planner::stages::GraspOption& g : runner::graspsFor(extensions, query, notes))
       run.result.grasps.candidates.push_back(runner::asCandidate(g, static_cast<int>(d)));

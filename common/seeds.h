@@ -29,8 +29,8 @@ enum class SeedStream : uint64_t {
   // The restarts of numeric IK (planner::ArmIk) in one task plan; derived from its plan's seed
   // (StageContext); index 0.
   kIkRestarts = 10,
-  // What an episode's detector and grasp generator are handed as their seed (a plugin's own
-  // randomness); index: the look (attempt) number. The built-in detector's RANSAC is kPerception's.
+  // The seed an episode's grasp generator is handed (for its own randomness); index: the look
+  // (attempt) number. A detector is handed kPerception's, which the built-in one's RANSAC draws from.
   kGraspGenerator = 11,
 };
 

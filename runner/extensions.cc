@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "common/yaml_diagnostics.h"
 #include "extensions/grasp_process.h"
 #include "extensions/plugins.h"
 #include "extensions/registry_impl.h"
@@ -57,19 +58,13 @@ std::string errorAt(const common::SourceLoc& at, const std::string& file, const 
   return (at.file.empty() ? file : at.str()) + ": error: 'perception." + key + "': ";
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 // The error of a name nothing registered, at its line; empty when it is registered.
 std::string unregistered(ExtensionKind kind, const std::string& name, const common::SourceLoc& at,
                          const std::string& file, const char* key) {
   if (registry().has(kind, name)) return "";
   return errorAt(at, file, key) + fmt::format("no {} is registered as '{}' (registered: {}); a plugin's are "
                                               "registered by loading it with --plugin FILE.so",
-                                              extensionKindName(kind), name, listed(registry().names(kind)));
+                                              extensionKindName(kind), name, common::yaml::join(registry().names(kind), ", "));
 }
 
 bool rotation(const Eigen::Matrix3d& R) {

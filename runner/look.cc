@@ -37,11 +37,11 @@ Look lookAt(const std::vector<sim::RgbdFrame>& frames, const scenario::Scenario&
     l.cameras.push_back(cameraView(frame, sc.cameras[f].name));
     perception::PointCloud c = cloudOf(frame);
     l.robot_points_removed += sim::removeRobotPoints(frame, c.points);
-    const std::vector<Eigen::Vector3f> n = perception::estimateNormals(
+    std::vector<Eigen::Vector3f> n = perception::estimateNormals(
         c, perception::cropBox(c, options.crop), frame.X_WC.translation().cast<float>(), options.normals);
     if (frames.size() == 1) {
       l.cloud = std::move(c);
-      l.normals = n;
+      l.normals = std::move(n);
       break;
     }
     l.cloud.points.insert(l.cloud.points.end(), c.points.begin(), c.points.end());

@@ -215,7 +215,7 @@ GripperView gripperView() {
 std::vector<planner::stages::GraspOption> graspsFor(EpisodeExtensions& extensions, const GraspQuery& q,
                                                     std::vector<std::string>& notes) {
   std::vector<SceneObject> objects;
-  for (const scenario::ObjectInstance& o : q.scene) objects.push_back(sceneObject(primitiveOf(o)));
+  for (const scenario::ObjectInstance& o : q.scene) objects.push_back(sceneObject(o));  // primitives already
   const GripperView gripper = gripperView();
   const GraspRequest request{q.look.found.objects.at(static_cast<std::size_t>(q.detection)),
                              q.detection,

@@ -199,8 +199,12 @@ TEST_F(PluginCliTest, APluginThatCrashesOrHangsInABatchIsThatEpisodesRecordAndTh
   EXPECT_EQ(got.at("crashes#1")["outcome"], "crashed");
   EXPECT_NE(got.at("crashes#1").dump().find("crashed in plugin"), std::string::npos) << got.at("crashes#1");
   EXPECT_EQ(got.at("hangs#1")["outcome"], "hung");
-  EXPECT_TRUE(got.at("fine#1")["outcome"] == "success" || got.at("fine#1")["outcome"].is_string());
-  EXPECT_NE(got.at("fine#1")["outcome"], "crashed");
+  // The episode ran (its attempts are its own) with the plugin's generator, in a worker of the
+  // batch whose other episodes crashed and hung.
+  for (const char* process_outcome : {"crashed", "hung", "error"}) {
+    EXPECT_NE(got.at("fine#1")["outcome"], process_outcome);
+  }
+  EXPECT_FALSE(got.at("fine#1")["attempts"].empty()) << got.at("fine#1");
 }
 
 // A grasp generator that is a process: examples/grasp_server.py, in plain Python, proposes the
