@@ -203,7 +203,9 @@ struct Worker {
   std::string pending;     // what it wrote that is not a whole line yet
   std::optional<Job> job;  // the episode it runs
   Clock::time_point start;
-  bool timed_out = false;
+  bool timed_out = false;         // sent kHungSignal at the timeout
+  Clock::time_point timed_out_at;
+  bool killed = false;            // sent SIGKILL
 };
 
 Worker startWorker(const BatchOptions& options) {
@@ -356,10 +358,13 @@ Records previousRecords(const BatchInputs& inputs, const BatchOptions& options, 
 // by a signal (crashed), or exited (error).
 json deathRecord(const Job& job, int status, bool timed_out, double timeout_s, double wall_s, const fs::path& dir) {
   if (timed_out) {
-    return processFailure(
-        job, "hung",
-        {{"reason", "timeout"}, {"message", "killed after the episode timeout of " + std::to_string(timeout_s) + " s"}},
-        wall_s, dir);
+    std::string message = "killed after the episode timeout of " + std::to_string(timeout_s) + " s";
+    const std::string tail = readTail(dir / "stderr.txt", kStderrTail);
+    if (const std::size_t at = tail.rfind(kHungInPlugin); at != std::string::npos) {
+      const std::size_t from = at + std::string_view("graspsim: hung ").size();
+      message += " " + tail.substr(from, tail.find('\n', from) - from);  // "in plugin FILE (WHAT)"
+    }
+    return processFailure(job, "hung", {{"reason", "timeout"}, {"message", message}}, wall_s, dir);
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
@@ -480,8 +485,13 @@ class Scheduler {
       Worker& w = workers_[i];
       if (w.pid <= 0) continue;
       if (w.job && !w.timed_out && secondsSince(w.start) > options_.timeout_s) {
-        ::kill(w.pid, SIGKILL);
+        ::kill(w.pid, kHungSignal);  // it names the plugin it is stuck in, then dies
         w.timed_out = true;
+        w.timed_out_at = Clock::now();
+      }
+      if (w.timed_out && !w.killed && secondsSince(w.timed_out_at) > kHungGraceS) {
+        ::kill(w.pid, SIGKILL);
+        w.killed = true;
       }
       if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
       char buf[256];

@@ -12,6 +12,7 @@
 #include "batch/job_line.h"
 #include "cli/errors.h"
 #include "cli/run_command.h"
+#include "extensions/plugins.h"
 #include "record/replay.h"
 #include "runner/episode.h"
 
@@ -58,6 +59,7 @@ int workerCommand(const WorkerArgs& args) {
   const Which recordings = args.record == "all" ? Which::kAll : args.record == "none" ? Which::kNone : Which::kFailures;
   std::map<std::string, scenario::Scenario> scenarios;  // loaded once per worker
   runner::keepFreedMemory();
+  extensions::nameHungPluginOn(batch::kHungSignal);  // a hung episode's record names the plugin
   std::string line;
   while (std::getline(std::cin, line)) {
     const std::optional<batch::JobLine> job = batch::parseJobLine(line);

@@ -50,13 +50,24 @@ std::string versionMismatch(const std::string& built_against) {
 
 std::atomic<const char*> running_plugin_code{nullptr};
 
-void onCrash(int signal) {
+// "graspsim: crashed " + "in plugin FILE (WHAT)\n", from a signal handler.
+void writeRunning(const char* prefix) {
   if (const char* line = running_plugin_code.load()) {
-    const ssize_t ignored = ::write(STDERR_FILENO, line, std::char_traits<char>::length(line));
+    ssize_t ignored = ::write(STDERR_FILENO, prefix, std::char_traits<char>::length(prefix));
+    ignored = ::write(STDERR_FILENO, line, std::char_traits<char>::length(line));
     (void)ignored;
   }
+}
+
+void onCrash(int signal) {
+  writeRunning("graspsim: crashed ");
   std::signal(signal, SIG_DFL);
   std::raise(signal);
+}
+
+void onHung(int) {
+  writeRunning("graspsim: hung ");
+  std::raise(SIGKILL);
 }
 
 }  // namespace
@@ -113,7 +124,7 @@ namespace extensions {
 // The handler is set for the call, not once: what graspsim loads later (the renderer's LLVM) sets
 // its own.
 RunningPluginCode::RunningPluginCode(const std::string& what, const std::string& origin)
-    : line_("graspsim: crashed in plugin " + origin + " (" + what + ")\n"),
+    : line_("in plugin " + origin + " (" + what + ")\n"),
       previous_(running_plugin_code.exchange(line_.c_str())) {
   struct sigaction ours {};
   ours.sa_handler = onCrash;
@@ -124,6 +135,13 @@ RunningPluginCode::RunningPluginCode(const std::string& what, const std::string&
 RunningPluginCode::~RunningPluginCode() {
   for (std::size_t i = 0; i < kCrashSignals.size(); ++i) ::sigaction(kCrashSignals[i], &saved_[i], nullptr);
   running_plugin_code.store(previous_);
+}
+
+void nameHungPluginOn(int signal) {
+  struct sigaction hung {};
+  hung.sa_handler = onHung;
+  sigemptyset(&hung.sa_mask);
+  ::sigaction(signal, &hung, nullptr);
 }
 
 }  // namespace extensions

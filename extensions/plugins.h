@@ -1,5 +1,6 @@
 // What the runner tells the plugin loader while a plugin's code runs: the line that a crash
-// (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) writes to stderr before the process dies of it.
+// (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) writes to stderr before the process dies of it, and
+// that a batch worker writes when the batch finds it hung.
 #pragma once
 
 #include <array>
@@ -11,7 +12,7 @@ namespace graspsim::extensions {
 inline constexpr std::array<int, 5> kCrashSignals{SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 
 // For its life, a crash names `origin` (the plugin's file) and `what` ("grasp generator
-// 'rerank'"), then the process dies of its signal.
+// 'rerank'"): "graspsim: crashed in plugin FILE (WHAT)", then the process dies of its signal.
 class RunningPluginCode {
  public:
   RunningPluginCode(const std::string& what, const std::string& origin);
@@ -24,5 +25,10 @@ class RunningPluginCode {
   const char* previous_;
   std::array<struct sigaction, kCrashSignals.size()> saved_{};
 };
+
+// From now on `signal` ends the process by SIGKILL, after the line "graspsim: hung in plugin
+// FILE (WHAT)" on stderr when a plugin's code is running: what a batch sends a worker past its
+// timeout (batch/job_line.h: kHungSignal).
+void nameHungPluginOn(int signal);
 
 }  // namespace graspsim::extensions

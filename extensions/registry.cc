@@ -4,6 +4,7 @@
 
 #include "extensions/builtin.h"
 #include "extensions/registry_impl.h"
+#include "scenario/stage_catalogue.h"
 
 namespace graspsim {
 
@@ -74,8 +75,26 @@ std::unique_ptr<Product> make(const Registry::Impl& impl, const std::map<std::st
 }  // namespace
 
 const char* extensionKindName(ExtensionKind kind) {
-  return kind == ExtensionKind::kDetector ? "detector" : "grasp generator";
+  switch (kind) {
+    case ExtensionKind::kDetector: return "detector";
+    case ExtensionKind::kGraspGenerator: return "grasp generator";
+    case ExtensionKind::kStage: return "stage type";
+  }
+  return "extension";
 }
+
+namespace {
+
+const char* roleName(StageRole role) {
+  switch (role) {
+    case StageRole::kGenerator: return "generator";
+    case StageRole::kPropagating: return "propagating";
+    case StageRole::kConnecting: return "connecting";
+  }
+  return "unknown";
+}
+
+}  // namespace
 
 Registry::Registry() : impl_(std::make_unique<Impl>()) {
   addDetector(extensions::kRansacDetector, [] { return extensions::makeRansacDetector(); });
@@ -95,6 +114,31 @@ void Registry::addGraspGenerator(const std::string& name, GraspGeneratorFactory 
   add(*impl_, impl_->grasp_generators, ExtensionKind::kGraspGenerator, name, std::move(factory));
 }
 
+void Registry::addStage(const std::string& name, StageDeclaration declaration, StageFactory factory) {
+  const std::lock_guard lock(impl_->mutex);
+  add(*impl_, impl_->stages, ExtensionKind::kStage, name, std::move(factory));
+  try {
+    scenario::addPluginStageType(name, impl_->registering, declaration);
+  } catch (const std::invalid_argument& e) {
+    impl_->stages.erase(name);
+    impl_->origins.erase({ExtensionKind::kStage, name});
+    impl_->added.pop_back();
+    throw RegistryError(e.what());
+  }
+}
+
+std::unique_ptr<Stage> Registry::makeStage(const std::string& name, const StageProperties& properties) const {
+  const StageFactory factory = factoryOf(*impl_, impl_->stages, ExtensionKind::kStage, name);
+  std::unique_ptr<Stage> made = factory(properties);
+  if (!made) throw RegistryError("the stage type '" + name + "' made nothing");
+  const scenario::PluginStageType* declared = scenario::pluginStageType(name);
+  if (declared != nullptr && made->role() != declared->role) {
+    throw RegistryError("the stage type '" + name + "' is declared a " + roleName(declared->role) +
+                        " stage but made a " + roleName(made->role()) + " one");
+  }
+  return made;
+}
+
 std::unique_ptr<Detector> Registry::makeDetector(const std::string& name) const {
   return make<Detector>(*impl_, impl_->detectors, ExtensionKind::kDetector, name);
 }
@@ -105,13 +149,22 @@ std::unique_ptr<GraspGenerator> Registry::makeGraspGenerator(const std::string& 
 
 bool Registry::has(ExtensionKind kind, const std::string& name) const {
   const std::lock_guard lock(impl_->mutex);
-  return kind == ExtensionKind::kDetector ? impl_->detectors.count(name) != 0
-                                          : impl_->grasp_generators.count(name) != 0;
+  switch (kind) {
+    case ExtensionKind::kDetector: return impl_->detectors.count(name) != 0;
+    case ExtensionKind::kGraspGenerator: return impl_->grasp_generators.count(name) != 0;
+    case ExtensionKind::kStage: return impl_->stages.count(name) != 0;
+  }
+  return false;
 }
 
 std::vector<std::string> Registry::names(ExtensionKind kind) const {
   const std::lock_guard lock(impl_->mutex);
-  return kind == ExtensionKind::kDetector ? keys(impl_->detectors) : keys(impl_->grasp_generators);
+  switch (kind) {
+    case ExtensionKind::kDetector: return keys(impl_->detectors);
+    case ExtensionKind::kGraspGenerator: return keys(impl_->grasp_generators);
+    case ExtensionKind::kStage: return keys(impl_->stages);
+  }
+  return {};
 }
 
 std::string Registry::origin(ExtensionKind kind, const std::string& name) const {
@@ -144,7 +197,11 @@ void dropRegistering(Registry& registry) {
   Registry::Impl& impl = registry.impl();
   for (const auto& [kind, name] : impl.added) {
     if (kind == ExtensionKind::kDetector) impl.detectors.erase(name);
-    else impl.grasp_generators.erase(name);
+    if (kind == ExtensionKind::kGraspGenerator) impl.grasp_generators.erase(name);
+    if (kind == ExtensionKind::kStage) {
+      impl.stages.erase(name);
+      scenario::removePluginStageType(name);
+    }
     impl.origins.erase({kind, name});
   }
   impl.added.clear();

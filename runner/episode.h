@@ -95,6 +95,7 @@ enum class FailureReason {
   // A plugin's extension threw or answered what is not valid            -> plugin_error
   kDetectorError,        // perception: the detector
   kGraspGeneratorError,  // grasp: the grasp generator
+  kStageError,           // planning: a stage of a plugin's type in the task tree
 };
 // Each reason's name, layer and outcome, in declaration order: one table, read by the three
 // functions below.
@@ -104,7 +105,7 @@ struct FailureReasonInfo {
   FailureLayer layer;
   EpisodeOutcome outcome;
 };
-inline constexpr std::array<FailureReasonInfo, 15> kFailureReasons{{
+inline constexpr std::array<FailureReasonInfo, 16> kFailureReasons{{
     {FailureReason::kNoTargetDetected, "no_target_detected", FailureLayer::kPerception,
      EpisodeOutcome::kPerceptionMiss},
     {FailureReason::kNoGraspCandidate, "no_grasp_candidate", FailureLayer::kGrasp, EpisodeOutcome::kNoGrasp},
@@ -121,12 +122,13 @@ inline constexpr std::array<FailureReasonInfo, 15> kFailureReasons{{
     {FailureReason::kWallTimeBudget, "wall_time_budget", FailureLayer::kBudget, EpisodeOutcome::kTimeout},
     {FailureReason::kDetectorError, "plugin_error", FailureLayer::kPerception, EpisodeOutcome::kPluginError},
     {FailureReason::kGraspGeneratorError, "plugin_error", FailureLayer::kGrasp, EpisodeOutcome::kPluginError},
+    {FailureReason::kStageError, "plugin_error", FailureLayer::kPlanning, EpisodeOutcome::kPluginError},
 }};
 constexpr bool reasonsInOrder() {
   for (std::size_t i = 0; i < kFailureReasons.size(); ++i) {
     if (static_cast<std::size_t>(kFailureReasons[i].reason) != i) return false;
   }
-  return static_cast<std::size_t>(FailureReason::kGraspGeneratorError) + 1 == kFailureReasons.size();
+  return static_cast<std::size_t>(FailureReason::kStageError) + 1 == kFailureReasons.size();
 }
 static_assert(reasonsInOrder());
 constexpr const FailureReasonInfo& infoOf(FailureReason reason) {

@@ -9,14 +9,9 @@
 
 #include "common/yaml_diagnostics.h"
 #include "extensions/grasp_process.h"
-#include "extensions/plugins.h"
 #include "extensions/registry_impl.h"
 
 namespace graspsim::runner {
-
-namespace {
-
-}  // namespace
 
 ExtensionIdentity ExtensionIdentity::registered(ExtensionKind kind, const std::string& name) {
   ExtensionIdentity id;
@@ -35,23 +30,6 @@ ExtensionIdentity ExtensionIdentity::process(const std::string& command) {
 }
 
 namespace {
-
-// Runs a call into an extension: what it throws becomes a PluginFailure, and while a plugin's
-// code runs a crash names it on stderr.
-template <class Call>
-auto guarded(const ExtensionIdentity& who, FailureReason reason, Call&& call) {
-  std::optional<extensions::RunningPluginCode> running;
-  if (!who.origin.empty()) running.emplace(who.crash_name, who.origin);
-  try {
-    return call();
-  } catch (const PluginFailure&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw PluginFailure(reason, who.text + who.failed + e.what());
-  } catch (...) {
-    throw PluginFailure(reason, who.text + " threw something that is not a std::exception");
-  }
-}
 
 // "file:line:column: error: 'perception.KEY': ", or the scenario's file for a default.
 std::string errorAt(const common::SourceLoc& at, const std::string& file, const char* key) {

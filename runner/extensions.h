@@ -13,6 +13,7 @@
 #include <graspsim/perception.h>
 #include <graspsim/registry.h>
 
+#include "extensions/plugins.h"
 #include "planner/stages/robot_stages.h"
 #include "runner/episode.h"
 #include "scenario/scenario.h"
@@ -41,6 +42,23 @@ struct ExtensionIdentity {
   static ExtensionIdentity registered(ExtensionKind kind, const std::string& name);
   static ExtensionIdentity process(const std::string& command);
 };
+
+// Runs a call into an extension: what it throws becomes a PluginFailure, and while a plugin's
+// code runs a crash names it on stderr.
+template <class Call>
+auto guarded(const ExtensionIdentity& who, FailureReason reason, Call&& call) {
+  std::optional<extensions::RunningPluginCode> running;
+  if (!who.origin.empty()) running.emplace(who.crash_name, who.origin);
+  try {
+    return call();
+  } catch (const PluginFailure&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PluginFailure(reason, who.text + who.failed + e.what());
+  } catch (...) {
+    throw PluginFailure(reason, who.text + " threw something that is not a std::exception");
+  }
+}
 
 // "file:line:column: error: 'perception.detector': no detector is registered as ..." for each
 // name of the scenario's that nothing registered (load the plugins first).

@@ -245,6 +245,36 @@ AttemptWorld attemptWorld(const scenario::Scenario& sc, uint64_t seed, int attem
   return out;
 }
 
+struct AttemptPlan {
+  std::unique_ptr<planner::task::Task> task;  // what the solutions came from
+  planner::task::TaskResult plan;
+  std::optional<FailureCause> failure;  // no solution, or a plugin's stage at fault
+};
+
+// The task built from `in` and planned, its report in `result` and its status in `record`.
+AttemptPlan planAttempt(const scenario::Scenario& sc, TaskInputs in, EpisodeResult& result, nlohmann::json& record) {
+  AttemptPlan out;
+  PluginStageFault fault;
+  in.plugin_fault = &fault;
+  try {
+    out.task = buildTask(sc, in);
+  } catch (const PluginFailure& e) {
+    out.failure = FailureCause{e.reason(), "plan", e.what()};
+    return out;
+  }
+  out.plan = out.task->plan(kMaxSolutions);
+  const planner::task::StageReport report = out.task->report();
+  result.task = report.toJson();
+  result.task_text = report.toText();
+  record["plan"] = planner::task::toString(out.plan.status);
+  if (fault.message) {  // a plugin's stage threw or answered garbage: its bug, whatever else planned
+    out.failure = FailureCause{FailureReason::kStageError, fault.stage, *fault.message};
+  } else if (out.plan.solutions.empty()) {
+    out.failure = planFailure(out.plan.status, report);
+  }
+  return out;
+}
+
 // Failures of the grasp itself, which another look and plan may avoid.
 bool retryable(FailureReason r) {
   return r == FailureReason::kPadsMissed || r == FailureReason::kSlipped || r == FailureReason::kDropped ||
@@ -325,20 +355,15 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
       in.place_poses = placePoses(*sc.task.place, sc.table.height, objects[detected].height,
                                   objects[detected].X_WO.linear(), place_yaw);
     }
-    std::unique_ptr<planner::task::Task> task = buildTask(sc, in);
-    const planner::task::TaskResult plan = task->plan(kMaxSolutions);
-    const planner::task::StageReport report = task->report();
-    result.task = report.toJson();
-    result.task_text = report.toText();
+    const AttemptPlan planned = planAttempt(sc, std::move(in), result, record);
     result.timings_ms["plan"] += msSince(t);
-    record["plan"] = planner::task::toString(plan.status);
-    if (plan.solutions.empty()) {
-      endAttempt(planFailure(plan.status, report));
+    if (planned.failure) {
+      endAttempt(planned.failure);
       break;
     }
 
     // --- execute the best solution, segment by segment
-    const planner::task::SolutionSequence& best = plan.solutions.front();
+    const planner::task::SolutionSequence& best = planned.plan.solutions.front();
     record["cost"] = best.cost;
     SegmentResult failure = execute(exec, best, sc.task);
     const bool retry = failure && retryable(failure->reason) && attempt < sc.task.retries;

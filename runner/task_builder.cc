@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "planner/kinematics.h"
+#include "scenario/stage_catalogue.h"
 
 namespace graspsim::runner {
 
@@ -113,13 +114,17 @@ class CustomBuilder {
     text += ": error: stage '";
     text += s.name;
     text += "' (";
-    text += scenario::stageTypeName(*s.type);
+    text += s.typeName();
     text += "): ";
     text += what;
     throw TaskBuildError(text);
   }
 
   static bool generatesStart(const scenario::StageSpec& s) {
+    if (!s.type) {
+      const scenario::PluginStageType* plugin = scenario::pluginStageType(s.plugin_type);
+      return plugin != nullptr && plugin->role == StageRole::kGenerator;
+    }
     if (s.type == T::kComputeIk || s.type == T::kCurrentState || s.type == T::kFixedState) return true;
     if (s.type == T::kSerial) {  // leading backward stages take their start from what follows
       for (const scenario::StageSpec& c : s.children) {
@@ -185,6 +190,10 @@ class CustomBuilder {
 
  private:
   std::unique_ptr<task::Stage> build(const scenario::StageSpec& s, bool backward) {
+    if (!s.type) {  // a plugin's type (the parser refused unknown ones)
+      if (in_.plugin_fault == nullptr) throw std::logic_error("task builder: a plugin's stage without a fault slot");
+      return makePluginStage(s, *in_.context, in_.current, sc_.robot.home, *in_.plugin_fault);
+    }
     const auto it = factories().find(*s.type);
     if (it == factories().end()) fail(s, "this stage type cannot stand here");  // generate_* outside compute_ik
     return (this->*(it->second))(s, backward);

@@ -10,6 +10,7 @@
 
 #include "planner/stages/robot_stages.h"
 #include "planner/task/task.h"
+#include "runner/plugin_stages.h"
 #include "scenario/scenario.h"
 
 namespace graspsim::runner {
@@ -22,6 +23,7 @@ struct TaskInputs {
   std::vector<planner::stages::GraspOption> grasps;  // for the target, best first
   std::vector<Eigen::Isometry3d> place_poses;        // of the target on the table, best first
   common::SourceLoc where;                              // of the task section, for errors
+  PluginStageFault* plugin_fault = nullptr;  // where a plugin's stage records its fault; needed by one
 };
 
 // A custom tree that cannot be built (a stage the simulated robot cannot do); names the file,
@@ -31,6 +33,7 @@ class TaskBuildError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws TaskBuildError, and PluginFailure when a plugin cannot make one of its stages.
 std::unique_ptr<planner::task::Task> buildTask(const scenario::Scenario& scenario, const TaskInputs& inputs);
 
 // The custom stage types the builder can build, for the test that holds them

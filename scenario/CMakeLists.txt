@@ -17,6 +17,6 @@ add_library(graspsim_scenario
   stage_parser.cc
   task.cc
 )
-target_include_directories(graspsim_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(graspsim_scenario PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(graspsim_scenario PRIVATE ${GRASPSIM_WARNINGS})
 target_link_libraries(graspsim_scenario PUBLIC graspsim_common Eigen3::Eigen PRIVATE yaml-cpp assimp::assimp mujoco::mujoco)

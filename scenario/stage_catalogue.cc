@@ -1,9 +1,16 @@
 #include "scenario/stage_catalogue.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "common/enum_names.h"
+#include "common/yaml_diagnostics.h"
 
 namespace graspsim::scenario {
 
@@ -84,6 +91,120 @@ const StageRule& stageRule(StageType type) {
     if (r.type == type) return r;
   }
   throw std::logic_error(std::string("the stage catalogue lacks the type ") + stageTypeName(type));
+}
+
+}  // namespace graspsim::scenario
+
+// --- the types plugins declare ------------------------------------------------------------------
+
+namespace graspsim::scenario {
+
+namespace {
+
+struct PluginTypes {
+  std::mutex mutex;
+  std::map<std::string, std::unique_ptr<PluginStageType>, std::less<>> types;
+};
+
+PluginTypes& pluginTypes() {
+  static PluginTypes types;
+  return types;
+}
+
+bool validKey(const std::string& key) {
+  return !key.empty() && key.size() <= 64 &&
+         std::all_of(key.begin(), key.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+}
+
+// Why `rule` cannot be declared; empty when it can.
+std::string invalidRule(const graspsim::StagePropertyRule& rule, const std::vector<std::string>& earlier) {
+  using Kind = graspsim::StagePropertyRule::Kind;
+  const std::string what = "property '" + rule.key + "'";
+  if (!validKey(rule.key)) return what + ": a key is 1 to 64 characters of lower-case letters, digits and '_'";
+  std::vector<std::string_view> reserved = {"type", "name", "children"};
+  for (const PropRule& p : commonStageProps()) reserved.push_back(p.key);
+  if (std::find(reserved.begin(), reserved.end(), rule.key) != reserved.end()) {
+    return what + ": every stage has it already (" + common::yaml::join(reserved, ", ") + ")";
+  }
+  if (std::find(earlier.begin(), earlier.end(), rule.key) != earlier.end()) return what + " is declared twice";
+  if (std::isnan(rule.min) || std::isnan(rule.max) || rule.min > rule.max) {
+    return what + ": its bounds [" + std::to_string(rule.min) + ", " + std::to_string(rule.max) + "] are empty";
+  }
+  if (rule.kind == Kind::kChoice) {
+    if (rule.choices.empty()) return what + ": a choice needs choices";
+    for (std::size_t i = 0; i < rule.choices.size(); ++i) {
+      if (rule.choices[i].empty()) return what + ": choice " + std::to_string(i + 1) + " is empty";
+      if (std::find(rule.choices.begin(), rule.choices.begin() + static_cast<std::ptrdiff_t>(i), rule.choices[i]) !=
+          rule.choices.begin() + static_cast<std::ptrdiff_t>(i)) {
+        return what + ": the choice '" + rule.choices[i] + "' is given twice";
+      }
+    }
+  }
+  return "";
+}
+
+PropKind propKind(graspsim::StagePropertyRule::Kind kind) {
+  using Kind = graspsim::StagePropertyRule::Kind;
+  switch (kind) {
+    case Kind::kNumber: return PropKind::kNumber;
+    case Kind::kInteger: return PropKind::kInteger;
+    case Kind::kChoice: return PropKind::kChoice;
+    case Kind::kNumbers: return PropKind::kNumbers;
+  }
+  throw std::invalid_argument("a stage property of an unknown kind");
+}
+
+}  // namespace
+
+void addPluginStageType(const std::string& name, const std::string& origin, const graspsim::StageDeclaration& declaration) {
+  if (common::valueOf(kStageTypeNames, name)) throw std::invalid_argument("'" + name + "' is a built-in stage type");
+  auto type = std::make_unique<PluginStageType>();
+  type->name = name;
+  type->origin = origin;
+  type->role = declaration.role;
+  std::vector<std::string> keys;
+  for (const graspsim::StagePropertyRule& rule : declaration.properties) {
+    if (std::string why = invalidRule(rule, keys); !why.empty()) {
+      throw std::invalid_argument("stage type '" + name + "': " + why);
+    }
+    keys.push_back(rule.key);
+    PropRule prop{.key = type->text.emplace_back(rule.key),
+                  .kind = propKind(rule.kind),
+                  .range = {rule.min, rule.max, false, false},
+                  .count = rule.count,
+                  .required = rule.required,
+                  .per_arm_joint = rule.kind == graspsim::StagePropertyRule::Kind::kNumbers && rule.count == 0};
+    for (const std::string& c : rule.choices) prop.choices.push_back(type->text.emplace_back(c));
+    type->props.push_back(std::move(prop));
+  }
+  PluginTypes& all = pluginTypes();
+  const std::lock_guard lock(all.mutex);
+  if (const auto it = all.types.find(name); it != all.types.end()) {
+    throw std::invalid_argument("the stage type '" + name + "' is declared twice: by " + it->second->origin + " and by " +
+                                origin);
+  }
+  all.types.emplace(name, std::move(type));
+}
+
+void removePluginStageType(const std::string& name) {
+  PluginTypes& all = pluginTypes();
+  const std::lock_guard lock(all.mutex);
+  all.types.erase(name);
+}
+
+const PluginStageType* pluginStageType(std::string_view name) {
+  PluginTypes& all = pluginTypes();
+  const std::lock_guard lock(all.mutex);
+  const auto it = all.types.find(name);
+  return it == all.types.end() ? nullptr : it->second.get();
+}
+
+std::vector<std::string> pluginStageTypeNames() {
+  PluginTypes& all = pluginTypes();
+  const std::lock_guard lock(all.mutex);
+  std::vector<std::string> names;
+  for (const auto& entry : all.types) names.push_back(entry.first);
+  return names;
 }
 
 }  // namespace graspsim::scenario

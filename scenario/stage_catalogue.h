@@ -2,13 +2,18 @@
 // typed properties and their rules, declared once. The scenario parser validates the YAML
 // against it (file:line:column); runner/task_builder builds a stage for every type in it, and a
 // test walks it so that the two cannot disagree. Documented for users at StageSpec in
-// scenario/task.h.
+// scenario/task.h. Plugins add leaf types of their own (<graspsim/stage.h>) through the
+// registry, which declares them here.
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <limits>
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include <graspsim/stage.h>
 
 #include "common/value_range.h"
 #include "scenario/task.h"
@@ -59,5 +64,25 @@ const std::vector<PropRule>& commonStageProps();
 // The stage types, in documentation order.
 const std::vector<StageRule>& stageCatalogue();
 const StageRule& stageRule(StageType type);
+
+// A stage type a plugin declared: a leaf of the tree (no children) with its own properties.
+struct PluginStageType {
+  std::string name;
+  std::string origin;  // the plugin's file
+  graspsim::StageRole role = graspsim::StageRole::kPropagating;
+  std::vector<PropRule> props;  // views into `text`
+  std::deque<std::string> text;  // a deque: its strings stay where they are as it grows
+};
+
+// Declares a plugin's stage type, for the parser. Throws std::invalid_argument naming what is
+// wrong: the name of a built-in type or of another plugin's, a bad or repeated property key
+// (or one every stage has), a choice without choices, min > max, a NaN bound. Not meant to race
+// with parsing: plugins are loaded before any scenario is read.
+void addPluginStageType(const std::string& name, const std::string& origin, const graspsim::StageDeclaration& declaration);
+// Forgets a type (a plugin whose registration failed part way).
+void removePluginStageType(const std::string& name);
+// nullptr when no plugin declared `name`.
+const PluginStageType* pluginStageType(std::string_view name);
+std::vector<std::string> pluginStageTypeNames();  // sorted
 
 }  // namespace graspsim::scenario

@@ -65,7 +65,7 @@ class StageParser {
   // " of move_relative stage 'approach'"
   static std::string ofStage(const StageSpec& s) {
     std::string out = " of ";
-    out.append(stageTypeName(*s.type));
+    out.append(s.typeName());
     out.append(" stage '");
     out.append(s.name);
     out.push_back('\'');
@@ -82,11 +82,12 @@ class StageParser {
     s.name = name ? *name : type.value_or("");
     const StageRule* rule = s.type ? &stageRule(*s.type) : nullptr;
     if (type && !rule) {
-      std::string message = "unknown stage type '" + *type + "' in ";
-      message.append(keyName(f.path("type")));
-      message.append("; expected one of: ");
-      message.append(common::namesOf(kStageTypeNames));
-      p_.error(f.get("type")->Mark(), message);
+      if (const PluginStageType* plugin = pluginStageType(*type)) {
+        s.plugin_type = *type;
+        pluginStage(f, *plugin, s);
+        return;
+      }
+      unknownType(f, *type);
     }
     if (!rule) {
       // Unknown type: its keys cannot be checked, but children can.
@@ -95,19 +96,46 @@ class StageParser {
     }
     checkKeys(f, *rule, s);
     checkParent(f, *rule, parent);
-    for (const PropRule& prop : commonStageProps()) property(f, prop, s);
-    for (const PropRule& prop : rule->props) {
-      if (prop.required && !f.get(prop.key)) {
-        p_.error(n.Mark(), "missing required key " + keyName(f.path(prop.key)) + ofStage(s));
-      }
-      property(f, prop, s);
-    }
+    properties(f, rule->props, s);
     checkExactlyOne(f, *rule, s);
     checkAtLeast(f, *rule, s);
     if (rule->needs_place && !has_place_) {
       p_.error(n.Mark(), keyName(path) + ": a " + stageTypeName(*s.type) + " stage needs 'task.place', which is not given");
     }
     if (rule->max_children > 0) children(f, *rule, s);
+  }
+
+  void unknownType(Fields& f, const std::string& type) {
+    std::string message = "unknown stage type '" + type + "' in ";
+    message.append(keyName(f.path("type")));
+    message.append("; expected one of: ");
+    message.append(common::namesOf(kStageTypeNames));
+    const std::vector<std::string> plugins = pluginStageTypeNames();
+    message.append(plugins.empty() ? std::string(", or a plugin's type (loaded with --plugin FILE.so)")
+                                   : "; or of the plugins loaded: " + join(plugins, ", "));
+    p_.error(f.get("type")->Mark(), message);
+  }
+
+  // Every stage's properties, then `props`, the required ones reported when absent.
+  void properties(Fields& f, const std::vector<PropRule>& props, StageSpec& s) {
+    for (const PropRule& prop : commonStageProps()) property(f, prop, s);
+    for (const PropRule& prop : props) {
+      if (prop.required && !f.get(prop.key)) {
+        p_.error(f.node().Mark(), "missing required key " + keyName(f.path(prop.key)) + ofStage(s));
+      }
+      property(f, prop, s);
+    }
+  }
+
+  // A plugin's type: a leaf with the properties its plugin declared.
+  void pluginStage(Fields& f, const PluginStageType& type, StageSpec& s) {
+    std::vector<std::string_view> keys = {"type", "name"};
+    for (const PropRule& prop : commonStageProps()) keys.push_back(prop.key);
+    for (const PropRule& prop : type.props) keys.push_back(prop.key);
+    const Misplaced misplaced = {{"children", "is not allowed: a plugin's stage type ('" + type.name + "' of " +
+                                                  type.origin + ") has no children"}};
+    f.allowOnly(keys, misplaced, ofStage(s));
+    properties(f, type.props, s);
   }
 
   void checkKeys(Fields& f, const StageRule& rule, const StageSpec& s) {
@@ -192,12 +220,13 @@ class StageParser {
     if (rule.child_types.empty()) return;
     for (size_t i = 0; i < s.children.size(); ++i) {
       const StageSpec& child = s.children[i];
-      if (!child.type ||
-          std::find(rule.child_types.begin(), rule.child_types.end(), *child.type) != rule.child_types.end()) {
-        continue;  // fine, or already reported
+      const bool unknown = !child.type && child.plugin_type.empty();  // already reported
+      if (unknown || (child.type && std::find(rule.child_types.begin(), rule.child_types.end(), *child.type) !=
+                                        rule.child_types.end())) {
+        continue;
       }
-      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " +
-                            stageTypeName(*child.type) + "; the child of a " + stageTypeName(*s.type) +
+      std::string message = keyName(path + "[" + std::to_string(i) + "].type") + " is " + child.typeName() +
+                            "; the child of a " + stageTypeName(*s.type) +
                             " stage must be one of: ";
       message.append(join(namesOf(rule.child_types), ", "));
       p_.error((*n)[i]["type"].Mark(), message);
@@ -259,7 +288,7 @@ class StageParser {
     std::vector<double> out;
     bool ok = true;
     for (const YAML::Node& e : n) {
-      const auto v = p_.number(e, path + "[" + std::to_string(out.size()) + "]", kAnyValue);
+      const auto v = p_.number(e, path + "[" + std::to_string(out.size()) + "]", prop.range);
       out.push_back(v.value_or(0.0));
       ok = ok && v.has_value();
     }

@@ -108,11 +108,17 @@ struct StageProperty {
 // Entities are target, table, fingers, gripper and robot: the planner knows the objects only as
 // perception found them, so the target is the only object it can name.
 //
+// A plugin loaded with --plugin adds leaf types with the properties it declares
+// (<graspsim/stage.h>).
+//
 // The accessors read a property of the expected alternative; an absent property, or one of
 // another alternative, reads as absent / the fallback.
 struct StageSpec {
-  // From the schema above; empty only while an unknown type is reported.
+  // From the schema above; empty for a plugin's type, and while an unknown type is reported.
   std::optional<StageType> type;
+  // A type a loaded plugin declared (scenario/stage_catalogue.h: pluginStageType), a leaf
+  // whose properties are those the plugin declared.
+  std::string plugin_type;
   std::string name;   // `name:` or, when absent, the type
   std::map<std::string, StageProperty> properties;  // every key except type, name, children
   std::vector<StageSpec> children;
@@ -126,6 +132,8 @@ struct StageSpec {
   std::string text(const std::string& key, const std::string& fallback) const;
   std::vector<double> vec(const std::string& key) const;            // empty when absent
   std::vector<std::string> texts(const std::string& key) const;     // empty when absent
+  // The type as task.stages spells it.
+  std::string typeName() const { return type ? stageTypeName(*type) : plugin_type; }
 };
 
 // The `task:` section: what the stage machine is asked to do.

@@ -154,3 +154,7 @@ add_dependencies(cli_plugin_test graspsim_test_plugin graspsim_bad_plugin_1 gras
                  graspsim_bad_plugin_4 graspsim_bad_plugin_5)
 target_compile_definitions(cli_plugin_test PRIVATE GRASPSIM_TEST_PLUGIN="$<TARGET_FILE:graspsim_test_plugin>"
                            GRASPSIM_BAD_PLUGIN_DIR="$<TARGET_FILE_DIR:graspsim_bad_plugin_1>")
+graspsim_add_test(cli_plugin_stage_test SOURCES cli/plugin_stage_test.cc LIBS nlohmann_json::nlohmann_json)
+graspsim_runs_cli(cli_plugin_stage_test)
+add_dependencies(cli_plugin_stage_test graspsim_test_plugin)
+target_compile_definitions(cli_plugin_stage_test PRIVATE GRASPSIM_TEST_PLUGIN="$<TARGET_FILE:graspsim_test_plugin>")

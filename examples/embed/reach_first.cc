@@ -1,8 +1,11 @@
 // A plugin: the grasp generator "reach_first", which re-ranks the built-in generator's
 // candidates, half by their own score and half by how near their TCP is to the robot's base (a
-// short reach leaves the arm room to move). A scenario picks it with
+// short reach leaves the arm room to move), and the stage type "wrist_shake", which turns the
+// wrist back and forth (after the lift, a loose grasp shows before the hold). A scenario picks
+// them with
 //
 //   perception: {grasp_generator: reach_first}
+//   task: {type: custom, stages: [..., {type: wrist_shake, angle: 0.5}]}
 //
 // and graspsim loads it with `graspsim run SCENARIO --plugin libreach_first.so` (or a program
 // with graspsim::loadPlugin).
@@ -33,8 +36,42 @@ class ReachFirst : public graspsim::GraspGenerator {
   std::unique_ptr<graspsim::GraspGenerator> builtin_;
 };
 
+// Turns the last joint by `angle` and back, `times` times, at a third of the joint limits.
+// graspsim checks the motion (limits, collisions) and the physical checks follow it.
+class WristShake : public graspsim::PropagatingStage {
+ public:
+  WristShake(double angle, int times) : angle_(angle), times_(times) {}
+
+  std::vector<graspsim::StageMotion> propagate(const graspsim::StageState& start,
+                                               const graspsim::StageTools& tools) override {
+    std::vector<double> turned = start.q;
+    turned.back() += angle_;
+    if (turned.back() > tools.upperLimits().back()) turned.back() = start.q.back() - angle_;  // the other way
+    graspsim::StageMotion m;
+    for (int i = 0; i < times_; ++i) {
+      m.waypoints.push_back(turned);
+      m.waypoints.push_back(start.q);
+    }
+    m.speed = 0.3;
+    m.comment = "wrist shaken " + std::to_string(times_) + " times";
+    return {m};
+  }
+
+ private:
+  double angle_;
+  int times_;
+};
+
 }  // namespace
 
 GRASPSIM_PLUGIN(registry) {
   registry.addGraspGenerator("reach_first", [] { return std::make_unique<ReachFirst>(); });
+  using Rule = graspsim::StagePropertyRule;
+  registry.addStage("wrist_shake",
+                    {.role = graspsim::StageRole::kPropagating,
+                     .properties = {{.key = "angle", .min = 0.0, .max = 1.5, .required = true},
+                                    {.key = "times", .kind = Rule::Kind::kInteger, .min = 1, .max = 5}}},
+                    [](const graspsim::StageProperties& p) {
+                      return std::make_unique<WristShake>(p.number("angle", 0.0), static_cast<int>(p.number("times", 1)));
+                    });
 }

@@ -17,4 +17,5 @@
 #include <graspsim/plugin.h>
 #include <graspsim/registry.h>
 #include <graspsim/scenario.h>
+#include <graspsim/stage.h>
 #include <graspsim/version.h>

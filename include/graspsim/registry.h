@@ -1,6 +1,7 @@
 // The registry of extensions: the detectors and grasp generators a scenario may name
 // (`perception: {detector: NAME, grasp_generator: NAME}`), the built-in ones ("ransac",
-// "builtin") and a plugin's. One per process, shared by the program, libgraspsim and every
+// "builtin") and a plugin's, and the stage types a plugin adds to custom stage trees
+// (`task.stages: [{type: NAME, ...}]`). One per process, shared by the program, libgraspsim and every
 // plugin; each episode makes fresh instances, so no state leaks from one episode to the next.
 #pragma once
 
@@ -11,15 +12,18 @@
 
 #include <graspsim/errors.h>
 #include <graspsim/perception.h>
+#include <graspsim/stage.h>
 
 namespace graspsim {
 
 using DetectorFactory = std::function<std::unique_ptr<Detector>()>;
 using GraspGeneratorFactory = std::function<std::unique_ptr<GraspGenerator>()>;
+// Makes a stage from the properties its declaration validated.
+using StageFactory = std::function<std::unique_ptr<Stage>(const StageProperties&)>;
 
 // Which kind of extension a name is of.
-enum class ExtensionKind { kDetector, kGraspGenerator };
-const char* extensionKindName(ExtensionKind kind);  // "detector", "grasp generator"
+enum class ExtensionKind { kDetector, kGraspGenerator, kStage };
+const char* extensionKindName(ExtensionKind kind);  // "detector", "grasp generator", "stage type"
 
 class Registry {
  public:
@@ -27,10 +31,16 @@ class Registry {
   // for a bad name or one of its kind already registered, naming who registered it first.
   void addDetector(const std::string& name, DetectorFactory factory);
   void addGraspGenerator(const std::string& name, GraspGeneratorFactory factory);
+  // A stage type: also not a built-in type's name (serial, connect, ...); a declaration that
+  // is not valid (a bad or repeated key, a choice without choices, min > max) is a
+  // RegistryError naming the property.
+  void addStage(const std::string& name, StageDeclaration declaration, StageFactory factory);
 
   // A fresh instance; throws RegistryError for a name nothing registered, naming what is.
   std::unique_ptr<Detector> makeDetector(const std::string& name) const;
   std::unique_ptr<GraspGenerator> makeGraspGenerator(const std::string& name) const;
+  // Also a RegistryError when the stage made is not of the declared role.
+  std::unique_ptr<Stage> makeStage(const std::string& name, const StageProperties& properties) const;
 
   bool has(ExtensionKind kind, const std::string& name) const;
   std::vector<std::string> names(ExtensionKind kind) const;  // sorted

@@ -213,8 +213,12 @@ task::SubTrajectory Connect::connect(const task::InterfaceState& from, const tas
 }
 
 bool Connect::compatible(const task::InterfaceState& from, const task::InterfaceState& to) const {
-  const auto& a = robotState(from).scene.attached();
-  const auto& b = robotState(to).scene.attached();
+  return sameHold(robotState(from), robotState(to));
+}
+
+bool sameHold(const RobotState& from, const RobotState& to) {
+  const auto& a = from.scene.attached();
+  const auto& b = to.scene.attached();
   if (!a || !b) return !a && !b;
   // m and rad: the same grasp. The pick's hold comes from the FK of an IK solution (accepted
   // within 1e-6), PlaceIk's from the grasp pose; distinct grasps differ by millimetres.

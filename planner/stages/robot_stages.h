@@ -63,6 +63,10 @@ struct Segment {
   std::optional<Eigen::Isometry3d> place_pose;
 };
 
+// Whether two states hold the same object the same way, or both hold nothing: what a connecting
+// stage may join.
+bool sameHold(const RobotState& a, const RobotState& b);
+
 // Shared by the stages of one task: the planning robot and its solvers, the target object.
 struct StageContext {
   StageContext(RobotModel robot_model, int target_object, uint64_t plan_seed);

@@ -2,15 +2,15 @@
 // wrap the built-in one, propose nothing, throw, crash or hang; a detector that wraps the built-in
 // one; and the files that must be refused. Real episodes of scenarios/pick_cylinder.yaml.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+#include <csignal>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/cli_run.h"
 #include "support/files.h"
 
 namespace {
@@ -18,21 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CliRun {
-  int status = -1;  // as waitpid gives it
-  std::string output;
-  int exitCode() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
-};
-
-CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(GRASPSIM_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (pipe != nullptr && fgets(buf, sizeof buf, pipe) != nullptr) r.output += buf;
-  r.status = pipe != nullptr ? pclose(pipe) : -1;
-  return r;
-}
+using graspsim::testing::CliRun;
+using graspsim::testing::runCli;
 
 const std::string kPlugin = GRASPSIM_TEST_PLUGIN;
 std::string badPlugin(int n) { return std::string(GRASPSIM_BAD_PLUGIN_DIR) + "/libgraspsim_bad_plugin_" + std::to_string(n) + ".so"; }
@@ -199,6 +186,10 @@ TEST_F(PluginCliTest, APluginThatCrashesOrHangsInABatchIsThatEpisodesRecordAndTh
   EXPECT_EQ(got.at("crashes#1")["outcome"], "crashed");
   EXPECT_NE(got.at("crashes#1").dump().find("crashed in plugin"), std::string::npos) << got.at("crashes#1");
   EXPECT_EQ(got.at("hangs#1")["outcome"], "hung");
+  // The worker, told it is hung, named the plugin whose code it was running.
+  const std::string in_plugin = "in plugin " + fs::canonical(kPlugin).string() + " (grasp generator 'test_hangs')";
+  EXPECT_NE(got.at("hangs#1")["failure"]["message"].get<std::string>().find(in_plugin), std::string::npos)
+      << got.at("hangs#1")["failure"];
   // The episode ran (its attempts are its own) with the plugin's generator, in a worker of the
   // batch whose other episodes crashed and hung.
   for (const char* process_outcome : {"crashed", "hung", "error"}) {

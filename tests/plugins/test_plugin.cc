@@ -1,8 +1,11 @@
 // The plugin the plugin tests load (tests/cli/plugin_cli_test.cc): grasp generators that wrap the
-// built-in one, propose nothing, throw, crash or hang, and a detector that wraps the built-in one.
+// built-in one, propose nothing, throw, crash or hang, a detector that wraps the built-in one, and
+// stage types of each role (a wrist shake, a fixed pose, a joint-space connection) and two that
+// misbehave (a throw, a NaN waypoint).
 #include <graspsim/plugin.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <stdexcept>
 #include <thread>
@@ -72,9 +75,95 @@ class Confident : public graspsim::Detector {
   std::unique_ptr<graspsim::Detector> ransac_;
 };
 
+// Turns the last joint by `angle` and back, `times` times: the held object must stay held.
+class Shake : public graspsim::PropagatingStage {
+ public:
+  Shake(double angle, int times) : angle_(angle), times_(times) {}
+  std::vector<graspsim::StageMotion> propagate(const graspsim::StageState& start,
+                                               const graspsim::StageTools&) override {
+    graspsim::StageMotion m;
+    for (int i = 0; i < times_; ++i) {
+      std::vector<double> turned = start.q;
+      turned.back() += angle_;
+      m.waypoints.push_back(turned);
+      m.waypoints.push_back(start.q);
+    }
+    m.speed = 0.2;
+    m.comment = "shake " + std::to_string(times_) + "x";
+    return {m};
+  }
+
+ private:
+  double angle_;
+  int times_;
+};
+
+// Spawns `joints` (one per arm joint).
+class Pose : public graspsim::GeneratorStage {
+ public:
+  explicit Pose(std::vector<double> q) : q_(std::move(q)) {}
+  std::vector<graspsim::SpawnedState> spawn(const graspsim::StageTools&) override {
+    return {{.q = q_, .cost = 0.0, .comment = "the test pose"}};
+  }
+
+ private:
+  std::vector<double> q_;
+};
+
+// The straight line in joint space when it is free, else the tools' planner.
+class Line : public graspsim::ConnectingStage {
+ public:
+  graspsim::StageMotion connect(const graspsim::StageState& from, const graspsim::StageState& to,
+                                const graspsim::StageTools& tools) override {
+    graspsim::StageMotion m;
+    m.waypoints = {to.q};
+    std::vector<double> mid = from.q;
+    for (std::size_t i = 0; i < mid.size(); ++i) mid[i] = 0.5 * (from.q[i] + to.q[i]);
+    if (tools.collisionFree(mid)) return m;
+    m.waypoints = tools.planPath(from.q, to.q, 2.0);
+    if (m.waypoints.empty()) return graspsim::StageMotion::failure("no path");
+    m.waypoints.erase(m.waypoints.begin());  // the start
+    return m;
+  }
+};
+
+class StageThrows : public graspsim::PropagatingStage {
+ public:
+  std::vector<graspsim::StageMotion> propagate(const graspsim::StageState&, const graspsim::StageTools&) override {
+    throw std::runtime_error("the stage's model is missing");
+  }
+};
+
+class StageNaN : public graspsim::PropagatingStage {
+ public:
+  std::vector<graspsim::StageMotion> propagate(const graspsim::StageState& start,
+                                               const graspsim::StageTools&) override {
+    graspsim::StageMotion m;
+    m.waypoints = {start.q};
+    m.waypoints[0][0] = std::nan("");
+    return {m};
+  }
+};
+
 }  // namespace
 
 GRASPSIM_PLUGIN(registry) {
+  using Rule = graspsim::StagePropertyRule;
+  registry.addStage("test_shake",
+                    {.role = graspsim::StageRole::kPropagating,
+                     .properties = {{.key = "angle", .min = 0.0, .max = 1.5, .required = true},
+                                    {.key = "times", .kind = Rule::Kind::kInteger, .min = 1, .max = 5}}},
+                    [](const graspsim::StageProperties& p) {
+                      return std::make_unique<Shake>(p.number("angle", 0.0), static_cast<int>(p.number("times", 1)));
+                    });
+  registry.addStage("test_pose",
+                    {.role = graspsim::StageRole::kGenerator,
+                     .properties = {{.key = "joints", .kind = Rule::Kind::kNumbers, .required = true}}},
+                    [](const graspsim::StageProperties& p) { return std::make_unique<Pose>(p.numbers("joints")); });
+  registry.addStage("test_line", {.role = graspsim::StageRole::kConnecting},
+                    [](const graspsim::StageProperties&) { return std::make_unique<Line>(); });
+  registry.addStage("test_stage_throws", {}, [](const graspsim::StageProperties&) { return std::make_unique<StageThrows>(); });
+  registry.addStage("test_stage_nan", {}, [](const graspsim::StageProperties&) { return std::make_unique<StageNaN>(); });
   registry.addGraspGenerator("test_inverted", [] { return std::make_unique<Inverted>(); });
   registry.addGraspGenerator("test_nothing", [] { return std::make_unique<Nothing>(); });
   registry.addGraspGenerator("test_throws", [] { return std::make_unique<Throws>(); });

@@ -1194,7 +1194,8 @@ TEST_F(ScenarioFileTest, UnknownStageTypeNamesItsPathAndListsTheTypes) {
                        "unknown stage type 'computeik' in 'task.stages[1].children[0].type'; "
                        "expected one of: serial, alternatives, fallbacks, current_state, "
                        "fixed_state, gripper, connect, move_to, move_relative, compute_ik, "
-                       "generate_grasps, generate_place_pose, modify_planning_scene"));
+                       "generate_grasps, generate_place_pose, modify_planning_scene, or a plugin's type "
+                       "(loaded with --plugin FILE.so)"));
 }
 
 TEST_F(ScenarioFileTest, StagePropertyErrors) {

@@ -492,7 +492,7 @@ TEST(StageTreeParserTest, AnUnknownTypeIsAnErrorAtItsValueAndItsChildrenAreStill
   EXPECT_EQ(got.errors[0], at(line, "teleport") +
                                "unknown stage type 'teleport' in 'task.stages[0].type'; "
                                "expected one of: " +
-                               join(types, ", "));
+                               join(types, ", ") + ", or a plugin's type (loaded with --plugin FILE.so)");
   EXPECT_EQ(got.errors[1], at(line, "{type: gripper}") +
                                "missing required key 'task.stages[0].children[0].width' of gripper stage 'gripper'");
 }
