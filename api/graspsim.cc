@@ -125,7 +125,16 @@ std::string bundledScenario(const std::string& name) {
 const char* outcomeName(Outcome outcome) { return kPublicOutcomes[static_cast<std::size_t>(outcome)].second.data(); }
 
 EpisodeResult runEpisode(const Scenario& scenario, uint64_t seed, const RunOptions& options) {
-  const scenario::Scenario& sc = scenario.data().scenario;
+  const scenario::Scenario* chosen = &scenario.data().scenario;
+  std::optional<scenario::Scenario> with_observers;  // the scenario's, and the options'
+  if (!options.observers.empty()) {
+    with_observers = *chosen;
+    for (const std::string& name : options.observers) with_observers->observers.push_back({name, {}});
+    chosen = &*with_observers;
+    if (const std::vector<std::string> errors = runner::extensionNameErrors(*chosen); !errors.empty())
+      throw InputError(errors);
+  }
+  const scenario::Scenario& sc = *chosen;
   if (!options.oracle) {
     if (const std::vector<std::string> errors = scenario::targetPerceptionErrors(sc); !errors.empty())
       throw InputError(errors);
@@ -149,6 +158,7 @@ EpisodeResult runEpisode(const Scenario& scenario, uint64_t seed, const RunOptio
   out.sim_time_s = r.sim_time_s;
   out.wall_time_s = r.wall_time_s;
   out.metrics = r.metrics;
+  out.plugins = r.plugins;
   out.notes = r.model_notes;
   out.notes.insert(out.notes.end(), warnings.begin(), warnings.end());
   out.json_ = api::resultJsonText(r);

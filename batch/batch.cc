@@ -159,6 +159,7 @@ json recordFrom(const Job& job, const fs::path& dir, double wall_s) {
               {"stage_ms", json::array()},
               {"dir", job.dir}};
   if (r.contains("task") && r.at("task").is_object()) stageTimes(r.at("task"), "", rec["stage_ms"]);
+  if (r.contains("plugins")) rec["plugins"] = r.at("plugins");  // the scenario's observers' metrics
   return rec;
 }
 

@@ -49,6 +49,7 @@ std::string versionMismatch(const std::string& built_against) {
 }
 
 std::atomic<const char*> running_plugin_code{nullptr};
+std::atomic<int> crash_handler_depth{0};  // CrashHandlers alive
 
 // "graspsim: crashed " + "in plugin FILE (WHAT)\n", from a signal handler.
 void writeRunning(const char* prefix) {
@@ -121,21 +122,25 @@ std::vector<PluginInfo> loadedPlugins() { return {plugins().begin(), plugins().e
 
 namespace extensions {
 
-// The handler is set for the call, not once: what graspsim loads later (the renderer's LLVM) sets
-// its own.
-RunningPluginCode::RunningPluginCode(const std::string& what, const std::string& origin)
-    : line_("in plugin " + origin + " (" + what + ")\n"),
-      previous_(running_plugin_code.exchange(line_.c_str())) {
+CrashHandlers::CrashHandlers() : outermost_(crash_handler_depth.fetch_add(1) == 0) {
+  if (!outermost_) return;
   struct sigaction ours {};
   ours.sa_handler = onCrash;
   sigemptyset(&ours.sa_mask);
   for (std::size_t i = 0; i < kCrashSignals.size(); ++i) ::sigaction(kCrashSignals[i], &ours, &saved_[i]);
 }
 
-RunningPluginCode::~RunningPluginCode() {
-  for (std::size_t i = 0; i < kCrashSignals.size(); ++i) ::sigaction(kCrashSignals[i], &saved_[i], nullptr);
-  running_plugin_code.store(previous_);
+CrashHandlers::~CrashHandlers() {
+  if (outermost_) {
+    for (std::size_t i = 0; i < kCrashSignals.size(); ++i) ::sigaction(kCrashSignals[i], &saved_[i], nullptr);
+  }
+  crash_handler_depth.fetch_sub(1);
 }
+
+RunningPluginCode::RunningPluginCode(const std::string& what, const std::string& origin)
+    : line_("in plugin " + origin + " (" + what + ")\n"), previous_(running_plugin_code.exchange(line_.c_str())) {}
+
+RunningPluginCode::~RunningPluginCode() { running_plugin_code.store(previous_); }
 
 void nameHungPluginOn(int signal) {
   struct sigaction hung {};

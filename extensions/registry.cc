@@ -79,6 +79,7 @@ const char* extensionKindName(ExtensionKind kind) {
     case ExtensionKind::kDetector: return "detector";
     case ExtensionKind::kGraspGenerator: return "grasp generator";
     case ExtensionKind::kStage: return "stage type";
+    case ExtensionKind::kObserver: return "observer";
   }
   return "extension";
 }
@@ -127,6 +128,15 @@ void Registry::addStage(const std::string& name, StageDeclaration declaration, S
   }
 }
 
+void Registry::addObserver(const std::string& name, ObserverFactory factory) {
+  const std::lock_guard lock(impl_->mutex);
+  add(*impl_, impl_->observers, ExtensionKind::kObserver, name, std::move(factory));
+}
+
+std::unique_ptr<Observer> Registry::makeObserver(const std::string& name) const {
+  return make<Observer>(*impl_, impl_->observers, ExtensionKind::kObserver, name);
+}
+
 std::unique_ptr<Stage> Registry::makeStage(const std::string& name, const StageProperties& properties) const {
   const StageFactory factory = factoryOf(*impl_, impl_->stages, ExtensionKind::kStage, name);
   std::unique_ptr<Stage> made = factory(properties);
@@ -153,6 +163,7 @@ bool Registry::has(ExtensionKind kind, const std::string& name) const {
     case ExtensionKind::kDetector: return impl_->detectors.count(name) != 0;
     case ExtensionKind::kGraspGenerator: return impl_->grasp_generators.count(name) != 0;
     case ExtensionKind::kStage: return impl_->stages.count(name) != 0;
+    case ExtensionKind::kObserver: return impl_->observers.count(name) != 0;
   }
   return false;
 }
@@ -163,6 +174,7 @@ std::vector<std::string> Registry::names(ExtensionKind kind) const {
     case ExtensionKind::kDetector: return keys(impl_->detectors);
     case ExtensionKind::kGraspGenerator: return keys(impl_->grasp_generators);
     case ExtensionKind::kStage: return keys(impl_->stages);
+    case ExtensionKind::kObserver: return keys(impl_->observers);
   }
   return {};
 }
@@ -198,6 +210,7 @@ void dropRegistering(Registry& registry) {
   for (const auto& [kind, name] : impl.added) {
     if (kind == ExtensionKind::kDetector) impl.detectors.erase(name);
     if (kind == ExtensionKind::kGraspGenerator) impl.grasp_generators.erase(name);
+    if (kind == ExtensionKind::kObserver) impl.observers.erase(name);
     if (kind == ExtensionKind::kStage) {
       impl.stages.erase(name);
       scenario::removePluginStageType(name);

@@ -22,6 +22,7 @@ struct Registry::Impl {
   std::map<std::string, DetectorFactory> detectors;
   std::map<std::string, GraspGeneratorFactory> grasp_generators;
   std::map<std::string, StageFactory> stages;  // their declarations: scenario::pluginStageType
+  std::map<std::string, ObserverFactory> observers;
   std::map<std::pair<ExtensionKind, std::string>, std::string> origins;
   std::string registering = extensions::kBuiltInOrigin;  // the origin of what is added now
   // What was added since the last startRegistering: a plugin's names.

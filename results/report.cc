@@ -41,7 +41,8 @@ std::string outcomeColour(const std::string& outcome) {
 std::string layerColour(const std::string& layer) {
   static const std::map<std::string, std::string> colours = {
       {"perception", "#8e24aa"}, {"grasp", "#ba68c8"},   {"ik", "#1565c0"},  {"planning", "#42a5f5"},
-      {"control", "#c62828"},    {"physics", "#ef6c00"}, {"budget", "#757575"}, {"process", "#000000"}};
+      {"control", "#c62828"},    {"physics", "#ef6c00"}, {"budget", "#757575"}, {"observer", "#00897b"},
+      {"process", "#000000"}};
   const auto it = colours.find(layer);
   return it != colours.end() ? it->second : "#bdbdbd";
 }

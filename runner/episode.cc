@@ -28,6 +28,7 @@ nlohmann::json toJson(const EpisodeResult& r, bool with_timings) {
   j["failure"] = r.failure ? r.failure->toJson() : nlohmann::json();
   j["sim_time_s"] = r.sim_time_s;
   j["metrics"] = r.metrics;
+  if (!r.plugins.empty()) j["plugins"] = r.plugins;
   nlohmann::json stages = nlohmann::json::array();
   for (const ExecutedStage& s : r.stages) {
     stages.push_back(

@@ -64,8 +64,9 @@ enum class FailureLayer {
   kControl,     // executing a plan: the robot touched what the plan did not allow
   kPhysics,     // the physical checks: grasp, hold, place; or the simulation itself
   kBudget,      // the simulated or wall-clock time budget of the episode
+  kObserver,    // an episode observer's measurement (a plugin's), not the grasp
 };
-inline constexpr common::EnumNames<FailureLayer, 7> kLayerNames{{
+inline constexpr common::EnumNames<FailureLayer, 8> kLayerNames{{
     {FailureLayer::kPerception, "perception"},
     {FailureLayer::kGrasp, "grasp"},
     {FailureLayer::kIk, "ik"},
@@ -73,6 +74,7 @@ inline constexpr common::EnumNames<FailureLayer, 7> kLayerNames{{
     {FailureLayer::kControl, "control"},
     {FailureLayer::kPhysics, "physics"},
     {FailureLayer::kBudget, "budget"},
+    {FailureLayer::kObserver, "observer"},
 }};
 static_assert(common::coversInOrder(kLayerNames));
 inline const char* layerName(FailureLayer layer) { return common::nameOf(kLayerNames, layer); }
@@ -96,6 +98,7 @@ enum class FailureReason {
   kDetectorError,        // perception: the detector
   kGraspGeneratorError,  // grasp: the grasp generator
   kStageError,           // planning: a stage of a plugin's type in the task tree
+  kObserverError,        // observer: an episode observer
 };
 // Each reason's name, layer and outcome, in declaration order: one table, read by the three
 // functions below.
@@ -105,7 +108,7 @@ struct FailureReasonInfo {
   FailureLayer layer;
   EpisodeOutcome outcome;
 };
-inline constexpr std::array<FailureReasonInfo, 16> kFailureReasons{{
+inline constexpr std::array<FailureReasonInfo, 17> kFailureReasons{{
     {FailureReason::kNoTargetDetected, "no_target_detected", FailureLayer::kPerception,
      EpisodeOutcome::kPerceptionMiss},
     {FailureReason::kNoGraspCandidate, "no_grasp_candidate", FailureLayer::kGrasp, EpisodeOutcome::kNoGrasp},
@@ -123,12 +126,13 @@ inline constexpr std::array<FailureReasonInfo, 16> kFailureReasons{{
     {FailureReason::kDetectorError, "plugin_error", FailureLayer::kPerception, EpisodeOutcome::kPluginError},
     {FailureReason::kGraspGeneratorError, "plugin_error", FailureLayer::kGrasp, EpisodeOutcome::kPluginError},
     {FailureReason::kStageError, "plugin_error", FailureLayer::kPlanning, EpisodeOutcome::kPluginError},
+    {FailureReason::kObserverError, "plugin_error", FailureLayer::kObserver, EpisodeOutcome::kPluginError},
 }};
 constexpr bool reasonsInOrder() {
   for (std::size_t i = 0; i < kFailureReasons.size(); ++i) {
     if (static_cast<std::size_t>(kFailureReasons[i].reason) != i) return false;
   }
-  return static_cast<std::size_t>(FailureReason::kStageError) + 1 == kFailureReasons.size();
+  return static_cast<std::size_t>(FailureReason::kObserverError) + 1 == kFailureReasons.size();
 }
 static_assert(reasonsInOrder());
 constexpr const FailureReasonInfo& infoOf(FailureReason reason) {
@@ -180,6 +184,9 @@ struct EpisodeResult {
   double sim_time_s = 0.0, wall_time_s = 0.0;
   std::map<std::string, double> timings_ms;  // per activity, and "total"
   std::map<std::string, double> metrics;     // lift height, slip, ...
+  // Each episode observer's metrics (runner/plugin_observers): {NAME: {metric: value}}; in
+  // result.json as "plugins" when the scenario names observers.
+  std::map<std::string, std::map<std::string, double>> plugins;
   std::vector<ExecutedStage> stages;
   std::vector<double> final_qpos;
   bool has_frame = false;

@@ -32,17 +32,19 @@ ExtensionIdentity ExtensionIdentity::process(const std::string& command) {
 namespace {
 
 // "file:line:column: error: 'perception.KEY': ", or the scenario's file for a default.
-std::string errorAt(const common::SourceLoc& at, const std::string& file, const char* key) {
-  return (at.file.empty() ? file : at.str()) + ": error: 'perception." + key + "': ";
+std::string errorAt(const common::SourceLoc& at, const std::string& file, const std::string& key) {
+  return (at.file.empty() ? file : at.str()) + ": error: '" + key + "': ";
 }
 
 // The error of a name nothing registered, at its line; empty when it is registered.
 std::string unregistered(ExtensionKind kind, const std::string& name, const common::SourceLoc& at,
-                         const std::string& file, const char* key) {
+                         const std::string& file, const std::string& key) {
   if (registry().has(kind, name)) return "";
   return errorAt(at, file, key) + fmt::format("no {} is registered as '{}' (registered: {}); a plugin's are "
                                               "registered by loading it with --plugin FILE.so",
-                                              extensionKindName(kind), name, common::yaml::join(registry().names(kind), ", "));
+                                              extensionKindName(kind), name,
+                                              registry().names(kind).empty() ? "none"
+                                                                             : common::yaml::join(registry().names(kind), ", "));
 }
 
 bool rotation(const Eigen::Matrix3d& R) {
@@ -98,9 +100,15 @@ std::vector<std::string> extensionNameErrors(const scenario::Scenario& sc) {
   std::vector<std::string> errors;
   const bool process = sc.perception.grasp_process.has_value();
   for (std::string e : {unregistered(ExtensionKind::kDetector, sc.perception.detector, sc.perception.detector_loc,
-                                     sc.file, "detector"),
+                                     sc.file, "perception.detector"),
                         process ? "" : unregistered(ExtensionKind::kGraspGenerator, sc.perception.grasp_generator,
-                                                    sc.perception.grasp_generator_loc, sc.file, "grasp_generator")}) {
+                                                    sc.perception.grasp_generator_loc, sc.file,
+                                                    "perception.grasp_generator")}) {
+    if (!e.empty()) errors.push_back(std::move(e));
+  }
+  for (std::size_t i = 0; i < sc.observers.size(); ++i) {
+    const scenario::ObserverSpec& o = sc.observers[i];
+    std::string e = unregistered(ExtensionKind::kObserver, o.name, o.loc, sc.file, fmt::format("observers[{}]", i));
     if (!e.empty()) errors.push_back(std::move(e));
   }
   return errors;

@@ -18,6 +18,7 @@
 #include "runner/executor.h"
 #include "runner/look.h"
 #include "runner/perception_score.h"
+#include "runner/plugin_observers.h"
 #include "runner/task_builder.h"
 #include "runner/world_model.h"
 #include "sim/camera.h"
@@ -316,8 +317,15 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   const int target = instance.targetIndex();
   const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
-  Executor exec(world, controller, sc, target, wall_start, options.observer);
-  if (options.observer) options.observer->started(world);
+  std::optional<PluginObservers> plugins;  // the scenario's observers, in front of the episode's own
+  EpisodeObserver* observer = options.observer;
+  if (!sc.observers.empty()) {
+    std::vector<std::string> names;
+    for (const scenario::ObserverSpec& o : sc.observers) names.push_back(o.name);
+    observer = &plugins.emplace(names, target, options.observer);
+  }
+  Executor exec(world, controller, sc, target, wall_start, observer);
+  if (observer) observer->started(world);
   if (options.fault_nan_step) exec.injectNanAtStep(*options.fault_nan_step);
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   std::mt19937_64 place_rng(common::deriveSeed(seed, common::SeedStream::kPlaceYaw, 0));
@@ -380,7 +388,8 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   }
   blameTheFirstGraspFailure(first_grasp_failure, result);
   finishEpisode(exec, world, wall_start, result);
-  if (options.observer) options.observer->finished(result);
+  if (plugins) plugins->conclude(world, result);
+  if (observer) observer->finished(result);
   return result;
 }
 

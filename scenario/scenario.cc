@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -69,11 +70,31 @@ std::optional<PerceptionSpec::GraspProcess> parseGraspProcess(Parser& p, const Y
   return out;
 }
 
+// `observers: [NAME, ...]`: each once; whether something registered them is the runner's check.
+void parseObservers(Parser& p, const YAML::Node& n, std::vector<ObserverSpec>& out) {
+  constexpr std::size_t kMaxObservers = 16;
+  if (!n.IsSequence() || n.size() == 0 || n.size() > kMaxObservers) {
+    p.error(n.Mark(), "'observers' must be a list of 1 to " + std::to_string(kMaxObservers) + " observer names, got " +
+                          (n.IsSequence() ? std::to_string(n.size()) + " elements" : describe(n)));
+    return;
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::optional<std::string> name = p.name(n[i], "observers[" + std::to_string(i) + "]");
+    if (!name) continue;
+    const bool repeated = std::any_of(out.begin(), out.end(), [&](const ObserverSpec& o) { return o.name == *name; });
+    if (repeated) {
+      p.error(n[i].Mark(), "'observers[" + std::to_string(i) + "]': the observer '" + *name + "' is named twice");
+      continue;
+    }
+    out.push_back({*name, p.loc(n[i].Mark())});
+  }
+}
+
 void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   Fields f(p, root, "");
   if (!f.isMap()) return;
   f.allowOnly({"name", "seed", "robot", "gripper", "table", "objects", "cameras", "perception", "task",
-               "success", "budgets"});
+               "success", "budgets", "observers"});
   s.name = std::filesystem::path(p.file()).stem().string();
   assign(s.name, f.name("name"));
   if (const auto n = f.get("seed")) assign(s.seed, parseSeed(p, *n));
@@ -113,6 +134,7 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
   }
   if (const auto n = f.get("success")) parseSuccess(p, *n, s.success);
   if (const auto n = f.get("budgets")) parseBudgets(p, *n, s.budgets);
+  if (const auto n = f.get("observers")) parseObservers(p, *n, s.observers);
 }
 
 }  // namespace

@@ -19,6 +19,13 @@
 
 namespace graspsim::scenario {
 
+// An episode observer the scenario names (`observers: [NAME, ...]`): a plugin's, loaded with
+// --plugin (include/graspsim/observer.h); its metrics land under plugins.NAME in result.json.
+struct ObserverSpec {
+  std::string name;
+  SourceLoc loc;
+};
+
 struct Scenario {
   std::string file;            // the path it was loaded from
   std::string name;
@@ -32,6 +39,7 @@ struct Scenario {
   TaskSpec task;
   SuccessSpec success;
   BudgetSpec budgets;
+  std::vector<ObserverSpec> observers;
   // "file:line:column: warning: ..." for what loads but may not be what the author meant (a
   // mesh that collides as a hull much larger than itself); the CLI prints them.
   std::vector<std::string> warnings;

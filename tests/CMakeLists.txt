@@ -158,3 +158,7 @@ graspsim_add_test(cli_plugin_stage_test SOURCES cli/plugin_stage_test.cc LIBS nl
 graspsim_runs_cli(cli_plugin_stage_test)
 add_dependencies(cli_plugin_stage_test graspsim_test_plugin)
 target_compile_definitions(cli_plugin_stage_test PRIVATE GRASPSIM_TEST_PLUGIN="$<TARGET_FILE:graspsim_test_plugin>")
+graspsim_add_test(cli_plugin_observer_test SOURCES cli/plugin_observer_test.cc LIBS nlohmann_json::nlohmann_json)
+graspsim_runs_cli(cli_plugin_observer_test)
+add_dependencies(cli_plugin_observer_test graspsim_test_plugin)
+target_compile_definitions(cli_plugin_observer_test PRIVATE GRASPSIM_TEST_PLUGIN="$<TARGET_FILE:graspsim_test_plugin>")

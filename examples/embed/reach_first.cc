@@ -1,17 +1,20 @@
 // A plugin: the grasp generator "reach_first", which re-ranks the built-in generator's
 // candidates, half by their own score and half by how near their TCP is to the robot's base (a
 // short reach leaves the arm room to move), and the stage type "wrist_shake", which turns the
-// wrist back and forth (after the lift, a loose grasp shows before the hold). A scenario picks
-// them with
+// wrist back and forth (after the lift, a loose grasp shows before the hold), and the episode
+// observer "tcp_speed", whose metrics land in result.json under plugins.tcp_speed. A scenario
+// picks them with
 //
 //   perception: {grasp_generator: reach_first}
 //   task: {type: custom, stages: [..., {type: wrist_shake, angle: 0.5}]}
+//   observers: [tcp_speed]
 //
 // and graspsim loads it with `graspsim run SCENARIO --plugin libreach_first.so` (or a program
 // with graspsim::loadPlugin).
 #include <graspsim/plugin.h>
 
 #include <algorithm>
+#include <map>
 
 namespace {
 
@@ -62,9 +65,30 @@ class WristShake : public graspsim::PropagatingStage {
   int times_;
 };
 
+// The TCP's top speed and the time it spent faster than 0.25 m/s, looked at every 10 ms.
+class TcpSpeed : public graspsim::Observer {
+ public:
+  void started(const graspsim::WorldView& world) override { last_ = world; }
+  void stepped(const graspsim::WorldView& world) override {
+    const double dt = world.time - last_.time;
+    const double speed = (world.tcp.translation() - last_.tcp.translation()).norm() / dt;
+    top_ = std::max(top_, speed);
+    if (speed > 0.25) fast_s_ += dt;
+    last_ = world;
+  }
+  std::map<std::string, double> metrics() const override {
+    return {{"top_speed_mps", top_}, {"fast_s", fast_s_}};
+  }
+
+ private:
+  graspsim::WorldView last_;
+  double top_ = 0.0, fast_s_ = 0.0;
+};
+
 }  // namespace
 
 GRASPSIM_PLUGIN(registry) {
+  registry.addObserver("tcp_speed", [] { return std::make_unique<TcpSpeed>(); });
   registry.addGraspGenerator("reach_first", [] { return std::make_unique<ReachFirst>(); });
   using Rule = graspsim::StagePropertyRule;
   registry.addStage("wrist_shake",

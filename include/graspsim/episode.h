@@ -44,6 +44,9 @@ struct RunOptions {
   std::string out_dir;
   bool images = true;     // with out_dir
   int record_every = 0;   // > 0, with out_dir: out_dir/recording, every K-th control step
+  // Episode observers (<graspsim/observer.h>) besides the scenario's `observers:`, by their
+  // registered names; a name nothing registered is an InputError.
+  std::vector<std::string> observers;
 };
 
 struct EpisodeResult {
@@ -53,6 +56,7 @@ struct EpisodeResult {
   std::optional<FailureCause> failure;  // none: success
   double sim_time_s = 0.0, wall_time_s = 0.0;
   std::map<std::string, double> metrics;  // "lift_height_m", "max_slip_m", ...
+  std::map<std::string, std::map<std::string, double>> plugins;  // each observer's metrics, by its name
   // What loading the robot model changed (defaults it filled in) and warnings of the run, as
   // `graspsim run` prints them.
   std::vector<std::string> notes;

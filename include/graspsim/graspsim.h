@@ -13,6 +13,7 @@
 
 #include <graspsim/episode.h>
 #include <graspsim/errors.h>
+#include <graspsim/observer.h>
 #include <graspsim/perception.h>
 #include <graspsim/plugin.h>
 #include <graspsim/registry.h>

@@ -1,7 +1,7 @@
 // The registry of extensions: the detectors and grasp generators a scenario may name
 // (`perception: {detector: NAME, grasp_generator: NAME}`), the built-in ones ("ransac",
-// "builtin") and a plugin's, and the stage types a plugin adds to custom stage trees
-// (`task.stages: [{type: NAME, ...}]`). One per process, shared by the program, libgraspsim and every
+// "builtin") and a plugin's, the stage types a plugin adds to custom stage trees
+// (`task.stages: [{type: NAME, ...}]`) and its episode observers (`observers: [NAME]`). One per process, shared by the program, libgraspsim and every
 // plugin; each episode makes fresh instances, so no state leaks from one episode to the next.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <graspsim/errors.h>
+#include <graspsim/observer.h>
 #include <graspsim/perception.h>
 #include <graspsim/stage.h>
 
@@ -20,10 +21,12 @@ using DetectorFactory = std::function<std::unique_ptr<Detector>()>;
 using GraspGeneratorFactory = std::function<std::unique_ptr<GraspGenerator>()>;
 // Makes a stage from the properties its declaration validated.
 using StageFactory = std::function<std::unique_ptr<Stage>(const StageProperties&)>;
+using ObserverFactory = std::function<std::unique_ptr<Observer>()>;
 
 // Which kind of extension a name is of.
-enum class ExtensionKind { kDetector, kGraspGenerator, kStage };
-const char* extensionKindName(ExtensionKind kind);  // "detector", "grasp generator", "stage type"
+enum class ExtensionKind { kDetector, kGraspGenerator, kStage, kObserver };
+// "detector", "grasp generator", "stage type", "observer"
+const char* extensionKindName(ExtensionKind kind);
 
 class Registry {
  public:
@@ -35,12 +38,14 @@ class Registry {
   // is not valid (a bad or repeated key, a choice without choices, min > max) is a
   // RegistryError naming the property.
   void addStage(const std::string& name, StageDeclaration declaration, StageFactory factory);
+  void addObserver(const std::string& name, ObserverFactory factory);
 
   // A fresh instance; throws RegistryError for a name nothing registered, naming what is.
   std::unique_ptr<Detector> makeDetector(const std::string& name) const;
   std::unique_ptr<GraspGenerator> makeGraspGenerator(const std::string& name) const;
   // Also a RegistryError when the stage made is not of the declared role.
   std::unique_ptr<Stage> makeStage(const std::string& name, const StageProperties& properties) const;
+  std::unique_ptr<Observer> makeObserver(const std::string& name) const;
 
   bool has(ExtensionKind kind, const std::string& name) const;
   std::vector<std::string> names(ExtensionKind kind) const;  // sorted

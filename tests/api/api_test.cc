@@ -126,6 +126,19 @@ TEST_F(ApiTest, APluginLoadedByAProgramServesItsScenariosAndItsFailuresAreTyped)
   EXPECT_EQ(r.failure->layer, "grasp");
   EXPECT_EQ(r.failure->reason, "plugin_error");
   EXPECT_NE(r.message().find("threw: the model file grasps.onnx is missing"), std::string::npos) << r.message();
+
+  // A program adds the plugin's observer to a bundled scenario; a name nothing registered is
+  // an InputError.
+  const graspsim::Scenario bundled = graspsim::loadScenario(graspsim::bundledScenario("pick_cylinder"));
+  graspsim::RunOptions options;
+  options.observers = {"test_tcp_speed"};
+  const graspsim::EpisodeResult observed = graspsim::runEpisode(bundled, 1, options);
+  EXPECT_TRUE(observed.success()) << observed.message();
+  ASSERT_EQ(observed.plugins.count("test_tcp_speed"), 1u);
+  EXPECT_GT(observed.plugins.at("test_tcp_speed").at("max_tcp_speed_mps"), 0.05);
+  EXPECT_NE(observed.toJson().find("\"plugins\""), std::string::npos);
+  options.observers = {"nobody"};
+  EXPECT_THROW(graspsim::runEpisode(bundled, 1, options), graspsim::InputError);
 }
 
 }  // namespace

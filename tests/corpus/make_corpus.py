@@ -237,6 +237,10 @@ def scenarios():
 
     edit("unknown_key", "    radius:", "    radus:", "unknown key 'objects[0].radus'")
     edit("unknown_top_key", "seed: 1\n", "seed: 1\nseeds: 2\n", "unknown key 'seeds'")
+    edit("observers_number", "seed: 1\n", "seed: 1\nobservers: 7\n", "'observers' must be a list of 1 to 16 observer names")
+    edit("observers_unregistered", "seed: 1\n", "seed: 1\nobservers: [nobody]\n",
+         "'observers[0]': no observer is registered as 'nobody'")
+    edit("observers_twice", "seed: 1\n", "seed: 1\nobservers: [a, a]\n", "the observer 'a' is named twice")
     edit("radius_word", "radius: {uniform: [0.025, 0.040]}", "radius: wide", "'objects[0].radius' must be")
     edit("radius_tiny", "radius: {uniform: [0.025, 0.040]}", "radius: 1e-300", "must be in [0.001, 1]")
     edit("radius_huge", "radius: {uniform: [0.025, 0.040]}", "radius: 1e300", "must be in [0.001, 1]")

@@ -23,7 +23,7 @@ for f in bin/graspsim lib/cmake/graspsim/graspsimConfig.cmake lib/cmake/graspsim
 done
 # The public headers and nothing internal.
 headers=$(cd "$prefix/include" && find . -type f | sort | tr '\n' ' ')
-[ "$headers" = "./graspsim/episode.h ./graspsim/errors.h ./graspsim/graspsim.h ./graspsim/perception.h ./graspsim/plugin.h ./graspsim/registry.h ./graspsim/scenario.h ./graspsim/stage.h ./graspsim/version.h " ] ||
+[ "$headers" = "./graspsim/episode.h ./graspsim/errors.h ./graspsim/graspsim.h ./graspsim/observer.h ./graspsim/perception.h ./graspsim/plugin.h ./graspsim/registry.h ./graspsim/scenario.h ./graspsim/stage.h ./graspsim/version.h " ] ||
   fail "installed headers: $headers"
 version=$(sed -n 's/^project(graspsim VERSION \([0-9]*\.[0-9]*\)\..*/\1/p' "$src/CMakeLists.txt")
 soname=$(objdump -p "$prefix/lib/libgraspsim.so" | awk '/SONAME/ {print $2}')
@@ -65,17 +65,20 @@ embed/run_seeds mine.yaml 1-2 --plugin embed/libreach_first.so > plugin.txt || f
 grep -q "^plugin .*libreach_first.so: grasp generator 'reach_first'$" plugin.txt || fail "plugin: $(cat plugin.txt)"
 grep -q "^pick_cylinder seed 1: success, lift" plugin.txt || fail "plugin seed 1: $(cat plugin.txt)"
 grep -q "^plugin .*libreach_first.so: stage type 'wrist_shake'$" plugin.txt || fail "plugin: $(cat plugin.txt)"
-# Its stage type after the lift of the bundled custom tree, run by the installed program: the
-# shake is executed and the object stays held.
+# Its stage type after the lift of the bundled custom tree and its observer, run by the installed
+# program: the shake is executed, the object stays held, and the observer's metrics are there.
 sed "s|\.\./models/|$prefix/share/graspsim/models/|" "$prefix/share/graspsim/scenarios/custom_pick.yaml" |
   sed "s|^success:|    - {type: wrist_shake, name: shake, angle: 0.5, times: 2}\n\nsuccess:|" > shake.yaml
+printf '\nobservers: [tcp_speed]\n' >> shake.yaml
 "$prefix/bin/graspsim" run shake.yaml --seed 1 --plugin embed/libreach_first.so --out shake >/dev/null ||
   fail "graspsim run shake.yaml exited $?"
 python3 - shake/result.json <<'PY' || fail "the shake stage: $(cat shake/result.json)"
 import json, sys
 r = json.load(open(sys.argv[1]))
 shake = [s for s in r["stages"] if s["name"] == "shake"]
-sys.exit(0 if r["outcome"] == "success" and shake and shake[0]["ok"] and shake[0]["end_s"] > shake[0]["start_s"] else 1)
+speed = r.get("plugins", {}).get("tcp_speed", {})
+sys.exit(0 if r["outcome"] == "success" and shake and shake[0]["ok"] and shake[0]["end_s"] > shake[0]["start_s"]
+         and 0 < speed.get("top_speed_mps", 0) < 3 else 1)
 PY
 # The installed program loads it too; without it the scenario's name is exit 2 at its line.
 "$prefix/bin/graspsim" run mine.yaml --seed 2 --plugin embed/libreach_first.so --out plugin_run >/dev/null ||

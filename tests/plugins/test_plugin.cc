@@ -1,9 +1,11 @@
 // The plugin the plugin tests load (tests/cli/plugin_cli_test.cc): grasp generators that wrap the
 // built-in one, propose nothing, throw, crash or hang, a detector that wraps the built-in one, and
 // stage types of each role (a wrist shake, a fixed pose, a joint-space connection) and two that
-// misbehave (a throw, a NaN waypoint).
+// misbehave (a throw, a NaN waypoint), and episode observers: one that measures the TCP's speed,
+// one that throws, one that crashes and one whose metric is NaN.
 #include <graspsim/plugin.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -145,9 +147,60 @@ class StageNaN : public graspsim::PropagatingStage {
   }
 };
 
+// The TCP's largest speed between two looks (every 10 ms), what it saw, and the outcome.
+class TcpSpeed : public graspsim::Observer {
+ public:
+  void started(const graspsim::WorldView& w) override { last_ = w; }
+  void stageEnded(const graspsim::ExecutedStageView&) override { ++stages_; }
+  void stepped(const graspsim::WorldView& w) override {
+    max_ = std::max(max_, (w.tcp.translation() - last_.tcp.translation()).norm() / (w.time - last_.time));
+    last_ = w;
+    ++steps_;
+  }
+  void finished(const std::string& outcome, const graspsim::WorldView& w) override {
+    success_ = outcome == "success";
+    target_z_ = w.objects.at(static_cast<std::size_t>(w.target)).pose.translation().z();
+  }
+  std::map<std::string, double> metrics() const override {
+    return {{"max_tcp_speed_mps", max_}, {"looks", steps_}, {"stages", stages_}, {"success", success_ ? 1 : 0},
+            {"target_z_m", target_z_}};
+  }
+
+ private:
+  graspsim::WorldView last_;
+  double max_ = 0, steps_ = 0, stages_ = 0, target_z_ = 0;
+  bool success_ = false;
+};
+
+class ObserverThrows : public graspsim::Observer {
+ public:
+  void stepped(const graspsim::WorldView& w) override {
+    if (w.time > 1.0) throw std::runtime_error("the metrics database is down");
+  }
+  std::map<std::string, double> metrics() const override { return {}; }
+};
+
+// Crashes in a control step, where the crash handlers are installed once for the stage.
+class ObserverCrashes : public graspsim::Observer {
+ public:
+  void stepped(const graspsim::WorldView& w) override {
+    if (w.time > 1.0) std::raise(SIGSEGV);
+  }
+  std::map<std::string, double> metrics() const override { return {}; }
+};
+
+class ObserverNaN : public graspsim::Observer {
+ public:
+  std::map<std::string, double> metrics() const override { return {{"bad", std::nan("")}}; }
+};
+
 }  // namespace
 
 GRASPSIM_PLUGIN(registry) {
+  registry.addObserver("test_tcp_speed", [] { return std::make_unique<TcpSpeed>(); });
+  registry.addObserver("test_observer_throws", [] { return std::make_unique<ObserverThrows>(); });
+  registry.addObserver("test_observer_nan", [] { return std::make_unique<ObserverNaN>(); });
+  registry.addObserver("test_observer_crashes", [] { return std::make_unique<ObserverCrashes>(); });
   using Rule = graspsim::StagePropertyRule;
   registry.addStage("test_shake",
                     {.role = graspsim::StageRole::kPropagating,
