@@ -19,7 +19,8 @@ namespace graspsim::cli {
 CLI::App* addBatchCommand(CLI::App& app, BatchArgs& args) {
   CLI::App* cmd = app.add_subcommand(
       "batch",
-      "Run many seeds of scenarios and suites, each episode in its own process, N at a time.\n"
+      "Run many seeds of scenarios and suites on N worker processes, each running episode after\n"
+      "episode (a crash or a hang ends only its own episode; a new worker takes its place).\n"
       "Appends DIR/episodes.jsonl as episodes end, writes DIR/summary.json (rates with Wilson\n"
       "intervals, sorted by scenario and seed) and DIR/<scenario>/<seed>/result.json.\n"
       "A crashed episode is 'crashed', one past --timeout-s 'hung'; the batch goes on.\n"

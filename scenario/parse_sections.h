@@ -31,6 +31,11 @@ void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& camer
 void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects, const TableSpec* table,
                size_t arm_dof, TaskSpec& task);
 void parseSuccess(Parser& p, const YAML::Node& n, SuccessSpec& success);
+// success.min_lift that no episode of the task can reach: an error at min_lift (or, when it is
+// the default, at task.lift or task.stages) naming the keys that disagree. `task` and `success`
+// are the sections' nodes (null when absent); both sections parsed without errors.
+void checkLiftReachable(Parser& p, const YAML::Node* task, const YAML::Node* success, const TaskSpec& spec,
+                        const SuccessSpec& criteria);
 void parseBudgets(Parser& p, const YAML::Node& n, BudgetSpec& budgets);
 
 // Reports a second use of a name in the list `list` ("objects") at `n`; `seen` holds the

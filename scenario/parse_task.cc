@@ -192,6 +192,68 @@ void parseSuccess(Parser& p, const YAML::Node& n, SuccessSpec& success) {
   assign(success.max_slip, f.number("max_slip", kPositive));
 }
 
+namespace {
+
+// What a custom tree's stages after the first attach of the target can raise it at most: the
+// upward reach of its world-frame move_relative stages, summed over every branch (an upper
+// bound). nullopt when nothing attaches, or when a stage after the attach could move the arm
+// anywhere (connect, move_to, a tcp-frame move_relative, a generator, a plugin's stage).
+struct LiftBound {
+  bool attached = false, unbounded = false;
+  double up = 0.0;
+  std::string stages;  // "'task.stages[3].children[7]'", ...
+
+  void visit(const std::vector<StageSpec>& specs, const std::string& path) {
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const StageSpec& s = specs[i];
+      const std::string here = path + "[" + std::to_string(i) + "]";
+      if (!s.children.empty() && s.type != StageType::kComputeIk) {
+        visit(s.children, here + ".children");
+      } else if (!attached) {
+        attached = s.type == StageType::kModifyPlanningScene && s.has("attach");
+      } else if (s.type == StageType::kMoveRelative && s.text("frame", "world") == "world") {
+        const std::vector<double> d = s.vec("direction");
+        const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        const double rise = s.number("max_distance", 0.0) * std::max(0.0, d[2] / norm);
+        if (rise > 0) stages += (stages.empty() ? "'" : ", '") + here + "'";
+        up += rise;
+      } else if (s.type == StageType::kMoveRelative || s.type == StageType::kConnect || s.type == StageType::kMoveTo ||
+                 s.type == StageType::kComputeIk || s.type == StageType::kFixedState ||
+                 s.type == StageType::kCurrentState || !s.type) {
+        unbounded = true;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+void checkLiftReachable(Parser& p, const YAML::Node* task, const YAML::Node* success, const TaskSpec& spec,
+                        const SuccessSpec& criteria) {
+  const std::optional<YAML::Node> min_lift =
+      success != nullptr && (*success)["min_lift"] ? std::optional((*success)["min_lift"]) : std::nullopt;
+  const std::string wanted = "'success.min_lift' (" + fmtNumber(criteria.min_lift) + " m" +
+                             (min_lift ? std::string(")") : std::string(", the default)"));
+  if (spec.type != TaskType::kCustom) {
+    if (criteria.min_lift <= spec.lift) return;
+    const std::optional<YAML::Node> lift =
+        task != nullptr && (*task)["lift"] ? std::optional((*task)["lift"]) : std::nullopt;
+    const std::string given = "'task.lift' (" + fmtNumber(spec.lift) + " m" + (lift ? ")" : ", the default)");
+    const YAML::Mark at = min_lift ? min_lift->Mark() : lift ? lift->Mark() : task->Mark();
+    p.error(at, wanted + " is more than " + given + ": no episode can lift the target that far; lower the one or "
+                                                      "raise the other");
+    return;
+  }
+  LiftBound bound;
+  bound.visit(spec.stages, "task.stages");
+  if (!bound.attached || bound.unbounded || criteria.min_lift <= bound.up + 1e-9) return;
+  const YAML::Mark at = min_lift ? min_lift->Mark() : (*task)["stages"].Mark();
+  p.error(at, wanted + " is more than the custom task's stages can raise the target once it is attached: " +
+                  fmtNumber(bound.up) + " m" +
+                  (bound.stages.empty() ? std::string(" (no stage after the attach moves up)")
+                                        : " (" + bound.stages + ", at their max_distance)"));
+}
+
 void parseBudgets(Parser& p, const YAML::Node& n, BudgetSpec& budgets) {
   Fields f(p, n, "budgets");
   if (!f.isMap()) return;

@@ -129,10 +129,14 @@ void parseRoot(Parser& p, const YAML::Node& root, Scenario& s) {
       }
     }
   }
-  if (const auto n = f.get("task", kRequired)) {
-    parseTask(p, *n, s.objects, table_ok ? &s.table : nullptr, s.robot.names.joints.size(), s.task);
+  const size_t errors_before_task = p.errorCount();
+  const std::optional<YAML::Node> task = f.get("task", kRequired);
+  if (task) parseTask(p, *task, s.objects, table_ok ? &s.table : nullptr, s.robot.names.joints.size(), s.task);
+  const std::optional<YAML::Node> success = f.get("success");
+  if (success) parseSuccess(p, *success, s.success);
+  if (task && p.errorCount() == errors_before_task) {
+    checkLiftReachable(p, &*task, success ? &*success : nullptr, s.task, s.success);
   }
-  if (const auto n = f.get("success")) parseSuccess(p, *n, s.success);
   if (const auto n = f.get("budgets")) parseBudgets(p, *n, s.budgets);
   if (const auto n = f.get("observers")) parseObservers(p, *n, s.observers);
 }

@@ -153,7 +153,9 @@ struct TaskSpec {
 };
 
 struct SuccessSpec {
-  double min_lift = 0.10;      // the target must end at least this far above its start, m
+  // The target must end at least this far above its start, m; not more than the task can lift
+  // it (checkLiftReachable: an error at its line).
+  double min_lift = 0.10;
   double max_slip = 0.005;     // largest allowed target motion relative to the TCP, m
 };
 

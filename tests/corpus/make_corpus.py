@@ -300,6 +300,8 @@ def scenarios():
     edit("task_retries_negative", "retries: 2 ", "retries: -1 ", "'task.retries'")
     edit("task_retries_fraction", "retries: 2 ", "retries: 1.5 ", "'task.retries' must be an integer")
     edit("task_lift_zero", "lift: 0.15 ", "lift: 0 ", "'task.lift' must be > 0")
+    edit("success_min_lift_unreachable", "min_lift: 0.10 ", "min_lift: 0.5 ",
+         "'success.min_lift' (0.5 m) is more than 'task.lift' (0.15 m)")
     edit("task_approach_backwards", "approach: {min: 0.10, max: 0.15}", "approach: {min: 0.20, max: 0.15}", "approach")
     edit("task_stages_for_pick", "retries: 2 ", "retries: 2\n  stages: [{type: current_state}]\n", "'task.stages' is only valid for type custom")
     edit("budget_negative", "sim_time_s: 30", "sim_time_s: -30", "'budgets.sim_time_s' must be > 0")

@@ -1028,6 +1028,33 @@ std::string customWith(const std::string& stage_lines) {
   return text + "  stages:\n" + stage_lines;
 }
 
+// success.min_lift that no episode can reach is refused before anything runs (issue 31): the
+// lift that falls short was a `slipped` without a slip, retried until the budget ran out.
+TEST_F(ScenarioFileTest, ASuccessLiftNoEpisodeCanReachIsAnErrorNamingTheKeysThatDisagree) {
+  EXPECT_TRUE(hasErrorWith(errorsOf(std::string(kValid) + "success:\n  min_lift: 0.5\n"), "19:13",
+                           {"'success.min_lift' (0.5 m) is more than 'task.lift' (0.15 m, the default)",
+                            "no episode can lift the target that far"}));
+  EXPECT_TRUE(hasErrorWith(errorsOf(edited("  target: can\n", "  target: can\n  lift: 0.05\n")), "18:9",
+                           {"'success.min_lift' (0.1 m, the default) is more than 'task.lift' (0.05 m)"}));
+  EXPECT_TRUE(errorsOf(edited("  target: can\n", "  target: can\n  lift: 0.1\n")).empty()) << "equal is reachable";
+
+  const std::string attached_then_up =
+      "    - type: current_state\n"                                                                   // 19
+      "    - {type: modify_planning_scene, attach: target}\n"                                         // 20
+      "    - {type: move_relative, direction: [0, 0, 1], min_distance: 0.01, max_distance: 0.05}\n"   // 21
+      "    - {type: move_relative, direction: [1, 0, 1], min_distance: 0.01, max_distance: 0.02}\n";  // 22
+  EXPECT_TRUE(hasErrorWith(errorsOf(customWith(attached_then_up) + "success:\n  min_lift: 0.1\n"), "24:13",
+                           {"'success.min_lift' (0.1 m) is more than the custom task's stages can raise the target "
+                            "once it is attached",
+                            "('task.stages[2]', 'task.stages[3]', at their max_distance)"}));
+  EXPECT_TRUE(errorsOf(customWith(attached_then_up) + "success:\n  min_lift: 0.06\n").empty())
+      << "0.05 m straight up and 0.014 m of a diagonal reach 0.064 m";
+  // A stage after the attach that may go anywhere (a connect) leaves the reach unknown: no error.
+  EXPECT_TRUE(errorsOf(customWith(attached_then_up + "    - {type: connect}\n    - {type: fixed_state, named: home}\n") +
+                       "success:\n  min_lift: 0.5\n")
+                  .empty());
+}
+
 constexpr const char* kTree =
     "    - type: current_state\n"                                               // 19
     "    - {type: fixed_state, name: start, named: home}\n"                     // 20
