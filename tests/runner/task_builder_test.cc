@@ -146,11 +146,19 @@ class StageCatalogueTest : public ::testing::Test {
   }
 
   // The bundled pick_place scenario made custom, with `stage` after a current_state.
+  // The tree [current_state, STAGE]; after an attach, a lift too: a tree that attaches the
+  // target and never raises it cannot reach success.min_lift, which the parser refuses.
   std::string withStage(const std::string& stage) const {
+    std::string stages = std::string("    - {type: current_state}\n    - ").append(stage).append("\n");
+    if (stage.find("attach: target") != std::string::npos) stages.append(kLift);
     std::string text = head_;
-    text.insert(text.find("  stages:\n") + 10,
-                std::string("    - {type: current_state}\n    - ").append(stage).append("\n"));
+    text.insert(text.find("  stages:\n") + 10, stages);
     return text;
+  }
+  static constexpr const char* kLift =
+      "    - {type: move_relative, direction: [0, 0, 1], min_distance: 0.1, max_distance: 0.15}\n";
+  static std::size_t stagesOf(const std::string& stage) {
+    return stage.find("attach: target") != std::string::npos ? 3 : 2;
   }
 
   std::string head_;
@@ -191,10 +199,10 @@ TEST_F(StageCatalogueTest, EveryValueTheCatalogueAllowsValidatesAndBuilds) {
         ADD_FAILURE() << "the catalogue allows it, the parser rejects it:\n" << e.what();
         continue;
       }
-      ASSERT_EQ(sc->task.stages.size(), 2u);
+      ASSERT_EQ(sc->task.stages.size(), stagesOf(stage));
       try {
         const std::unique_ptr<planner::task::Task> task = buildTask(*sc, in_);
-        EXPECT_EQ(task->report().children.size(), 2u);
+        EXPECT_EQ(task->report().children.size(), stagesOf(stage));
         ++built;
       } catch (const std::exception& e) {
         ADD_FAILURE() << "the catalogue allows it, the builder rejects it: " << e.what();
