@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // The public outcomes are the runner's, in its order and by its names.
-constexpr std::array<std::pair<Outcome, std::string_view>, 13> kPublicOutcomes{{
+constexpr std::array<std::pair<Outcome, std::string_view>, 15> kPublicOutcomes{{
     {Outcome::kSuccess, "success"},
     {Outcome::kPerceptionMiss, "perception_miss"},
     {Outcome::kNoGrasp, "no_grasp"},
@@ -39,6 +39,8 @@ constexpr std::array<std::pair<Outcome, std::string_view>, 13> kPublicOutcomes{{
     {Outcome::kTimeout, "timeout"},
     {Outcome::kPlaceFailed, "place_failed"},
     {Outcome::kPluginError, "plugin_error"},
+    {Outcome::kNotLifted, "not_lifted"},
+    {Outcome::kOverloaded, "overloaded"},
 }};
 constexpr bool sameOutcomes() {
   if (kPublicOutcomes.size() != runner::kOutcomeNames.size()) return false;

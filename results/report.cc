@@ -33,7 +33,8 @@ std::string outcomeColour(const std::string& outcome) {
       {"missed_grasp", "#ef6c00"},    {"slipped", "#ffa726"},         {"dropped", "#d84315"},
       {"collision", "#c62828"},       {"ik_failed", "#1565c0"},       {"planning_failed", "#42a5f5"},
       {"diverged", "#6d4c41"},        {"timeout", "#757575"},         {"place_failed", "#f9a825"},
-      {"plugin_error", "#00838f"},    {"crashed", "#000000"},         {"hung", "#424242"},            {"error", "#9e9e9e"}};
+      {"plugin_error", "#00838f"},    {"not_lifted", "#ffcc80"},      {"overloaded", "#ad1457"},
+      {"crashed", "#000000"},         {"hung", "#424242"},            {"error", "#9e9e9e"}};
   const auto it = colours.find(outcome);
   return it != colours.end() ? it->second : "#bdbdbd";
 }
@@ -175,9 +176,14 @@ std::string thumbnail(const fs::path& episode_dir) {
 // its video (video.mp4, written by the worker under --record), or nothing.
 std::string recordingCell(const fs::path& episode_dir, const std::string& link, bool embed) {
   std::string out;
-  if (embed) {
-    out += embeddedJpeg(episode_dir / "keyframes.jpg", kMaxKeyframeBytes, "keys",
-                        "keyframes: each stage's start and the end");
+  const std::string img =
+      embed ? embeddedJpeg(episode_dir / "keyframes.jpg", kMaxKeyframeBytes, "keys",
+                           "keyframes: each stage's start and the end")
+            : "";
+  if (!img.empty()) {
+    // Bounded on the page whatever the number of stages (three attempts: 21 tiles); the full
+    // sheet is the file, one click away.
+    out += "<a href=\"" + link + "/keyframes.jpg\" title=\"the full keyframe sheet\">" + img + "</a>";
   } else if (fs::exists(episode_dir / "keyframes.jpg")) {
     out += "<a href=\"" + link + "/keyframes.jpg\">keyframes</a> ";
   }
@@ -218,7 +224,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 svg text { font-size: 11px; fill: #424242; } svg.bar { vertical-align: middle; }
 .legend span { margin-right: 10px; white-space: nowrap; } .legend i { display: inline-block; width: 10px;
   height: 10px; margin-right: 4px; vertical-align: middle; }
-img.thumb { width: 240px; border: 1px solid #ccc; } img.keys { width: 480px; border: 1px solid #ccc; } pre { max-width: 600px; overflow: auto; font-size: 11px; }
+img.thumb { width: 240px; border: 1px solid #ccc; } img.keys { max-width: 480px; max-height: 270px; object-fit: contain; object-position: left top; border: 1px solid #ccc; } pre { max-width: 600px; overflow: auto; font-size: 11px; }
 )";
 
 // The median compute per phase and per task stage, a column per scenario.

@@ -36,8 +36,11 @@ enum class EpisodeOutcome {
   kTimeout,         // the simulated or wall-clock time budget ran out
   kPlaceFailed,     // after release the target is not at the place pose, upright and free
   kPluginError,     // a plugin's detector or grasp generator threw or answered what is not valid
+  // Appended, so that the public enum's values stay those of 0.1's first outcomes.
+  kNotLifted,   // held within the slip limit, but not raised to success.min_lift
+  kOverloaded,  // the arm's joints at their torque limits while the TCP fell behind its path
 };
-inline constexpr common::EnumNames<EpisodeOutcome, 13> kOutcomeNames{{
+inline constexpr common::EnumNames<EpisodeOutcome, 15> kOutcomeNames{{
     {EpisodeOutcome::kSuccess, "success"},
     {EpisodeOutcome::kPerceptionMiss, "perception_miss"},
     {EpisodeOutcome::kNoGrasp, "no_grasp"},
@@ -51,6 +54,8 @@ inline constexpr common::EnumNames<EpisodeOutcome, 13> kOutcomeNames{{
     {EpisodeOutcome::kTimeout, "timeout"},
     {EpisodeOutcome::kPlaceFailed, "place_failed"},
     {EpisodeOutcome::kPluginError, "plugin_error"},
+    {EpisodeOutcome::kNotLifted, "not_lifted"},
+    {EpisodeOutcome::kOverloaded, "overloaded"},
 }};
 static_assert(common::coversInOrder(kOutcomeNames));
 inline const char* outcomeName(EpisodeOutcome outcome) { return common::nameOf(kOutcomeNames, outcome); }
@@ -87,8 +92,10 @@ enum class FailureReason {
   kNoMotionPlan,      // planning: no collision-free motion was found    -> planning_failed
   kPlanningTimeout,   // planning: the planning budget ran out first     -> planning_failed
   kUnplannedContact,  // control: a contact the plan did not allow       -> collision
+  kOverloaded,        // control: torques at their limits, the TCP behind -> overloaded
   kPadsMissed,        // physics: after closing, not both pads on it     -> missed_grasp
-  kSlipped,           // physics: moved in the gripper, or not lifted    -> slipped
+  kSlipped,           // physics: moved in the gripper beyond the limit  -> slipped
+  kNotLifted,         // physics: held, but below success.min_lift       -> not_lifted
   kDropped,           // physics: no longer between both pads            -> dropped
   kNotPlaced,         // physics: not at the place pose, upright, free   -> place_failed
   kDiverged,          // physics: NaN/Inf or a MuJoCo instability        -> diverged
@@ -108,7 +115,7 @@ struct FailureReasonInfo {
   FailureLayer layer;
   EpisodeOutcome outcome;
 };
-inline constexpr std::array<FailureReasonInfo, 17> kFailureReasons{{
+inline constexpr std::array<FailureReasonInfo, 19> kFailureReasons{{
     {FailureReason::kNoTargetDetected, "no_target_detected", FailureLayer::kPerception,
      EpisodeOutcome::kPerceptionMiss},
     {FailureReason::kNoGraspCandidate, "no_grasp_candidate", FailureLayer::kGrasp, EpisodeOutcome::kNoGrasp},
@@ -116,8 +123,10 @@ inline constexpr std::array<FailureReasonInfo, 17> kFailureReasons{{
     {FailureReason::kNoMotionPlan, "no_motion_plan", FailureLayer::kPlanning, EpisodeOutcome::kPlanningFailed},
     {FailureReason::kPlanningTimeout, "planning_timeout", FailureLayer::kPlanning, EpisodeOutcome::kPlanningFailed},
     {FailureReason::kUnplannedContact, "unplanned_contact", FailureLayer::kControl, EpisodeOutcome::kCollision},
+    {FailureReason::kOverloaded, "overloaded", FailureLayer::kControl, EpisodeOutcome::kOverloaded},
     {FailureReason::kPadsMissed, "pads_missed", FailureLayer::kPhysics, EpisodeOutcome::kMissedGrasp},
     {FailureReason::kSlipped, "slipped", FailureLayer::kPhysics, EpisodeOutcome::kSlipped},
+    {FailureReason::kNotLifted, "not_lifted", FailureLayer::kPhysics, EpisodeOutcome::kNotLifted},
     {FailureReason::kDropped, "dropped", FailureLayer::kPhysics, EpisodeOutcome::kDropped},
     {FailureReason::kNotPlaced, "not_placed", FailureLayer::kPhysics, EpisodeOutcome::kPlaceFailed},
     {FailureReason::kDiverged, "diverged", FailureLayer::kPhysics, EpisodeOutcome::kDiverged},

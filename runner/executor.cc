@@ -13,7 +13,13 @@ namespace graspsim::runner {
 
 Executor::Executor(sim::World& world, sim::Controller& controller, const scenario::Scenario& sc, int target,
                    Clock::time_point wall_start, EpisodeObserver* observer)
-    : world_(world), controller_(controller), sc_(sc), target_(target), observer_(observer), wall_start_(wall_start) {}
+    : world_(world),
+      controller_(controller),
+      sc_(sc),
+      target_(target),
+      observer_(observer),
+      overload_(world.scene()),
+      wall_start_(wall_start) {}
 
 SegmentResult Executor::follow(const sim::JointTrajectory& traj, const std::string& stage, double settle) {
   begin(stage);
@@ -34,6 +40,13 @@ SegmentResult Executor::follow(const sim::JointTrajectory& traj, const std::stri
 
 // The scenario's object specs are not indexed like the instance's objects (counted copies).
 std::string Executor::targetName() const { return world_.scene().instance().objects[target_].name; }
+
+std::string Executor::load() const {
+  if (!holding()) return "the gripper holds nothing";
+  const double mass = world_.model()->body_mass[world_.scene().ids().object_body[target_]];
+  return fmt::format("the gripper holds '{}' of {:.2f} kg ({:.1f} N)", targetName(), mass,
+                     mass * -world_.model()->opt.gravity[2]);
+}
 
 SegmentResult Executor::settleGripper(double max_s) {
   constexpr double kStillFor = 0.1, kStillSpeed = 1e-3;  // s, m/s
@@ -104,6 +117,10 @@ void Executor::begin(const std::string& stage) {
 }
 
 SegmentResult Executor::finish(SegmentResult failure) {
+  if (failure && holding()) {  // the figures of the failure's story, whatever the stage
+    metrics_["max_slip_m"] = max_slip_;
+    metrics_["lift_height_m"] = world_.objectPose(target_).translation().z() - grasp_height_;
+  }
   ExecutedStage& s = stages_.back();
   s.ok = !failure;
   s.end_s = now();
@@ -135,6 +152,12 @@ SegmentResult Executor::step() {
   if (!contact.empty()) {
     return fail(FailureReason::kUnplannedContact, fmt::format("unplanned contact {} at t = {:.3f} s", contact, now()));
   }
+  if (const std::optional<OverloadWatch::Overload> o = overload_.check(world_, controller_, now())) {
+    metrics_["overload_torque_nm"] = o->torque;
+    metrics_["overload_limit_nm"] = o->limit;
+    metrics_["tcp_lag_m"] = o->lag;
+    return fail(FailureReason::kOverloaded, o->describe(load()));
+  }
   if (X_TO_) {
     const Eigen::Vector3d p = (world_.tcpPose().inverse() * world_.objectPose(target_)).translation();
     max_slip_ = std::max(max_slip_, (p - X_TO_->translation()).norm());
@@ -155,7 +178,6 @@ SegmentResult Executor::step() {
 void finishEpisode(const Executor& exec, const sim::World& world, Executor::Clock::time_point wall_start,
                    EpisodeResult& result) {
   result.stages.insert(result.stages.end(), exec.stages().begin(), exec.stages().end());
-  for (const auto& [name, value] : exec.metrics()) result.metrics[name] = value;
   result.sim_time_s = exec.now();
   result.timings_ms["control"] = exec.controlMs();
   result.final_qpos.assign(world.data()->qpos, world.data()->qpos + world.model()->nq);

@@ -1,5 +1,6 @@
 // Execution at 1 kHz with physical checks: follows trajectories, closes and opens the gripper,
-// holds, and after each step checks for faults, unplanned contacts, slip and the time budgets.
+// holds, and after each step checks for faults, unplanned contacts, an overload (runner/overload.h),
+// slip and the time budgets.
 // Each segment returns its failure (nullopt when it went as planned); the executor keeps the
 // report of every stage it ran and the metrics it measured, for the episode's result.
 #pragma once
@@ -8,9 +9,11 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runner/episode.h"
+#include "runner/overload.h"
 #include "sim/controller.h"
 #include "sim/scene.h"
 #include "sim/trajectory.h"
@@ -52,7 +55,8 @@ class Executor {
   bool holding() const { return X_TO_.has_value(); }
   double controlMs() const { return control_ms_; }
   const std::vector<ExecutedStage>& stages() const { return stages_; }
-  const std::map<std::string, double>& metrics() const { return metrics_; }
+  // What the executor measured since the last call (an attempt's metrics), and forgets it.
+  std::map<std::string, double> takeMetrics() { return std::exchange(metrics_, {}); }
 
  private:
   void begin(const std::string& stage);
@@ -61,6 +65,8 @@ class Executor {
   // Steps until the fingers stop moving (or max_s passes).
   SegmentResult settleGripper(double max_s);
   std::string targetName() const;
+  // What the arm carries, for an overload's message: the held target and its mass, or nothing.
+  std::string load() const;
   // One control step and the checks that apply at every step.
   SegmentResult step();
 
@@ -69,6 +75,7 @@ class Executor {
   const scenario::Scenario& sc_;
   int target_;
   EpisodeObserver* observer_;
+  OverloadWatch overload_;
   Clock::time_point wall_start_, stage_clock_;
   std::vector<ExecutedStage> stages_;
   std::map<std::string, double> metrics_;
@@ -79,8 +86,8 @@ class Executor {
   std::optional<double> diverged_at_;
 };
 
-// Closes an episode's result: the executor's stage reports and metrics, the simulated time, the
-// final qpos, control, wall and total time.
+// Closes an episode's result: the executor's stage reports, the simulated time, the final qpos,
+// control, wall and total time.
 void finishEpisode(const Executor& exec, const sim::World& world, Executor::Clock::time_point wall_start,
                    EpisodeResult& result);
 

@@ -11,7 +11,10 @@
 namespace graspsim::runner {
 namespace {
 
-std::string mm(double m) { return fmt::format("{:.1f} mm", m * 1000); }
+// A tenth of a millimetre, or a hundredth below one millimetre (a tight slip limit and what broke it).
+std::string mm(double m) {
+  return std::abs(m) < 1e-3 ? fmt::format("{:.2f} mm", m * 1000) : fmt::format("{:.1f} mm", m * 1000);
+}
 
 std::string nameOf(const sim::World& world, int target) { return world.scene().instance().objects[target].name; }
 
@@ -49,8 +52,9 @@ std::optional<FailureCause> judgePick(const sim::World& world, int target, const
   metrics["max_slip_m"] = max_slip;
   if (std::optional<FailureCause> f = judgeHeld(world, target, max_slip, success.max_slip)) return f;
   if (lift < success.min_lift) {
-    return cause(FailureReason::kSlipped, fmt::format("'{}' lifted {} (at least {} required)", nameOf(world, target),
-                                                      mm(lift), mm(success.min_lift)));
+    return cause(FailureReason::kNotLifted,
+                 fmt::format("'{}' held (slip {}) but lifted {} (at least {} required)", nameOf(world, target),
+                             mm(max_slip), mm(lift), mm(success.min_lift)));
   }
   return std::nullopt;
 }

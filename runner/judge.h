@@ -22,7 +22,7 @@ std::optional<FailureCause> judgeClosed(const sim::World& world, int target);
 std::optional<FailureCause> judgeHeld(const sim::World& world, int target, double max_slip, double max_slip_limit);
 
 // The pick, after the hold: held as above, and risen at least success.min_lift above the height
-// at which it was grasped (slipped otherwise). Writes lift_height_m and max_slip_m.
+// at which it was grasped (not_lifted otherwise). Writes lift_height_m and max_slip_m.
 std::optional<FailureCause> judgePick(const sim::World& world, int target, const scenario::SuccessSpec& success,
                                       double max_slip, double grasp_height, std::map<std::string, double>& metrics);
 

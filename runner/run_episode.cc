@@ -276,21 +276,45 @@ AttemptPlan planAttempt(const scenario::Scenario& sc, TaskInputs in, EpisodeResu
   return out;
 }
 
-// Failures of the grasp itself, which another look and plan may avoid.
+// Failures of the grasp itself, which another look and plan may avoid (a lift that fell short:
+// another grasp may have a longer lift path). Not an overload: the load is the same on every
+// attempt.
 bool retryable(FailureReason r) {
-  return r == FailureReason::kPadsMissed || r == FailureReason::kSlipped || r == FailureReason::kDropped ||
-         r == FailureReason::kNotPlaced;
+  return r == FailureReason::kPadsMissed || r == FailureReason::kSlipped || r == FailureReason::kNotLifted ||
+         r == FailureReason::kDropped || r == FailureReason::kNotPlaced;
 }
 
 // An episode whose grasp failed and whose retries failed too fails as its grasp did: what
 // follows a drop (the fallen can out of reach: ik_failed) is its consequence, not its cause.
-// The attempts keep every failure.
-void blameTheFirstGraspFailure(const std::optional<FailureCause>& first_grasp_failure, EpisodeResult& result) {
-  if (result.failure && first_grasp_failure && result.failure->reason != first_grasp_failure->reason) {
-    FailureCause cause = *first_grasp_failure;
-    cause.message += "; the retries ended " + std::string(outcomeName(result.outcome())) + ": " + result.message();
-    result.failure = std::move(cause);
-  }
+// The attempts keep every failure. Returns the attempt whose failure the episode reports.
+std::size_t blameTheFirstGraspFailure(const std::optional<std::pair<std::size_t, FailureCause>>& first_grasp_failure,
+                                      EpisodeResult& result) {
+  const std::size_t last = result.attempts.size() - 1;
+  if (!result.failure || !first_grasp_failure || result.failure->reason == first_grasp_failure->second.reason)
+    return last;
+  FailureCause cause = first_grasp_failure->second;
+  cause.message += "; the retries ended " + std::string(outcomeName(result.outcome())) + ": " + result.message();
+  result.failure = std::move(cause);
+  return first_grasp_failure->first;
+}
+
+// One attempt, one story: each attempt keeps what the executor measured in it (its back-off
+// included), and the episode's metrics are those of the attempt whose failure it reports (the
+// last one's when it succeeded).
+void keepAttemptMetrics(const std::vector<std::map<std::string, double>>& per_attempt, std::size_t reported,
+                        EpisodeResult& result) {
+  for (std::size_t i = 0; i < per_attempt.size(); ++i) result.attempts[i]["metrics"] = per_attempt[i];
+  result.metrics = per_attempt[reported];
+}
+
+// The observer the executor reports to: the scenario's observers (made in `plugins`) in front of
+// the episode's own, or the episode's own alone.
+EpisodeObserver* observersOf(const scenario::Scenario& sc, int target, EpisodeObserver* own,
+                             std::optional<PluginObservers>& plugins) {
+  if (sc.observers.empty()) return own;
+  std::vector<std::string> names;
+  for (const scenario::ObserverSpec& o : sc.observers) names.push_back(o.name);
+  return &plugins.emplace(names, target, own);
 }
 
 }  // namespace
@@ -318,12 +342,7 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   const sim::ArmVector home = world.armQ();
   sim::Controller controller(*scene);
   std::optional<PluginObservers> plugins;  // the scenario's observers, in front of the episode's own
-  EpisodeObserver* observer = options.observer;
-  if (!sc.observers.empty()) {
-    std::vector<std::string> names;
-    for (const scenario::ObserverSpec& o : sc.observers) names.push_back(o.name);
-    observer = &plugins.emplace(names, target, options.observer);
-  }
+  EpisodeObserver* observer = observersOf(sc, target, options.observer, plugins);
   Executor exec(world, controller, sc, target, wall_start, observer);
   if (observer) observer->started(world);
   if (options.fault_nan_step) exec.injectNanAtStep(*options.fault_nan_step);
@@ -331,8 +350,11 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
   std::mt19937_64 place_rng(common::deriveSeed(seed, common::SeedStream::kPlaceYaw, 0));
   const double place_yaw = sc.task.place ? sc.task.place->yaw_deg.sample(place_rng) * std::numbers::pi / 180 : 0.0;
 
-  std::optional<FailureCause> first_grasp_failure;  // of the first attempt that executed and failed
+  // Of the first attempt that executed and failed, with its number.
+  std::optional<std::pair<std::size_t, FailureCause>> first_grasp_failure;
+  std::vector<std::map<std::string, double>> attempt_metrics;
   for (int attempt = 0; attempt <= sc.task.retries; ++attempt) {
+    if (attempt > 0) attempt_metrics.push_back(exec.takeMetrics());  // the previous attempt's
     nlohmann::json record = {{"attempt", attempt}};
     const auto endAttempt = [&](std::optional<FailureCause> failure) {
       result.failure = std::move(failure);
@@ -375,7 +397,8 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
     record["cost"] = best.cost;
     SegmentResult failure = execute(exec, best, sc.task);
     const bool retry = failure && retryable(failure->reason) && attempt < sc.task.retries;
-    if (failure && retryable(failure->reason) && !first_grasp_failure) first_grasp_failure = failure;
+    if (failure && retryable(failure->reason) && !first_grasp_failure)
+      first_grasp_failure.emplace(static_cast<std::size_t>(attempt), *failure);
     endAttempt(std::move(failure));
     if (!retry) break;
     // Try again: back off so that the arm does not hide the scene, then look and plan anew.
@@ -386,7 +409,8 @@ EpisodeResult runEpisode(const scenario::Scenario& sc, uint64_t seed, const Epis
       break;
     }
   }
-  blameTheFirstGraspFailure(first_grasp_failure, result);
+  attempt_metrics.push_back(exec.takeMetrics());
+  keepAttemptMetrics(attempt_metrics, blameTheFirstGraspFailure(first_grasp_failure, result), result);
   finishEpisode(exec, world, wall_start, result);
   if (plugins) plugins->conclude(world, result);
   if (observer) observer->finished(result);

@@ -235,11 +235,19 @@ void checkLiftReachable(Parser& p, const YAML::Node* task, const YAML::Node* suc
   const std::string wanted = "'success.min_lift' (" + fmtNumber(criteria.min_lift) + " m" +
                              (min_lift ? std::string(")") : std::string(", the default)"));
   if (spec.type != TaskType::kCustom) {
-    if (criteria.min_lift <= spec.lift) return;
+    // Below this margin the arm's tracking under the target's weight (millimetres) decides.
+    constexpr double kTrackingMargin = 0.005;  // m
+    if (criteria.min_lift <= spec.lift - kTrackingMargin) return;
     const std::optional<YAML::Node> lift =
         task != nullptr && (*task)["lift"] ? std::optional((*task)["lift"]) : std::nullopt;
     const std::string given = "'task.lift' (" + fmtNumber(spec.lift) + " m" + (lift ? ")" : ", the default)");
     const YAML::Mark at = min_lift ? min_lift->Mark() : lift ? lift->Mark() : task->Mark();
+    if (criteria.min_lift <= spec.lift) {
+      p.warning(at, wanted + " is within " + fmtNumber(kTrackingMargin * 1000) + " mm of " + given +
+                        ": the arm sags under the target's weight, so episodes that lift it fully may still end "
+                        "not_lifted");
+      return;
+    }
     p.error(at, wanted + " is more than " + given + ": no episode can lift the target that far; lower the one or "
                                                       "raise the other");
     return;

@@ -34,6 +34,7 @@ class Controller {
   void setTrajectory(JointTrajectory traj, double start_time);
   void hold(const ArmVector& q);  // regulate to q at rest
   bool trajectoryDone(double time) const { return time >= start_time_ + traj_.duration(); }
+  bool tracking() const { return !traj_.empty(); }  // false before the first trajectory or hold
   void setGripper(GripperMode mode, double force);  // force per finger, N
 
   // Writes the arm torques and the gripper force into d->ctrl. Call between mj_step1 and
@@ -41,7 +42,7 @@ class Controller {
   void update(const mjData* d, mjtNum* ctrl) const;
   // Arm torque commanded before clamping in the last update, N*m (for limit checks in tests).
   const ArmVector& lastUnclampedTorque() const { return last_tau_; }
-  ArmVector desiredQ(double time) const;
+  ArmVector desiredQ(double time) const;  // while tracking()
 
  private:
   const Scene& scene_;

@@ -27,12 +27,14 @@ enum class Outcome {
   kTimeout,
   kPlaceFailed,
   kPluginError,
+  kNotLifted,   // held within the slip limit, but not raised to success.min_lift
+  kOverloaded,  // the arm's joints at their torque limits while the TCP fell behind its path
 };
 const char* outcomeName(Outcome outcome);  // "success", "perception_miss", ...
 
-// Where a failure happened: "perception", "grasp", "ik", "planning", "control", "physics" or
-// "budget"; with the reason ("no_ik_solution"), the stage's path ("pick/grasp/grasp pose IK") and
-// what happened, for a person.
+// Where a failure happened: "perception", "grasp", "ik", "planning", "control", "physics",
+// "budget" or "observer"; with the reason ("no_ik_solution"), the stage's path
+// ("pick/grasp/grasp pose IK") and what happened, for a person.
 struct FailureCause {
   std::string layer, reason, stage, message;
 };

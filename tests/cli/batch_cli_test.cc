@@ -271,6 +271,13 @@ TEST_F(BatchCliTest, FailuresKeepTheirImagesAndRecordingsAndAppearInTheReport) {
   EXPECT_NE(report.find("<h2>Failures (3)</h2>"), std::string::npos);
   EXPECT_EQ(count(report, "data:image/jpeg;base64,/9j/"), 6u);  // a JPEG's first bytes, base64
   EXPECT_EQ(count(report, "<img class=\"keys\""), 3u);           // each failure's keyframe sheet
+  for (int seed = 1; seed <= 3; ++seed) {  // bounded on the page, the full sheet a click away
+    EXPECT_NE(report.find("href=\"../b/slippery_can/" + std::to_string(seed) + "/keyframes.jpg\" title=\"the full "
+                          "keyframe sheet\"><img class=\"keys\""),
+              std::string::npos)
+        << seed;
+  }
+  EXPECT_NE(report.find("img.keys { max-width: 480px; max-height: 270px;"), std::string::npos);
   EXPECT_EQ(count(report, "/video.mp4\">video</a>"), 3u);
   for (int seed = 1; seed <= 3; ++seed) {  // links relative to the report's folder
     EXPECT_NE(report.find("href=\"../b/slippery_can/" + std::to_string(seed) + "/\""), std::string::npos) << seed;

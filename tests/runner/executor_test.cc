@@ -96,7 +96,8 @@ TEST_F(ExecutorTest, APickRunsItsSegmentsInOrderAndMeasuresTheGraspLiftAndHold) 
   }
   EXPECT_NEAR(stages[2].end_s - stages[2].start_s, 0.5, 1.5e-3);
 
-  const std::map<std::string, double>& m = exec_->metrics();
+  const std::map<std::string, double> m = exec_->takeMetrics();
+  EXPECT_TRUE(exec_->takeMetrics().empty()) << "taken, the metrics are the next attempt's";
   // The fingers stopped on the can: its diameter, within the pads' compliance.
   EXPECT_NEAR(m.at("grip_width_m"), 2 * kCanRadius, 2e-3);
   // The lift is the can's rise since the grasp, measured on the can.
@@ -117,14 +118,13 @@ TEST_F(ExecutorTest, APickRunsItsSegmentsInOrderAndMeasuresTheGraspLiftAndHold) 
   ASSERT_EQ(static_cast<long>(observer_.steps.size()), steps);
   for (size_t i = 0; i < observer_.steps.size(); ++i) ASSERT_EQ(observer_.steps[i], static_cast<long>(i) + 1);
 
-  // The episode's result takes the stages, the metrics, the simulated time and the final state.
+  // The episode's result takes the stages, the simulated time and the final state.
   EpisodeResult result;
   result.stages.push_back({"plan", true, 0, 0, ""});  // what the episode recorded before
   finishEpisode(*exec_, *world_, Executor::Clock::now(), result);
   ASSERT_EQ(result.stages.size(), 4u);
   EXPECT_EQ(result.stages[0].name, "plan");
   EXPECT_EQ(result.stages[3].name, "hold");
-  EXPECT_EQ(result.metrics, m);
   EXPECT_EQ(result.sim_time_s, exec_->now());
   ASSERT_EQ(static_cast<int>(result.final_qpos.size()), scene_->model()->nq);
   EXPECT_EQ(result.final_qpos, std::vector<double>(world_->data()->qpos, world_->data()->qpos + scene_->model()->nq));

@@ -170,8 +170,9 @@ TEST_F(JudgeTest, ThePickMeasuresTheLiftAgainstTheGraspHeight) {
   success.min_lift = 0.13;
   const std::optional<FailureCause> low = judgePick(*world_, 0, success, 0.002, z - 0.12, metrics);
   ASSERT_TRUE(low);
-  EXPECT_EQ(low->reason, FailureReason::kSlipped);
-  EXPECT_EQ(low->message, "'can' lifted 120.0 mm (at least 130.0 mm required)");
+  EXPECT_EQ(low->reason, FailureReason::kNotLifted) << "held within the slip limit: short, not slipped";
+  EXPECT_EQ(low->layer(), FailureLayer::kPhysics);
+  EXPECT_EQ(low->message, "'can' held (slip 2.0 mm) but lifted 120.0 mm (at least 130.0 mm required)");
   // Lowered since the grasp: a negative lift, not its size.
   metrics.clear();
   ASSERT_TRUE(judgePick(*world_, 0, success, 0.0, z + 0.05, metrics));

@@ -1037,6 +1037,16 @@ TEST_F(ScenarioFileTest, ASuccessLiftNoEpisodeCanReachIsAnErrorNamingTheKeysThat
   EXPECT_TRUE(hasErrorWith(errorsOf(edited("  target: can\n", "  target: can\n  lift: 0.05\n")), "18:9",
                            {"'success.min_lift' (0.1 m, the default) is more than 'task.lift' (0.05 m)"}));
   EXPECT_TRUE(errorsOf(edited("  target: can\n", "  target: can\n  lift: 0.1\n")).empty()) << "equal is reachable";
+  // Within 5 mm of the lift: reachable by the plan, but the arm's sag under load decides. A warning.
+  const std::vector<std::string> near =
+      parseScenario(edited("  target: can\n", "  target: can\n  lift: 0.102\n"), file()).warnings;
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NE(near[0].find(":18:9: warning: 'success.min_lift' (0.1 m, the default) is within 5 mm of 'task.lift' "
+                         "(0.102 m)"),
+            std::string::npos)
+      << near[0];
+  EXPECT_NE(near[0].find("may still end not_lifted"), std::string::npos) << near[0];
+  EXPECT_TRUE(parseScenario(edited("  target: can\n", "  target: can\n  lift: 0.106\n"), file()).warnings.empty());
 
   const std::string attached_then_up =
       "    - type: current_state\n"                                                                   // 19
