@@ -79,6 +79,7 @@ int batchCommand(const BatchArgs& args) {
   // registry, and each plugin file is part of every entry's inputs_sha256.
   suite::ExtraChecks extra;
   extra.errors = runner::extensionNameErrors;
+  extra.warnings = payloadWarningsOf;
   nlohmann::json plugins = nlohmann::json::array();
   std::vector<std::string> plugin_files;
   for (const PluginInfo& p : loadedPlugins()) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runner/extensions.h"
+#include "runner/payload_check.h"
 #include "runner/task_builder.h"
 #include "scenario/perception_checks.h"
 #include "scenario/sample.h"
@@ -36,6 +37,16 @@ inline std::optional<scenario::Scenario> loadScenarioOrReport(const std::string&
   } catch (const scenario::ScenarioError& e) {
     for (const std::string& err : e.errors()) std::cerr << err << "\n";
     return std::nullopt;
+  }
+}
+
+// runner::payloadWarnings, or none when the scene does not compile: that is the episode's
+// error to report.
+inline std::vector<std::string> payloadWarningsOf(const scenario::Scenario& scenario) {
+  try {
+    return runner::payloadWarnings(scenario);
+  } catch (const std::exception&) {
+    return {};
   }
 }
 

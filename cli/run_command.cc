@@ -89,6 +89,7 @@ int runCommand(const RunArgs& args) {
   if (!loaded) return kExitBadInput;
   const scenario::Scenario& scenario = *loaded;
   if (!args.oracle && reportPerceptionErrors(scenario)) return kExitBadInput;
+  for (const std::string& warning : payloadWarningsOf(scenario)) std::cerr << warning << "\n";
   const uint64_t seed = args.seed.value_or(scenario.seed);
   const fs::path dir(args.out);
   const runner::WorldSource world = args.oracle ? runner::WorldSource::kGroundTruth : runner::WorldSource::kPerception;

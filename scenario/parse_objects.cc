@@ -202,14 +202,6 @@ void parseObjectSize(Fields& f, std::optional<ShapeKind> shape, ObjectSpec& o) {
   }
 }
 
-// The largest footprint radius over the support: a box's is its half-diagonal, a mesh's its
-// farthest vertex from the z axis through its origin.
-double maxFootprintRadius(const ObjectSpec& o) {
-  if (o.shape == ShapeKind::kCylinder) return o.radius.hi();
-  if (o.shape == ShapeKind::kMesh) return o.mesh ? o.mesh->radial_extent * o.scale.hi() : 0.0;
-  return 0.5 * std::hypot(o.size_xy[0].hi(), o.size_xy[1].hi());
-}
-
 // The footprint at every corner of the position support must lie on the table.
 void checkOnTable(Parser& p, const Fields& f, const TableSpec& table, const ObjectSpec& o) {
   const double r = maxFootprintRadius(o);
@@ -363,6 +355,12 @@ void checkUniqueName(Parser& p, const YAML::Node& n, const std::string& list, si
                           std::to_string(first - seen.begin()) + "]");
   }
   seen.push_back(name);
+}
+
+double maxFootprintRadius(const ObjectSpec& o) {
+  if (o.shape == ShapeKind::kCylinder) return o.radius.hi();
+  if (o.shape == ShapeKind::kMesh) return o.mesh ? o.mesh->radial_extent * o.scale.hi() : 0.0;
+  return 0.5 * std::hypot(o.size_xy[0].hi(), o.size_xy[1].hi());
 }
 
 }  // namespace graspsim::scenario

@@ -26,6 +26,9 @@ bool parseTable(Parser& p, const YAML::Node& n, TableSpec& table);
 void checkBaseAboveTable(Parser& p, const RobotSpec& robot, const TableSpec& table);
 // `table`: null when the table section had errors (the objects are then not checked against it).
 void parseObjects(Parser& p, const YAML::Node& n, const TableSpec* table, std::vector<ObjectSpec>& objects);
+// The largest footprint radius over the support: a box's is its half-diagonal, a mesh's its
+// farthest vertex from the z axis through its origin.
+double maxFootprintRadius(const ObjectSpec& o);
 void parseCameras(Parser& p, const YAML::Node& n, std::vector<CameraSpec>& cameras);
 // `arm_dof`: the arm's joint count (a joint-space stage target gives one angle per joint).
 void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& objects, const TableSpec* table,

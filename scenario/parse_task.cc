@@ -107,9 +107,27 @@ void checkRegionOnTable(Parser& p, const YAML::Node& n, const TableSpec& t,
                         fmtNumber(x1) + "], y in [" + fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
 }
 
+// A region that reaches nearer the table's edge than the target's footprint radius lets a
+// place pose put part of the target's base over the edge, where it may tip off: a warning, as
+// only the place poses near that edge do.
+void warnRegionNearEdge(Parser& p, const YAML::Node& n, const TableSpec& t, const PlaceSpec& place,
+                        const ObjectSpec& target) {
+  const double r = maxFootprintRadius(target);
+  const double x0 = t.center_xy[0] - t.size[0] / 2, x1 = t.center_xy[0] + t.size[0] / 2;
+  const double y0 = t.center_xy[1] - t.size[1] / 2, y1 = t.center_xy[1] + t.size[1] / 2;
+  const double margin = std::min({place.region_x[0] - x0, x1 - place.region_x[1], place.region_y[0] - y0,
+                                  y1 - place.region_y[1]});
+  if (margin >= r) return;
+  p.warning(n.Mark(), "'task.place.region' comes within " + fmtNumber(std::max(margin, 0.0)) +
+                          " m of the table's edge, less than the footprint radius of '" + target.name + "' (" +
+                          fmtNumber(r) + " m): a place pose there puts part of its base over the edge, and it may "
+                          "tip off the table (place_failed)");
+}
+
 constexpr Range kTiltDeg{0.0, 90.0, true, false};
 
-std::optional<PlaceSpec> parsePlace(Parser& p, const YAML::Node& n, const TableSpec* table) {
+std::optional<PlaceSpec> parsePlace(Parser& p, const YAML::Node& n, const TableSpec* table,
+                                    const ObjectSpec* target) {
   Fields f(p, n, "task.place");
   if (!f.isMap()) return std::nullopt;
   f.allowOnly({"region", "yaw_deg", "tolerance", "max_tilt_deg"});
@@ -123,7 +141,10 @@ std::optional<PlaceSpec> parsePlace(Parser& p, const YAML::Node& n, const TableS
       const auto y = parseInterval(p, r, "y");
       assign(place.region_x, x);
       assign(place.region_y, y);
+      const size_t errors = p.errorCount();
       if (x && y && table) checkRegionOnTable(p, *region, *table, place);
+      if (x && y && table && target && p.errorCount() == errors)
+        warnRegionNearEdge(p, *region, *table, place, *target);
     }
   }
   assign(place.yaw_deg, f.distribution("yaw_deg", kAngleDeg));
@@ -175,7 +196,10 @@ void parseTask(Parser& p, const YAML::Node& n, const std::vector<ObjectSpec>& ob
   const bool place_allowed = !type || *type != TaskType::kPick;
   const std::optional<YAML::Node> place =
       f.get("place", type == TaskType::kPickPlace ? Need::kRequired : Need::kOptional);
-  if (place && place_allowed) task.place = parsePlace(p, *place, table);
+  const auto target = std::find_if(objects.begin(), objects.end(),
+                                   [&](const ObjectSpec& o) { return o.name == task.target; });
+  if (place && place_allowed)
+    task.place = parsePlace(p, *place, table, target != objects.end() ? &*target : nullptr);
   const bool custom = !type || *type == TaskType::kCustom;
   const std::optional<YAML::Node> stages =
       f.get("stages", type == TaskType::kCustom ? Need::kRequired : Need::kOptional);

@@ -65,6 +65,10 @@ struct Collector {
           }
         }
         notes.insert(notes.end(), scenario.warnings.begin(), scenario.warnings.end());
+        if (extra->warnings) {
+          const std::vector<std::string> more = extra->warnings(scenario);
+          notes.insert(notes.end(), more.begin(), more.end());
+        }
         BatchEntry e;
         e.name = scenario.name;
         e.file = file;

@@ -63,10 +63,12 @@ struct BatchInputs {
 // with all errors.
 //
 // `extra`: what the layers above add: the errors of a loaded scenario this layer cannot judge (a
-// detector or grasp generator nothing registered), and the sha256s of the plugin files, which
-// join every entry's inputs_sha256.
+// detector or grasp generator nothing registered), its warnings (a target beyond the arm's
+// payload), which join the notes, and the sha256s of the plugin files, which join every entry's
+// inputs_sha256.
 struct ExtraChecks {
   std::function<std::vector<std::string>(const scenario::Scenario&)> errors;
+  std::function<std::vector<std::string>(const scenario::Scenario&)> warnings;
   std::vector<std::string> plugin_sha256s;
 };
 BatchInputs loadBatchInputs(const std::vector<std::string>& arguments, const std::optional<std::string>& seeds,

@@ -1669,3 +1669,16 @@ TEST_F(SampleTest, CameraFramesFromLookAtAndQuaternion) {
 
 }  // namespace
 }  // namespace graspsim::scenario
+
+// A place region that reaches nearer the table's edge than the target's radius: the verdict
+// matrix's place_failed scenario, whose can falls off the table, is warned about at its region.
+TEST(ScenarioPlaceRegionTest, ARegionAtTheTablesEdgeWarnsThatTheTargetMayTipOff) {
+  using graspsim::scenario::loadScenario;
+  const graspsim::scenario::Scenario s = loadScenario("tests/fixtures/verdicts/place_failed.yaml");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("place_failed.yaml:49:13: warning: 'task.place.region' comes within 0 m of the "
+                               "table's edge, less than the footprint radius of 'can' (0.035 m)"),
+            std::string::npos)
+      << s.warnings[0];
+  EXPECT_TRUE(loadScenario("scenarios/pick_place_cylinder.yaml").warnings.empty());
+}
