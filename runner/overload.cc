@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "planner/kinematics.h"
@@ -40,7 +39,6 @@ std::optional<OverloadWatch::Overload> OverloadWatch::check(const sim::World& wo
   if (saturated_for < kSaturatedFor) return std::nullopt;
   const Eigen::Vector3d p_desired = planner::tcpPose(robot_, controller.desiredQ(now)).translation();
   const double lag = (p_desired - world.tcpPose().translation()).norm();
-  max_lag_ = std::max(max_lag_, lag);
   if (lag <= kTcpLag) return std::nullopt;
   return Overload{robot_.joints[worst].name, tau[worst], limits_[worst], saturated_for, lag};
 }

@@ -32,14 +32,11 @@ class OverloadWatch {
   // After each control step at simulated time `now`: the overload, or nullopt. Computes the
   // TCP's lag only while a joint is saturated, so it costs a few comparisons per step otherwise.
   std::optional<Overload> check(const sim::World& world, const sim::Controller& controller, double now);
-  // The largest lag measured while saturated, m (0 when no joint saturated).
-  double maxLag() const { return max_lag_; }
 
  private:
   planner::RobotModel robot_;
   sim::ArmVector limits_;
-  std::optional<double> saturated_since_;
-  double max_lag_ = 0.0;
+  std::optional<double> saturated_since_;  // the simulated time the current saturation began
 };
 
 }  // namespace graspsim::runner
