@@ -258,18 +258,20 @@ void checkLiftReachable(Parser& p, const YAML::Node* task, const YAML::Node* suc
       success != nullptr && (*success)["min_lift"] ? std::optional((*success)["min_lift"]) : std::nullopt;
   const std::string wanted = "'success.min_lift' (" + fmtNumber(criteria.min_lift) + " m" +
                              (min_lift ? std::string(")") : std::string(", the default)"));
+  // Within this margin below the planned lift the arm's tracking under the target's weight
+  // (millimetres) decides: a warning.
+  constexpr double kTrackingMargin = 0.005;  // m
+  const std::string sags = " is within " + fmtNumber(kTrackingMargin * 1000) + " mm of ";
+  const std::string may_end = ": the arm sags under the target's weight, so episodes that lift it fully may still "
+                              "end not_lifted";
   if (spec.type != TaskType::kCustom) {
-    // Below this margin the arm's tracking under the target's weight (millimetres) decides.
-    constexpr double kTrackingMargin = 0.005;  // m
     if (criteria.min_lift <= spec.lift - kTrackingMargin) return;
     const std::optional<YAML::Node> lift =
         task != nullptr && (*task)["lift"] ? std::optional((*task)["lift"]) : std::nullopt;
     const std::string given = "'task.lift' (" + fmtNumber(spec.lift) + " m" + (lift ? ")" : ", the default)");
     const YAML::Mark at = min_lift ? min_lift->Mark() : lift ? lift->Mark() : task->Mark();
     if (criteria.min_lift <= spec.lift) {
-      p.warning(at, wanted + " is within " + fmtNumber(kTrackingMargin * 1000) + " mm of " + given +
-                        ": the arm sags under the target's weight, so episodes that lift it fully may still end "
-                        "not_lifted");
+      p.warning(at, wanted + sags + given + may_end);
       return;
     }
     p.error(at, wanted + " is more than " + given + ": no episode can lift the target that far; lower the one or "
@@ -278,8 +280,13 @@ void checkLiftReachable(Parser& p, const YAML::Node* task, const YAML::Node* suc
   }
   LiftBound bound;
   bound.visit(spec.stages, "task.stages");
-  if (!bound.attached || bound.unbounded || criteria.min_lift <= bound.up + 1e-9) return;
+  if (!bound.attached || bound.unbounded || criteria.min_lift <= bound.up - kTrackingMargin) return;
   const YAML::Mark at = min_lift ? min_lift->Mark() : (*task)["stages"].Mark();
+  if (criteria.min_lift <= bound.up + 1e-9) {
+    p.warning(at, wanted + sags + "what the custom task's stages can raise the target once it is attached (" +
+                      fmtNumber(bound.up) + " m)" + may_end);
+    return;
+  }
   p.error(at, wanted + " is more than the custom task's stages can raise the target once it is attached: " +
                   fmtNumber(bound.up) + " m" +
                   (bound.stages.empty() ? std::string(" (no stage after the attach moves up)")

@@ -1059,6 +1059,14 @@ TEST_F(ScenarioFileTest, ASuccessLiftNoEpisodeCanReachIsAnErrorNamingTheKeysThat
                             "('task.stages[2]', 'task.stages[3]', at their max_distance)"}));
   EXPECT_TRUE(errorsOf(customWith(attached_then_up) + "success:\n  min_lift: 0.06\n").empty())
       << "0.05 m straight up and 0.014 m of a diagonal reach 0.064 m";
+  const std::vector<std::string> close_to_reach =
+      parseScenario(customWith(attached_then_up) + "success:\n  min_lift: 0.06\n", file()).warnings;
+  ASSERT_EQ(close_to_reach.size(), 1u) << "within 5 mm of the 0.064 m the stages reach";
+  EXPECT_NE(close_to_reach[0].find(":24:13: warning: 'success.min_lift' (0.06 m) is within 5 mm of what the custom "
+                                   "task's stages can raise the target once it is attached (0.0641421 m)"),
+            std::string::npos)
+      << close_to_reach[0];
+  EXPECT_TRUE(parseScenario(customWith(attached_then_up) + "success:\n  min_lift: 0.05\n", file()).warnings.empty());
   // A stage after the attach that may go anywhere (a connect) leaves the reach unknown: no error.
   EXPECT_TRUE(errorsOf(customWith(attached_then_up + "    - {type: connect}\n    - {type: fixed_state, named: home}\n") +
                        "success:\n  min_lift: 0.5\n")
