@@ -33,12 +33,12 @@ struct Holding {
   double torque = 0, limit = 0, ratio = 0;
 };
 
-// The torques that hold the arm still at q with `mass` at the TCP.
-Holding holding(sim::World& world, const planner::RobotModel& robot, const sim::ArmVector& q, double mass) {
+// The torques that hold the arm still at q with `mass` at the TCP, against the actuators' limits.
+Holding holding(sim::World& world, const planner::RobotModel& robot, const sim::ArmVector& limits,
+                const sim::ArmVector& q, double mass) {
   world.setArmQ(q);
   world.forward();
   const sim::SceneIds& ids = world.scene().ids();
-  const sim::ArmVector limits = world.scene().armTorqueLimits();
   const planner::Jacobian J = planner::tcpJacobian(robot, q);
   const Eigen::Vector3d load(0, 0, mass * -world.model()->opt.gravity[2]);
   Holding worst;
@@ -63,6 +63,7 @@ std::vector<std::string> payloadWarnings(const scenario::Scenario& sc) {
   const planner::RobotModel robot = planner::RobotModel::fromMujoco(*scene);
   const sim::ArmVector home = world.armQ();
   const planner::ArmIk ik(robot, 0);
+  const sim::ArmVector limits = scene->armTorqueLimits();
 
   // The far corner of the target's position range from the base.
   const Eigen::Vector3d base = scenario::basePose(sc.robot).translation();
@@ -91,7 +92,7 @@ std::vector<std::string> payloadWarnings(const scenario::Scenario& sc) {
     const planner::IkSolutions solutions = ik.solveTcp(X_WT, home);
     std::optional<Holding> best;
     for (int k = 0; k < solutions.count; ++k) {
-      const Holding h = holding(world, robot, solutions.q[k], mass);
+      const Holding h = holding(world, robot, limits, solutions.q[k], mass);
       if (!best || h.ratio < best->ratio) best = h;
     }
     if (best && (!worst || best->ratio > worst->ratio)) {

@@ -92,36 +92,29 @@ std::optional<std::array<double, 2>> parseInterval(Parser& p, Fields& f, std::st
   return v;
 }
 
-void checkRegionOnTable(Parser& p, const YAML::Node& n, const TableSpec& t,
-                        const PlaceSpec& place) {
-  const double x0 = t.center_xy[0] - t.size[0] / 2, x1 = t.center_xy[0] + t.size[0] / 2;
-  const double y0 = t.center_xy[1] - t.size[1] / 2, y1 = t.center_xy[1] + t.size[1] / 2;
-  if (place.region_x[0] >= x0 && place.region_x[1] <= x1 && place.region_y[0] >= y0 &&
-      place.region_y[1] <= y1) {
-    return;
-  }
-  p.error(n.Mark(), "'task.place.region' is not on the table top: x in [" +
-                        fmtNumber(place.region_x[0]) + ", " + fmtNumber(place.region_x[1]) +
-                        "], y in [" + fmtNumber(place.region_y[0]) + ", " +
-                        fmtNumber(place.region_y[1]) + "], table x in [" + fmtNumber(x0) + ", " +
-                        fmtNumber(x1) + "], y in [" + fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
-}
-
-// A region that reaches nearer the table's edge than the target's footprint radius lets a
-// place pose put part of the target's base over the edge, where it may tip off: a warning, as
-// only the place poses near that edge do.
-void warnRegionNearEdge(Parser& p, const YAML::Node& n, const TableSpec& t, const PlaceSpec& place,
-                        const ObjectSpec& target) {
-  const double r = maxFootprintRadius(target);
+// The region must lie on the table top. One that reaches nearer the table's edge than the
+// target's footprint radius lets a place pose put part of the target's base over the edge, where
+// it may tip off: a warning, as only the place poses near that edge do.
+void checkRegionOnTable(Parser& p, const YAML::Node& n, const TableSpec& t, const PlaceSpec& place,
+                        const ObjectSpec* target) {
   const double x0 = t.center_xy[0] - t.size[0] / 2, x1 = t.center_xy[0] + t.size[0] / 2;
   const double y0 = t.center_xy[1] - t.size[1] / 2, y1 = t.center_xy[1] + t.size[1] / 2;
   const double margin = std::min({place.region_x[0] - x0, x1 - place.region_x[1], place.region_y[0] - y0,
                                   y1 - place.region_y[1]});
-  if (margin >= r) return;
-  p.warning(n.Mark(), "'task.place.region' comes within " + fmtNumber(std::max(margin, 0.0)) +
-                          " m of the table's edge, less than the footprint radius of '" + target.name + "' (" +
-                          fmtNumber(r) + " m): a place pose there puts part of its base over the edge, and it may "
-                          "tip off the table (place_failed)");
+  if (margin < 0) {
+    p.error(n.Mark(), "'task.place.region' is not on the table top: x in [" +
+                          fmtNumber(place.region_x[0]) + ", " + fmtNumber(place.region_x[1]) +
+                          "], y in [" + fmtNumber(place.region_y[0]) + ", " +
+                          fmtNumber(place.region_y[1]) + "], table x in [" + fmtNumber(x0) + ", " +
+                          fmtNumber(x1) + "], y in [" + fmtNumber(y0) + ", " + fmtNumber(y1) + "]");
+    return;
+  }
+  const double radius = target != nullptr ? maxFootprintRadius(*target) : 0.0;
+  if (margin >= radius) return;
+  p.warning(n.Mark(), "'task.place.region' comes within " + fmtNumber(margin) +
+                          " m of the table's edge, less than the footprint radius of '" + target->name + "' (" +
+                          fmtNumber(radius) + " m): a place pose there puts part of its base over the edge, and "
+                          "it may tip off the table (place_failed)");
 }
 
 constexpr Range kTiltDeg{0.0, 90.0, true, false};
@@ -141,10 +134,7 @@ std::optional<PlaceSpec> parsePlace(Parser& p, const YAML::Node& n, const TableS
       const auto y = parseInterval(p, r, "y");
       assign(place.region_x, x);
       assign(place.region_y, y);
-      const size_t errors = p.errorCount();
-      if (x && y && table) checkRegionOnTable(p, *region, *table, place);
-      if (x && y && table && target && p.errorCount() == errors)
-        warnRegionNearEdge(p, *region, *table, place, *target);
+      if (x && y && table) checkRegionOnTable(p, *region, *table, place, target);
     }
   }
   assign(place.yaw_deg, f.distribution("yaw_deg", kAngleDeg));
